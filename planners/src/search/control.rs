@@ -1,11 +1,16 @@
 //! Limits, cancellation and progress reports during search.
 //!
-//! The engines call [`Control::tick`] once per expansion. Reading the clock
-//! and the cancel flag costs a few nanoseconds, but a blind search expands
-//! millions of states per second, so the clock and the flag are read every
-//! [`CHECK_EVERY`] ticks (a few microseconds apart: cancelling stays
-//! prompt), and memory is measured and the progress callback is called
-//! every [`REPORT_EVERY`] ticks.
+//! The engines call [`Control::poll`] after every heuristic evaluation and
+//! [`Control::tick`] once per expansion. Reading the clock and the cancel
+//! flag costs a few nanoseconds, but a blind search expands millions of
+//! states per second while an LM-cut evaluation on a large task can take a
+//! millisecond, so no fixed "every N calls" suits both: the interval
+//! between two reads adapts (doubling while reads come less than a quarter
+//! of a millisecond apart, halving when they are more than a millisecond
+//! apart), so the limits and the cancel flag are seen within about a
+//! millisecond whatever the heuristic costs. Memory is checked and the
+//! progress callback called every [`REPORT_EVERY`] expansions or
+//! [`REPORT_INTERVAL`], whichever comes first.
 //!
 //! Memory is the planner's own: the engines report the bytes their data
 //! structures hold (state arena, registry table, per-state records, open
@@ -20,10 +25,12 @@ use std::time::{Duration, Instant};
 
 use crate::planner::{Limit, Progress};
 
-/// Ticks between two reads of the clock and the cancel flag.
-pub const CHECK_EVERY: u64 = 64;
-/// Ticks between two memory checks and progress reports.
+/// Expansions between two memory checks and progress reports (at most).
 pub const REPORT_EVERY: u64 = 4096;
+/// Time between two memory checks and progress reports (at most).
+pub const REPORT_INTERVAL: Duration = Duration::from_millis(200);
+/// Largest number of polls between two reads of the clock.
+const MAX_INTERVAL: u64 = 1 << 16;
 
 /// Why a search stopped before it finished.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -42,11 +49,18 @@ pub struct Control<'a> {
     pub base_memory: u64,
     pub cancel: Option<&'a AtomicBool>,
     pub progress: Option<&'a (dyn Fn(&Progress) + Send + Sync)>,
-    ticks: u64,
+    polls: u64,
+    next_read: u64,
+    interval: u64,
+    last_read: Instant,
+    expansions: u64,
+    last_report: Instant,
+    report_due: bool,
 }
 
 impl<'a> Control<'a> {
     pub fn new(start: Instant) -> Control<'a> {
+        let now = Instant::now();
         Control {
             start,
             deadline: None,
@@ -54,7 +68,13 @@ impl<'a> Control<'a> {
             base_memory: 0,
             cancel: None,
             progress: None,
-            ticks: 0,
+            polls: 0,
+            next_read: 0,
+            interval: 1,
+            last_read: now,
+            expansions: 0,
+            last_report: now,
+            report_due: false,
         }
     }
 
@@ -69,6 +89,40 @@ impl<'a> Control<'a> {
         None
     }
 
+    /// Called after every unit of work (a heuristic evaluation); reads the
+    /// clock and the cancel flag when the adaptive interval has passed.
+    #[inline]
+    pub fn poll(&mut self) -> Option<Stop> {
+        self.polls += 1;
+        if self.polls < self.next_read {
+            return None;
+        }
+        self.read()
+    }
+
+    #[cold]
+    fn read(&mut self) -> Option<Stop> {
+        let now = Instant::now();
+        let since = now - self.last_read;
+        if since < Duration::from_micros(250) {
+            self.interval = (self.interval * 2).min(MAX_INTERVAL);
+        } else if since > Duration::from_millis(1) {
+            self.interval = (self.interval / 2).max(1);
+        }
+        self.last_read = now;
+        self.next_read = self.polls + self.interval;
+        if now - self.last_report >= REPORT_INTERVAL {
+            self.report_due = true;
+        }
+        if self.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+            return Some(Stop::Cancelled);
+        }
+        if self.deadline.is_some_and(|d| now >= d) {
+            return Some(Stop::Limit(Limit::Time));
+        }
+        None
+    }
+
     /// Called once per expansion. `memory` is called, when a memory check
     /// is due, for the bytes the search's data structures hold; `snapshot`
     /// for the progress report.
@@ -78,16 +132,15 @@ impl<'a> Control<'a> {
         memory: impl FnOnce() -> u64,
         snapshot: impl FnOnce() -> Progress,
     ) -> Option<Stop> {
-        self.ticks += 1;
-        if !self.ticks.is_multiple_of(CHECK_EVERY) {
-            return None;
-        }
-        if let Some(stop) = self.check_now() {
+        self.expansions += 1;
+        if let Some(stop) = self.poll() {
             return Some(stop);
         }
-        if self.ticks.is_multiple_of(REPORT_EVERY) {
+        if self.report_due || self.expansions.is_multiple_of(REPORT_EVERY) {
+            self.report_due = false;
+            self.last_report = Instant::now();
             if let Some(limit) = self.memory_limit {
-                if self.base_memory + memory() > limit {
+                if self.base_memory.saturating_add(memory()) > limit {
                     return Some(Stop::Limit(Limit::Memory));
                 }
             }
@@ -137,16 +190,26 @@ mod tests {
     use super::*;
 
     #[test]
-    fn cancel_flag_stops_at_the_next_check() {
+    fn cancel_flag_is_seen_within_the_adaptive_interval() {
         let flag = AtomicBool::new(false);
         let mut c = Control::new(Instant::now());
         c.cancel = Some(&flag);
-        for _ in 0..CHECK_EVERY {
-            assert_eq!(c.tick(|| 0, Progress::default), None);
+        // Fast polls stretch the interval, but never beyond MAX_INTERVAL.
+        for _ in 0..100_000 {
+            assert_eq!(c.poll(), None);
         }
+        assert!(c.interval <= MAX_INTERVAL);
         flag.store(true, Ordering::Relaxed);
-        let stopped = (0..CHECK_EVERY).find_map(|_| c.tick(|| 0, Progress::default));
+        let stopped = (0..=MAX_INTERVAL).find_map(|_| c.poll());
         assert_eq!(stopped, Some(Stop::Cancelled));
+    }
+
+    #[test]
+    fn a_set_flag_stops_the_first_poll() {
+        let flag = AtomicBool::new(true);
+        let mut c = Control::new(Instant::now());
+        c.cancel = Some(&flag);
+        assert_eq!(c.tick(|| 0, Progress::default), Some(Stop::Cancelled));
     }
 
     #[test]
@@ -163,6 +226,25 @@ mod tests {
     }
 
     #[test]
+    fn progress_is_reported_every_few_thousand_expansions() {
+        let count = std::sync::atomic::AtomicU64::new(0);
+        let callback = |p: &Progress| {
+            assert_eq!(p.expanded, 7);
+            count.fetch_add(1, Ordering::Relaxed);
+        };
+        let mut c = Control::new(Instant::now());
+        c.progress = Some(&callback);
+        let snapshot = || Progress {
+            expanded: 7,
+            ..Progress::default()
+        };
+        for _ in 0..3 * REPORT_EVERY {
+            assert_eq!(c.tick(|| 0, snapshot), None);
+        }
+        assert!(count.load(Ordering::Relaxed) >= 3);
+    }
+
+    #[test]
     fn past_deadline_is_a_time_limit() {
         let mut c = Control::new(Instant::now());
         c.deadline = Some(Instant::now());
@@ -172,8 +254,9 @@ mod tests {
     #[cfg(target_os = "linux")]
     #[test]
     fn reads_peak_memory_on_linux() {
-        let peak = peak_memory_kb().expect("VmHWM on linux");
+        // Current first: the peak read afterwards includes it.
         let now = current_memory_kb().expect("VmRSS on linux");
+        let peak = peak_memory_kb().expect("VmHWM on linux");
         assert!(peak >= now && now > 0, "peak {peak} KiB, now {now} KiB");
     }
 }

@@ -203,6 +203,10 @@ fn run(
                 Status::New => {
                     let dead = evals.evaluate(StateRef::new(&child), Want::Values);
                     stats.evaluated += 1;
+                    if let Some(stop) = control.poll() {
+                        stats.registered = registry.len() as u64;
+                        return SearchOutcome::Stopped(stop);
+                    }
                     if dead {
                         space.set_status(sid, Status::DeadEnd);
                         stats.dead_ends += 1;
@@ -455,6 +459,6 @@ mod tests {
             r.outcome,
             SearchOutcome::Stopped(super::super::Stop::Cancelled)
         );
-        assert!(r.stats.expanded <= super::super::control::CHECK_EVERY);
+        assert_eq!(r.stats.expanded, 0);
     }
 }
