@@ -36,6 +36,7 @@ use crate::search::control::{peak_memory_kb, Control};
 use crate::search::{self, reachability, EngineSpec, Evaluators, SearchOutcome, Stop};
 use crate::state::{apply, State};
 use crate::task::{Cost, OpId, Task};
+use crate::validate::Validation;
 
 /// The native backend (see the module documentation).
 #[derive(Clone, Copy, Debug, Default)]
@@ -275,11 +276,15 @@ fn check_plan(
     validate_on_ast(domain, problem, plan).map_err(bug)
 }
 
-/// The independent validator's verdict on `plan`.
+/// The independent validator's verdict on `plan`, which must also agree
+/// on its cost.
 fn validate_on_ast(domain: &Domain, problem: &Problem, plan: &Plan) -> Result<(), String> {
-    // VALIDATOR: the AST validator (`crate::validate`) is being written on
-    // the `ground` branch; until it lands, the replay on the ground task
-    // above is the only check.
-    let _ = (domain, problem, plan);
-    Ok(())
+    match crate::validate::validate(domain, problem, plan) {
+        Validation::Valid { cost, .. } if cost == plan.cost => Ok(()),
+        Validation::Valid { cost, .. } => Err(format!(
+            "the validator computes cost {cost}, the search reported {}",
+            plan.cost
+        )),
+        verdict => Err(verdict.to_string()),
+    }
 }
