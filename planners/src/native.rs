@@ -27,7 +27,7 @@ use std::time::{Duration, Instant};
 
 use crate::config::SearchConfig;
 use crate::ground::{self, GroundError, GroundOptions};
-use crate::pddl::ast::{Domain, Problem};
+use crate::pddl::ast::{Atom, Condition, Domain, Problem, Span};
 use crate::plan::{Plan, PlanStep};
 use crate::planner::{
     Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Stats, Unsolvability,
@@ -123,13 +123,8 @@ pub fn solve_from(
         });
     }
 
-    let initial = State::initial(&task);
-    let unreachable = reachability::unreachable_goals(&task, initial.as_ref());
-    if !unreachable.is_empty() {
-        let atoms = unreachable
-            .iter()
-            .map(|&f| task.fact(f).to_string())
-            .collect();
+    let atoms = unreachable_goal_atoms(domain, problem, &task, limits, deadline);
+    if !atoms.is_empty() {
         return Ok(Outcome::Unsolvable {
             reason: Unsolvability::GoalUnreachable { atoms },
             stats: finish(stats),
@@ -217,6 +212,54 @@ fn ground_watched(
         done.store(true, Ordering::Relaxed);
         result
     })
+}
+
+/// The goal atoms of `task` that are not relaxed-reachable, by name.
+///
+/// When some goal atom is unreachable, the grounder keeps the goal but
+/// drops every operator (as Fast Downward's translator does), so in the
+/// ground task every goal atom false initially looks unreachable, also
+/// those some action could make true. To name only the culprits, each
+/// candidate is then grounded alone as the goal: it is unreachable iff
+/// that task's goal is unreachable too. This costs one grounding per
+/// candidate, only on this failure path.
+fn unreachable_goal_atoms(
+    domain: &Domain,
+    problem: &Problem,
+    task: &Task,
+    limits: &Limits,
+    deadline: Option<Instant>,
+) -> Vec<String> {
+    let unreachable = |t: &Task| reachability::unreachable_goals(t, State::initial(t).as_ref());
+    let candidates = unreachable(task);
+    if candidates.is_empty() || candidates.len() == 1 || !task.operators.is_empty() {
+        return candidates
+            .iter()
+            .map(|&f| task.fact(f).to_string())
+            .collect();
+    }
+    candidates
+        .iter()
+        .filter(|&&f| {
+            let fact = task.fact(f);
+            let args: Vec<&str> = fact.args.iter().map(|a| a.as_str()).collect();
+            let atom = Condition::Atom(Atom::ground(&fact.predicate, &args));
+            let goal = if fact.negated {
+                Condition::Not(Box::new(atom), Span::default())
+            } else {
+                atom
+            };
+            let single = Problem {
+                goal,
+                ..problem.clone()
+            };
+            // If this grounding fails (cancelled, too large), keep the
+            // atom: it is at least a candidate.
+            ground_watched(domain, &single, limits, deadline)
+                .map_or(true, |t| !unreachable(&t).is_empty())
+        })
+        .map(|&f| task.fact(f).to_string())
+        .collect()
 }
 
 /// The plan named as the PDDL actions the operators instantiate.
