@@ -263,9 +263,11 @@ mod tests {
         });
         let portfolio = Portfolio::new(mock.clone(), vec![a, b]);
         let domain = crate::pddl::parse_domain("(define (domain d))", "d").unwrap();
-        let problem =
-            crate::pddl::parse_problem("(define (problem p) (:domain d) (:init) (:goal (and)))", "p")
-                .unwrap();
+        let problem = crate::pddl::parse_problem(
+            "(define (problem p) (:domain d) (:init) (:goal (and)))",
+            "p",
+        )
+        .unwrap();
         let input = PlanningInput {
             domain: &domain,
             problem: &problem,
