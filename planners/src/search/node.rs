@@ -55,7 +55,15 @@ impl SearchSpace {
     /// appends at most the missing records, as `New`).
     #[inline]
     pub fn ensure(&mut self, id: StateId) {
-        if id.index() >= self.info.len() {
+        if id.index() == self.info.len() {
+            // The common case: the registry has just numbered a new state.
+            self.info.push(Info {
+                g: 0,
+                parent: NONE,
+                op: NONE,
+            });
+            self.status.push(Status::New);
+        } else if id.index() > self.info.len() {
             self.info.resize(
                 id.index() + 1,
                 Info {

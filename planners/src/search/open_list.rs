@@ -36,21 +36,33 @@ use crate::task::Cost;
 pub type Key = [Cost; 2];
 
 /// Entries keyed by [`Key`], popped by smallest key, FIFO among equal keys.
+///
+/// Buckets live in a vector and an ordered map gives each key's bucket.
+/// Two caches make the common cases O(1) without touching the map: the
+/// bucket of the last key pushed (an expansion inserts its successors
+/// under few distinct keys, lazy search under one) and the bucket of the
+/// smallest key (popped until it is empty).
 #[derive(Clone, Debug)]
 pub struct BucketQueue<T> {
-    buckets: BTreeMap<Key, VecDeque<T>>,
+    index: BTreeMap<Key, u32>,
+    buckets: Vec<VecDeque<T>>,
+    /// Indices of empty buckets, for reuse.
+    free: Vec<u32>,
+    last_push: Option<(Key, u32)>,
+    /// The smallest key and its bucket, when known.
+    min: Option<(Key, u32)>,
     len: usize,
-    /// Emptied deques kept for reuse, so that a search whose keys move
-    /// back and forth does not allocate a new bucket every time.
-    spare: Vec<VecDeque<T>>,
 }
 
 impl<T> Default for BucketQueue<T> {
     fn default() -> Self {
         BucketQueue {
-            buckets: BTreeMap::new(),
+            index: BTreeMap::new(),
+            buckets: Vec::new(),
+            free: Vec::new(),
+            last_push: None,
+            min: None,
             len: 0,
-            spare: Vec::new(),
         }
     }
 }
@@ -68,43 +80,76 @@ impl<T> BucketQueue<T> {
         self.len == 0
     }
 
+    #[inline]
     pub fn push(&mut self, key: Key, item: T) {
-        let spare = &mut self.spare;
-        self.buckets
-            .entry(key)
-            .or_insert_with(|| spare.pop().unwrap_or_default())
-            .push_back(item);
+        let b = match self.last_push {
+            Some((k, b)) if k == key => b,
+            _ => self.bucket_for(key),
+        };
+        self.buckets[b as usize].push_back(item);
         self.len += 1;
+    }
+
+    fn bucket_for(&mut self, key: Key) -> u32 {
+        let b = match self.index.get(&key) {
+            Some(&b) => b,
+            None => {
+                let b = match self.free.pop() {
+                    Some(b) => b,
+                    None => {
+                        self.buckets.push(VecDeque::new());
+                        (self.buckets.len() - 1) as u32
+                    }
+                };
+                self.index.insert(key, b);
+                if self.min.is_some_and(|(m, _)| key < m) {
+                    self.min = Some((key, b));
+                }
+                b
+            }
+        };
+        self.last_push = Some((key, b));
+        b
     }
 
     /// Removes the oldest entry of the smallest key.
     pub fn pop(&mut self) -> Option<(Key, T)> {
-        let mut first = self.buckets.first_entry()?;
-        let key = *first.key();
-        let item = first.get_mut().pop_front();
-        if first.get().is_empty() {
-            let bucket = first.remove();
-            if self.spare.len() < 64 {
-                self.spare.push(bucket);
+        let (key, b) = match self.min {
+            Some(m) => m,
+            None => {
+                let (&k, &b) = self.index.iter().next()?;
+                self.min = Some((k, b));
+                (k, b)
+            }
+        };
+        let bucket = &mut self.buckets[b as usize];
+        // A bucket in the index is never empty, so `item` is `Some`.
+        let item = bucket.pop_front()?;
+        self.len -= 1;
+        if bucket.is_empty() {
+            self.index.remove(&key);
+            self.free.push(b);
+            self.min = None;
+            if self.last_push.is_some_and(|(k, _)| k == key) {
+                self.last_push = None;
             }
         }
-        // A bucket in the map is never empty, so `item` is `Some`.
-        let item = item?;
-        self.len -= 1;
         Some((key, item))
     }
 
     /// The smallest key present.
     pub fn min_key(&self) -> Option<Key> {
-        self.buckets.keys().next().copied()
+        match self.min {
+            Some((k, _)) => Some(k),
+            None => self.index.keys().next().copied(),
+        }
     }
 
     /// Approximate bytes held (entries and per-bucket overhead).
     pub fn memory_bytes(&self) -> usize {
-        let per_bucket = std::mem::size_of::<Key>() + std::mem::size_of::<VecDeque<T>>() + 16;
+        let per_bucket = std::mem::size_of::<Key>() + std::mem::size_of::<VecDeque<T>>() + 24;
         self.buckets
-            .values()
-            .chain(self.spare.iter())
+            .iter()
             .map(|b| b.capacity() * std::mem::size_of::<T>() + per_bucket)
             .sum()
     }
@@ -258,6 +303,27 @@ mod tests {
         assert_eq!(order, ['c', 'd', 'b', 'e', 'a']);
         assert!(q.is_empty());
         assert_eq!(q.pop(), None);
+    }
+
+    #[test]
+    fn bucket_queue_caches_stay_right_when_keys_come_and_go() {
+        let mut q = BucketQueue::new();
+        q.push([5, 0], 1);
+        q.push([5, 0], 2);
+        assert_eq!(q.pop(), Some(([5, 0], 1)));
+        // A smaller key arrives while the min bucket is cached.
+        q.push([3, 0], 3);
+        q.push([5, 0], 4);
+        assert_eq!(q.min_key(), Some([3, 0]));
+        assert_eq!(q.pop(), Some(([3, 0], 3)));
+        // The emptied bucket is reused for a new key.
+        q.push([4, 0], 5);
+        q.push([4, 0], 6);
+        let order: Vec<(Key, i32)> = std::iter::from_fn(|| q.pop()).collect();
+        assert_eq!(order, [([4, 0], 5), ([4, 0], 6), ([5, 0], 2), ([5, 0], 4)]);
+        assert!(q.is_empty() && q.min_key().is_none());
+        q.push([1, 1], 7);
+        assert_eq!(q.pop(), Some(([1, 1], 7)));
     }
 
     #[test]

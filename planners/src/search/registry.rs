@@ -59,6 +59,13 @@ pub struct StateRegistry {
 #[error("too many states for the state registry")]
 pub struct RegistryFull;
 
+/// Word-wise equality; states are a few words long, where a loop beats a
+/// `memcmp` call.
+#[inline]
+fn same_words(a: &[u64], b: &[u64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x == y)
+}
+
 fn hash_words(words: &[u64]) -> u64 {
     let mut h = FxHasher::default();
     for &w in words {
@@ -116,7 +123,7 @@ impl StateRegistry {
             if slot.id == EMPTY {
                 return None;
             }
-            if slot.hash == tag && self.words_of(slot.id) == state {
+            if slot.hash == tag && same_words(self.words_of(slot.id), state) {
                 return Some(StateId(slot.id));
             }
             i = (i + 1) & mask;
@@ -136,7 +143,7 @@ impl StateRegistry {
             if slot.id == EMPTY {
                 break;
             }
-            if slot.hash == tag && self.words_of(slot.id) == state {
+            if slot.hash == tag && same_words(self.words_of(slot.id), state) {
                 return Ok((StateId(slot.id), false));
             }
             i = (i + 1) & mask;
@@ -145,7 +152,10 @@ impl StateRegistry {
             return Err(RegistryFull);
         }
         let id = self.len as u32;
-        self.arena.extend_from_slice(state);
+        // States are a few words: a loop beats a `memmove` call.
+        for &w in state {
+            self.arena.push(w);
+        }
         self.len += 1;
         self.table[i] = Slot { id, hash: tag };
         if self.len * 4 > self.table.len() * 3 {
