@@ -18,29 +18,39 @@
 //! into high, shared tree levels, so the root's edge list stays short and
 //! the walk rejects whole groups of operators with one bit test.
 //!
+//! The tree is stored flattened in pre-order: each node records its test
+//! fact, the range of its immediate operators, and `skip`, the index just
+//! past its subtree. Generation is then one loop over the array: a node
+//! whose fact holds emits its operators and the loop steps into its first
+//! child (the next entry); a node whose fact fails jumps to `skip`. No
+//! recursion, one bit test per visited node.
+//!
 //! Invariants: every operator of the task appears in exactly one node; the
 //! facts on a root-to-node path are exactly the precondition of each of the
 //! node's immediate operators, so `applicable` returns exactly the
-//! applicable operators (each once), in a fixed order for a given task.
+//! applicable operators (each once), in a fixed order for a given task;
+//! `nodes[i].skip > i` and the subtree of node `i` is `i..nodes[i].skip`.
 
 use crate::state::StateRef;
 use crate::task::{OpId, Task};
 
 #[derive(Clone, Copy, Debug)]
 struct Node {
+    /// The fact tested on entering the node (`ROOT` for the root).
+    fact: u32,
+    /// Index just past this node's subtree.
+    skip: u32,
     ops_start: u32,
     ops_end: u32,
-    edges_start: u32,
-    edges_end: u32,
 }
+
+const ROOT: u32 = u32::MAX;
 
 /// See the module documentation.
 #[derive(Clone, Debug)]
 pub struct SuccessorGenerator {
     nodes: Vec<Node>,
     ops: Vec<OpId>,
-    /// `(fact index, child node index)`.
-    edges: Vec<(u32, u32)>,
 }
 
 impl SuccessorGenerator {
@@ -74,62 +84,52 @@ impl SuccessorGenerator {
         let mut gen = SuccessorGenerator {
             nodes: Vec::new(),
             ops: Vec::new(),
-            edges: Vec::new(),
         };
-        gen.build(&keyed, 0, &order);
+        gen.build(&keyed, 0, ROOT, &order);
         gen
     }
 
-    /// Builds the node for `group` (operators sharing their first `depth`
-    /// precondition ranks, sorted by key) and returns its index.
-    fn build(&mut self, group: &[(Vec<u32>, OpId)], depth: usize, order: &[u32]) -> u32 {
-        let index = self.nodes.len() as u32;
-        self.nodes.push(Node {
-            ops_start: 0,
-            ops_end: 0,
-            edges_start: 0,
-            edges_end: 0,
-        });
+    /// Appends, in pre-order, the node testing `fact` for `group`
+    /// (operators sharing their first `depth` precondition ranks, sorted by
+    /// key) and its subtree.
+    fn build(&mut self, group: &[(Vec<u32>, OpId)], depth: usize, fact: u32, order: &[u32]) {
+        let index = self.nodes.len();
         // Keys are sorted, so the operators whose keys end here come first.
         let done = group.iter().take_while(|(k, _)| k.len() == depth).count();
         let ops_start = self.ops.len() as u32;
         self.ops.extend(group[..done].iter().map(|&(_, op)| op));
-        let ops_end = self.ops.len() as u32;
-        let mut children = Vec::new();
+        self.nodes.push(Node {
+            fact,
+            skip: 0,
+            ops_start,
+            ops_end: self.ops.len() as u32,
+        });
         let mut rest = &group[done..];
         while let Some((k, _)) = rest.first() {
             let next = k[depth];
             let n = rest.iter().take_while(|(k, _)| k[depth] == next).count();
-            let child = self.build(&rest[..n], depth + 1, order);
-            children.push((order[next as usize], child));
+            self.build(&rest[..n], depth + 1, order[next as usize], order);
             rest = &rest[n..];
         }
-        let edges_start = self.edges.len() as u32;
-        self.edges.extend(children);
-        let edges_end = self.edges.len() as u32;
-        self.nodes[index as usize] = Node {
-            ops_start,
-            ops_end,
-            edges_start,
-            edges_end,
-        };
-        index
+        self.nodes[index].skip = self.nodes.len() as u32;
     }
 
     /// Appends to `out` the operators applicable in `state` (see the module
     /// invariants for the order). `out` is not cleared.
     pub fn applicable(&self, state: StateRef<'_>, out: &mut Vec<OpId>) {
-        if !self.nodes.is_empty() {
-            self.visit(0, state.words(), out);
-        }
-    }
-
-    fn visit(&self, node: u32, words: &[u64], out: &mut Vec<OpId>) {
-        let n = self.nodes[node as usize];
-        out.extend_from_slice(&self.ops[n.ops_start as usize..n.ops_end as usize]);
-        for &(fact, child) in &self.edges[n.edges_start as usize..n.edges_end as usize] {
-            if (words[(fact >> 6) as usize] >> (fact & 63)) & 1 == 1 {
-                self.visit(child, words, out);
+        let words = state.words();
+        let nodes = &self.nodes[..];
+        let mut i = 0;
+        while i < nodes.len() {
+            let n = nodes[i];
+            let holds = n.fact == ROOT || (words[(n.fact >> 6) as usize] >> (n.fact & 63)) & 1 == 1;
+            if holds {
+                if n.ops_start != n.ops_end {
+                    out.extend_from_slice(&self.ops[n.ops_start as usize..n.ops_end as usize]);
+                }
+                i += 1;
+            } else {
+                i = n.skip as usize;
             }
         }
     }
@@ -143,7 +143,6 @@ impl SuccessorGenerator {
     pub fn memory_bytes(&self) -> usize {
         self.nodes.capacity() * std::mem::size_of::<Node>()
             + self.ops.capacity() * std::mem::size_of::<OpId>()
-            + self.edges.capacity() * std::mem::size_of::<(u32, u32)>()
     }
 }
 
