@@ -10,7 +10,7 @@
 
 mod search_support;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use planners::planner::{Limits, Outcome, Unsolvability};
 use search_support::{config, cost, solve, CONFIGS};
@@ -51,7 +51,7 @@ fn ipc_dir() -> Option<PathBuf> {
     }
 }
 
-fn read(dir: &PathBuf, domain: &str, instance: u32) -> (String, String) {
+fn read(dir: &Path, domain: &str, instance: u32) -> (String, String) {
     let d = dir.join(domain);
     let text =
         |p: PathBuf| std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
