@@ -60,6 +60,12 @@ fn solves_a_tiny_task_and_reports_its_statistics() {
     assert!(run.log.has_summary);
     assert!(s.expanded >= 2 && s.generated >= s.expanded, "{s:?}");
     assert!(s.peak_memory_kb.is_some());
+    // A Python interpreter alone is resident with more than 5 MiB.
+    assert!(
+        run.max_rss_kb.is_some_and(|kb| kb > 5 * 1024),
+        "{:?}",
+        run.max_rss_kb
+    );
 }
 
 #[test]

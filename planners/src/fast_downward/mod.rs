@@ -24,6 +24,10 @@
 //!   and checked by the project's validator before it is returned: an
 //!   invalid external plan is a [`PlanError::Backend`], never an outcome.
 //!
+//! Memory: `peak_memory_kb` is the largest resident set of any process of
+//! the run (driver, translator, search) as the kernel reports it when the
+//! driver is reaped; Fast Downward's own log figures are the fallback.
+//!
 //! Timing: `total_time` is the wall-clock time of the whole call, measured
 //! here; `search_time` is what the search component reports; and
 //! `grounding_time` is the rest of the driver's run before the search
@@ -40,8 +44,12 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use crate::config::SearchConfig;
+use crate::pddl::ast::{Domain, Problem};
 use crate::plan::Plan;
-use crate::planner::{Limit, Limits, Outcome, PlanError, PlanningInput, Stats, Unsolvability};
+use crate::planner::{
+    Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Stats, Unsolvability,
+};
+use crate::validate::Validation;
 
 pub use exit_code::{ExitKind, FdExitCode};
 pub use locate::{locate, Installation};
@@ -77,6 +85,9 @@ pub struct Run {
     /// The driver's process id, which was also the process group id of
     /// every process of the run.
     pub pgid: i32,
+    /// Peak resident memory of the driver, translator and search, from the
+    /// kernel (see [`process`]).
+    pub max_rss_kb: Option<u64>,
 }
 
 /// What a run means, before any plan is read.
@@ -176,6 +187,7 @@ impl FastDownward {
             stderr: finished.stderr,
             wall: finished.wall,
             pgid: finished.pgid,
+            max_rss_kb: finished.max_rss_kb,
         })
     }
 }
@@ -235,10 +247,50 @@ impl FastDownward {
     }
 }
 
+impl Planner for FastDownward {
+    fn name(&self) -> &str {
+        NAME
+    }
+
+    fn solve(
+        &self,
+        input: PlanningInput<'_>,
+        config: &SearchConfig,
+        limits: &Limits,
+    ) -> Result<Outcome, PlanError> {
+        self.solve_with(input, config, limits, &|text| {
+            accept_plan(text, input.domain, input.problem)
+        })
+    }
+}
+
+/// Reads Fast Downward's `sas_plan` with the project's plan parser and
+/// checks it with the project's validator: the plan must parse, apply step
+/// by step, reach the goal, and cost what Fast Downward says it costs.
+pub fn accept_plan(text: &str, domain: &Domain, problem: &Problem) -> Result<Plan, PlanError> {
+    let refuse = |why: String| PlanError::Backend {
+        backend: NAME.to_string(),
+        message: format!("refusing the plan fast downward returned: {why}"),
+    };
+    let plan = crate::plan::parse_plan(text, "sas_plan", domain, problem)
+        .map_err(|d| refuse(d.to_string()))?;
+    match crate::validate::validate(domain, problem, &plan) {
+        Validation::Valid { cost, .. } if cost == plan.cost => Ok(plan),
+        Validation::Valid { cost, .. } => Err(refuse(format!(
+            "it claims cost {} but its actions cost {cost}",
+            plan.cost
+        ))),
+        invalid => Err(refuse(invalid.to_string())),
+    }
+}
+
 /// Builds the [`Stats`] of a run: the log's counters, and times measured
 /// from `call_time` (the wall-clock time of the whole call).
 pub fn run_stats(run: &Run, call_time: Duration) -> Stats {
     let mut stats = run.log.stats.clone();
+    // The kernel's figure covers every process of the run and is resident
+    // memory, like the native planner's; the log's is the fallback.
+    stats.peak_memory_kb = run.max_rss_kb.or(stats.peak_memory_kb);
     stats.total_time = call_time;
     stats.grounding_time =
         call_time.saturating_sub(run.log.search_component_time.unwrap_or_default());
@@ -328,6 +380,7 @@ mod tests {
             stderr: String::new(),
             wall: Duration::from_millis(10),
             pgid: 0,
+            max_rss_kb: None,
         }
     }
 
