@@ -1,7 +1,8 @@
 //! Benchmarks of the native planner: parsing and grounding (separately) on
 //! the largest shared IPC tasks, every heuristic on the initial state of a
-//! fixed set of tasks, and the four configurations of the performance goal
-//! on small tasks.
+//! fixed set of tasks, the four configurations of the performance goal
+//! on small tasks, and the search engines alone (on pre-grounded tasks,
+//! reported in expanded states per second).
 //!
 //! The IPC tasks are read from `ARMPLAN_IPC_DIR`; without it those groups
 //! print `SKIPPED: ARMPLAN_IPC_DIR is not set` and measure nothing (the
@@ -13,7 +14,7 @@
 use std::path::PathBuf;
 use std::time::Duration;
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use planners::config::{HeuristicKind, SearchConfig};
 use planners::pddl::ast::{Domain, Problem};
 use planners::planner::{Limits, Planner, PlanningInput};
@@ -191,5 +192,60 @@ fn searches(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, parsing_and_grounding, heuristics, searches);
+/// Search engines alone, each on a task where it expands many states:
+/// (configuration, domain, instance).
+const ENGINE_TASKS: [(&str, &str, u32); 6] = [
+    ("astar(blind())", "logistics", 4),
+    ("astar(blind())", "gripper", 4),
+    ("astar(hmax())", "driverlog", 3),
+    ("astar(lmcut())", "logistics", 4),
+    ("lazy_greedy([ff()], preferred=[ff()])", "driverlog", 2),
+    ("eager_greedy([add()], preferred=[ff()])", "depots", 3),
+];
+
+/// The search engines on pre-grounded tasks (grounding excluded, heuristic
+/// construction included), with the expansions of one run as throughput,
+/// so criterion reports expanded states per second.
+fn engines(c: &mut Criterion) {
+    use planners::search::{self, Control, EngineSpec, Evaluators};
+    let Some(dir) = ipc_dir() else { return };
+    let mut group = c.benchmark_group("engine");
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(3))
+        .warm_up_time(Duration::from_millis(300));
+    for (config, domain, n) in ENGINE_TASKS {
+        let t = read(&dir, domain, n);
+        let (d, p) = parse(&t);
+        let task = planners::ground::ground(&d, &p).unwrap_or_else(|e| panic!("{}: {e}", t.name));
+        let config = SearchConfig::parse(config).unwrap_or_else(|e| panic!("{e}"));
+        let spec = EngineSpec::for_config(&config);
+        let run = || {
+            let mut evals = Evaluators::for_config(&task, &config)
+                .unwrap_or_else(|e| panic!("{}: {e}", t.name));
+            let mut control = Control::new(std::time::Instant::now());
+            search::search(&task, &spec, &mut evals, &mut control)
+        };
+        let first = run();
+        assert!(
+            matches!(first.outcome, search::SearchOutcome::Solved { .. }),
+            "{} {config}: {:?}",
+            t.name,
+            first.outcome
+        );
+        group.throughput(Throughput::Elements(first.stats.expanded));
+        group.bench_function(BenchmarkId::new(config.to_string(), &t.name), |b| {
+            b.iter(run)
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    parsing_and_grounding,
+    heuristics,
+    searches,
+    engines
+);
 criterion_main!(benches);
