@@ -82,6 +82,13 @@ pub fn solve_from(
     limits: &Limits,
     start: Instant,
 ) -> Result<Outcome, PlanError> {
+    if config.heuristics.is_empty() {
+        // Only a configuration built in code can be like this; the parser
+        // requires a heuristic.
+        return Err(PlanError::Config(format!(
+            "the configuration {config} names no heuristic for the open list"
+        )));
+    }
     let deadline = limits.time.map(|t| start + t);
     let mut stats = Stats::default();
     let finish = |mut stats: Stats| {
@@ -123,6 +130,8 @@ pub fn solve_from(
         });
     }
 
+    stats.facts = Some(task.facts.len());
+    stats.operators = Some(task.operators.len());
     let atoms = unreachable_goal_atoms(domain, problem, &task, limits, deadline);
     if !atoms.is_empty() {
         return Ok(Outcome::Unsolvable {
@@ -130,9 +139,6 @@ pub fn solve_from(
             stats: finish(stats),
         });
     }
-
-    stats.facts = Some(task.facts.len());
-    stats.operators = Some(task.operators.len());
 
     let mut evals =
         Evaluators::for_config(&task, config).map_err(|e| PlanError::Config(e.to_string()))?;

@@ -245,6 +245,7 @@ fn unreachable_goal_atoms_are_named_before_search() {
             "{c}"
         );
         assert_eq!(stats.expanded, 0, "no search runs");
+        assert!(stats.facts.is_some() && stats.operators.is_some());
     }
 }
 
@@ -306,4 +307,13 @@ fn pddl_errors_are_errors_with_a_location() {
         panic!("{err:?}")
     };
     assert_eq!(d.file, "problem.pddl");
+}
+
+#[test]
+fn a_configuration_without_heuristics_is_an_error() {
+    let mut c = config("eager_greedy([ff()])");
+    c.heuristics.clear();
+    let err = planners::solve_text(BLOCKS, "d", SUSSMAN, "p", &c, &Limits::default())
+        .expect_err("no heuristic");
+    assert!(matches!(err, PlanError::Config(_)), "{err:?}");
 }
