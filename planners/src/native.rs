@@ -27,7 +27,7 @@ use std::time::{Duration, Instant};
 
 use crate::config::SearchConfig;
 use crate::ground::{self, GroundError, GroundOptions};
-use crate::pddl::ast::{Domain, Problem};
+use crate::pddl::ast::{Atom, Condition, Domain, Problem, Span};
 use crate::plan::{Plan, PlanStep};
 use crate::planner::{
     Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Stats, Unsolvability,
@@ -36,6 +36,7 @@ use crate::search::control::{peak_memory_kb, Control};
 use crate::search::{self, reachability, EngineSpec, Evaluators, SearchOutcome, Stop};
 use crate::state::{apply, State};
 use crate::task::{Cost, OpId, Task};
+use crate::validate::Validation;
 
 /// The native backend (see the module documentation).
 #[derive(Clone, Copy, Debug, Default)]
@@ -81,6 +82,13 @@ pub fn solve_from(
     limits: &Limits,
     start: Instant,
 ) -> Result<Outcome, PlanError> {
+    if config.heuristics.is_empty() {
+        // Only a configuration built in code can be like this; the parser
+        // requires a heuristic.
+        return Err(PlanError::Config(format!(
+            "the configuration {config} names no heuristic for the open list"
+        )));
+    }
     let deadline = limits.time.map(|t| start + t);
     let mut stats = Stats::default();
     let finish = |mut stats: Stats| {
@@ -122,21 +130,15 @@ pub fn solve_from(
         });
     }
 
-    let initial = State::initial(&task);
-    let unreachable = reachability::unreachable_goals(&task, initial.as_ref());
-    if !unreachable.is_empty() {
-        let atoms = unreachable
-            .iter()
-            .map(|&f| task.fact(f).to_string())
-            .collect();
+    stats.facts = Some(task.facts.len());
+    stats.operators = Some(task.operators.len());
+    let atoms = unreachable_goal_atoms(domain, problem, &task, limits, deadline);
+    if !atoms.is_empty() {
         return Ok(Outcome::Unsolvable {
             reason: Unsolvability::GoalUnreachable { atoms },
             stats: finish(stats),
         });
     }
-
-    stats.facts = Some(task.facts.len());
-    stats.operators = Some(task.operators.len());
 
     let mut evals =
         Evaluators::for_config(&task, config).map_err(|e| PlanError::Config(e.to_string()))?;
@@ -218,6 +220,54 @@ fn ground_watched(
     })
 }
 
+/// The goal atoms of `task` that are not relaxed-reachable, by name.
+///
+/// When some goal atom is unreachable, the grounder keeps the goal but
+/// drops every operator (as Fast Downward's translator does), so in the
+/// ground task every goal atom false initially looks unreachable, also
+/// those some action could make true. To name only the culprits, each
+/// candidate is then grounded alone as the goal: it is unreachable iff
+/// that task's goal is unreachable too. This costs one grounding per
+/// candidate, only on this failure path.
+fn unreachable_goal_atoms(
+    domain: &Domain,
+    problem: &Problem,
+    task: &Task,
+    limits: &Limits,
+    deadline: Option<Instant>,
+) -> Vec<String> {
+    let unreachable = |t: &Task| reachability::unreachable_goals(t, State::initial(t).as_ref());
+    let candidates = unreachable(task);
+    if candidates.is_empty() || candidates.len() == 1 || !task.operators.is_empty() {
+        return candidates
+            .iter()
+            .map(|&f| task.fact(f).to_string())
+            .collect();
+    }
+    candidates
+        .iter()
+        .filter(|&&f| {
+            let fact = task.fact(f);
+            let args: Vec<&str> = fact.args.iter().map(|a| a.as_str()).collect();
+            let atom = Condition::Atom(Atom::ground(&fact.predicate, &args));
+            let goal = if fact.negated {
+                Condition::Not(Box::new(atom), Span::default())
+            } else {
+                atom
+            };
+            let single = Problem {
+                goal,
+                ..problem.clone()
+            };
+            // If this grounding fails (cancelled, too large), keep the
+            // atom: it is at least a candidate.
+            ground_watched(domain, &single, limits, deadline)
+                .map_or(true, |t| !unreachable(&t).is_empty())
+        })
+        .map(|&f| task.fact(f).to_string())
+        .collect()
+}
+
 /// The plan named as the PDDL actions the operators instantiate.
 fn to_plan(task: &Task, ops: &[OpId], cost: Cost) -> Plan {
     Plan {
@@ -275,11 +325,15 @@ fn check_plan(
     validate_on_ast(domain, problem, plan).map_err(bug)
 }
 
-/// The independent validator's verdict on `plan`.
+/// The independent validator's verdict on `plan`, which must also agree
+/// on its cost.
 fn validate_on_ast(domain: &Domain, problem: &Problem, plan: &Plan) -> Result<(), String> {
-    // VALIDATOR: the AST validator (`crate::validate`) is being written on
-    // the `ground` branch; until it lands, the replay on the ground task
-    // above is the only check.
-    let _ = (domain, problem, plan);
-    Ok(())
+    match crate::validate::validate(domain, problem, plan) {
+        Validation::Valid { cost, .. } if cost == plan.cost => Ok(()),
+        Validation::Valid { cost, .. } => Err(format!(
+            "the validator computes cost {cost}, the search reported {}",
+            plan.cost
+        )),
+        verdict => Err(verdict.to_string()),
+    }
 }
