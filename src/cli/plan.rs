@@ -447,9 +447,8 @@ pub fn write_atomically(path: &Path, text: &str) -> anyhow::Result<()> {
         std::fs::rename(&tmp, path)
     };
     write()
-        .map_err(|e| {
+        .inspect_err(|_| {
             let _ = std::fs::remove_file(&tmp);
-            e
         })
         .with_context(|| format!("cannot write the plan to {}", path.display()))
 }

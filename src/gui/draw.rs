@@ -240,20 +240,6 @@ pub fn block_label(name: &str) -> String {
     label.chars().take(3).collect::<String>().to_uppercase()
 }
 
-#[cfg(test)]
-mod tests {
-    use super::block_label;
-
-    #[test]
-    fn block_labels_are_short() {
-        assert_eq!(block_label("block_a"), "A");
-        assert_eq!(block_label("disk3"), "D3");
-        assert_eq!(block_label("b12"), "B12");
-        assert_eq!(block_label("crate"), "CRA");
-        assert_eq!(block_label("7"), "7");
-    }
-}
-
 /// Draws one block in `r`.
 pub fn draw_block(fonts: &Fonts, block: &Block, r: Rect, alpha: f32, goal_ok: Option<bool>) {
     let base = Rgba::from_model(block.colour).with_alpha(alpha);
@@ -1139,4 +1125,18 @@ pub fn draw_frame(fonts: &Fonts, app: &App, ui: &Ui, mouse: Pt) {
     fonts.flush();
     draw_menu(fonts, ui, mouse);
     fonts.flush();
+}
+
+#[cfg(test)]
+mod tests {
+    use super::block_label;
+
+    #[test]
+    fn block_labels_are_short() {
+        assert_eq!(block_label("block_a"), "A");
+        assert_eq!(block_label("disk3"), "D3");
+        assert_eq!(block_label("b12"), "B12");
+        assert_eq!(block_label("crate"), "CRA");
+        assert_eq!(block_label("7"), "7");
+    }
 }
