@@ -8,9 +8,12 @@
 //! arm's state badge. Text is DejaVu Sans, embedded, so the window looks
 //! the same on every machine.
 
-use macroquad::prelude::{
-    draw_circle, draw_ellipse, draw_line, draw_poly, draw_rectangle, draw_rectangle_lines,
-    draw_text_ex, draw_triangle, measure_text, Color, Font, TextParams, Vec2,
+use macroquad::prelude::{draw_text_ex, measure_text, Color, Font, TextParams, Vec2};
+
+// Shapes go through the recording canvas so that a layer can be cached.
+use super::canvas::{
+    self, draw_circle, draw_ellipse, draw_line, draw_poly, draw_rectangle, draw_rectangle_lines,
+    draw_triangle,
 };
 
 use crate::block::{Block, BlockId, Shape};
@@ -97,25 +100,33 @@ impl Fonts {
         w
     }
 
-    /// Draws the queued text over everything drawn so far.
+    /// Draws the queued text over everything drawn so far (or records it,
+    /// inside [`canvas::record`]).
     pub fn flush(&self) {
         let queue = std::mem::take(&mut *self.queue.borrow_mut());
         for bold in [false, true] {
-            let font = if bold { &self.bold } else { &self.regular };
             for t in queue.iter().filter(|t| t.bold == bold) {
-                draw_text_ex(
-                    &t.text,
-                    t.x,
-                    t.y,
-                    TextParams {
-                        font: Some(font),
-                        font_size: t.size,
-                        color: t.colour,
-                        ..Default::default()
-                    },
-                );
+                if canvas::text_or_record(&t.text, t.x, t.y, t.size, t.colour, bold) {
+                    self.draw_now(&t.text, t.x, t.y, t.size, t.colour, bold);
+                }
             }
         }
+    }
+
+    /// Draws text at once, bypassing the queue.
+    pub fn draw_now(&self, s: &str, x: f32, y: f32, size: u16, colour: Color, bold: bool) {
+        let font = if bold { &self.bold } else { &self.regular };
+        draw_text_ex(
+            s,
+            x,
+            y,
+            TextParams {
+                font: Some(font),
+                font_size: size,
+                color: colour,
+                ..Default::default()
+            },
+        );
     }
 
     pub fn width(&self, s: &str, size: f32, bold: bool) -> f32 {
@@ -344,7 +355,38 @@ pub fn draw_block(fonts: &Fonts, block: &Block, r: Rect, alpha: f32, goal_ok: Op
 
 /// The workspace: wall, rail, tables with labels and reach strips, towers,
 /// arms with their badges.
-pub fn draw_workspace(fonts: &Fonts, app: &App, geo: &SceneGeometry, pose: &ScenePose) {
+/// Whether block `b` is carried by an arm or in flight in `pose`.
+fn carried(app: &App, pose: &ScenePose, b: BlockId) -> bool {
+    pose.moving.contains(&b) || app.world.holder(b).is_some()
+}
+
+/// For every block, whether it is drawn where it rests in the current
+/// world; the others are drawn every frame, the resting ones are cached.
+fn live_blocks(app: &App, ui: &Ui, pose: &ScenePose) -> Vec<bool> {
+    let rest = app.animation().map(|_| still(&app.world, &ui.scene));
+    app.world
+        .workspace()
+        .blocks()
+        .iter()
+        .map(|b| {
+            let i = b.id.index();
+            carried(app, pose, b.id)
+                || rest
+                    .as_ref()
+                    .is_some_and(|r| r.blocks.get(i) != pose.blocks.get(i))
+        })
+        .collect()
+}
+
+/// What stands still in the workspace: floor, tables with their names and
+/// reach chips, the rail, and the blocks that are not moving.
+pub fn draw_workspace_still(
+    fonts: &Fonts,
+    app: &App,
+    geo: &SceneGeometry,
+    pose: &ScenePose,
+    live: &[bool],
+) {
     let ws = app.world.workspace();
     let font = geo.font;
     // The wall is the frame's clear colour (`WALL`): no fill, which the
@@ -418,10 +460,28 @@ pub fn draw_workspace(fonts: &Fonts, app: &App, geo: &SceneGeometry, pose: &Scen
             arm_colour(i),
         );
     }
-    // Blocks: standing ones first, moving ones over the arms.
-    let moving = |b: BlockId| pose.moving.contains(&b) || app.world.holder(b).is_some();
     for b in ws.blocks() {
-        if !moving(b.id) {
+        if !live.get(b.id.index()).copied().unwrap_or(true) {
+            draw_block(fonts, b, pose.blocks[b.id.index()], 1.0, None);
+        }
+    }
+}
+
+/// What moves in the workspace: the arms, the blocks they carry or that
+/// are in flight, the fingers in front of them, and the arms' badges.
+pub fn draw_workspace_live(
+    fonts: &Fonts,
+    app: &App,
+    geo: &SceneGeometry,
+    pose: &ScenePose,
+    live: &[bool],
+) {
+    let ws = app.world.workspace();
+    let moving = |b: BlockId| carried(app, pose, b);
+    // Blocks that slide on a table (their stack is re-centred) stay
+    // behind the arms; carried ones pass in front.
+    for b in ws.blocks() {
+        if live.get(b.id.index()).copied().unwrap_or(true) && !moving(b.id) {
             draw_block(fonts, b, pose.blocks[b.id.index()], 1.0, None);
         }
     }
@@ -550,7 +610,7 @@ fn draw_badge(fonts: &Fonts, app: &App, geo: &SceneGeometry, i: usize) {
 }
 
 /// The goal view: header, goal towers on small tables, the tray.
-pub fn draw_goal(fonts: &Fonts, app: &App, ui: &Ui, mouse: Pt) {
+pub fn draw_goal(fonts: &Fonts, app: &App, ui: &Ui) {
     let l = &ui.layout;
     let ws = app.world.workspace();
     let gv = &ui.goal;
@@ -647,30 +707,6 @@ pub fn draw_goal(fonts: &Fonts, app: &App, ui: &Ui, mouse: Pt) {
         }
     }
     fonts.flush();
-    // The dragged block follows the mouse; the target under it is lit.
-    if let Some(b) = app.drag {
-        if let Some(t) = ui.drop_target(b, mouse) {
-            let hl = match t {
-                super::goal_edit::DropTarget::Block(x) => gv
-                    .blocks
-                    .iter()
-                    .find(|(y, ..)| *y == x)
-                    .map(|(_, r, _)| r.inset(-3.0)),
-                super::goal_edit::DropTarget::Tray => Some(tray),
-                super::goal_edit::DropTarget::Zone(z) => geo.columns.get(z.index()).copied(),
-                super::goal_edit::DropTarget::AnyZone => {
-                    gv.any_column.and_then(|i| geo.columns.get(i).copied())
-                }
-            };
-            if let Some(r) = hl {
-                outline(r, 2.0, ACCENT);
-            }
-        }
-        if let Some(blk) = ws.block(b) {
-            let side = geo.unit * super::layout::size_factor(blk.size, geo.max_size);
-            draw_block(fonts, blk, Rect::centred(mouse, side, side), 0.85, None);
-        }
-    }
 }
 
 fn draw_widget(fonts: &Fonts, w: &Widget, hover: bool) {
@@ -819,32 +855,6 @@ pub fn draw_controls(fonts: &Fonts, app: &App, ui: &Ui, mouse: Pt) {
         false,
     );
     fonts.flush();
-    // Why a disabled backend is disabled, on hover.
-    for w in &ui.widgets {
-        if w.kind == WidgetKind::Choice && !w.enabled && w.rect.contains(mouse) {
-            if let super::app::ButtonId::Backend(be) = w.id {
-                if let Some(why) = app.backends().unavailable(be) {
-                    let tf = l.font * 0.8;
-                    let width = (l.panel.w - tf * 2.0).max(100.0);
-                    let lines = fonts.wrap(why, tf, width - tf * 1.4);
-                    let h = lines.len() as f32 * tf * 1.35 + tf;
-                    let x = (l.window.w - width - 6.0).max(0.0);
-                    let r = Rect::new(x, w.rect.bottom() + 4.0, width, h);
-                    rounded(r, 6.0, INK.with_alpha(0.92));
-                    for (i, t) in lines.iter().enumerate() {
-                        fonts.text(
-                            t,
-                            r.x + tf * 0.7,
-                            r.y + tf * (1.25 + 1.35 * i as f32),
-                            tf,
-                            Rgba::new(1.0, 1.0, 1.0, 1.0),
-                            false,
-                        );
-                    }
-                }
-            }
-        }
-    }
 }
 
 /// An open menu, over everything.
@@ -1108,20 +1118,104 @@ pub fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
     }
 }
 
-/// The whole frame.
-pub fn draw_frame(fonts: &Fonts, app: &App, ui: &Ui, mouse: Pt) {
-    // Controls last but one: tooltips must cover the panel.
+/// The block being dragged in the goal view, and the drop target under
+/// it: over everything, and never cached (it follows the mouse).
+pub fn draw_drag(fonts: &Fonts, app: &App, ui: &Ui, mouse: Pt) {
+    let ws = app.world.workspace();
+    let gv = &ui.goal;
+    let geo = &gv.geo;
+    let tray = gv.tray.inset(ui.layout.font * 0.35);
+    // The dragged block follows the mouse; the target under it is lit.
+    if let Some(b) = app.drag {
+        if let Some(t) = ui.drop_target(b, mouse) {
+            let hl = match t {
+                super::goal_edit::DropTarget::Block(x) => gv
+                    .blocks
+                    .iter()
+                    .find(|(y, ..)| *y == x)
+                    .map(|(_, r, _)| r.inset(-3.0)),
+                super::goal_edit::DropTarget::Tray => Some(tray),
+                super::goal_edit::DropTarget::Zone(z) => geo.columns.get(z.index()).copied(),
+                super::goal_edit::DropTarget::AnyZone => {
+                    gv.any_column.and_then(|i| geo.columns.get(i).copied())
+                }
+            };
+            if let Some(r) = hl {
+                outline(r, 2.0, ACCENT);
+            }
+        }
+        if let Some(blk) = ws.block(b) {
+            let side = geo.unit * super::layout::size_factor(blk.size, geo.max_size);
+            draw_block(fonts, blk, Rect::centred(mouse, side, side), 0.85, None);
+        }
+    }
+}
+
+/// Tooltips, over everything, never cached.
+pub fn draw_tooltip(fonts: &Fonts, app: &App, ui: &Ui, mouse: Pt) {
+    let l = &ui.layout;
+    // Why a disabled backend is disabled, on hover.
+    for w in &ui.widgets {
+        if w.kind == WidgetKind::Choice && !w.enabled && w.rect.contains(mouse) {
+            if let super::app::ButtonId::Backend(be) = w.id {
+                if let Some(why) = app.backends().unavailable(be) {
+                    let tf = l.font * 0.8;
+                    let width = (l.panel.w - tf * 2.0).max(100.0);
+                    let lines = fonts.wrap(why, tf, width - tf * 1.4);
+                    let h = lines.len() as f32 * tf * 1.35 + tf;
+                    let x = (l.window.w - width - 6.0).max(0.0);
+                    let r = Rect::new(x, w.rect.bottom() + 4.0, width, h);
+                    rounded(r, 6.0, INK.with_alpha(0.92));
+                    for (i, t) in lines.iter().enumerate() {
+                        fonts.text(
+                            t,
+                            r.x + tf * 0.7,
+                            r.y + tf * (1.25 + 1.35 * i as f32),
+                            tf,
+                            Rgba::new(1.0, 1.0, 1.0, 1.0),
+                            false,
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Draws a frame in three layers: what stands still (the workspace's
+/// tables and resting blocks, the toolbar, the goal view, the information
+/// panel) through `cache`; what moves (arms, carried and sliding blocks,
+/// badges) over it; and the overlays (a dragged block, tooltips, an open
+/// menu) over everything.
+pub fn draw_frame(fonts: &Fonts, app: &App, ui: &Ui, mouse: Pt, cache: &mut canvas::LayerCache) {
     let pose = match app.animation() {
         Some(a) => a.pose(&ui.scene),
         None => still(&app.world, &ui.scene),
     };
-    draw_workspace(fonts, app, &ui.scene, &pose);
+    let live = live_blocks(app, ui, &pose);
+    let chrome = canvas::record(|| {
+        draw_workspace_still(fonts, app, &ui.scene, &pose, &live);
+        fonts.flush();
+        draw_goal(fonts, app, ui);
+        fonts.flush();
+        draw_panel(fonts, app, ui);
+        fonts.flush();
+        draw_controls(fonts, app, ui, mouse);
+        fonts.flush();
+    });
+    let l = &ui.layout;
+    cache.draw(
+        chrome,
+        l.window.w,
+        l.window.h,
+        c(WALL),
+        &mut |s, x, y, size, colour, bold| fonts.draw_now(s, x, y, size, colour, bold),
+    );
+    draw_workspace_live(fonts, app, &ui.scene, &pose, &live);
     fonts.flush();
-    draw_goal(fonts, app, ui, mouse);
+    draw_drag(fonts, app, ui, mouse);
     fonts.flush();
-    draw_panel(fonts, app, ui);
-    fonts.flush();
-    draw_controls(fonts, app, ui, mouse);
+    draw_tooltip(fonts, app, ui, mouse);
     fonts.flush();
     draw_menu(fonts, ui, mouse);
     fonts.flush();

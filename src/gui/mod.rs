@@ -21,6 +21,7 @@
 
 pub mod animation;
 pub mod app;
+pub mod canvas;
 pub mod draw;
 pub mod geom;
 pub mod goal_edit;
@@ -35,9 +36,9 @@ use std::rc::Rc;
 use std::time::{Duration, Instant};
 
 use macroquad::prelude::{
-    clear_background, get_char_pressed, is_key_pressed, is_mouse_button_down,
-    is_mouse_button_pressed, is_mouse_button_released, load_ttf_font_from_bytes, mouse_position,
-    next_frame, screen_height, screen_width, KeyCode, MouseButton,
+    get_char_pressed, is_key_pressed, is_mouse_button_down, is_mouse_button_pressed,
+    is_mouse_button_released, load_ttf_font_from_bytes, mouse_position, next_frame, screen_height,
+    screen_width, KeyCode, MouseButton,
 };
 
 use crate::scenario::{Scenario, SCENARIO_DIR};
@@ -204,6 +205,7 @@ async fn frame_loop(mut app: App, opts: GuiOptions, report: Rc<RefCell<GuiReport
             macroquad::text::get_default_font(),
         ),
     };
+    let mut cache = canvas::LayerCache::new();
     let scripted = opts.screenshot.is_some() || opts.bench_frames.is_some();
     let mut script = Script::Start;
     let mut slider_drag = false;
@@ -332,8 +334,8 @@ async fn frame_loop(mut app: App, opts: GuiOptions, report: Rc<RefCell<GuiReport
 
         // Draw.
         let ui = Ui::build(&app, &layout);
-        clear_background(draw::c(draw::WALL));
-        draw::draw_frame(&fonts, &app, &ui, mouse);
+        // No clear: the cached chrome layer covers the whole window.
+        draw::draw_frame(&fonts, &app, &ui, mouse, &mut cache);
 
         if script == Script::Done {
             if let Some(path) = &opts.screenshot {
@@ -346,7 +348,9 @@ async fn frame_loop(mut app: App, opts: GuiOptions, report: Rc<RefCell<GuiReport
                 let secs = bench_start.elapsed().as_secs_f64();
                 let fps = f64::from(n) / secs.max(1e-9);
                 say(&format!(
-                    "bench: {n} frames in {secs:.3} s: {fps:.1} frames/s"
+                    "bench: {n} frames in {secs:.3} s: {fps:.1} frames/s \
+                     (static layer redrawn {} times)",
+                    cache.redraws
                 ));
                 report.borrow_mut().fps = Some(fps);
                 if let Some(path) = &opts.screenshot {
