@@ -23,7 +23,6 @@ use std::time::{Duration, Instant};
 use planners::config::SearchConfig;
 use planners::fast_downward::FastDownward;
 use planners::native::NativePlanner;
-use planners::plan::Plan;
 use planners::planner::{Limits, Outcome, PlanError, Planner, PlanningInput, Progress};
 
 use crate::goal::Goal;
@@ -81,7 +80,9 @@ impl Backends {
         Backends {
             native: Arc::new(NativePlanner),
             fast_downward: FastDownward::locate(None)
-                .map(|fd| Arc::new(FdAdapter(fd)) as Arc<dyn Planner>)
+                // Its own `Planner` impl reads `sas_plan` with the project's
+                // plan parser and validates it before accepting it.
+                .map(|fd| Arc::new(fd) as Arc<dyn Planner>)
                 .map_err(|e| e.to_string()),
         }
     }
@@ -108,40 +109,6 @@ impl Backends {
             Backend::Native => None,
             Backend::FastDownward => self.fast_downward.as_ref().err().map(String::as_str),
         }
-    }
-}
-
-/// Fast Downward behind the [`Planner`] trait: its plan is read with the
-/// project's plan parser and checked by the project's validator before it
-/// is accepted, as for every external plan.
-struct FdAdapter(FastDownward);
-
-impl Planner for FdAdapter {
-    fn name(&self) -> &str {
-        planners::fast_downward::NAME
-    }
-
-    fn solve(
-        &self,
-        input: PlanningInput<'_>,
-        config: &SearchConfig,
-        limits: &Limits,
-    ) -> Result<Outcome, PlanError> {
-        let refuse = |message: String| PlanError::Backend {
-            backend: planners::fast_downward::NAME.to_string(),
-            message,
-        };
-        self.0.solve_with(input, config, limits, &|text: &str| {
-            let plan: Plan =
-                planners::plan::parse_plan(text, "sas_plan", input.domain, input.problem)
-                    .map_err(|d| refuse(format!("unreadable plan: {d}")))?;
-            let verdict = planners::validate::validate(input.domain, input.problem, &plan);
-            if verdict.is_valid() {
-                Ok(plan)
-            } else {
-                Err(refuse(format!("invalid plan: {verdict}")))
-            }
-        })
     }
 }
 
