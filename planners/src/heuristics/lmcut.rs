@@ -96,6 +96,11 @@ struct Work {
     mark: Vec<u32>,
     /// The goal-zone mark of the current round (even, grows by 2 a round).
     zone: u32,
+    /// Per operator: `zone` if it has an effect in the goal zone of the
+    /// current round (set when the effect joins the zone), so the forward
+    /// search tells a cut operator in one test instead of scanning its
+    /// effects.
+    into_zone: Vec<u32>,
     stack: Vec<u32>,
     /// The goal-zone search's stack: a fact and its next achiever.
     zone_stack: Vec<(u32, u32)>,
@@ -131,6 +136,7 @@ impl LmCut {
             fact_cost: vec![INF; nf],
             mark: vec![0; nf],
             zone: 0,
+            into_zone: vec![0; no],
             stack: Vec::with_capacity(nf),
             zone_stack: Vec::with_capacity(nf),
             cut: Vec::with_capacity(no),
@@ -216,6 +222,7 @@ impl Work {
     fn next_round(&mut self) {
         if self.zone >= u32::MAX - 3 {
             self.mark.fill(0);
+            self.into_zone.fill(0);
             self.zone = 0;
         }
         self.zone += 2;
@@ -230,6 +237,9 @@ impl Work {
     fn mark_goal_zone(&mut self, rt: &RelaxedTask) {
         let zone = self.zone;
         self.mark[self.goal as usize] = zone;
+        for &a in rt.eff_of(self.goal) {
+            self.into_zone[a as usize] = zone;
+        }
         self.zone_stack.push((self.goal, 0));
         while let Some(top) = self.zone_stack.last_mut() {
             let (f, i) = *top;
@@ -245,6 +255,9 @@ impl Work {
             let s = self.supporter[o as usize];
             if self.mark[s as usize] != zone {
                 self.mark[s as usize] = zone;
+                for &a in rt.eff_of(s) {
+                    self.into_zone[a as usize] = zone;
+                }
                 self.zone_stack.push((s, 0));
             }
         }
@@ -291,11 +304,10 @@ impl Work {
         while let Some(f) = self.stack.pop() {
             let mut o = self.sup_head[f as usize];
             while o != NONE {
-                let effs = rt.eff(o);
-                if effs.iter().any(|&e| self.mark[e as usize] == zone) {
+                if self.into_zone[o as usize] == zone {
                     self.cut.push(o);
                 } else {
-                    for &e in effs {
+                    for &e in rt.eff(o) {
                         if self.mark[e as usize] < zone {
                             self.mark[e as usize] = zone + 1;
                             self.stack.push(e);
