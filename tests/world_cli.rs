@@ -95,7 +95,7 @@ fn impossible_goals_are_refused_before_any_search() {
     let out = stdout(&o);
     assert_eq!(o.status.code(), Some(1), "{out}{}", stderr(&o));
     assert!(
-        out.contains("goal not reached: the goal cannot be reached: goal relation `block_glass on table2`: block_glass may not be placed on table2"),
+        out.contains("goal not reached: the goal is refused before planning: goal relation `block_glass on table2`: block_glass may not be placed on table2"),
         "{out}"
     );
     assert!(!out.contains("search:"), "no search may run: {out}");

@@ -126,7 +126,7 @@ const FD_ELEVATOR_FULL_DISTINCT: &[usize] =
     &[4, 4, 4, 4, 4, 15, 15, 15, 15, 15, 34, 34, 34, 34, 34];
 
 fn ipc_dir() -> Option<PathBuf> {
-    match std::env::var_os("ARMPLAN_IPC_DIR") {
+    match std::env::var_os("ARMPLAN_IPC_DIR").filter(|d| !d.is_empty()) {
         Some(d) if !d.is_empty() => Some(PathBuf::from(d)),
         _ => {
             eprintln!("SKIPPED: ARMPLAN_IPC_DIR is not set");

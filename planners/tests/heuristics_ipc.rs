@@ -192,7 +192,7 @@ const DIFFERENT: &[(&str, u32, HeuristicKind, Ours, &str)] = &[
 ];
 
 fn ipc_dir() -> Option<PathBuf> {
-    match std::env::var_os("ARMPLAN_IPC_DIR") {
+    match std::env::var_os("ARMPLAN_IPC_DIR").filter(|d| !d.is_empty()) {
         Some(d) if !d.is_empty() => Some(PathBuf::from(d)),
         _ => {
             eprintln!("SKIPPED: ARMPLAN_IPC_DIR is not set");

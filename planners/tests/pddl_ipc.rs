@@ -9,7 +9,7 @@ use planners::pddl::{
 };
 
 fn ipc_dir() -> Option<PathBuf> {
-    match std::env::var_os("ARMPLAN_IPC_DIR") {
+    match std::env::var_os("ARMPLAN_IPC_DIR").filter(|d| !d.is_empty()) {
         Some(d) => Some(PathBuf::from(d)),
         None => {
             eprintln!("SKIPPED: ARMPLAN_IPC_DIR is not set");

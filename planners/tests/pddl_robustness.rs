@@ -264,7 +264,7 @@ fn seeds() -> &'static [(String, String)] {
 
 fn read_seeds() -> Vec<(String, String)> {
     let mut v = good_tasks();
-    match std::env::var_os("ARMPLAN_IPC_DIR") {
+    match std::env::var_os("ARMPLAN_IPC_DIR").filter(|d| !d.is_empty()) {
         None => eprintln!("SKIPPED (IPC seeds): ARMPLAN_IPC_DIR is not set"),
         Some(root) => {
             let mut dirs: Vec<PathBuf> = fs::read_dir(root)

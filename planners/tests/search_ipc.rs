@@ -42,7 +42,7 @@ const OPTIMA: &[(&str, u32, u64)] = &[
 ];
 
 fn ipc_dir() -> Option<PathBuf> {
-    match std::env::var_os("ARMPLAN_IPC_DIR") {
+    match std::env::var_os("ARMPLAN_IPC_DIR").filter(|d| !d.is_empty()) {
         Some(d) => Some(PathBuf::from(d)),
         None => {
             eprintln!("SKIPPED: ARMPLAN_IPC_DIR is not set");

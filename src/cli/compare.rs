@@ -25,7 +25,7 @@ use crate::compare::{self, report, Backend, Status};
 #[command(
     after_help = "Tasks are scenario files (*.toml) and/or a PDDL domain file followed by its \
                   problem files, e.g.\n  armplan compare --search 'astar(lmcut())' domain.pddl \
-                  p1.pddl p2.pddl scenarios/hanoi.toml"
+                  p1.pddl p2.pddl scenarios/tower-of-hanoi.toml"
 )]
 pub struct Args {
     /// Backends to run, comma-separated: native, fast-downward, portfolio

@@ -4,6 +4,7 @@
 //! Exit code 0 on success, 2 when the input cannot be read, parsed or
 //! grounded (the message says why).
 
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -50,14 +51,25 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let task = ground_with(&domain, &problem, &options)
         .with_context(|| format!("cannot ground {}", args.problem.display()))?;
     let grounded = start.elapsed();
-    println!("{}", task.size());
-    println!(
-        "parsing time: {:.3} ms, grounding time: {:.3} ms",
-        parsed.as_secs_f64() * 1e3,
-        grounded.as_secs_f64() * 1e3
-    );
-    if args.print {
-        print!("{}", print_task(&task));
+    let mut out = std::io::stdout().lock();
+    let written = (|| -> std::io::Result<()> {
+        writeln!(out, "{}", task.size())?;
+        writeln!(
+            out,
+            "parsing time: {:.3} ms, grounding time: {:.3} ms",
+            parsed.as_secs_f64() * 1e3,
+            grounded.as_secs_f64() * 1e3
+        )?;
+        if args.print {
+            write!(out, "{}", print_task(&task))?;
+        }
+        out.flush()
+    })();
+    match written {
+        // `armplan ground --print | head` closes the pipe early: not an error.
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(ExitCode::SUCCESS),
+        other => other
+            .map(|()| ExitCode::SUCCESS)
+            .context("cannot write to standard output"),
     }
-    Ok(ExitCode::SUCCESS)
 }

@@ -94,11 +94,11 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     };
     let ws = s.world.workspace();
     println!(
-        "scenario {}: {} blocks, {} zones, {} arms",
+        "scenario {}: {}, {}, {}",
         s.name,
-        ws.blocks().len(),
-        ws.zones().len(),
-        ws.arms().len()
+        count(ws.blocks().len(), "block"),
+        count(ws.zones().len(), "zone"),
+        count(ws.arms().len(), "arm")
     );
     let goal: Vec<String> = s.goal.relations.iter().map(|r| r.describe(ws)).collect();
     println!("goal: {}", goal.join(", "));
@@ -113,7 +113,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     ) {
         Ok(p) => p,
         Err(PlanningError::Goal(e)) => {
-            println!("goal not reached: the goal cannot be reached: {e}");
+            println!("goal not reached: the goal is refused before planning: {e}");
             return Ok(ExitCode::from(GOAL_NOT_REACHED));
         }
         Err(e) => return Err(e).context("planning failed"),
@@ -212,4 +212,13 @@ pub fn report(s: &Scenario, planned: &Planned, config: &SearchConfig) -> String 
         let _ = writeln!(out, "goal not reached: {} do not hold", m.join(", "));
     }
     out
+}
+
+/// "1 arm", "3 arms".
+fn count(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
 }

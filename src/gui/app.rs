@@ -40,6 +40,7 @@ use super::animation::Animation;
 use super::goal_edit::{self, DropTarget};
 use super::layout;
 use super::planning::{self, Backend, Backends, PlanRequest, PlanResult, PlanningJob, CONFIGS};
+use crate::planner_interface::PlanningError;
 
 /// How long one time step lasts at speed 1, in seconds.
 pub const STEP_SECONDS: f32 = 1.6;
@@ -559,43 +560,54 @@ impl App {
         let PlanResult {
             request, outcome, ..
         } = r;
-        match outcome {
-            Ok(Outcome::Solved { plan, stats }) => {
-                let ws = request.world.workspace();
-                match PlanExecutor::new(ws, &plan) {
-                    Ok(executor) => {
-                        let (_, schedule) = Schedule::of(executor.operations());
-                        let cost = plan.cost;
-                        self.info(format!(
-                            "plan found: {} steps, cost {cost}, makespan {} ({:.2} s, {} expanded)",
-                            plan.len(),
-                            schedule.makespan(),
-                            stats.total_time.as_secs_f64(),
-                            stats.expanded
-                        ));
-                        self.plan = Some(PlanInfo {
-                            plan,
-                            executor,
-                            schedule,
-                            stats,
-                            backend: request.backend,
-                            config: request.config_text,
-                            from: request.world,
-                            cost,
-                        });
-                        self.exec = None;
-                    }
-                    Err(e) => self.error(format!("the plan does not fit the world: {e}")),
-                }
+        let (outcome, solution) = match outcome {
+            Ok(planned) => (planned.outcome, planned.solution),
+            Err(PlanningError::Planner(e)) => {
+                self.error(format!("planner error: {e}"));
+                return;
             }
-            Ok(Outcome::Unsolvable { reason, .. }) => self.error(format!("no plan: {reason}")),
-            Ok(Outcome::NoPlanFound { .. }) => self
+            Err(e) => {
+                self.error(e.to_string());
+                return;
+            }
+        };
+        match outcome {
+            Outcome::Solved { stats, .. } => {
+                // `plan` returns a solution with every solved outcome.
+                let Some(solution) = solution else {
+                    self.error("the planner's plan was not checked".into());
+                    return;
+                };
+                let executor = solution.executor(&request.world);
+                let plan = solution.plan;
+                let schedule = solution.schedule;
+                let cost = plan.cost;
+                self.info(format!(
+                    "plan found: {} steps, cost {cost}, makespan {} ({:.2} s, {} expanded)",
+                    plan.len(),
+                    schedule.makespan(),
+                    stats.total_time.as_secs_f64(),
+                    stats.expanded
+                ));
+                self.plan = Some(PlanInfo {
+                    plan,
+                    executor,
+                    schedule,
+                    stats,
+                    backend: request.backend,
+                    config: request.config_text,
+                    from: request.world,
+                    cost,
+                });
+                self.exec = None;
+            }
+            Outcome::Unsolvable { reason, .. } => self.error(format!("no plan: {reason}")),
+            Outcome::NoPlanFound { .. } => self
                 .error("no plan found: the search ended without a plan and without a proof".into()),
-            Ok(Outcome::LimitReached { which, .. }) => {
+            Outcome::LimitReached { which, .. } => {
                 self.error(format!("no plan: the {which} was reached"))
             }
-            Ok(Outcome::Cancelled { .. }) => self.info("planning cancelled".into()),
-            Err(e) => self.error(format!("planner error: {e}")),
+            Outcome::Cancelled { .. } => self.info("planning cancelled".into()),
         }
     }
 

@@ -23,10 +23,11 @@ use std::time::{Duration, Instant};
 use planners::config::SearchConfig;
 use planners::fast_downward::FastDownward;
 use planners::native::NativePlanner;
-use planners::planner::{Limits, Outcome, PlanError, Planner, PlanningInput, Progress};
+use planners::planner::{Limits, Planner, Progress};
 
 use crate::goal::Goal;
 use crate::pddl_generator;
+use crate::planner_interface::{self, Planned, PlanningError};
 use crate::world::World;
 
 /// A planning backend the GUI offers.
@@ -126,11 +127,13 @@ pub struct PlanRequest {
     pub time_limit: Option<Duration>,
 }
 
-/// What came back.
+/// What came back: as from [`crate::planner_interface::plan`], which the
+/// CLI's `armplan run` calls too, so the window shows the same validated
+/// plan and the same schedule (with moves handed to idle arms).
 #[derive(Debug)]
 pub struct PlanResult {
     pub request: PlanRequest,
-    pub outcome: Result<Outcome, PlanError>,
+    pub outcome: Result<Planned, PlanningError>,
     pub elapsed: Duration,
 }
 
@@ -167,12 +170,14 @@ impl PlanningJob {
         };
         let started = Instant::now();
         std::thread::spawn(move || {
-            let problem = pddl_generator::problem(&request.world, &request.goal, &request.name);
-            let input = PlanningInput {
-                domain: pddl_generator::domain(),
-                problem: &problem,
-            };
-            let outcome = planner.solve(input, &request.config, &limits);
+            let outcome = planner_interface::plan(
+                &request.world,
+                &request.goal,
+                &request.name,
+                planner.as_ref(),
+                &request.config,
+                &limits,
+            );
             // The receiver is gone when the job was dropped: nobody wants
             // the result any more.
             let _ = tx.send(PlanResult {
@@ -280,10 +285,11 @@ mod tests {
         let result = job
             .wait(Duration::from_secs(120))
             .expect("the planner answers");
-        let outcome = result.outcome.expect("the default scenario plans");
-        let plan = outcome.plan().expect("and has a plan");
+        let planned = result.outcome.expect("the default scenario plans");
+        let solution = planned.solution.expect("and has a plan");
+        assert_eq!(solution.plan.cost, 10, "the known optimum");
         let mut world = sc.world.clone();
-        crate::plan_executor::execute(&mut world, plan).unwrap();
+        crate::plan_executor::execute(&mut world, &solution.plan).unwrap();
         assert!(sc.goal.holds(&world));
         assert_eq!(
             backends.unavailable(Backend::FastDownward),
@@ -305,8 +311,8 @@ mod tests {
             .expect("the planner answers");
         // Cancelled before or during the search: a blind search on the
         // large scenario cannot finish before its first cancel check.
-        match result.outcome {
-            Ok(Outcome::Cancelled { .. }) => {}
+        match result.outcome.map(|p| p.outcome) {
+            Ok(planners::planner::Outcome::Cancelled { .. }) => {}
             other => panic!("expected cancelled, got {other:?}"),
         }
         assert!(job.is_cancelled());
