@@ -90,18 +90,23 @@ pub enum Cmd {
         colour: Color,
     },
     /// Text, drawn by the text callback given to [`replay`].
-    Text {
-        text: String,
-        x: f32,
-        y: f32,
-        size: u16,
-        colour: Color,
-        bold: bool,
-    },
+    Text(TextRun),
 }
 
-/// Draws one text command: text, x, baseline y, size, colour, bold.
-pub type DrawText<'a> = dyn FnMut(&str, f32, f32, u16, Color, bool) + 'a;
+/// A piece of text at a baseline position, in one face and size.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TextRun {
+    pub text: String,
+    pub x: f32,
+    /// The baseline.
+    pub y: f32,
+    pub size: u16,
+    pub colour: Color,
+    pub bold: bool,
+}
+
+/// Draws one text command.
+pub type DrawText<'a> = dyn FnMut(&TextRun) + 'a;
 
 thread_local! {
     static RECORDING: RefCell<Option<Vec<Cmd>>> = const { RefCell::new(None) };
@@ -171,14 +176,7 @@ fn execute(cmd: &Cmd, text: &mut DrawText<'_>) {
             colour,
         } => mq::draw_poly(x, y, sides, radius, rotation, colour),
         Cmd::Triangle { v1, v2, v3, colour } => mq::draw_triangle(v1, v2, v3, colour),
-        Cmd::Text {
-            text: ref s,
-            x,
-            y,
-            size,
-            colour,
-            bold,
-        } => text(s, x, y, size, colour, bold),
+        Cmd::Text(ref run) => text(run),
     }
 }
 
@@ -189,22 +187,17 @@ pub fn replay(cmds: &[Cmd], text: &mut DrawText<'_>) {
     }
 }
 
-/// Queues text: recorded when recording, otherwise handed back to draw.
-pub fn text_or_record(text: &str, x: f32, y: f32, size: u16, colour: Color, bold: bool) -> bool {
-    intercept(Cmd::Text {
-        text: text.to_string(),
-        x,
-        y,
-        size,
-        colour,
-        bold,
-    })
-    .is_some()
+/// Records `run` when recording; otherwise hands it back to be drawn.
+pub fn text_or_record(run: TextRun) -> Option<TextRun> {
+    match intercept(Cmd::Text(run)) {
+        Some(Cmd::Text(run)) => Some(run),
+        _ => None,
+    }
 }
 
 fn shape(cmd: Cmd) {
     if let Some(cmd) = intercept(cmd) {
-        execute(&cmd, &mut |_, _, _, _, _, _| {});
+        execute(&cmd, &mut |_| {});
     }
 }
 
@@ -456,7 +449,15 @@ mod tests {
         let cmds = record(|| {
             draw_rectangle(1.0, 2.0, 3.0, 4.0, red);
             assert!(recording());
-            assert!(!text_or_record("hi", 5.0, 6.0, 12, red, true));
+            let run = TextRun {
+                text: "hi".into(),
+                x: 5.0,
+                y: 6.0,
+                size: 12,
+                colour: red,
+                bold: true,
+            };
+            assert!(text_or_record(run).is_none());
             draw_circle(7.0, 8.0, 9.0, red);
         });
         assert!(!recording());
@@ -471,7 +472,7 @@ mod tests {
                 colour: red
             }
         );
-        assert!(matches!(&cmds[1], Cmd::Text { text, bold: true, .. } if text == "hi"));
+        assert!(matches!(&cmds[1], Cmd::Text(t) if t.text == "hi" && t.bold));
         assert!(matches!(cmds[2], Cmd::Circle { r, .. } if r == 9.0));
     }
 

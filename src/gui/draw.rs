@@ -13,7 +13,7 @@ use macroquad::prelude::{draw_text_ex, measure_text, Color, Font, TextParams, Ve
 // Shapes go through the recording canvas so that a layer can be cached.
 use super::canvas::{
     self, draw_circle, draw_ellipse, draw_line, draw_poly, draw_rectangle, draw_rectangle_lines,
-    draw_triangle,
+    draw_triangle, TextRun,
 };
 
 use crate::block::{Block, BlockId, Shape};
@@ -36,16 +36,7 @@ use super::ui::{Ui, Widget, WidgetKind};
 pub struct Fonts {
     pub regular: Font,
     pub bold: Font,
-    queue: std::cell::RefCell<Vec<QueuedText>>,
-}
-
-struct QueuedText {
-    text: String,
-    x: f32,
-    y: f32,
-    size: u16,
-    colour: Color,
-    bold: bool,
+    queue: std::cell::RefCell<Vec<TextRun>>,
 }
 
 pub fn c(c: Rgba) -> Color {
@@ -89,7 +80,7 @@ impl Fonts {
     /// Queues `s` at (`x`, `baseline`); returns its width.
     pub fn text(&self, s: &str, x: f32, baseline: f32, size: f32, colour: Rgba, bold: bool) -> f32 {
         let w = self.width(s, size, bold);
-        self.queue.borrow_mut().push(QueuedText {
+        self.queue.borrow_mut().push(TextRun {
             text: s.to_string(),
             x: x.round(),
             y: baseline.round(),
@@ -104,26 +95,26 @@ impl Fonts {
     /// inside [`canvas::record`]).
     pub fn flush(&self) {
         let queue = std::mem::take(&mut *self.queue.borrow_mut());
-        for bold in [false, true] {
-            for t in queue.iter().filter(|t| t.bold == bold) {
-                if canvas::text_or_record(&t.text, t.x, t.y, t.size, t.colour, bold) {
-                    self.draw_now(&t.text, t.x, t.y, t.size, t.colour, bold);
-                }
+        let (regular, bold): (Vec<TextRun>, Vec<TextRun>) =
+            queue.into_iter().partition(|t| !t.bold);
+        for t in regular.into_iter().chain(bold) {
+            if let Some(t) = canvas::text_or_record(t) {
+                self.draw_now(&t);
             }
         }
     }
 
     /// Draws text at once, bypassing the queue.
-    pub fn draw_now(&self, s: &str, x: f32, y: f32, size: u16, colour: Color, bold: bool) {
-        let font = if bold { &self.bold } else { &self.regular };
+    pub fn draw_now(&self, t: &TextRun) {
+        let font = if t.bold { &self.bold } else { &self.regular };
         draw_text_ex(
-            s,
-            x,
-            y,
+            &t.text,
+            t.x,
+            t.y,
             TextParams {
                 font: Some(font),
-                font_size: size,
-                color: colour,
+                font_size: t.size,
+                color: t.colour,
                 ..Default::default()
             },
         );
@@ -1204,13 +1195,9 @@ pub fn draw_frame(fonts: &Fonts, app: &App, ui: &Ui, mouse: Pt, cache: &mut canv
         fonts.flush();
     });
     let l = &ui.layout;
-    cache.draw(
-        chrome,
-        l.window.w,
-        l.window.h,
-        c(WALL),
-        &mut |s, x, y, size, colour, bold| fonts.draw_now(s, x, y, size, colour, bold),
-    );
+    cache.draw(chrome, l.window.w, l.window.h, c(WALL), &mut |t| {
+        fonts.draw_now(t)
+    });
     draw_workspace_live(fonts, app, &ui.scene, &pose, &live);
     fonts.flush();
     draw_drag(fonts, app, ui, mouse);
