@@ -884,6 +884,18 @@ pub fn draw_menu(fonts: &Fonts, ui: &Ui, mouse: Pt) {
     }
 }
 
+/// "table1–table3" when `reach` is three or more zones in a row (by
+/// index), in order; `None` otherwise. `names` are the zones' names.
+fn reach_range(reach: &[crate::location::ZoneId], names: &[String]) -> Option<String> {
+    let contiguous = reach.windows(2).all(|p| p[1].index() == p[0].index() + 1);
+    match (names.first(), names.last()) {
+        (Some(first), Some(last)) if reach.len() >= 3 && contiguous => {
+            Some(format!("{first}–{last}"))
+        }
+        _ => None,
+    }
+}
+
 /// Text sections of the information panel, top to bottom.
 pub fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
     let l = &ui.layout;
@@ -944,8 +956,38 @@ pub fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
     };
     let ws = app.world.workspace();
 
+    // The sections below Messages have fixed heights; Messages gets what
+    // is left after them and after at least `PLAN_ROWS` rows of the plan,
+    // so the executing step stays visible on the large scenarios.
+    const PLAN_ROWS: f32 = 6.0;
+    let heading_h = f * 2.25;
+    let n_blocks = ws.blocks().len();
+    let cols = if n_blocks > 6 { 2 } else { 1 };
+    let rows = n_blocks.div_ceil(cols);
+    let bl = small * 0.95;
+    let blh = bl * 1.32;
+    let last_text = app.last_action.as_deref().unwrap_or("none yet");
+    let last_lines: Vec<String> = fonts
+        .wrap(last_text, small, w)
+        .into_iter()
+        .take(3)
+        .collect();
+    let below = 4.0 * heading_h
+        + ws.arms().len() as f32 * lh
+        + rows as f32 * blh
+        + (last_lines.len() + usize::from(app.last_extract.is_some())) as f32 * lh
+        + if app.plan.is_some() {
+            (3.0 + PLAN_ROWS) * lh + small * 0.3
+        } else {
+            lh
+        };
+    let msg_room = ((area.bottom() - y - heading_h - below) / lh).floor();
+    let max_msg_lines = msg_room.clamp(1.0, 7.0) as usize;
+
     // Messages: the last few, errors in red.
     heading(&mut y, "Messages");
+    // Whole messages, newest last; the newest one alone if even it is
+    // too long.
     let mut msg_lines: Vec<(String, Rgba)> = Vec::new();
     for n in app.notices.iter().rev().take(3) {
         let col = if n.level == Level::Error {
@@ -953,13 +995,24 @@ pub fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
         } else {
             MUTED
         };
-        let lines = fonts.wrap(&n.text, small, w);
-        for l in lines.into_iter().take(3).rev() {
+        let mut lines = fonts.wrap(&n.text, small, w);
+        lines.truncate(3);
+        if msg_lines.len() + lines.len() > max_msg_lines {
+            if msg_lines.is_empty() {
+                lines.truncate(max_msg_lines);
+                if let Some(last) = lines.last_mut() {
+                    *last = fonts.fit(&format!("{last} …"), small, w);
+                }
+            } else {
+                break;
+            }
+        }
+        for l in lines.into_iter().rev() {
             msg_lines.push((l, col));
         }
     }
     msg_lines.reverse();
-    for (t, col) in msg_lines.iter().take(7) {
+    for (t, col) in &msg_lines {
         fonts.text(t, x, y + small, small, *col, *col == ERROR);
         y += lh;
     }
@@ -976,23 +1029,18 @@ pub fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
             Some(b) => format!("holding {}", ws.block_name(b)),
             None => "free".to_string(),
         };
-        let reach: Vec<String> = arm.reach.iter().map(|z| ws.zone_name(*z)).collect();
-        let t = fonts.fit(
-            &format!("{}: {state}   (reaches {})", arm.name, reach.join(", ")),
-            small,
-            w - small * 1.2,
-        );
+        let names: Vec<String> = arm.reach.iter().map(|z| ws.zone_name(*z)).collect();
+        // Zones in a row as a range, so every arm's row fits the panel.
+        let reach = reach_range(&arm.reach, &names).unwrap_or_else(|| names.join(", "));
+        let text = format!("{}: {state}   (reaches {reach})", arm.name);
+        let room = w - small * 1.2;
+        let t = fonts.fit(&text, small, room);
         fonts.text(&t, x + small * 1.1, y + small, small, INK, false);
         y += lh;
     }
 
     heading(&mut y, "Blocks");
-    let n = ws.blocks().len();
-    let cols = if n > 6 { 2 } else { 1 };
-    let rows = n.div_ceil(cols);
     let cw = w / cols as f32;
-    let bl = small * 0.95;
-    let blh = bl * 1.32;
     for (i, b) in ws.blocks().iter().enumerate() {
         let (r, col) = (i % rows, i / rows);
         let bx = x + col as f32 * cw;
@@ -1024,9 +1072,8 @@ pub fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
     y += rows as f32 * blh;
 
     heading(&mut y, "Last action");
-    let last = app.last_action.clone().unwrap_or_else(|| "none yet".into());
-    for t in fonts.wrap(&last, small, w).into_iter().take(3) {
-        fonts.text(&t, x, y + small, small, INK, false);
+    for t in &last_lines {
+        fonts.text(t, x, y + small, small, INK, false);
         y += lh;
     }
     if let Some(p) = &app.last_extract {
@@ -1210,7 +1257,30 @@ pub fn draw_frame(fonts: &Fonts, app: &App, ui: &Ui, mouse: Pt, cache: &mut canv
 
 #[cfg(test)]
 mod tests {
-    use super::block_label;
+    use super::{block_label, reach_range};
+
+    #[test]
+    fn contiguous_reaches_are_shown_as_a_range() {
+        use crate::location::ZoneId;
+        let names = |n: &[&str]| n.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        assert_eq!(
+            reach_range(
+                &[ZoneId(0), ZoneId(1), ZoneId(2)],
+                &names(&["table1", "table2", "table3"])
+            )
+            .as_deref(),
+            Some("table1–table3")
+        );
+        // Two zones, or a gap: listed in full.
+        assert_eq!(
+            reach_range(&[ZoneId(0), ZoneId(1)], &names(&["a", "b"])),
+            None
+        );
+        assert_eq!(
+            reach_range(&[ZoneId(0), ZoneId(2), ZoneId(3)], &names(&["a", "c", "d"])),
+            None
+        );
+    }
 
     #[test]
     fn block_labels_are_short() {
