@@ -27,7 +27,7 @@ use super::node::{SearchSpace, Status};
 use super::open_list::OpenList;
 use super::registry::{StateId, StateRegistry};
 use super::successor::SuccessorGenerator;
-use super::{EngineSpec, SearchOutcome, SearchResult, SearchStats, REGISTRY_FULL};
+use super::{EngineSpec, SearchOutcome, SearchStats, REGISTRY_FULL};
 use crate::planner::Progress;
 use crate::state::{apply_into, words_for, State, StateRef};
 use crate::task::{Cost, OpId, Task};
@@ -39,18 +39,8 @@ struct Edge {
     op: OpId,
 }
 
-pub(crate) fn search(
-    task: &Task,
-    spec: &EngineSpec,
-    evals: &mut Evaluators<'_>,
-    control: &mut Control<'_>,
-) -> SearchResult {
-    let mut stats = SearchStats::default();
-    let outcome = run(task, spec, evals, control, &mut stats);
-    SearchResult { outcome, stats }
-}
-
-fn run(
+/// The engine; [`super::search`] owns the statistics it fills in.
+pub(crate) fn run(
     task: &Task,
     spec: &EngineSpec,
     evals: &mut Evaluators<'_>,
@@ -299,7 +289,7 @@ mod tests {
         let mut evals = test_evaluators(&t, &[TestH::GoalCount], &[]);
         let mut control = Control::new(std::time::Instant::now());
         control.deadline = Some(std::time::Instant::now());
-        let r = search(&t, &spec, &mut evals, &mut control);
+        let r = crate::search::search(&t, &spec, &mut evals, &mut control);
         assert_eq!(
             r.outcome,
             SearchOutcome::Stopped(super::super::Stop::Limit(crate::planner::Limit::Time))

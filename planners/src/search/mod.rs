@@ -162,11 +162,10 @@ pub fn search(
     evaluators: &mut Evaluators<'_>,
     control: &mut Control<'_>,
 ) -> SearchResult {
-    if spec.lazy {
-        lazy::search(task, spec, evaluators, control)
-    } else {
-        eager::search(task, spec, evaluators, control)
-    }
+    let mut stats = SearchStats::default();
+    let run = if spec.lazy { lazy::run } else { eager::run };
+    let outcome = run(task, spec, evaluators, control, &mut stats);
+    SearchResult { outcome, stats }
 }
 
 /// An estimate of the bytes `task` holds, charged to the memory limit
