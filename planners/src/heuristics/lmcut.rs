@@ -21,10 +21,16 @@
 //!    need a positive-cost operator, and later cuts share fewer operators:
 //!    on depots the values rise markedly (A* on instance 3 expands 7 025
 //!    states instead of 39 264; Fast Downward: 7 543).
-//! 3. The cut: searching forward from the state's facts along
-//!    justification edges that stay outside the goal zone, every operator
-//!    with an edge into the goal zone. Its cheapest cost `m > 0` is added
-//!    to h and subtracted from every cut operator.
+//! 3. The cut: every operator with an edge into the goal zone from a fact
+//!    the state reaches along justification edges that stay outside the
+//!    zone. Its cheapest cost `m > 0` is added to h and subtracted from
+//!    every cut operator. The paper (and Fast Downward) search forward
+//!    from the state over the whole justification graph; we look only at
+//!    the operators into the zone, which are few, and check each one's
+//!    supporter by a depth-first search back to the state that tries the
+//!    h-max path first (answers are kept for the round). Same set, far
+//!    less work: on gripper instance 3, 38% fewer instructions for the
+//!    whole run (valgrind), 45% on logistics instance 10.
 //! 4. h-max is then updated incrementally, as the paper suggests: only the
 //!    effects of cut operators got cheaper, so a Dijkstra-like pass starts
 //!    there and re-evaluates an operator's supporter only when its current
@@ -52,9 +58,9 @@
 //! - conditional effects: not supported ([`LmCut::new`] fails), as in Fast
 //!   Downward.
 
-use super::relaxed::{
-    add_costs, state_facts, state_facts_descending, RadixHeap, RelaxedTask, INF, NONE,
-};
+#[cfg(test)]
+use super::relaxed::state_facts;
+use super::relaxed::{add_costs, state_facts_descending, RadixHeap, RelaxedTask, INF, NONE};
 use super::{HValue, Heuristic, HeuristicError};
 use crate::state::StateRef;
 use crate::task::{Cost, Task};
@@ -90,6 +96,23 @@ struct Work {
     supporter_cost: Vec<Cost>,
     /// Per fact: its h-max cost, `INF` if unreachable.
     fact_cost: Vec<Cost>,
+    /// Per fact: the operator that gave it its current cost, `NONE` for
+    /// the state's facts (and unreached ones). Following achievers and
+    /// their supporters leads back to the state along justification edges.
+    achiever: Vec<u32>,
+    /// Per fact: `zone` if the current round found the state reaches it
+    /// outside the goal zone, `zone + 1` if it found it does not (see
+    /// [`Work::reaches_state`]).
+    reach: Vec<u32>,
+    /// Per fact: `visit_stamp` if the current backward search visited it.
+    visited: Vec<u32>,
+    visit_stamp: u32,
+    /// The facts the current backward search visited.
+    seen: Vec<u32>,
+    /// The backward search's stack: a fact and its next achiever.
+    back_stack: Vec<(u32, u32)>,
+    /// The operators with an effect in the current goal zone, each once.
+    into_zone_ops: Vec<u32>,
     /// Per fact: `zone` if it is in the goal zone of the current round,
     /// `zone + 1` if the forward search reached it, anything smaller if
     /// neither.
@@ -101,7 +124,6 @@ struct Work {
     /// search tells a cut operator in one test instead of scanning its
     /// effects.
     into_zone: Vec<u32>,
-    stack: Vec<u32>,
     /// The goal-zone search's stack: a fact and its next achiever.
     zone_stack: Vec<(u32, u32)>,
     cut: Vec<u32>,
@@ -134,10 +156,16 @@ impl LmCut {
             sup_prev: vec![NONE; no],
             supporter_cost: vec![INF; no],
             fact_cost: vec![INF; nf],
+            achiever: vec![NONE; nf],
+            reach: vec![0; nf],
+            visited: vec![0; nf],
+            visit_stamp: 0,
+            seen: Vec::with_capacity(nf),
+            back_stack: Vec::with_capacity(nf),
+            into_zone_ops: Vec::with_capacity(no),
             mark: vec![0; nf],
             zone: 0,
             into_zone: vec![0; no],
-            stack: Vec::with_capacity(nf),
             zone_stack: Vec::with_capacity(nf),
             cut: Vec::with_capacity(no),
             queue: RadixHeap::new(nf),
@@ -146,7 +174,77 @@ impl LmCut {
     }
 }
 
+/// The supporter lists seen through slices, so that hot loops keep them in
+/// registers (see [`Work::sup_head`]).
+struct Supporters<'a> {
+    of: &'a mut [u32],
+    head: &'a mut [u32],
+    next: &'a mut [u32],
+    prev: &'a mut [u32],
+}
+
+impl Supporters<'_> {
+    /// Makes `f` the supporter of `o`, which has none.
+    #[inline]
+    fn link(&mut self, o: u32, f: u32) {
+        let head = self.head[f as usize];
+        self.next[o as usize] = head;
+        self.prev[o as usize] = NONE;
+        if head != NONE {
+            self.prev[head as usize] = o;
+        }
+        self.head[f as usize] = o;
+        self.of[o as usize] = f;
+    }
+
+    /// Removes `o` from its supporter's list.
+    #[inline]
+    fn unlink(&mut self, o: u32) {
+        let (prev, next) = (self.prev[o as usize], self.next[o as usize]);
+        if prev == NONE {
+            self.head[self.of[o as usize] as usize] = next;
+        } else {
+            self.next[prev as usize] = next;
+        }
+        if next != NONE {
+            self.prev[next as usize] = prev;
+        }
+        self.of[o as usize] = NONE;
+    }
+}
+
+/// Offers `target`, the cost of reaching the effects of operator `o`, to
+/// those effects: where it is an improvement, lowers their cost, records
+/// `o` as their achiever and queues them.
+#[inline]
+fn offer(
+    o: u32,
+    effects: &[u32],
+    target: Cost,
+    fact_cost: &mut [Cost],
+    achiever: &mut [u32],
+    queue: &mut RadixHeap,
+) {
+    for &e in effects {
+        if target < fact_cost[e as usize] {
+            fact_cost[e as usize] = target;
+            achiever[e as usize] = o;
+            queue.push(target, e);
+        }
+    }
+}
+
 impl Work {
+    /// The supporter lists, borrowed apart from the other fields.
+    fn supporters(&mut self) -> Supporters<'_> {
+        Supporters {
+            of: &mut self.supporter,
+            head: &mut self.sup_head,
+            next: &mut self.sup_next,
+            prev: &mut self.sup_prev,
+        }
+    }
+
     /// Step 1: complete h-max exploration from `state` with the original
     /// costs.
     fn hmax(&mut self, rt: &RelaxedTask, state: StateRef<'_>) {
@@ -155,67 +253,57 @@ impl Work {
         self.supporter.fill(NONE);
         self.sup_head.fill(NONE);
         self.fact_cost.fill(INF);
+        self.achiever.fill(NONE);
         self.queue.clear();
+        let Work {
+            always_true,
+            unsat,
+            cost,
+            supporter,
+            sup_head,
+            sup_next,
+            sup_prev,
+            supporter_cost,
+            fact_cost,
+            achiever,
+            queue,
+            ..
+        } = self;
+        let mut sups = Supporters {
+            of: supporter,
+            head: sup_head,
+            next: sup_next,
+            prev: sup_prev,
+        };
+        let (pre_of, eff) = (rt.pre_of_lists(), rt.eff_lists());
         // The order decides ties between supporters (see
         // `state_facts_descending`).
-        for f in std::iter::once(self.always_true).chain(state_facts_descending(state)) {
-            self.fact_cost[f as usize] = 0;
-            self.queue.push(0, f);
+        for f in std::iter::once(*always_true).chain(state_facts_descending(state)) {
+            fact_cost[f as usize] = 0;
+            queue.push(0, f);
         }
-        while let Some((c, f)) = self.queue.pop() {
-            if c > self.fact_cost[f as usize] {
+        while let Some((c, f)) = queue.pop() {
+            if c > fact_cost[f as usize] {
                 continue;
             }
-            for &o in rt.pre_of(f) {
+            for &o in pre_of.get(f) {
                 let oi = o as usize;
-                self.unsat[oi] -= 1;
-                if self.unsat[oi] == 0 {
+                unsat[oi] -= 1;
+                if unsat[oi] == 0 {
                     // Facts settle in increasing cost: `f` is the max.
-                    self.link(o, f);
-                    self.supporter_cost[oi] = c;
-                    self.offer(rt, o, add_costs(c, self.cost[oi]));
+                    sups.link(o, f);
+                    supporter_cost[oi] = c;
+                    offer(
+                        o,
+                        eff.get(o),
+                        add_costs(c, cost[oi]),
+                        fact_cost,
+                        achiever,
+                        queue,
+                    );
                 }
             }
         }
-    }
-
-    /// Offers `target` to the effects of `o`.
-    #[inline]
-    fn offer(&mut self, rt: &RelaxedTask, o: u32, target: Cost) {
-        for &e in rt.eff(o) {
-            if target < self.fact_cost[e as usize] {
-                self.fact_cost[e as usize] = target;
-                self.queue.push(target, e);
-            }
-        }
-    }
-
-    /// Makes `f` the supporter of `o`, which has none.
-    #[inline]
-    fn link(&mut self, o: u32, f: u32) {
-        let head = self.sup_head[f as usize];
-        self.sup_next[o as usize] = head;
-        self.sup_prev[o as usize] = NONE;
-        if head != NONE {
-            self.sup_prev[head as usize] = o;
-        }
-        self.sup_head[f as usize] = o;
-        self.supporter[o as usize] = f;
-    }
-
-    /// Removes `o` from its supporter's list.
-    #[inline]
-    fn unlink(&mut self, o: u32) {
-        let (prev, next) = (self.sup_prev[o as usize], self.sup_next[o as usize]);
-        if prev == NONE {
-            self.sup_head[self.supporter[o as usize] as usize] = next;
-        } else {
-            self.sup_next[prev as usize] = next;
-        }
-        if next != NONE {
-            self.sup_prev[next as usize] = prev;
-        }
-        self.supporter[o as usize] = NONE;
     }
 
     /// Starts a round: every fact becomes unmarked.
@@ -223,6 +311,7 @@ impl Work {
         if self.zone >= u32::MAX - 3 {
             self.mark.fill(0);
             self.into_zone.fill(0);
+            self.reach.fill(0);
             self.zone = 0;
         }
         self.zone += 2;
@@ -236,10 +325,9 @@ impl Work {
     /// supporter ties are broken (which looks at the zone).
     fn mark_goal_zone(&mut self, rt: &RelaxedTask) {
         let zone = self.zone;
+        self.into_zone_ops.clear();
         self.mark[self.goal as usize] = zone;
-        for &a in rt.eff_of(self.goal) {
-            self.into_zone[a as usize] = zone;
-        }
+        self.enter_zone(rt, self.goal);
         self.zone_stack.push((self.goal, 0));
         while let Some(top) = self.zone_stack.last_mut() {
             let (f, i) = *top;
@@ -255,10 +343,21 @@ impl Work {
             let s = self.supporter[o as usize];
             if self.mark[s as usize] != zone {
                 self.mark[s as usize] = zone;
-                for &a in rt.eff_of(s) {
-                    self.into_zone[a as usize] = zone;
-                }
+                self.enter_zone(rt, s);
                 self.zone_stack.push((s, 0));
+            }
+        }
+    }
+
+    /// Marks the achievers of `f`, which joins the goal zone, as operators
+    /// into the zone.
+    #[inline]
+    fn enter_zone(&mut self, rt: &RelaxedTask, f: u32) {
+        let zone = self.zone;
+        for &a in rt.eff_of(f) {
+            if self.into_zone[a as usize] != zone {
+                self.into_zone[a as usize] = zone;
+                self.into_zone_ops.push(a);
             }
         }
     }
@@ -283,8 +382,9 @@ impl Work {
             let border = rt.eff_of(p).iter().all(|&a| self.cost[a as usize] != 0);
             if border || self.mark[p as usize] == zone {
                 if p != self.supporter[o as usize] {
-                    self.unlink(o);
-                    self.link(o, p);
+                    let mut sups = self.supporters();
+                    sups.unlink(o);
+                    sups.link(o, p);
                 }
                 return;
             }
@@ -292,31 +392,162 @@ impl Work {
     }
 
     /// Step 3: collects the cut into `self.cut`.
-    fn find_cut(&mut self, rt: &RelaxedTask, state: StateRef<'_>) {
-        let zone = self.zone;
+    ///
+    /// The cut is every operator with an effect in the goal zone whose
+    /// supporter the state reaches along justification edges that stay
+    /// outside the zone. Rather than searching forward from the state over
+    /// the whole justification graph (as the paper and Fast Downward do),
+    /// only the candidates are looked at, the operators into the zone: for
+    /// each, a depth-first search goes back from its supporter through
+    /// achievers and their supporters until it meets the state. The fact's
+    /// own cheapest achiever is tried first, so the first path tried is
+    /// usually the h-max path and the search stops at once. The set is the
+    /// same as the forward search's (the tests check it); only its order
+    /// differs.
+    fn find_cut(&mut self, rt: &RelaxedTask) {
         self.cut.clear();
-        for f in state_facts(state).chain(std::iter::once(self.always_true)) {
-            // A state fact in the goal zone would mean h-max(G) = 0.
-            debug_assert_ne!(self.mark[f as usize], zone);
-            self.mark[f as usize] = zone + 1;
-            self.stack.push(f);
+        let zone = self.zone;
+        for i in 0..self.into_zone_ops.len() {
+            let o = self.into_zone_ops[i];
+            let s = self.supporter[o as usize];
+            // Unreached, or a zero-cost operator whose supporter is in the
+            // zone itself: not an edge from outside.
+            if s == NONE || self.mark[s as usize] == zone {
+                continue;
+            }
+            if self.reaches_state(rt, s) {
+                self.cut.push(o);
+            }
         }
-        while let Some(f) = self.stack.pop() {
-            let mut o = self.sup_head[f as usize];
+    }
+
+    /// Whether the state reaches `f` along justification edges outside the
+    /// goal zone: searching backwards from `f`, a fact is reached from one
+    /// of its achievers that is not into the zone and whose supporter is
+    /// outside the zone, down to a fact without achiever (a fact of the
+    /// state, or the always-true fact). Answers are kept for the round:
+    /// every fact on a successful path is reached; every fact a failed
+    /// search visited is not (it saw all of their backward-reachable
+    /// facts).
+    fn reaches_state(&mut self, rt: &RelaxedTask, f: u32) -> bool {
+        let zone = self.zone;
+        match self.reach[f as usize] {
+            r if r == zone => return true,
+            r if r == zone + 1 => return false,
+            _ => {}
+        }
+        if self.visit_stamp == u32::MAX {
+            self.visited.fill(0);
+            self.visit_stamp = 0;
+        }
+        self.visit_stamp += 1;
+        let stamp = self.visit_stamp;
+        self.visited[f as usize] = stamp;
+        self.seen.clear();
+        self.seen.push(f);
+        self.back_stack.clear();
+        self.back_stack.push((f, 0));
+        while let Some(top) = self.back_stack.last_mut() {
+            let (g, i) = *top;
+            if self.achiever[g as usize] == NONE {
+                // A root: the path on the stack is a witness.
+                for &(h, _) in &self.back_stack {
+                    self.reach[h as usize] = zone;
+                }
+                return true;
+            }
+            // Achiever 0 is `g`'s cheapest one, then all of them in order.
+            let recorded = self.achiever[g as usize];
+            let a = if i == 0 {
+                Some(recorded)
+            } else {
+                rt.eff_of(g).get(i as usize - 1).copied()
+            };
+            let Some(a) = a else {
+                self.back_stack.pop();
+                continue;
+            };
+            top.1 += 1;
+            if (i > 0 && a == recorded) || self.into_zone[a as usize] == zone {
+                continue;
+            }
+            let p = self.supporter[a as usize];
+            if p == NONE || self.mark[p as usize] == zone || self.visited[p as usize] == stamp {
+                continue;
+            }
+            match self.reach[p as usize] {
+                r if r == zone => {
+                    for &(h, _) in &self.back_stack {
+                        self.reach[h as usize] = zone;
+                    }
+                    return true;
+                }
+                r if r == zone + 1 => continue,
+                _ => {}
+            }
+            self.visited[p as usize] = stamp;
+            self.seen.push(p);
+            self.back_stack.push((p, 0));
+        }
+        for &h in &self.seen {
+            self.reach[h as usize] = zone + 1;
+        }
+        false
+    }
+
+    /// Step 3 as the paper states it, the reference for [`Work::find_cut`]
+    /// in the tests: searching forward from the state's facts along
+    /// justification edges that stay outside the goal zone, every operator
+    /// with an edge into the zone.
+    #[cfg(test)]
+    fn forward_cut(&mut self, rt: &RelaxedTask, state: StateRef<'_>) {
+        let Work {
+            always_true,
+            sup_head,
+            sup_next,
+            mark,
+            zone,
+            into_zone,
+            cut,
+            ..
+        } = self;
+        let zone = *zone;
+        let eff = rt.eff_lists();
+        let mut stack = Vec::new();
+        for f in state_facts(state).chain(std::iter::once(*always_true)) {
+            // A state fact in the goal zone would mean h-max(G) = 0.
+            debug_assert_ne!(mark[f as usize], zone);
+            mark[f as usize] = zone + 1;
+            stack.push(f);
+        }
+        while let Some(f) = stack.pop() {
+            let mut o = sup_head[f as usize];
             while o != NONE {
-                if self.into_zone[o as usize] == zone {
-                    self.cut.push(o);
+                if into_zone[o as usize] == zone {
+                    cut.push(o);
                 } else {
-                    for &e in rt.eff(o) {
-                        if self.mark[e as usize] < zone {
-                            self.mark[e as usize] = zone + 1;
-                            self.stack.push(e);
+                    for &e in eff.get(o) {
+                        if mark[e as usize] < zone {
+                            mark[e as usize] = zone + 1;
+                            stack.push(e);
                         }
                     }
                 }
-                o = self.sup_next[o as usize];
+                o = sup_next[o as usize];
             }
         }
+    }
+
+    /// Checks the cut of [`Work::find_cut`] against the forward search's:
+    /// the same operators, each once. Run in every round of the unit tests.
+    #[cfg(test)]
+    fn check_cut(&mut self, rt: &RelaxedTask, state: StateRef<'_>) {
+        let mut found = std::mem::take(&mut self.cut);
+        self.forward_cut(rt, state);
+        let mut reference = std::mem::replace(&mut self.cut, found.clone());
+        found.sort_unstable();
+        reference.sort_unstable();
+        assert_eq!(found, reference, "cut");
     }
 
     /// Checks the incremental h-max against a fixpoint computation with
@@ -359,39 +590,72 @@ impl Work {
     /// Step 4: updates h-max after the costs of the cut operators dropped.
     fn update_hmax(&mut self, rt: &RelaxedTask) {
         self.queue.clear();
-        for i in 0..self.cut.len() {
-            let o = self.cut[i];
+        let Work {
+            cost,
+            supporter,
+            sup_head,
+            sup_next,
+            sup_prev,
+            supporter_cost,
+            fact_cost,
+            achiever,
+            cut,
+            queue,
+            ..
+        } = self;
+        let mut sups = Supporters {
+            of: supporter,
+            head: sup_head,
+            next: sup_next,
+            prev: sup_prev,
+        };
+        let (pre, eff) = (rt.pre_lists(), rt.eff_lists());
+        for &o in cut.iter() {
             let oi = o as usize;
-            self.offer(rt, o, add_costs(self.supporter_cost[oi], self.cost[oi]));
+            offer(
+                o,
+                eff.get(o),
+                add_costs(supporter_cost[oi], cost[oi]),
+                fact_cost,
+                achiever,
+                queue,
+            );
         }
-        while let Some((c, f)) = self.queue.pop() {
-            if c > self.fact_cost[f as usize] {
+        while let Some((c, f)) = queue.pop() {
+            if c > fact_cost[f as usize] {
                 continue;
             }
-            let mut o = self.sup_head[f as usize];
+            let mut o = sups.head[f as usize];
             while o != NONE {
                 let oi = o as usize;
                 // `o` may move to another list below.
-                let next = self.sup_next[oi];
-                if self.supporter_cost[oi] <= c {
+                let next = sups.next[oi];
+                if supporter_cost[oi] <= c {
                     o = next;
                     continue;
                 }
                 // The supporter got cheaper: the max may now be elsewhere.
                 let mut best = (f, c);
-                for &p in rt.pre(o) {
-                    let pc = self.fact_cost[p as usize];
+                for &p in pre.get(o) {
+                    let pc = fact_cost[p as usize];
                     if pc > best.1 {
                         best = (p, pc);
                     }
                 }
                 if best.0 != f {
-                    self.unlink(o);
-                    self.link(o, best.0);
+                    sups.unlink(o);
+                    sups.link(o, best.0);
                 }
-                if best.1 < self.supporter_cost[oi] {
-                    self.supporter_cost[oi] = best.1;
-                    self.offer(rt, o, add_costs(best.1, self.cost[oi]));
+                if best.1 < supporter_cost[oi] {
+                    supporter_cost[oi] = best.1;
+                    offer(
+                        o,
+                        eff.get(o),
+                        add_costs(best.1, cost[oi]),
+                        fact_cost,
+                        achiever,
+                        queue,
+                    );
                 }
                 o = next;
             }
@@ -414,7 +678,9 @@ impl Heuristic for LmCut {
         while w.fact_cost[w.goal as usize] != 0 {
             w.next_round();
             w.mark_goal_zone(rt);
-            w.find_cut(rt, state);
+            w.find_cut(rt);
+            #[cfg(test)]
+            w.check_cut(rt, state);
             let Some(m) = w.cut.iter().map(|&o| w.cost[o as usize]).min() else {
                 // Unreachable: a finite h-max(G) > 0 has a justification
                 // path from the state into the goal zone. Stop rather than
@@ -557,7 +823,7 @@ mod tests {
             assert_eq!(w.mark[p as usize], w.zone);
             assert_ne!(w.mark[q as usize], w.zone);
             assert_ne!(w.mark[r as usize], w.zone);
-            w.find_cut(rt, init.as_ref());
+            w.find_cut(rt);
             assert_eq!(w.cut, [0]);
             assert_eq!(h.evaluate(init.as_ref(), false), HValue::Finite(2));
         }

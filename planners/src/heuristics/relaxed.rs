@@ -42,7 +42,9 @@
 //! is empty; every effect is relevant to the goal.
 
 use crate::state::StateRef;
-use crate::task::{Cost, FactId, OpId, Task};
+#[cfg(test)]
+use crate::task::FactId;
+use crate::task::{Cost, OpId, Task};
 
 /// The cost of an unreached fact or an inapplicable operator.
 pub(crate) const INF: Cost = Cost::MAX;
@@ -216,6 +218,37 @@ impl RelaxedTask {
         &self.eff[self.eff_start[o as usize] as usize..self.eff_start[o as usize + 1] as usize]
     }
 
+    /// The effect lists of all operators at once: operator `o`'s effects
+    /// are `eff[start[o]..start[o + 1]]`. Hot loops bind the two slices
+    /// once instead of going through [`RelaxedTask::eff`] per operator.
+    #[inline]
+    pub(crate) fn eff_lists(&self) -> Lists<'_> {
+        Lists {
+            start: &self.eff_start,
+            items: &self.eff,
+        }
+    }
+
+    /// The precondition lists of all operators at once (see
+    /// [`RelaxedTask::eff_lists`]).
+    #[inline]
+    pub(crate) fn pre_lists(&self) -> Lists<'_> {
+        Lists {
+            start: &self.pre_start,
+            items: &self.pre,
+        }
+    }
+
+    /// For every fact, the operators it is a precondition of (see
+    /// [`RelaxedTask::eff_lists`]).
+    #[inline]
+    pub(crate) fn pre_of_lists(&self) -> Lists<'_> {
+        Lists {
+            start: &self.pre_of_start,
+            items: &self.pre_of,
+        }
+    }
+
     #[inline]
     pub(crate) fn cost(&self, o: u32) -> Cost {
         self.cost[o as usize]
@@ -308,6 +341,7 @@ fn relevant_facts(n: usize, cands: &[(Vec<u32>, Vec<u32>, Cost, u32)], goal: &[u
 
 /// The true facts of `state` as relaxed-task indices, in increasing order.
 #[inline]
+#[cfg(test)]
 pub(crate) fn state_facts<'a>(state: StateRef<'a>) -> impl Iterator<Item = u32> + 'a {
     state.facts().map(|f: FactId| f.0)
 }
@@ -334,6 +368,21 @@ pub(crate) fn state_facts_descending<'a>(state: StateRef<'a>) -> impl Iterator<I
             Some(wi as u32 * 64 + b)
         })
     })
+}
+
+/// Lists of indices stored back to back: list `i` is
+/// `items[start[i]..start[i + 1]]`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Lists<'a> {
+    start: &'a [u32],
+    items: &'a [u32],
+}
+
+impl<'a> Lists<'a> {
+    #[inline]
+    pub(crate) fn get(self, i: u32) -> &'a [u32] {
+        &self.items[self.start[i as usize] as usize..self.start[i as usize + 1] as usize]
+    }
 }
 
 /// A monotone priority queue over `(cost, item)` pairs: a radix heap.
