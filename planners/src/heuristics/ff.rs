@@ -17,7 +17,12 @@
 //! Which supporter wins a tie decides the relaxed plan, so FF's value
 //! depends on the order in which facts of equal cost settle; ours (see
 //! `relaxed::state_facts_descending`) is not Fast Downward's, whose order
-//! follows its finite-domain variables, so values may differ on ties.
+//! follows its finite-domain variables, so values may differ on ties (the
+//! test `equal_cost_supporters_go_to_the_fact_settled_first` shows such a
+//! tie). Apart from that order the computation is Fast Downward's: with the
+//! state's facts pushed in Fast Downward's variable order (a diagnostic
+//! experiment, not a mode of this crate), our values equal its values on
+//! every state of the searches compared in `search::lazy`.
 //!
 //! Helpful actions (preferred operators) are the relaxed plan's operators
 //! that are applicable in the state. As in Fast Downward, an operator
@@ -238,6 +243,51 @@ mod tests {
         assert_eq!(
             ff(&no_preconditions()),
             (HValue::Finite(4), vec![0, 1, 2], vec![0, 1])
+        );
+    }
+
+    /// Two arms each hold a block; block o must end up on table A and on
+    /// table B (two goal facts, as `on-table` and `at ?b table4` in the
+    /// large warehouse). One arm reaches A and B, the other only A. Facts:
+    /// 0 = arm 1 holds x, 1 = arm 2 holds y, 2/3 = arm 1/2 empty, 4/5 =
+    /// arm 1/2 holds o, 6 = o on A, 7 = o on B; init {0, 1}, goal {6, 7}.
+    /// `versatile` is the arm (1 or 2) that reaches both tables.
+    fn two_arms(versatile: u32) -> Task {
+        let mut ops = vec![
+            op("put1", &[0], &[2], &[0], 1),
+            op("put2", &[1], &[3], &[1], 1),
+            op("take1", &[2], &[4], &[2], 1),
+            op("take2", &[3], &[5], &[3], 1),
+            op("downA1", &[4], &[6], &[4], 1),
+            op("downA2", &[5], &[6], &[5], 1),
+        ];
+        let holds = if versatile == 1 { 4 } else { 5 };
+        ops.push(op("downB", &[holds], &[7], &[holds], 1));
+        task(8, ops, &[0, 1], &[6, 7])
+    }
+
+    #[test]
+    fn equal_cost_supporters_go_to_the_fact_settled_first() {
+        // Both "arm holds o" facts cost 2 and both down operators give
+        // "o on A" cost 3: the tie goes to the arm whose fact settles
+        // first. State facts settle in increasing order (0 before 1), so
+        // put1 fires first, "arm 1 empty" is pushed first and, popped last
+        // in the cost-1 bucket, makes take1 fire last: "arm 1 holds o" is
+        // pushed last at cost 2 and settles first. Arm 1 supports "o on A".
+        //
+        // With arm 2 the versatile one, B needs arm 2 as well: two takes,
+        // two puts, downA1, downB = 6 (the optimal relaxed plan costs 4).
+        // Renaming the arms, so that arm 1 is the versatile one, gives 4:
+        // the value depends on the numbering alone. This is the tie that
+        // separates our FF from Fast Downward's on the large-warehouse
+        // scenario, whose numbering follows its finite-domain variables.
+        assert_eq!(
+            ff(&two_arms(2)),
+            (HValue::Finite(6), vec![0, 1, 2, 3, 4, 6], vec![0, 1])
+        );
+        assert_eq!(
+            ff(&two_arms(1)),
+            (HValue::Finite(4), vec![0, 2, 4, 6], vec![0])
         );
     }
 

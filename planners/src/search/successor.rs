@@ -18,6 +18,14 @@
 //! into high, shared tree levels, so the root's edge list stays short and
 //! the walk rejects whole groups of operators with one bit test.
 //!
+//! `applicable` yields operators in the lexicographic order of their
+//! preconditions sorted by that global order (ties by operator id). Fast Downward's generator yields
+//! them lexicographically in their `(variable, value)` precondition lists,
+//! an order of its finite-domain encoding, so the two generators list the
+//! same operators in different orders; searches that break ties by
+//! insertion order (lazy search above all) then try different successors
+//! first.
+//!
 //! The tree is stored flattened in pre-order: each node records its test
 //! fact, the range of its immediate operators, and `skip`, the index just
 //! past its subtree. Generation is then one loop over the array: a node
