@@ -394,7 +394,10 @@ impl<'a> Lists<'a> {
 /// `O(1)`. Bucket 0 holds keys equal to the last popped key and is popped
 /// last-in first-out. The buckets keep their capacity across
 /// [`RadixHeap::clear`], so a warmed-up queue does not allocate.
-#[derive(Clone, Debug)]
+///
+/// The default value has no buckets and must not be pushed to: it is the
+/// placeholder left while a queue is lent out with [`std::mem::take`].
+#[derive(Clone, Debug, Default)]
 pub(crate) struct RadixHeap {
     last: Cost,
     len: usize,
@@ -470,6 +473,103 @@ impl RadixHeap {
     }
 }
 
+/// The queue interface the explorations need: keys pushed are never below
+/// the last popped key.
+pub(crate) trait MonotoneQueue {
+    fn push(&mut self, key: Cost, item: u32);
+    fn pop(&mut self) -> Option<(Cost, u32)>;
+}
+
+impl MonotoneQueue for RadixHeap {
+    #[inline]
+    fn push(&mut self, key: Cost, item: u32) {
+        RadixHeap::push(self, key, item)
+    }
+
+    #[inline]
+    fn pop(&mut self) -> Option<(Cost, u32)> {
+        RadixHeap::pop(self)
+    }
+}
+
+/// Dial's bucket queue: a ring of `span` buckets for keys that exceed the
+/// last popped key by less than `span`. h-max pushes `c + cost(o)` while
+/// settling a fact of cost `c`, so with operator costs below `span` every
+/// queued key fits the ring, and a push or pop is a vector push or pop:
+/// no comparisons and no redistribution as in [`RadixHeap::refill`]. Ties
+/// leave in another order than the radix heap's, which is why only h-max,
+/// whose value ignores ties, uses it.
+#[derive(Clone, Debug)]
+pub(crate) struct DialQueue {
+    buckets: Vec<Vec<u32>>,
+    /// The bucket of `key`.
+    cur: usize,
+    /// The last popped key.
+    key: Cost,
+    len: usize,
+}
+
+impl DialQueue {
+    /// The largest operator cost for which [`Exploration`] uses a ring
+    /// (so at most this many buckets, plus one, are scanned between two
+    /// keys).
+    pub(crate) const MAX_SPAN: Cost = 64;
+
+    /// A queue for operator costs up to `max_cost` (`< MAX_SPAN`).
+    pub(crate) fn new(max_cost: Cost) -> DialQueue {
+        DialQueue {
+            buckets: vec![Vec::new(); max_cost as usize + 1],
+            cur: 0,
+            key: 0,
+            len: 0,
+        }
+    }
+
+    pub(crate) fn clear(&mut self) {
+        if self.len > 0 {
+            for b in &mut self.buckets {
+                b.clear();
+            }
+        }
+        self.cur = 0;
+        self.key = 0;
+        self.len = 0;
+    }
+}
+
+impl MonotoneQueue for DialQueue {
+    #[inline]
+    fn push(&mut self, key: Cost, item: u32) {
+        let span = self.buckets.len();
+        debug_assert!(key >= self.key && key - self.key < span as Cost);
+        let offset = (key - self.key) as usize;
+        let mut b = self.cur + offset;
+        if b >= span {
+            b -= span;
+        }
+        self.buckets[b].push(item);
+        self.len += 1;
+    }
+
+    #[inline]
+    fn pop(&mut self) -> Option<(Cost, u32)> {
+        if self.len == 0 {
+            return None;
+        }
+        loop {
+            if let Some(item) = self.buckets[self.cur].pop() {
+                self.len -= 1;
+                return Some((self.key, item));
+            }
+            self.cur += 1;
+            if self.cur == self.buckets.len() {
+                self.cur = 0;
+            }
+            self.key += 1;
+        }
+    }
+}
+
 /// How an operator's precondition costs combine in [`Exploration`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Combine {
@@ -502,6 +602,9 @@ pub(crate) struct Exploration {
     supporter: Vec<u32>,
     is_goal: Vec<bool>,
     queue: RadixHeap,
+    /// For h-max when every operator costs less than
+    /// [`DialQueue::MAX_SPAN`]: the faster bucket ring.
+    ring: Option<DialQueue>,
 }
 
 impl Exploration {
@@ -518,6 +621,12 @@ impl Exploration {
             supporter: vec![NONE; rt.num_facts()],
             is_goal,
             queue: RadixHeap::new(rt.num_facts()),
+            ring: rt
+                .costs()
+                .iter()
+                .max()
+                .filter(|&&c| c < DialQueue::MAX_SPAN)
+                .map(|&c| DialQueue::new(c)),
         }
     }
 
@@ -543,29 +652,53 @@ impl Exploration {
     /// one is unreachable.
     pub(crate) fn run(&mut self, rt: &RelaxedTask, state: StateRef<'_>, combine: Combine) -> Cost {
         match combine {
-            Combine::Max => self.run_impl::<false>(rt, state),
-            Combine::Sum => self.run_impl::<true>(rt, state),
+            Combine::Max => match self.ring.take() {
+                Some(mut ring) => {
+                    ring.clear();
+                    let h = self.run_impl::<false, _>(rt, state, &mut ring);
+                    self.ring = Some(ring);
+                    h
+                }
+                None => {
+                    let mut queue = std::mem::take(&mut self.queue);
+                    queue.clear();
+                    let h = self.run_impl::<false, _>(rt, state, &mut queue);
+                    self.queue = queue;
+                    h
+                }
+            },
+            Combine::Sum => {
+                let mut queue = std::mem::take(&mut self.queue);
+                queue.clear();
+                let h = self.run_impl::<true, _>(rt, state, &mut queue);
+                self.queue = queue;
+                h
+            }
         }
     }
 
-    fn run_impl<const SUM: bool>(&mut self, rt: &RelaxedTask, state: StateRef<'_>) -> Cost {
+    fn run_impl<const SUM: bool, Q: MonotoneQueue>(
+        &mut self,
+        rt: &RelaxedTask,
+        state: StateRef<'_>,
+        queue: &mut Q,
+    ) -> Cost {
         self.unsat.copy_from_slice(&self.pre_count);
         self.pre_cost.fill(0);
         self.fact_cost.fill(INF);
         self.supporter.fill(NONE);
-        self.queue.clear();
         let mut open_goals = rt.goal().len();
         if open_goals == 0 {
             return 0;
         }
         for f in state_facts_descending(state) {
             self.fact_cost[f as usize] = 0;
-            self.queue.push(0, f);
+            queue.push(0, f);
         }
         for &o in rt.no_pre() {
-            self.fire(rt, o, rt.cost(o));
+            self.fire(rt, o, rt.cost(o), queue);
         }
-        while let Some((c, f)) = self.queue.pop() {
+        while let Some((c, f)) = queue.pop() {
             if c > self.fact_cost[f as usize] {
                 continue; // a stale entry: `f` was settled cheaper already
             }
@@ -585,7 +718,7 @@ impl Exploration {
                 }
                 self.unsat[oi] -= 1;
                 if self.unsat[oi] == 0 {
-                    self.fire(rt, o, add_costs(self.pre_cost[oi], rt.cost(o)));
+                    self.fire(rt, o, add_costs(self.pre_cost[oi], rt.cost(o)), queue);
                 }
             }
         }
@@ -606,12 +739,12 @@ impl Exploration {
     /// Offers cost `target` to the effects of operator `o`. Ties keep the
     /// earlier supporter, as in Fast Downward.
     #[inline]
-    fn fire(&mut self, rt: &RelaxedTask, o: u32, target: Cost) {
+    fn fire<Q: MonotoneQueue>(&mut self, rt: &RelaxedTask, o: u32, target: Cost, queue: &mut Q) {
         for &e in rt.eff(o) {
             if target < self.fact_cost[e as usize] {
                 self.fact_cost[e as usize] = target;
                 self.supporter[e as usize] = o;
-                self.queue.push(target, e);
+                queue.push(target, e);
             }
         }
     }
@@ -639,6 +772,28 @@ mod tests {
         q.clear();
         q.push(0, 7);
         assert_eq!(q.pop(), Some((0, 7)));
+        assert_eq!(q.pop(), None);
+    }
+
+    #[test]
+    fn dial_queue_pops_in_key_order_around_the_ring() {
+        // Span 3 (costs up to 2): keys stay within 2 of the last popped.
+        let mut q = DialQueue::new(2);
+        q.push(0, 0);
+        q.push(2, 1);
+        q.push(1, 2);
+        assert_eq!(q.pop(), Some((0, 0)));
+        q.push(2, 3);
+        assert_eq!(q.pop(), Some((1, 2)));
+        q.push(3, 4);
+        // Bucket 2 is last-in first-out; key 3 wraps to bucket 0.
+        let rest: Vec<_> = std::iter::from_fn(|| q.pop()).collect();
+        assert_eq!(rest, [(2, 3), (2, 1), (3, 4)]);
+        q.push(5, 5);
+        assert_eq!(q.pop(), Some((5, 5)));
+        q.clear();
+        q.push(1, 6);
+        assert_eq!(q.pop(), Some((1, 6)));
         assert_eq!(q.pop(), None);
     }
 
