@@ -57,6 +57,11 @@ pub struct Args {
     /// Runs at a time; above 1, timings share the CPU and are not comparable
     #[arg(long, value_name = "N", default_value_t = 1)]
     pub jobs: usize,
+    /// Runs of each cell; the fastest (by total time) is reported, so that
+    /// a moment of interference from other processes does not decide a
+    /// ratio. Cells that do not solve their task run once
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    pub repeat: usize,
     /// Fast Downward's fast-downward.py (default: FAST_DOWNWARD, planners/.venv, PATH)
     #[arg(long, value_name = "PATH")]
     pub fd_path: Option<PathBuf>,
@@ -104,6 +109,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         memory_mb: args.memory_limit,
         ..Limits::default()
     };
+    if args.repeat == 0 {
+        bail!("--repeat must be at least 1");
+    }
     let cells = tasks.len() * backends.len() * configs.len();
     let bar = ProgressBar::new(cells as u64);
     bar.set_style(
@@ -123,6 +131,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         &configs,
         &limits,
         args.jobs.max(1),
+        args.repeat,
         &compare::validate_plan,
         &done,
     );

@@ -165,6 +165,37 @@ pub fn run_cell(
     row
 }
 
+/// Runs one cell `repeat` times (at least once) and keeps the fastest run
+/// by total time. Interference from other processes only ever slows a run
+/// down, so the fastest of several is the steadiest measure of what the
+/// backend itself costs; both backends get the same number of runs. A cell
+/// that did not solve its task on the first run is not repeated (it is
+/// usually a time limit, and would cost the limit again).
+pub fn run_cell_repeated(
+    task: &Task,
+    backend: &Backend,
+    config: &SearchConfig,
+    limits: &Limits,
+    check: &PlanCheck,
+    repeat: usize,
+) -> Row {
+    let mut best = run_cell(task, backend, config, limits, check);
+    if !best.status.is_solved() {
+        return best;
+    }
+    for _ in 1..repeat {
+        let row = run_cell(task, backend, config, limits, check);
+        if !row.status.is_solved() {
+            // A later run failing is news the report must show.
+            return row;
+        }
+        if row.total_time < best.total_time {
+            best = row;
+        }
+    }
+    best
+}
+
 /// Resets this process's peak resident memory (`VmHWM`), which an
 /// in-process backend reports as its peak: without the reset, every cell
 /// would report the largest peak of all cells before it. Linux only (writing
@@ -175,13 +206,16 @@ fn reset_peak_memory() {
 }
 
 /// Runs the whole grid, `jobs` cells at a time (1: sequentially, in order),
-/// calling `done` after each cell. Rows are returned in grid order.
+/// each cell `repeat` times (see [`run_cell_repeated`]), calling `done`
+/// after each cell. Rows are returned in grid order.
+#[allow(clippy::too_many_arguments)]
 pub fn run_grid(
     tasks: &[Task],
     backends: &[Backend],
     configs: &[SearchConfig],
     limits: &Limits,
     jobs: usize,
+    repeat: usize,
     check: &PlanCheck,
     done: &(dyn Fn(&Row) + Sync),
 ) -> Vec<Row> {
@@ -191,7 +225,7 @@ pub fn run_grid(
         })
         .collect();
     let run = |&(t, b, c): &(usize, usize, usize)| {
-        let row = run_cell(&tasks[t], &backends[b], &configs[c], limits, check);
+        let row = run_cell_repeated(&tasks[t], &backends[b], &configs[c], limits, check, repeat);
         done(&row);
         row
     };
@@ -286,6 +320,112 @@ mod tests {
             ratios,
             vec![Some(0.25), Some(1.0), None, Some(1.0), None, None]
         );
+    }
+
+    /// Delegates to the native planner after sleeping the next duration of
+    /// its schedule (the last one from then on); a row's `expanded` is the
+    /// call's number, so it tells which run the row came from.
+    struct Scheduled {
+        sleeps_ms: Vec<u64>,
+        calls: std::sync::Arc<std::sync::atomic::AtomicUsize>,
+        solve: bool,
+    }
+
+    impl Planner for Scheduled {
+        fn name(&self) -> &str {
+            "scheduled"
+        }
+
+        fn solve(
+            &self,
+            input: PlanningInput<'_>,
+            config: &SearchConfig,
+            limits: &Limits,
+        ) -> Result<Outcome, planners::planner::PlanError> {
+            let call = self.calls.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+            let ms = self.sleeps_ms[call.min(self.sleeps_ms.len() - 1)];
+            std::thread::sleep(Duration::from_millis(ms));
+            let mut outcome = planners::native::NativePlanner.solve(input, config, limits)?;
+            if let Outcome::Solved { stats, .. } = &mut outcome {
+                stats.expanded = call as u64;
+            }
+            if !self.solve {
+                return Ok(Outcome::NoPlanFound {
+                    stats: outcome.stats().clone(),
+                });
+            }
+            Ok(outcome)
+        }
+    }
+
+    fn one_step_task() -> Task {
+        let domain = planners::pddl::parse_domain(
+            "(define (domain d) (:predicates (p)) (:action a :parameters () :effect (p)))",
+            "d.pddl",
+        )
+        .expect("domain");
+        let problem = planners::pddl::parse_problem(
+            "(define (problem q) (:domain d) (:init) (:goal (p)))",
+            "q.pddl",
+        )
+        .expect("problem");
+        Task {
+            name: "q".into(),
+            domain,
+            problem,
+            load_time: Duration::ZERO,
+        }
+    }
+
+    /// A scheduled backend and the handle on its call count.
+    fn scheduled(
+        sleeps_ms: &[u64],
+        solve: bool,
+    ) -> (Backend, std::sync::Arc<std::sync::atomic::AtomicUsize>) {
+        let calls = std::sync::Arc::new(std::sync::atomic::AtomicUsize::new(0));
+        let backend = Backend {
+            name: "scheduled".into(),
+            planner: Box::new(Scheduled {
+                sleeps_ms: sleeps_ms.to_vec(),
+                calls: calls.clone(),
+                solve,
+            }),
+        };
+        (backend, calls)
+    }
+
+    #[test]
+    fn repeated_cells_keep_the_fastest_run() {
+        let task = one_step_task();
+        let config = SearchConfig::parse("astar(blind())").expect("config");
+        let (backend, calls) = scheduled(&[60, 1, 40], true);
+        let limits = Limits::default();
+        let row = run_cell_repeated(&task, &backend, &config, &limits, &validate_plan, 3);
+        assert_eq!(calls.load(std::sync::atomic::Ordering::SeqCst), 3);
+        assert_eq!(row.status, Status::Solved);
+        // The second run (call 1) slept 1 ms against 60 and 40.
+        assert_eq!(row.expanded, Some(1));
+        assert!(row.total_time < Duration::from_millis(40));
+    }
+
+    #[test]
+    fn unsolved_cells_run_once_in_a_repeated_grid() {
+        let task = one_step_task();
+        let config = SearchConfig::parse("astar(blind())").expect("config");
+        let (backend, calls) = scheduled(&[0], false);
+        let rows = run_grid(
+            std::slice::from_ref(&task),
+            std::slice::from_ref(&backend),
+            std::slice::from_ref(&config),
+            &Limits::default(),
+            1,
+            5,
+            &validate_plan,
+            &|_| {},
+        );
+        assert_eq!(rows.len(), 1);
+        assert_eq!(rows[0].status, Status::NoPlan);
+        assert_eq!(calls.load(std::sync::atomic::Ordering::SeqCst), 1);
     }
 
     #[test]

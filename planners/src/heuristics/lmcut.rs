@@ -37,13 +37,20 @@
 //!    supporter's cost dropped.
 //!
 //! Each fact keeps an intrusive list of the operators it supports, so the
-//! forward search and the update follow justification edges directly
-//! instead of testing every operator a fact is a precondition of.
+//! update follows justification edges directly instead of testing every
+//! operator a fact is a precondition of, and the operator that gave it its
+//! cost (its achiever), which the cut's backward check tries first.
 //! The first h-max exploration is complete (not stopped at the goal),
 //! since later rounds depend on the supporters of every reachable
-//! operator. Marks of the goal zone and of the forward search carry the
+//! operator. Marks of the goal zone and of the backward check carry the
 //! round's number, so starting a round clears them without touching the
 //! facts.
+//!
+//! The order in which the cut's operators reach the update decides some
+//! supporter ties, and ours (the order the backward check finds them) is
+//! not the forward search's: on depots instance 3 the initial value is 18
+//! where Fast Downward says 17, and A* expands 7 106 states instead of
+//! 7 025 before the change (Fast Downward: 7 543).
 //!
 //! LM-cut's value depends on how ties between supporters are broken. Like
 //! Fast Downward we pick the last precondition settled, and on a
