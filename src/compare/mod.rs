@@ -201,7 +201,26 @@ pub fn run_cell_repeated(
 /// would report the largest peak of all cells before it. Linux only (writing
 /// `5` to `/proc/self/clear_refs`); elsewhere, or if it fails, peaks are
 /// cumulative. Meaningless when cells run in parallel.
+///
+/// The reset sets the peak to the current resident set, which still holds
+/// the heap that earlier cells freed but the allocator kept, and glibc
+/// behaves differently after a large block was freed (see below). With
+/// glibc, the allocator is first put back in a fresh process's state, so
+/// the peak is this cell's own: `astar(blind())` on blocks instance 15
+/// after the large warehouse peaks at 36.3 MB instead of 51.1 MB, the
+/// 36.4 MB of a separate `armplan plan` process.
 fn reset_peak_memory() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: `malloc_trim` only returns free heap pages to the kernel; it
+    // takes no pointers and is safe to call at any time.
+    unsafe {
+        // Large blocks from mmap, as in a fresh process: glibc raises this
+        // threshold after a large block is freed, and a growing vector
+        // then reallocates on the heap by copying, old and new copies both
+        // resident, instead of remapping its pages.
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 128 * 1024);
+        libc::malloc_trim(0);
+    }
     let _ = std::fs::write("/proc/self/clear_refs", "5");
 }
 
