@@ -89,16 +89,12 @@ struct Work {
     unsat: Vec<u32>,
     /// Per operator: its cost in the current round (reduced by the cuts).
     cost: Vec<Cost>,
-    /// Per operator: its h-max supporter, `NONE` while unreached.
-    supporter: Vec<u32>,
-    /// Per fact: the first operator it supports; with `sup_next` and
-    /// `sup_prev`, an intrusive doubly linked list per fact of the
-    /// operators whose supporter it is, so the forward search follows
+    /// The supporters: per operator its h-max supporter (`NONE` while
+    /// unreached), and per fact the operators it supports, as an
+    /// intrusive doubly linked list, so the update follows
     /// justification edges without scanning every operator a fact is a
     /// precondition of.
-    sup_head: Vec<u32>,
-    sup_next: Vec<u32>,
-    sup_prev: Vec<u32>,
+    sups: SupporterLists,
     /// Per operator: the h-max cost of its supporter.
     supporter_cost: Vec<Cost>,
     /// Per fact: its h-max cost, `INF` if unreachable.
@@ -157,10 +153,12 @@ impl LmCut {
             pre_count: rt.pre_counts(),
             unsat: vec![0; no],
             cost: vec![0; no],
-            supporter: vec![NONE; no],
-            sup_head: vec![NONE; nf],
-            sup_next: vec![NONE; no],
-            sup_prev: vec![NONE; no],
+            sups: SupporterLists {
+                of: vec![NONE; no],
+                head: vec![NONE; nf],
+                next: vec![NONE; no],
+                prev: vec![NONE; no],
+            },
             supporter_cost: vec![INF; no],
             fact_cost: vec![INF; nf],
             achiever: vec![NONE; nf],
@@ -181,16 +179,21 @@ impl LmCut {
     }
 }
 
-/// The supporter lists seen through slices, so that hot loops keep them in
-/// registers (see [`Work::sup_head`]).
-struct Supporters<'a> {
-    of: &'a mut [u32],
-    head: &'a mut [u32],
-    next: &'a mut [u32],
-    prev: &'a mut [u32],
+/// Each operator's h-max supporter, and for each fact the list of the
+/// operators it supports (see [`Work::sups`]).
+#[derive(Clone, Debug)]
+struct SupporterLists {
+    /// Per operator: its supporter, `NONE` while unreached.
+    of: Vec<u32>,
+    /// Per fact: the first operator it supports.
+    head: Vec<u32>,
+    /// Per operator: the next and previous operators of its supporter's
+    /// list.
+    next: Vec<u32>,
+    prev: Vec<u32>,
 }
 
-impl Supporters<'_> {
+impl SupporterLists {
     /// Makes `f` the supporter of `o`, which has none.
     #[inline]
     fn link(&mut self, o: u32, f: u32) {
@@ -242,23 +245,13 @@ fn offer(
 }
 
 impl Work {
-    /// The supporter lists, borrowed apart from the other fields.
-    fn supporters(&mut self) -> Supporters<'_> {
-        Supporters {
-            of: &mut self.supporter,
-            head: &mut self.sup_head,
-            next: &mut self.sup_next,
-            prev: &mut self.sup_prev,
-        }
-    }
-
     /// Step 1: complete h-max exploration from `state` with the original
     /// costs.
     fn hmax(&mut self, rt: &RelaxedTask, state: StateRef<'_>) {
         self.cost.copy_from_slice(rt.costs());
         self.unsat.copy_from_slice(&self.pre_count);
-        self.supporter.fill(NONE);
-        self.sup_head.fill(NONE);
+        self.sups.of.fill(NONE);
+        self.sups.head.fill(NONE);
         self.fact_cost.fill(INF);
         self.achiever.fill(NONE);
         self.queue.clear();
@@ -266,22 +259,13 @@ impl Work {
             always_true,
             unsat,
             cost,
-            supporter,
-            sup_head,
-            sup_next,
-            sup_prev,
+            sups,
             supporter_cost,
             fact_cost,
             achiever,
             queue,
             ..
         } = self;
-        let mut sups = Supporters {
-            of: supporter,
-            head: sup_head,
-            next: sup_next,
-            prev: sup_prev,
-        };
         let (pre_of, eff) = (rt.pre_of_lists(), rt.eff_lists());
         // The order decides ties between supporters (see
         // `state_facts_descending`).
@@ -343,11 +327,11 @@ impl Work {
                 continue;
             };
             top.1 += 1;
-            if self.cost[o as usize] != 0 || self.supporter[o as usize] == NONE {
+            if self.cost[o as usize] != 0 || self.sups.of[o as usize] == NONE {
                 continue;
             }
             self.break_supporter_ties(rt, o);
-            let s = self.supporter[o as usize];
+            let s = self.sups.of[o as usize];
             if self.mark[s as usize] != zone {
                 self.mark[s as usize] = zone;
                 self.enter_zone(rt, s);
@@ -388,10 +372,9 @@ impl Work {
             }
             let border = rt.eff_of(p).iter().all(|&a| self.cost[a as usize] != 0);
             if border || self.mark[p as usize] == zone {
-                if p != self.supporter[o as usize] {
-                    let mut sups = self.supporters();
-                    sups.unlink(o);
-                    sups.link(o, p);
+                if p != self.sups.of[o as usize] {
+                    self.sups.unlink(o);
+                    self.sups.link(o, p);
                 }
                 return;
             }
@@ -416,7 +399,7 @@ impl Work {
         let zone = self.zone;
         for i in 0..self.into_zone_ops.len() {
             let o = self.into_zone_ops[i];
-            let s = self.supporter[o as usize];
+            let s = self.sups.of[o as usize];
             // Unreached, or a zero-cost operator whose supporter is in the
             // zone itself: not an edge from outside.
             if s == NONE || self.mark[s as usize] == zone {
@@ -478,7 +461,7 @@ impl Work {
             if (i > 0 && a == recorded) || self.into_zone[a as usize] == zone {
                 continue;
             }
-            let p = self.supporter[a as usize];
+            let p = self.sups.of[a as usize];
             if p == NONE || self.mark[p as usize] == zone || self.visited[p as usize] == stamp {
                 continue;
             }
@@ -510,8 +493,7 @@ impl Work {
     fn forward_cut(&mut self, rt: &RelaxedTask, state: StateRef<'_>) {
         let Work {
             always_true,
-            sup_head,
-            sup_next,
+            sups,
             mark,
             zone,
             into_zone,
@@ -528,7 +510,7 @@ impl Work {
             stack.push(f);
         }
         while let Some(f) = stack.pop() {
-            let mut o = sup_head[f as usize];
+            let mut o = sups.head[f as usize];
             while o != NONE {
                 if into_zone[o as usize] == zone {
                     cut.push(o);
@@ -540,7 +522,7 @@ impl Work {
                         }
                     }
                 }
-                o = sup_next[o as usize];
+                o = sups.next[o as usize];
             }
         }
     }
@@ -586,7 +568,7 @@ impl Work {
         assert_eq!(c, self.fact_cost, "incremental h-max");
         for o in 0..rt.num_ops() as u32 {
             let pre = rt.pre(o).iter().map(|&p| c[p as usize]).max().unwrap_or(0);
-            let s = self.supporter[o as usize];
+            let s = self.sups.of[o as usize];
             assert_eq!(s == NONE, pre == INF, "operator {o} reached");
             if s != NONE {
                 assert_eq!((c[s as usize], self.supporter_cost[o as usize]), (pre, pre));
@@ -599,10 +581,7 @@ impl Work {
         self.queue.clear();
         let Work {
             cost,
-            supporter,
-            sup_head,
-            sup_next,
-            sup_prev,
+            sups,
             supporter_cost,
             fact_cost,
             achiever,
@@ -610,12 +589,6 @@ impl Work {
             queue,
             ..
         } = self;
-        let mut sups = Supporters {
-            of: supporter,
-            head: sup_head,
-            next: sup_next,
-            prev: sup_prev,
-        };
         let (pre, eff) = (rt.pre_lists(), rt.eff_lists());
         for &o in cut.iter() {
             let oi = o as usize;
@@ -826,7 +799,7 @@ mod tests {
             w.next_round();
             w.mark_goal_zone(rt);
             let (p, q, r) = (ids[1], ids[2], ids[3]);
-            assert_eq!(w.supporter[2], p, "numbering {ids:?}");
+            assert_eq!(w.sups.of[2], p, "numbering {ids:?}");
             assert_eq!(w.mark[p as usize], w.zone);
             assert_ne!(w.mark[q as usize], w.zone);
             assert_ne!(w.mark[r as usize], w.zone);

@@ -651,30 +651,24 @@ impl Exploration {
     /// the max (h-max) or sum (h-add) of the goal facts' costs, `INF` if
     /// one is unreachable.
     pub(crate) fn run(&mut self, rt: &RelaxedTask, state: StateRef<'_>, combine: Combine) -> Cost {
-        match combine {
-            Combine::Max => match self.ring.take() {
-                Some(mut ring) => {
-                    ring.clear();
-                    let h = self.run_impl::<false, _>(rt, state, &mut ring);
-                    self.ring = Some(ring);
-                    h
-                }
-                None => {
-                    let mut queue = std::mem::take(&mut self.queue);
-                    queue.clear();
-                    let h = self.run_impl::<false, _>(rt, state, &mut queue);
-                    self.queue = queue;
-                    h
-                }
-            },
-            Combine::Sum => {
-                let mut queue = std::mem::take(&mut self.queue);
-                queue.clear();
-                let h = self.run_impl::<true, _>(rt, state, &mut queue);
-                self.queue = queue;
+        // The queues are lent to `run_impl` so that it can borrow `self`.
+        let mut queue = std::mem::take(&mut self.queue);
+        queue.clear();
+        let h = match (combine, self.ring.take()) {
+            (Combine::Max, Some(mut ring)) => {
+                ring.clear();
+                let h = self.run_impl::<false, _>(rt, state, &mut ring);
+                self.ring = Some(ring);
                 h
             }
-        }
+            (Combine::Max, None) => self.run_impl::<false, _>(rt, state, &mut queue),
+            (Combine::Sum, ring) => {
+                self.ring = ring;
+                self.run_impl::<true, _>(rt, state, &mut queue)
+            }
+        };
+        self.queue = queue;
+        h
     }
 
     fn run_impl<const SUM: bool, Q: MonotoneQueue>(
