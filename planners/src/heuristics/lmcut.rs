@@ -439,8 +439,10 @@ impl Work {
         self.back_stack.push((f, 0));
         while let Some(top) = self.back_stack.last_mut() {
             let (g, i) = *top;
-            if self.achiever[g as usize] == NONE {
-                // A root: the path on the stack is a witness.
+            if self.achiever[g as usize] == NONE || self.reach[g as usize] == zone {
+                // A fact of the state (it has no achiever), or one this
+                // round already found reached: the path on the stack is a
+                // witness.
                 for &(h, _) in &self.back_stack {
                     self.reach[h as usize] = zone;
                 }
@@ -462,18 +464,12 @@ impl Work {
                 continue;
             }
             let p = self.sups.of[a as usize];
-            if p == NONE || self.mark[p as usize] == zone || self.visited[p as usize] == stamp {
+            if p == NONE
+                || self.mark[p as usize] == zone
+                || self.visited[p as usize] == stamp
+                || self.reach[p as usize] == zone + 1
+            {
                 continue;
-            }
-            match self.reach[p as usize] {
-                r if r == zone => {
-                    for &(h, _) in &self.back_stack {
-                        self.reach[h as usize] = zone;
-                    }
-                    return true;
-                }
-                r if r == zone + 1 => continue,
-                _ => {}
             }
             self.visited[p as usize] = stamp;
             self.seen.push(p);
