@@ -6,24 +6,7 @@ mod search_support;
 
 use planners::native::NativePlanner;
 use planners::planner::{Limits, Outcome, PlanError, Planner, PlanningInput, Unsolvability};
-use search_support::{config, cost, solve, CONFIGS};
-
-const BLOCKS: &str = "
-(define (domain blocks)
-  (:requirements :strips)
-  (:predicates (on ?x ?y) (ontable ?x) (clear ?x) (handempty) (holding ?x))
-  (:action pick-up :parameters (?x)
-    :precondition (and (clear ?x) (ontable ?x) (handempty))
-    :effect (and (not (ontable ?x)) (not (clear ?x)) (not (handempty)) (holding ?x)))
-  (:action put-down :parameters (?x)
-    :precondition (holding ?x)
-    :effect (and (not (holding ?x)) (clear ?x) (handempty) (ontable ?x)))
-  (:action stack :parameters (?x ?y)
-    :precondition (and (holding ?x) (clear ?y))
-    :effect (and (not (holding ?x)) (not (clear ?y)) (clear ?x) (handempty) (on ?x ?y)))
-  (:action unstack :parameters (?x ?y)
-    :precondition (and (on ?x ?y) (clear ?x) (handempty))
-    :effect (and (holding ?x) (clear ?y) (not (clear ?x)) (not (handempty)) (not (on ?x ?y)))))";
+use search_support::{config, cost, solve, BLOCKS, CONFIGS};
 
 /// The Sussman anomaly: C on A, B on the table; goal A on B on C.
 /// Optimal: unstack c a, put-down c, pick-up b, stack b c, pick-up a,

@@ -210,12 +210,12 @@ impl RelaxedTask {
 
     #[inline]
     pub(crate) fn pre(&self, o: u32) -> &[u32] {
-        &self.pre[self.pre_start[o as usize] as usize..self.pre_start[o as usize + 1] as usize]
+        self.pre_lists().get(o)
     }
 
     #[inline]
     pub(crate) fn eff(&self, o: u32) -> &[u32] {
-        &self.eff[self.eff_start[o as usize] as usize..self.eff_start[o as usize + 1] as usize]
+        self.eff_lists().get(o)
     }
 
     /// The effect lists of all operators at once: operator `o`'s effects
@@ -269,8 +269,7 @@ impl RelaxedTask {
     /// The operators that have fact `f` as a precondition.
     #[inline]
     pub(crate) fn pre_of(&self, f: u32) -> &[u32] {
-        &self.pre_of
-            [self.pre_of_start[f as usize] as usize..self.pre_of_start[f as usize + 1] as usize]
+        self.pre_of_lists().get(f)
     }
 
     /// The operators that add fact `f` (its achievers).
