@@ -20,6 +20,7 @@
 
 use super::control::Control;
 use super::evaluator::{Evaluators, Want};
+use super::narrow::Spills;
 use super::node::{SearchSpace, Status};
 use super::open_list::{KeyKind, OpenList};
 use super::registry::{StateId, StateRegistry};
@@ -30,11 +31,14 @@ use crate::planner::Progress;
 use crate::state::{apply_into, words_for, State, StateRef};
 use crate::task::{Cost, OpId, Task};
 
-/// Cached heuristic values of one state, one per open-list evaluator, for
-/// reinsertion after a cheaper path is found.
+/// Cached heuristic values of each state, one per open-list evaluator,
+/// for reinsertion after a cheaper path is found: 4 bytes per value, a
+/// dead end or a value of 2^32 - 1 or more spilled exactly (see
+/// `super::narrow`).
 struct HCache {
     per_state: usize,
-    values: Vec<Cost>,
+    values: Vec<u32>,
+    spills: Spills,
 }
 
 const DEAD: Cost = Cost::MAX;
@@ -43,21 +47,26 @@ impl HCache {
     fn store(&mut self, id: StateId, values: impl Iterator<Item = HValue>) {
         let start = id.index() * self.per_state;
         if self.values.len() < start + self.per_state {
-            self.values.resize(start + self.per_state, DEAD);
+            // Never read before it is stored: the states in between are
+            // dead ends or not evaluated yet.
+            self.values.resize(start + self.per_state, 0);
         }
-        for (slot, v) in self.values[start..start + self.per_state]
-            .iter_mut()
-            .zip(values)
-        {
-            *slot = v.finite().unwrap_or(DEAD);
+        for (i, v) in (start..start + self.per_state).zip(values) {
+            let old = self.values[i];
+            self.values[i] = self.spills.narrow(i, old, v.finite().unwrap_or(DEAD));
         }
     }
 
     fn get(&self, id: StateId, k: usize) -> HValue {
-        match self.values[id.index() * self.per_state + k] {
+        let i = id.index() * self.per_state + k;
+        match self.spills.widen(i, self.values[i]) {
             DEAD => HValue::DeadEnd,
             c => HValue::Finite(c),
         }
+    }
+
+    fn memory_bytes(&self) -> usize {
+        self.values.capacity() * std::mem::size_of::<u32>() + self.spills.memory_bytes()
     }
 }
 
@@ -83,6 +92,7 @@ pub(crate) fn run(
             0
         },
         values: Vec::new(),
+        spills: Spills::default(),
     };
     let base_memory = (successors.memory_bytes()) as u64;
     let mut best_h: Vec<Option<Cost>> = vec![None; open_evals.len()];
@@ -118,7 +128,7 @@ pub(crate) fn run(
         let memory = || {
             (registry.memory_bytes() + space.memory_bytes() + open.memory_bytes()) as u64
                 + base_memory
-                + (cache.values.capacity() * 8) as u64
+                + cache.memory_bytes() as u64
         };
         let snapshot = || Progress {
             expanded: stats.expanded,
@@ -267,6 +277,26 @@ mod tests {
     use super::super::test_support::*;
     use super::*;
     use crate::config::Engine;
+
+    #[test]
+    fn the_h_cache_returns_what_was_stored() {
+        let mut c = HCache {
+            per_state: 2,
+            values: Vec::new(),
+            spills: Spills::default(),
+        };
+        // State 1 first: state 0's slots are filled but never read.
+        c.store(
+            StateId(1),
+            [HValue::Finite(3), HValue::Finite(1 << 40)].into_iter(),
+        );
+        c.store(StateId(0), [HValue::DeadEnd, HValue::Finite(0)].into_iter());
+        assert_eq!(c.values.len(), 4);
+        assert_eq!(c.get(StateId(1), 0), HValue::Finite(3));
+        assert_eq!(c.get(StateId(1), 1), HValue::Finite(1 << 40));
+        assert_eq!(c.get(StateId(0), 0), HValue::DeadEnd);
+        assert_eq!(c.get(StateId(0), 1), HValue::Finite(0));
+    }
 
     #[test]
     fn counts_match_fast_downward_on_the_dead_end_roads() {

@@ -6,6 +6,7 @@
 //! - [`registry`]: packed states in one arena, deduplicated by a hash table
 //!   ([`StateId`]s are dense);
 //! - [`node`]: per-state g-value, parent edge and status in flat vectors;
+//! - `narrow`: per-state costs in 32 bits with an exact spill map;
 //! - [`successor`]: a decision tree that yields the applicable operators;
 //! - [`open_list`]: bucket queues with Fast Downward's tie-breaking, and its
 //!   alternation open list with preferred-operator boosting;
@@ -43,6 +44,7 @@ pub mod control;
 pub mod eager;
 pub mod evaluator;
 pub mod lazy;
+mod narrow;
 pub mod node;
 pub mod open_list;
 pub mod reachability;

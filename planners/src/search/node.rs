@@ -2,11 +2,13 @@
 //! reached by, in flat vectors indexed by [`StateId`].
 //!
 //! This is Fast Downward's `SearchSpace`/`SearchNodeInfo`, laid out as
-//! arrays of 16-byte records plus a byte of status, so that a search that
-//! registers millions of states allocates a handful of large vectors, not
-//! one object per state. The record of a state exists from the moment the
-//! registry numbers it; ids are dense, so [`SearchSpace::ensure`] only ever
-//! appends.
+//! arrays of 12-byte records (g, parent, operator: three `u32`s) plus a
+//! byte of status, so that a search that registers millions of states
+//! allocates a handful of large vectors, not one object per state. The
+//! record of a state exists from the moment the registry numbers it; ids
+//! are dense, so [`SearchSpace::ensure`] only ever appends. A g-value is a
+//! `u64` [`Cost`] kept in 32 bits with an exact spill map for the rare
+//! values that do not fit (`super::narrow`): g is never clamped.
 //!
 //! Invariants: `parent`/`op` of a non-initial open or closed state name a
 //! registered state and an operator applicable in it whose successor is
@@ -15,6 +17,7 @@
 //! stays a tree, also with zero-cost operators, since a replacement needs a
 //! strictly smaller g).
 
+use super::narrow::Spills;
 use super::registry::StateId;
 use crate::task::{Cost, OpId};
 
@@ -32,18 +35,26 @@ pub enum Status {
 
 #[derive(Clone, Copy, Debug)]
 struct Info {
-    g: Cost,
+    /// g in 32 bits, through `g_spills`.
+    g: u32,
     parent: u32,
     op: u32,
 }
 
 const NONE: u32 = u32::MAX;
 
+const NEW_INFO: Info = Info {
+    g: 0,
+    parent: NONE,
+    op: NONE,
+};
+
 /// See the module documentation.
 #[derive(Clone, Debug, Default)]
 pub struct SearchSpace {
     info: Vec<Info>,
     status: Vec<Status>,
+    g_spills: Spills,
 }
 
 impl SearchSpace {
@@ -57,21 +68,10 @@ impl SearchSpace {
     pub fn ensure(&mut self, id: StateId) {
         if id.index() == self.info.len() {
             // The common case: the registry has just numbered a new state.
-            self.info.push(Info {
-                g: 0,
-                parent: NONE,
-                op: NONE,
-            });
+            self.info.push(NEW_INFO);
             self.status.push(Status::New);
         } else if id.index() > self.info.len() {
-            self.info.resize(
-                id.index() + 1,
-                Info {
-                    g: 0,
-                    parent: NONE,
-                    op: NONE,
-                },
-            );
+            self.info.resize(id.index() + 1, NEW_INFO);
             self.status.resize(id.index() + 1, Status::New);
         }
     }
@@ -88,14 +88,15 @@ impl SearchSpace {
 
     #[inline]
     pub fn g(&self, id: StateId) -> Cost {
-        self.info[id.index()].g
+        self.g_spills.widen(id.index(), self.info[id.index()].g)
     }
 
     /// Opens the initial state: g = 0, no parent.
     pub fn open_initial(&mut self, id: StateId) {
         self.ensure(id);
-        self.info[id.index()] = Info {
-            g: 0,
+        let info = &mut self.info[id.index()];
+        *info = Info {
+            g: self.g_spills.narrow(id.index(), info.g, 0),
             parent: NONE,
             op: NONE,
         };
@@ -115,8 +116,9 @@ impl SearchSpace {
     /// reopened).
     #[inline]
     pub fn set_parent(&mut self, id: StateId, parent: StateId, op: OpId, g: Cost) {
-        self.info[id.index()] = Info {
-            g,
+        let info = &mut self.info[id.index()];
+        *info = Info {
+            g: self.g_spills.narrow(id.index(), info.g, g),
             parent: parent.0,
             op: op.0,
         };
@@ -147,6 +149,7 @@ impl SearchSpace {
     pub fn memory_bytes(&self) -> usize {
         self.info.capacity() * std::mem::size_of::<Info>()
             + self.status.capacity() * std::mem::size_of::<Status>()
+            + self.g_spills.memory_bytes()
     }
 }
 
@@ -169,5 +172,24 @@ mod tests {
         assert_eq!(s.status(StateId(2)), Status::Closed);
         assert_eq!(s.g(StateId(2)), 1);
         assert_eq!(s.path_to(StateId(2)), [OpId(9)]);
+    }
+
+    #[test]
+    fn g_values_beyond_32_bits_are_kept_exactly() {
+        assert_eq!(std::mem::size_of::<Info>(), 12);
+        let mut s = SearchSpace::new();
+        s.open_initial(StateId(0));
+        s.ensure(StateId(2));
+        let big = (1u64 << 32) + 3;
+        s.open(StateId(1), StateId(0), OpId(0), big);
+        s.open(StateId(2), StateId(1), OpId(1), Cost::MAX);
+        assert_eq!(s.g(StateId(0)), 0);
+        assert_eq!(s.g(StateId(1)), big);
+        assert_eq!(s.g(StateId(2)), Cost::MAX);
+        // A cheaper path that fits in 32 bits replaces the spilled value.
+        s.set_parent(StateId(2), StateId(0), OpId(2), u64::from(u32::MAX) - 1);
+        assert_eq!(s.g(StateId(2)), u64::from(u32::MAX) - 1);
+        assert_eq!(s.g(StateId(1)), big);
+        assert_eq!(s.path_to(StateId(2)), [OpId(2)]);
     }
 }

@@ -19,10 +19,10 @@
 //! over the table by a Fibonacci multiplication); this is sound because
 //! `crate::state` guarantees that unused bits are zero.
 //!
-//! Growth empties the table, reallocates its block to twice the size and
-//! rebuilds it from the arena (ids are dense, `0..len()`, and slots keep
-//! too few hash bits to move them without rehashing), so two tables never
-//! coexist: the peak is the new table, not one and a half of it.
+//! Growth frees the table, allocates one twice its size and rebuilds it
+//! from the arena (ids are dense, `0..len()`, and slots keep too few hash
+//! bits to move them without rehashing), so two tables never coexist: the
+//! peak is the new table, not one and a half of it.
 //!
 //! Invariants: the number of groups is a power of two and at most 3/4 of
 //! the slots are used, so every probe sequence ends at a group with a free
@@ -292,19 +292,14 @@ impl StateRegistry {
 
     /// Doubles the table and reinserts every state in id order, hashing it
     /// again from the arena (slots keep only 8 bits of the hash), so the
-    /// old slots are not needed: the table is emptied and its one block
-    /// reallocated to the new size, which never holds old and new table
-    /// at once. (Freeing the old block and allocating a new one would do
-    /// the same for the heap, but glibc raises its mmap threshold when a
-    /// large block is freed, after which the other growing vectors of a
-    /// search reallocate by copying on the heap instead of remapping their
-    /// pages, and the process keeps the holes: 5 MB more resident memory
-    /// on blind A* of blocks instance 15.)
+    /// old slots are not needed: the old block is freed before the new one
+    /// is allocated and the two never coexist. (Reallocating would not
+    /// avoid that: the standard allocator reallocates a block aligned to
+    /// more than 16 bytes by allocating, copying and freeing.)
     fn grow(&mut self) {
         let size = self.groups.len() * 2;
-        self.groups.clear();
-        self.groups.reserve_exact(size);
-        self.groups.resize(size, EMPTY_GROUP);
+        drop(std::mem::take(&mut self.groups));
+        self.groups = vec![EMPTY_GROUP; size];
         self.shift -= 1;
         let mask = size - 1;
         let words = self.words;
