@@ -20,7 +20,7 @@
 
 use super::control::Control;
 use super::evaluator::{Evaluators, Want};
-use super::narrow::Spills;
+use super::narrow::CostVec;
 use super::node::{SearchSpace, Status};
 use super::open_list::{KeyKind, OpenList};
 use super::registry::{StateId, StateRegistry};
@@ -32,13 +32,12 @@ use crate::state::{apply_into, words_for, State, StateRef};
 use crate::task::{Cost, OpId, Task};
 
 /// Cached heuristic values of each state, one per open-list evaluator,
-/// for reinsertion after a cheaper path is found: 4 bytes per value, a
-/// dead end or a value of 2^32 - 1 or more spilled exactly (see
-/// `super::narrow`).
+/// for reinsertion after a cheaper path is found, in a
+/// `super::narrow::CostVec` (one byte per value while all are below 255; a
+/// dead end is `Cost::MAX`, kept exactly).
 struct HCache {
     per_state: usize,
-    values: Vec<u32>,
-    spills: Spills,
+    values: CostVec,
 }
 
 const DEAD: Cost = Cost::MAX;
@@ -46,27 +45,21 @@ const DEAD: Cost = Cost::MAX;
 impl HCache {
     fn store(&mut self, id: StateId, values: impl Iterator<Item = HValue>) {
         let start = id.index() * self.per_state;
-        if self.values.len() < start + self.per_state {
-            // Never read before it is stored: the states in between are
-            // dead ends or not evaluated yet.
-            self.values.resize(start + self.per_state, 0);
+        // Entries of the states in between (dead ends, states not
+        // evaluated yet) are never read before they are stored.
+        while self.values.len() < start + self.per_state {
+            self.values.push_zero();
         }
         for (i, v) in (start..start + self.per_state).zip(values) {
-            let old = self.values[i];
-            self.values[i] = self.spills.narrow(i, old, v.finite().unwrap_or(DEAD));
+            self.values.set(i, v.finite().unwrap_or(DEAD));
         }
     }
 
     fn get(&self, id: StateId, k: usize) -> HValue {
-        let i = id.index() * self.per_state + k;
-        match self.spills.widen(i, self.values[i]) {
+        match self.values.get(id.index() * self.per_state + k) {
             DEAD => HValue::DeadEnd,
             c => HValue::Finite(c),
         }
-    }
-
-    fn memory_bytes(&self) -> usize {
-        self.values.capacity() * std::mem::size_of::<u32>() + self.spills.memory_bytes()
     }
 }
 
@@ -91,8 +84,7 @@ pub(crate) fn run(
         } else {
             0
         },
-        values: Vec::new(),
-        spills: Spills::default(),
+        values: CostVec::default(),
     };
     let base_memory = (successors.memory_bytes()) as u64;
     let mut best_h: Vec<Option<Cost>> = vec![None; open_evals.len()];
@@ -128,7 +120,7 @@ pub(crate) fn run(
         let memory = || {
             (registry.memory_bytes() + space.memory_bytes() + open.memory_bytes()) as u64
                 + base_memory
-                + cache.memory_bytes() as u64
+                + cache.values.memory_bytes() as u64
         };
         let snapshot = || Progress {
             expanded: stats.expanded,
@@ -282,8 +274,7 @@ mod tests {
     fn the_h_cache_returns_what_was_stored() {
         let mut c = HCache {
             per_state: 2,
-            values: Vec::new(),
-            spills: Spills::default(),
+            values: CostVec::default(),
         };
         // State 1 first: state 0's slots are filled but never read.
         c.store(

@@ -6,7 +6,7 @@
 //! - [`registry`]: packed states in one arena, deduplicated by a hash table
 //!   ([`StateId`]s are dense);
 //! - [`node`]: per-state g-value, parent edge and status in flat vectors;
-//! - `narrow`: per-state costs in 32 bits with an exact spill map;
+//! - `narrow`: per-state costs in 1, 2 or 4 bytes, exact (a spill map);
 //! - [`successor`]: a decision tree that yields the applicable operators;
 //! - [`open_list`]: bucket queues with Fast Downward's tie-breaking, and its
 //!   alternation open list with preferred-operator boosting;

@@ -2,13 +2,13 @@
 //! reached by, in flat vectors indexed by [`StateId`].
 //!
 //! This is Fast Downward's `SearchSpace`/`SearchNodeInfo`, laid out as
-//! arrays of 12-byte records (g, parent, operator: three `u32`s) plus a
-//! byte of status, so that a search that registers millions of states
-//! allocates a handful of large vectors, not one object per state. The
-//! record of a state exists from the moment the registry numbers it; ids
-//! are dense, so [`SearchSpace::ensure`] only ever appends. A g-value is a
-//! `u64` [`Cost`] kept in 32 bits with an exact spill map for the rare
-//! values that do not fit (`super::narrow`): g is never clamped.
+//! three flat vectors: 8-byte edge records (parent, operator), a byte of
+//! status, and the g-values in a `super::narrow::CostVec` (one byte per
+//! state while every g is below 255, wider only when needed, exact for any
+//! `u64` [`Cost`]: g is never clamped), so that a search that registers
+//! millions of states allocates a handful of large vectors, not one object
+//! per state. The record of a state exists from the moment the registry
+//! numbers it; ids are dense, so [`SearchSpace::ensure`] only ever appends.
 //!
 //! Invariants: `parent`/`op` of a non-initial open or closed state name a
 //! registered state and an operator applicable in it whose successor is
@@ -17,7 +17,7 @@
 //! stays a tree, also with zero-cost operators, since a replacement needs a
 //! strictly smaller g).
 
-use super::narrow::Spills;
+use super::narrow::CostVec;
 use super::registry::StateId;
 use crate::task::{Cost, OpId};
 
@@ -33,10 +33,9 @@ pub enum Status {
     DeadEnd,
 }
 
+/// The edge a state was reached by.
 #[derive(Clone, Copy, Debug)]
 struct Info {
-    /// g in 32 bits, through `g_spills`.
-    g: u32,
     parent: u32,
     op: u32,
 }
@@ -44,7 +43,6 @@ struct Info {
 const NONE: u32 = u32::MAX;
 
 const NEW_INFO: Info = Info {
-    g: 0,
     parent: NONE,
     op: NONE,
 };
@@ -54,7 +52,7 @@ const NEW_INFO: Info = Info {
 pub struct SearchSpace {
     info: Vec<Info>,
     status: Vec<Status>,
-    g_spills: Spills,
+    g: CostVec,
 }
 
 impl SearchSpace {
@@ -64,16 +62,23 @@ impl SearchSpace {
 
     /// Makes room for `id` (states are registered in id order, so this
     /// appends at most the missing records, as `New`).
-    #[inline]
+    #[inline(always)]
     pub fn ensure(&mut self, id: StateId) {
         if id.index() == self.info.len() {
             // The common case: the registry has just numbered a new state.
             self.info.push(NEW_INFO);
             self.status.push(Status::New);
+            self.g.push_zero();
         } else if id.index() > self.info.len() {
-            self.info.resize(id.index() + 1, NEW_INFO);
-            self.status.resize(id.index() + 1, Status::New);
+            self.fill_to(id);
         }
+    }
+
+    #[cold]
+    fn fill_to(&mut self, id: StateId) {
+        self.info.resize(id.index() + 1, NEW_INFO);
+        self.status.resize(id.index() + 1, Status::New);
+        self.g.resize(id.index() + 1);
     }
 
     #[inline]
@@ -88,18 +93,14 @@ impl SearchSpace {
 
     #[inline]
     pub fn g(&self, id: StateId) -> Cost {
-        self.g_spills.widen(id.index(), self.info[id.index()].g)
+        self.g.get(id.index())
     }
 
     /// Opens the initial state: g = 0, no parent.
     pub fn open_initial(&mut self, id: StateId) {
         self.ensure(id);
-        let info = &mut self.info[id.index()];
-        *info = Info {
-            g: self.g_spills.narrow(id.index(), info.g, 0),
-            parent: NONE,
-            op: NONE,
-        };
+        self.info[id.index()] = NEW_INFO;
+        self.g.set(id.index(), 0);
         self.status[id.index()] = Status::Open;
     }
 
@@ -116,12 +117,11 @@ impl SearchSpace {
     /// reopened).
     #[inline]
     pub fn set_parent(&mut self, id: StateId, parent: StateId, op: OpId, g: Cost) {
-        let info = &mut self.info[id.index()];
-        *info = Info {
-            g: self.g_spills.narrow(id.index(), info.g, g),
+        self.info[id.index()] = Info {
             parent: parent.0,
             op: op.0,
         };
+        self.g.set(id.index(), g);
     }
 
     /// The operators on the path from the initial state to `id`, in order.
@@ -149,7 +149,7 @@ impl SearchSpace {
     pub fn memory_bytes(&self) -> usize {
         self.info.capacity() * std::mem::size_of::<Info>()
             + self.status.capacity() * std::mem::size_of::<Status>()
-            + self.g_spills.memory_bytes()
+            + self.g.memory_bytes()
     }
 }
 
@@ -176,7 +176,7 @@ mod tests {
 
     #[test]
     fn g_values_beyond_32_bits_are_kept_exactly() {
-        assert_eq!(std::mem::size_of::<Info>(), 12);
+        assert_eq!(std::mem::size_of::<Info>(), 8);
         let mut s = SearchSpace::new();
         s.open_initial(StateId(0));
         s.ensure(StateId(2));
