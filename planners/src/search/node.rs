@@ -2,11 +2,13 @@
 //! reached by, in flat vectors indexed by [`StateId`].
 //!
 //! This is Fast Downward's `SearchSpace`/`SearchNodeInfo`, laid out as
-//! arrays of 16-byte records plus a byte of status, so that a search that
-//! registers millions of states allocates a handful of large vectors, not
-//! one object per state. The record of a state exists from the moment the
-//! registry numbers it; ids are dense, so [`SearchSpace::ensure`] only ever
-//! appends.
+//! three flat vectors: 8-byte edge records (parent, operator), a byte of
+//! status, and the g-values in a `super::narrow::CostVec` (one byte per
+//! state while every g is below 255, wider only when needed, exact for any
+//! `u64` [`Cost`]: g is never clamped), so that a search that registers
+//! millions of states allocates a handful of large vectors, not one object
+//! per state. The record of a state exists from the moment the registry
+//! numbers it; ids are dense, so [`SearchSpace::ensure`] only ever appends.
 //!
 //! Invariants: `parent`/`op` of a non-initial open or closed state name a
 //! registered state and an operator applicable in it whose successor is
@@ -15,6 +17,7 @@
 //! stays a tree, also with zero-cost operators, since a replacement needs a
 //! strictly smaller g).
 
+use super::narrow::CostVec;
 use super::registry::StateId;
 use crate::task::{Cost, OpId};
 
@@ -30,20 +33,26 @@ pub enum Status {
     DeadEnd,
 }
 
+/// The edge a state was reached by.
 #[derive(Clone, Copy, Debug)]
 struct Info {
-    g: Cost,
     parent: u32,
     op: u32,
 }
 
 const NONE: u32 = u32::MAX;
 
+const NEW_INFO: Info = Info {
+    parent: NONE,
+    op: NONE,
+};
+
 /// See the module documentation.
 #[derive(Clone, Debug, Default)]
 pub struct SearchSpace {
     info: Vec<Info>,
     status: Vec<Status>,
+    g: CostVec,
 }
 
 impl SearchSpace {
@@ -53,27 +62,23 @@ impl SearchSpace {
 
     /// Makes room for `id` (states are registered in id order, so this
     /// appends at most the missing records, as `New`).
-    #[inline]
+    #[inline(always)]
     pub fn ensure(&mut self, id: StateId) {
         if id.index() == self.info.len() {
             // The common case: the registry has just numbered a new state.
-            self.info.push(Info {
-                g: 0,
-                parent: NONE,
-                op: NONE,
-            });
+            self.info.push(NEW_INFO);
             self.status.push(Status::New);
+            self.g.push_zero();
         } else if id.index() > self.info.len() {
-            self.info.resize(
-                id.index() + 1,
-                Info {
-                    g: 0,
-                    parent: NONE,
-                    op: NONE,
-                },
-            );
-            self.status.resize(id.index() + 1, Status::New);
+            self.fill_to(id);
         }
+    }
+
+    #[cold]
+    fn fill_to(&mut self, id: StateId) {
+        self.info.resize(id.index() + 1, NEW_INFO);
+        self.status.resize(id.index() + 1, Status::New);
+        self.g.resize(id.index() + 1);
     }
 
     #[inline]
@@ -88,17 +93,14 @@ impl SearchSpace {
 
     #[inline]
     pub fn g(&self, id: StateId) -> Cost {
-        self.info[id.index()].g
+        self.g.get(id.index())
     }
 
     /// Opens the initial state: g = 0, no parent.
     pub fn open_initial(&mut self, id: StateId) {
         self.ensure(id);
-        self.info[id.index()] = Info {
-            g: 0,
-            parent: NONE,
-            op: NONE,
-        };
+        self.info[id.index()] = NEW_INFO;
+        self.g.set(id.index(), 0);
         self.status[id.index()] = Status::Open;
     }
 
@@ -116,10 +118,10 @@ impl SearchSpace {
     #[inline]
     pub fn set_parent(&mut self, id: StateId, parent: StateId, op: OpId, g: Cost) {
         self.info[id.index()] = Info {
-            g,
             parent: parent.0,
             op: op.0,
         };
+        self.g.set(id.index(), g);
     }
 
     /// The operators on the path from the initial state to `id`, in order.
@@ -147,6 +149,7 @@ impl SearchSpace {
     pub fn memory_bytes(&self) -> usize {
         self.info.capacity() * std::mem::size_of::<Info>()
             + self.status.capacity() * std::mem::size_of::<Status>()
+            + self.g.memory_bytes()
     }
 }
 
@@ -169,5 +172,24 @@ mod tests {
         assert_eq!(s.status(StateId(2)), Status::Closed);
         assert_eq!(s.g(StateId(2)), 1);
         assert_eq!(s.path_to(StateId(2)), [OpId(9)]);
+    }
+
+    #[test]
+    fn g_values_beyond_32_bits_are_kept_exactly() {
+        assert_eq!(std::mem::size_of::<Info>(), 8);
+        let mut s = SearchSpace::new();
+        s.open_initial(StateId(0));
+        s.ensure(StateId(2));
+        let big = (1u64 << 32) + 3;
+        s.open(StateId(1), StateId(0), OpId(0), big);
+        s.open(StateId(2), StateId(1), OpId(1), Cost::MAX);
+        assert_eq!(s.g(StateId(0)), 0);
+        assert_eq!(s.g(StateId(1)), big);
+        assert_eq!(s.g(StateId(2)), Cost::MAX);
+        // A cheaper path that fits in 32 bits replaces the spilled value.
+        s.set_parent(StateId(2), StateId(0), OpId(2), u64::from(u32::MAX) - 1);
+        assert_eq!(s.g(StateId(2)), u64::from(u32::MAX) - 1);
+        assert_eq!(s.g(StateId(1)), big);
+        assert_eq!(s.path_to(StateId(2)), [OpId(2)]);
     }
 }
