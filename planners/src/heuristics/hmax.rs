@@ -174,7 +174,10 @@ impl FactLayers {
         }
         let mask = self.ring_mask;
         let ring = &mut self.ring[..(mask + 1) * W];
-        ring.fill(0);
+        if !UNIT {
+            // The unit-cost loop keeps its next layer in `next` instead.
+            ring.fill(0);
+        }
         let unsat = &mut self.unsat[..];
         unsat.copy_from_slice(&self.pre_count);
         let (cost, eff_mask) = (&self.cost[..], &self.eff_mask[..]);
