@@ -53,8 +53,8 @@ impl HMax {
 /// documentation).
 ///
 /// `ring` holds, for each of the next `span` costs, the facts offered at
-/// that cost (Dial's buckets, as bit sets); `reached` is the set of settled
-/// facts. Settling the facts of the current cost counts down the unreached
+/// that cost (Dial's buckets, as bit sets); [`FactLayers::run_words`] keeps
+/// the set of settled facts in a local bit set. Settling the facts of the current cost counts down the unreached
 /// preconditions of the operators they are preconditions of; an operator
 /// whose count hits zero fires at the current cost plus its own, which is
 /// its h-max value since facts settle in increasing cost order.
@@ -161,8 +161,9 @@ impl FactLayers {
         }
     }
 
-    /// With `UNIT` (every operator costs 1), the ring has two layers, and
-    /// the next one is kept in registers (`next`) instead of `ring`.
+    /// With `UNIT` (every operator costs 1), only the next layer can
+    /// receive facts, so it is kept in registers (`next`) and `ring` is not
+    /// used.
     fn run_words<const W: usize, const UNIT: bool>(&mut self, state: &[u64]) -> Cost {
         debug_assert_eq!((state.len(), self.words), (W, W));
         let mut reached = [0u64; W];
