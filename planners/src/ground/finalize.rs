@@ -31,6 +31,7 @@ use rustc_hash::FxHashMap;
 
 use super::instantiate::{dnf, sort_dedup, AtomId, Atoms, Lit, ProtoOp, G};
 use super::normalize::Predicates;
+use super::sas_order;
 use super::universe::{ObjId, Universe};
 use super::GroundError;
 use crate::task::{ConditionalEffect, Cost, Fact, FactId, Operator, Task};
@@ -67,6 +68,91 @@ pub(crate) struct Inputs<'a> {
     pub max_facts: usize,
     pub max_dnf: usize,
     pub prune_irrelevant: bool,
+    /// Candidate mutex groups over atoms, for the fact order.
+    pub groups: Vec<Vec<AtomId>>,
+}
+
+/// Fast Downward's fact order for the operators left after clean-up (see
+/// `sas_order`): one sort key per provisional fact.
+fn fact_keys(
+    work: &[Op],
+    inputs: &Inputs<'_>,
+    reached: &[bool],
+    atom_of_comp: &[AtomId],
+    goal: &[u32],
+) -> Vec<u64> {
+    let n = inputs.atoms.len();
+    let coverable: Vec<bool> = (0..n)
+        .map(|a| reached[a] && inputs.preds.fluent[inputs.atoms.list[a].0 as usize])
+        .collect();
+    let name = |a: u32| -> (&str, Vec<&str>) {
+        let (pred, args) = &inputs.atoms.list[a as usize];
+        (
+            inputs.preds.names[*pred as usize].as_str(),
+            args.iter().map(|&o| inputs.universe.name(o)).collect(),
+        )
+    };
+    let ops = work
+        .iter()
+        .map(|o| {
+            let mut effects = vec![(&[][..], o.add.iter().chain(&o.del).copied().collect())];
+            for c in &o.conds {
+                effects.push((&c.cond[..], c.add.iter().chain(&c.del).copied().collect()));
+            }
+            sas_order::OpView {
+                pre: &o.pre,
+                effects,
+            }
+        })
+        .collect();
+    sas_order::fact_keys(sas_order::Inputs {
+        num_facts: reached.len(),
+        num_atoms: n,
+        comp_atom: atom_of_comp,
+        coverable: &coverable,
+        name: &name,
+        groups: inputs.groups.clone(),
+        ops,
+        goal,
+    })
+}
+
+/// Removes the operators whose precondition, and the conditional effects
+/// whose condition together with the precondition, contain two different
+/// atoms of one mutex group: at most one atom of a group is true in any
+/// reachable state, so they never fire.
+fn drop_mutex_violations(work: &mut Vec<Op>, groups: &[Vec<AtomId>], num_facts: usize) {
+    if groups.is_empty() {
+        return;
+    }
+    let mut groups_of: Vec<Vec<u32>> = vec![Vec::new(); num_facts];
+    for (g, atoms) in groups.iter().enumerate() {
+        for &a in atoms {
+            if (a as usize) < num_facts {
+                groups_of[a as usize].push(g as u32);
+            }
+        }
+    }
+    let mut distinct: Vec<u32> = Vec::new();
+    let mut seen: Vec<u32> = Vec::new();
+    let mut violates = |facts: &mut dyn Iterator<Item = u32>| -> bool {
+        distinct.clear();
+        distinct.extend(facts);
+        sort_dedup(&mut distinct);
+        seen.clear();
+        for &f in &distinct {
+            seen.extend(groups_of[f as usize].iter().copied());
+        }
+        let before = seen.len();
+        sort_dedup(&mut seen);
+        seen.len() < before
+    };
+    work.retain(|o| !violates(&mut o.pre.iter().copied()));
+    for o in work.iter_mut() {
+        let pre = &o.pre;
+        o.conds
+            .retain(|c| !violates(&mut pre.iter().chain(&c.cond).copied()));
+    }
 }
 
 /// Complement effects of one operator: `(condition, atom)` pairs meaning
@@ -296,7 +382,11 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
     }
     let mut goal: Vec<u32> = facts_of(&inputs.goal);
 
-    // Step 2: ground relaxed reachability.
+    // Step 2: operators whose precondition holds two atoms of one mutex
+    // group can never apply (Fast Downward's translator drops them too),
+    // nor can effects whose condition does; then ground relaxed
+    // reachability.
+    drop_mutex_violations(&mut work, &inputs.groups, num_facts);
     let reached = relaxed_reachable(&work, &init, num_facts);
     work.retain(|o| o.pre.iter().all(|&f| reached[f as usize]));
     for o in &mut work {
@@ -355,6 +445,7 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
         entries = now;
     }
     drop_subsumed(&mut work);
+    let keys = fact_keys(&work, &inputs, &reached, &atom_of_comp, &goal);
     if goal.iter().any(|&f| !reached[f as usize]) {
         // Some goal fact can never become true: the task is unsolvable, and
         // like Fast Downward's translator we keep only the goal to say so.
@@ -396,7 +487,12 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
         .map(|f| (describe(f), f))
         .collect();
     kept.sort_by(|a, b| {
-        (&a.0.predicate, &a.0.args, a.0.negated).cmp(&(&b.0.predicate, &b.0.args, b.0.negated))
+        (keys[a.1], &a.0.predicate, &a.0.args, a.0.negated).cmp(&(
+            keys[b.1],
+            &b.0.predicate,
+            &b.0.args,
+            b.0.negated,
+        ))
     });
     let mut new_id: Vec<u32> = vec![u32::MAX; num_facts];
     for (i, (_, f)) in kept.iter().enumerate() {
@@ -417,6 +513,15 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
             rank[o as usize] = r as u32;
         }
     }
+    // Actions by name, as Fast Downward sorts its operators by name.
+    let mut action_rank = vec![0u32; inputs.action_names.len()];
+    {
+        let mut by_name: Vec<usize> = (0..inputs.action_names.len()).collect();
+        by_name.sort_by(|&a, &b| inputs.action_names[a].cmp(&inputs.action_names[b]));
+        for (r, &a) in by_name.iter().enumerate() {
+            action_rank[a] = r as u32;
+        }
+    }
     // Sort a permutation by a flat key (action, argument ranks), then by
     // precondition for the disjuncts of one binding; the operators are then
     // built in that order, each from its own data, moved rather than copied.
@@ -428,7 +533,7 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
             if o.args.len() > 7 || o.action >= 1 << 16 {
                 return None;
             }
-            let mut k = (o.action as u128) << 112;
+            let mut k = (action_rank[o.action as usize] as u128) << 112;
             for (i, &a) in o.args.iter().enumerate() {
                 let r = rank[a.0 as usize] as u128 + 1;
                 if r >= 1 << 16 {
@@ -451,14 +556,14 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
         None => order.sort_unstable_by(|&a, &b| {
             let (x, y) = (&work[a as usize], &work[b as usize]);
             (
-                x.action,
+                action_rank[x.action as usize],
                 x.args
                     .iter()
                     .map(|&o| rank[o.0 as usize])
                     .collect::<Vec<_>>(),
             )
                 .cmp(&(
-                    y.action,
+                    action_rank[y.action as usize],
                     y.args
                         .iter()
                         .map(|&o| rank[o.0 as usize])

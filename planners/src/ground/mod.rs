@@ -63,6 +63,7 @@ mod normalize;
 mod print;
 mod program;
 mod reachability;
+mod sas_order;
 mod universe;
 
 use std::sync::atomic::AtomicBool;
@@ -239,8 +240,38 @@ pub fn ground_with(
             max_facts: options.max_facts,
             max_dnf: options.max_disjuncts,
             prune_irrelevant: options.prune_irrelevant,
+            groups: dev_groups(&atoms, &preds, &universe),
         },
     )
+}
+
+// DEV ONLY (not to be committed): groups read from a file, one group per
+// line, atoms separated by '|', each atom 'pred arg arg'.
+fn dev_groups(
+    atoms: &instantiate::Atoms,
+    preds: &Predicates,
+    universe: &Universe,
+) -> Vec<Vec<u32>> {
+    let Ok(path) = std::env::var("ARMPLAN_DEV_GROUPS") else {
+        return Vec::new();
+    };
+    let text = std::fs::read_to_string(path).unwrap_or_default();
+    let mut index: rustc_hash::FxHashMap<String, u32> = Default::default();
+    for (i, (p, args)) in atoms.list.iter().enumerate() {
+        let mut s = preds.names[*p as usize].clone();
+        for a in args.iter() {
+            s.push(' ');
+            s.push_str(universe.name(*a));
+        }
+        index.insert(s, i as u32);
+    }
+    text.lines()
+        .map(|l| {
+            l.split('|')
+                .filter_map(|a| index.get(a.trim()).copied())
+                .collect()
+        })
+        .collect()
 }
 
 #[cfg(test)]

@@ -70,7 +70,9 @@ impl SuccessorGenerator {
             }
         }
         let mut order: Vec<u32> = (0..task.facts.len() as u32).collect();
-        order.sort_by_key(|&f| (std::cmp::Reverse(count[f as usize]), f));
+        if std::env::var_os("ARMPLAN_DEV_FREQ").is_some() {
+            order.sort_by_key(|&f| (std::cmp::Reverse(count[f as usize]), f));
+        }
         let mut rank = vec![0u32; task.facts.len()];
         for (r, &f) in order.iter().enumerate() {
             rank[f as usize] = r as u32;

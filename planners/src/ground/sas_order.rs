@@ -1,0 +1,384 @@
+//! Fast Downward's fact order, computed on our STRIPS task.
+//!
+//! Searches break ties by the order in which they meet operators and
+//! facts, so two planners with the same algorithms expand different
+//! numbers of states when they number the task differently. Fast Downward
+//! numbers its facts as `(variable, value)` pairs of the finite-domain
+//! encoding its translator builds (Helmert 2009, "Concise finite-domain
+//! representations for PDDL planning tasks", AIJ 173): each variable is a
+//! mutex group of atoms found by invariant synthesis, its values the
+//! group's atoms in name order, and the variables are ordered along the
+//! causal graph (Helmert 2006, "The Fast Downward Planning System", JAIR
+//! 26, section 5.2). This module computes that order for our facts, so
+//! that the grounder can number them the same way and our searches meet
+//! ties in Fast Downward's order.
+//!
+//! The steps, on the operators left after reachability and static-fact
+//! removal:
+//! 1. **Cover.** From the candidate groups (instances of invariants, over
+//!    reachable fluent atoms), repeatedly take a largest group and remove
+//!    its atoms from the others, until no group has two atoms left; every
+//!    atom not covered becomes a group of its own (a binary variable).
+//! 2. **Variables.** The groups, each sorted by atom name, are sorted as
+//!    lists; a group's position is its variable's provisional number, an
+//!    atom's position in it its value. Variables none of whose atoms any
+//!    operator changes are dropped (constants).
+//! 3. **Causal graph.** An arc from `u` to `v` (`u ≠ v`) weighs the number
+//!    of operator effects on `v` whose operator has a precondition on `u`,
+//!    or whose effect condition tests `u`.
+//! 4. **Order.** The strongly connected components of the causal graph in
+//!    topological order (Tarjan's algorithm from variable 0 upwards,
+//!    successors in increasing order); inside a component, variables are
+//!    taken one at a time, each time one whose arcs from the variables not
+//!    yet taken weigh least (first come first served on ties), so the arcs
+//!    that go against the order weigh little.
+//!
+//! The result is a sort key per fact: its variable's position in the order,
+//! then its value. A complement fact `not p` (from a negative condition)
+//! sorts right after `p`. Facts outside every kept variable sort last.
+//!
+//! The order changes nothing but numbering: the task is the same task.
+
+use std::cmp::Reverse;
+use std::collections::{BinaryHeap, VecDeque};
+
+use rustc_hash::FxHashMap;
+
+/// An operator as this module sees it: its precondition and its effects,
+/// each effect a condition and the facts it adds or deletes.
+pub(super) struct OpView<'a> {
+    pub pre: &'a [u32],
+    pub effects: Vec<(&'a [u32], Vec<u32>)>,
+}
+
+/// What the order is computed from. Fact ids are the grounder's
+/// provisional ones: atoms below `num_atoms`, complements above.
+pub(super) struct Inputs<'a> {
+    pub num_facts: usize,
+    pub num_atoms: usize,
+    /// For a complement `num_atoms + i`, the atom it negates.
+    pub comp_atom: &'a [u32],
+    /// Atoms that take part in groups: reachable atoms of fluent predicates.
+    pub coverable: &'a [bool],
+    /// The name of an atom, `(predicate, arguments)`, the key of the value
+    /// order.
+    pub name: &'a dyn Fn(u32) -> (&'a str, Vec<&'a str>),
+    /// Candidate groups over atom ids.
+    pub groups: Vec<Vec<u32>>,
+    pub ops: Vec<OpView<'a>>,
+    pub goal: &'a [u32],
+}
+
+/// Sort key of each provisional fact (see the module documentation).
+pub(super) fn fact_keys(inp: Inputs<'_>) -> Vec<u64> {
+    let groups = cover(inp.groups, inp.coverable, inp.num_atoms);
+    let mut groups: Vec<Vec<(u32, (&str, Vec<&str>))>> = groups
+        .into_iter()
+        .map(|g| {
+            let mut g: Vec<(u32, (&str, Vec<&str>))> =
+                g.into_iter().map(|a| (a, (inp.name)(a))).collect();
+            g.sort_by(|x, y| x.1.cmp(&y.1));
+            g
+        })
+        .collect();
+    groups.sort_by(|x, y| x.iter().map(|e| &e.1).cmp(y.iter().map(|e| &e.1)));
+    const NO_VAR: u32 = u32::MAX;
+    let mut var_of = vec![NO_VAR; inp.num_facts];
+    let mut value_of = vec![0u32; inp.num_facts];
+    for (v, g) in groups.iter().enumerate() {
+        for (i, (a, _)) in g.iter().enumerate() {
+            var_of[*a as usize] = v as u32;
+            value_of[*a as usize] = 2 * i as u32;
+        }
+    }
+    for (i, &a) in inp.comp_atom.iter().enumerate() {
+        let f = inp.num_atoms + i;
+        var_of[f] = var_of[a as usize];
+        value_of[f] = value_of[a as usize] + 1;
+    }
+    // Step 2: drop constants, renumber the rest in order.
+    let mut changed = vec![false; groups.len()];
+    for op in &inp.ops {
+        for (_, facts) in &op.effects {
+            for &f in facts {
+                let v = var_of[f as usize];
+                if v != NO_VAR {
+                    changed[v as usize] = true;
+                }
+            }
+        }
+    }
+    let mut dense = vec![NO_VAR; groups.len()];
+    let mut n = 0u32;
+    for (v, &c) in changed.iter().enumerate() {
+        if c {
+            dense[v] = n;
+            n += 1;
+        }
+    }
+    let var = |f: u32| -> Option<u32> {
+        let v = var_of[f as usize];
+        (v != NO_VAR && dense[v as usize] != NO_VAR).then(|| dense[v as usize])
+    };
+    // Step 3: the weighted causal graph.
+    let n = n as usize;
+    let mut weights: Vec<FxHashMap<u32, u32>> = vec![FxHashMap::default(); n];
+    let mut sources: Vec<u32> = Vec::new();
+    let mut targets: Vec<u32> = Vec::new();
+    for op in &inp.ops {
+        let pre_vars: Vec<u32> = op.pre.iter().filter_map(|&f| var(f)).collect();
+        for (cond, facts) in &op.effects {
+            targets.clear();
+            targets.extend(facts.iter().filter_map(|&f| var(f)));
+            targets.sort_unstable();
+            targets.dedup();
+            sources.clear();
+            sources.extend(pre_vars.iter().copied());
+            sources.extend(cond.iter().filter_map(|&f| var(f)));
+            for &t in &targets {
+                for &s in &sources {
+                    if s != t {
+                        *weights[s as usize].entry(t).or_insert(0) += 1;
+                    }
+                }
+            }
+        }
+    }
+    let graph: Vec<Vec<(u32, u32)>> = weights
+        .into_iter()
+        .map(|m| {
+            let mut e: Vec<(u32, u32)> = m.into_iter().collect();
+            e.sort_unstable();
+            e
+        })
+        .collect();
+    // Step 4: the order. Variables whose goal value is not their first
+    // value weigh more as targets (see `max_dag`).
+    let mut goal_var = vec![false; n];
+    for &f in inp.goal {
+        if let Some(v) = var(f) {
+            if value_of[f as usize] != 0 {
+                goal_var[v as usize] = true;
+            }
+        }
+    }
+    let mut position = vec![u32::MAX; n];
+    let mut next = 0u32;
+    for scc in sccs(&graph) {
+        let ordered = if scc.len() > 1 {
+            max_dag(&graph, &scc, &goal_var)
+        } else {
+            scc
+        };
+        for v in ordered {
+            position[v as usize] = next;
+            next += 1;
+        }
+    }
+    (0..inp.num_facts as u32)
+        .map(|f| match var(f) {
+            Some(v) => ((position[v as usize] as u64) << 32) | value_of[f as usize] as u64,
+            None => u64::MAX,
+        })
+        .collect()
+}
+
+/// Step 1: the greedy cover. Groups wait in buckets by size; the largest
+/// is taken (last in first out among equals) and its atoms removed from
+/// every other group, which then moves to its new size's bucket when it
+/// next reaches the top of its old one.
+fn cover(groups: Vec<Vec<u32>>, coverable: &[bool], num_atoms: usize) -> Vec<Vec<u32>> {
+    let mut sets: Vec<Vec<u32>> = groups
+        .into_iter()
+        .map(|mut g| {
+            g.retain(|&a| (a as usize) < num_atoms && coverable[a as usize]);
+            g.sort_unstable();
+            g.dedup();
+            g
+        })
+        .collect();
+    let max = sets.iter().map(Vec::len).max().unwrap_or(0);
+    let mut buckets: Vec<Vec<usize>> = vec![Vec::new(); max + 1];
+    let mut of_atom: FxHashMap<u32, Vec<usize>> = FxHashMap::default();
+    for (i, g) in sets.iter().enumerate() {
+        buckets[g.len()].push(i);
+        for &a in g {
+            of_atom.entry(a).or_default().push(i);
+        }
+    }
+    let mut covered = vec![false; num_atoms];
+    let mut chosen: Vec<Vec<u32>> = Vec::new();
+    let mut size = max;
+    while size > 1 {
+        let Some(i) = buckets[size].pop() else {
+            size -= 1;
+            continue;
+        };
+        let len = sets[i].len();
+        if len != size {
+            buckets[len].push(i);
+            continue;
+        }
+        let taken = std::mem::take(&mut sets[i]);
+        for &a in &taken {
+            covered[a as usize] = true;
+            for &j in &of_atom[&a] {
+                if let Ok(k) = sets[j].binary_search(&a) {
+                    sets[j].remove(k);
+                }
+            }
+        }
+        chosen.push(taken);
+    }
+    for a in 0..num_atoms {
+        if coverable[a] && !covered[a] {
+            chosen.push(vec![a as u32]);
+        }
+    }
+    chosen
+}
+
+/// Strongly connected components in topological order (Tarjan's
+/// algorithm, roots tried in increasing order, successors in the order of
+/// the adjacency lists; components come out in reverse topological order
+/// and are reversed). A component lists its vertices in the order the
+/// search reached them.
+fn sccs(graph: &[Vec<(u32, u32)>]) -> Vec<Vec<u32>> {
+    let n = graph.len();
+    const UNSEEN: u32 = u32::MAX;
+    let mut index = vec![UNSEEN; n];
+    let mut low = vec![0u32; n];
+    let mut on_stack = vec![false; n];
+    let mut stack: Vec<u32> = Vec::new();
+    let mut out: Vec<Vec<u32>> = Vec::new();
+    let mut counter = 0u32;
+    // Explicit call stack: (vertex, next edge to try).
+    let mut calls: Vec<(u32, usize)> = Vec::new();
+    for root in 0..n as u32 {
+        if index[root as usize] != UNSEEN {
+            continue;
+        }
+        calls.push((root, 0));
+        index[root as usize] = counter;
+        low[root as usize] = counter;
+        counter += 1;
+        stack.push(root);
+        on_stack[root as usize] = true;
+        while let Some(&mut (v, ref mut e)) = calls.last_mut() {
+            let edges = &graph[v as usize];
+            if *e < edges.len() {
+                let w = edges[*e].0;
+                *e += 1;
+                if index[w as usize] == UNSEEN {
+                    index[w as usize] = counter;
+                    low[w as usize] = counter;
+                    counter += 1;
+                    stack.push(w);
+                    on_stack[w as usize] = true;
+                    calls.push((w, 0));
+                } else if on_stack[w as usize] {
+                    low[v as usize] = low[v as usize].min(index[w as usize]);
+                }
+                continue;
+            }
+            calls.pop();
+            if let Some(&(u, _)) = calls.last() {
+                low[u as usize] = low[u as usize].min(low[v as usize]);
+            }
+            if low[v as usize] == index[v as usize] {
+                let start = stack
+                    .iter()
+                    .rposition(|&x| x == v)
+                    .expect("a root is on the stack");
+                let comp: Vec<u32> = stack.drain(start..).collect();
+                for &x in &comp {
+                    on_stack[x as usize] = false;
+                }
+                out.push(comp);
+            }
+        }
+    }
+    out.reverse();
+    out
+}
+
+/// Orders one strongly connected component (see step 4).
+///
+/// Greedy: the next variable is one whose incoming arcs from the variables
+/// not yet placed weigh least, first come first served among equals (the
+/// component's order, then the order in which weights dropped). An arc
+/// into a goal variable counts twice, plus a constant [`GOAL_BONUS`] that
+/// is never paid off, so goal variables come after the others of their
+/// component; a goal variable whose goal value is its first value does not
+/// count as one. These are the weights Fast Downward's translator
+/// reproduces from its historical preprocessor, and we follow them so that
+/// the order is the same.
+fn max_dag(graph: &[Vec<(u32, u32)>], scc: &[u32], goal_var: &[bool]) -> Vec<u32> {
+    let inside: FxHashMap<u32, ()> = scc.iter().map(|&v| (v, ())).collect();
+    let mut edges: FxHashMap<u32, Vec<(u32, u64)>> = FxHashMap::default();
+    let mut incoming: FxHashMap<u32, u64> = scc.iter().map(|&v| (v, 0)).collect();
+    for &u in scc {
+        let out = edges.entry(u).or_default();
+        for &(w, wt) in &graph[u as usize] {
+            if inside.contains_key(&w) {
+                if goal_var[w as usize] {
+                    out.push((w, GOAL_BONUS + wt as u64));
+                }
+                out.push((w, wt as u64));
+            }
+        }
+        for &(w, wt) in out.iter() {
+            *incoming.get_mut(&w).expect("w is inside") += wt;
+        }
+    }
+    let mut waiting: FxHashMap<u64, VecDeque<u32>> = FxHashMap::default();
+    let mut heap: BinaryHeap<Reverse<u64>> = BinaryHeap::new();
+    for &v in scc {
+        let w = incoming[&v];
+        waiting
+            .entry(w)
+            .or_insert_with(|| {
+                heap.push(Reverse(w));
+                VecDeque::new()
+            })
+            .push_back(v);
+    }
+    let mut done: FxHashMap<u32, ()> = FxHashMap::default();
+    let mut result = Vec::with_capacity(scc.len());
+    while let Some(&Reverse(key)) = heap.peek() {
+        let q = waiting.get_mut(&key).expect("every heap key has a queue");
+        let mut pick = None;
+        while let Some(v) = q.pop_front() {
+            if !done.contains_key(&v) && incoming[&v] == key {
+                pick = Some(v);
+                break;
+            }
+        }
+        if q.is_empty() {
+            waiting.remove(&key);
+            heap.pop();
+        }
+        let Some(v) = pick else { continue };
+        done.insert(v, ());
+        result.push(v);
+        for &(w, wt) in &edges[&v] {
+            let wt = wt % GOAL_BONUS;
+            if wt == 0 || done.contains_key(&w) {
+                continue;
+            }
+            let nw = incoming[&w] - wt;
+            incoming.insert(w, nw);
+            waiting
+                .entry(nw)
+                .or_insert_with(|| {
+                    heap.push(Reverse(nw));
+                    VecDeque::new()
+                })
+                .push_back(w);
+        }
+    }
+    result
+}
+
+/// See [`max_dag`].
+const GOAL_BONUS: u64 = 100_000;
