@@ -59,6 +59,7 @@
 
 mod finalize;
 mod instantiate;
+mod invariants;
 mod normalize;
 mod print;
 mod program;
