@@ -684,6 +684,39 @@ pub(crate) fn synthesize(
     found
 }
 
+/// `actions` with every negative literal of their preconditions and
+/// effect conditions relaxed to true. The translator's relaxed exploration
+/// ignores negative conditions, static ones included, while ours
+/// (`program`) keeps negated static atoms as filters; grounding these
+/// actions instead gives the translator's reachable atoms, whose groups
+/// are the translator's groups (its greedy choice of variables depends on
+/// group sizes, before unreachable values are pruned).
+pub(crate) fn without_negative_conditions(actions: &[NormAction]) -> Vec<NormAction> {
+    fn relax(f: &Formula) -> Formula {
+        match f {
+            Formula::Lit {
+                positive: false, ..
+            } => Formula::True,
+            Formula::And(fs) => Formula::And(fs.iter().map(relax).collect()),
+            Formula::Or(fs) => Formula::Or(fs.iter().map(relax).collect()),
+            Formula::Forall(vs, body) => Formula::Forall(vs.clone(), Box::new(relax(body))),
+            Formula::Exists(vs, body) => Formula::Exists(vs.clone(), Box::new(relax(body))),
+            f => f.clone(),
+        }
+    }
+    actions
+        .iter()
+        .map(|a| {
+            let mut a = a.clone();
+            a.pre = relax(&a.pre);
+            for g in &mut a.effects {
+                g.cond = relax(&g.cond);
+            }
+            a
+        })
+        .collect()
+}
+
 /// The mutex groups: for every invariant and every instance with exactly
 /// one atom true in `init` (instances with none, or with two or more, are
 /// not groups), the atoms of `reachable` matching one of its parts under
@@ -776,7 +809,8 @@ mod tests {
             .iter()
             .map(|a| normalize::action(a, &mut universe, &preds).expect("action normalises"))
             .collect();
-        let program = program::build(&actions, &preds, &universe, &p).expect("program builds");
+        let relaxed = without_negative_conditions(&actions);
+        let program = program::build(&relaxed, &preds, &universe, &p).expect("program builds");
         let model = reachability::evaluate(
             &program.arities,
             &program.rules,
@@ -805,7 +839,15 @@ mod tests {
                     .map(move |t| (p, t.to_vec()))
             })
             .collect();
+        let t0 = std::time::Instant::now();
         let invs = synthesize(&actions, &preds, DEFAULT_MAX_CANDIDATES);
+        let t1 = t0.elapsed();
+        let _ = groups(&invs, &init, &reachable);
+        eprintln!(
+            "TIME synth {t1:?} groups {:?} {}",
+            t0.elapsed() - t1,
+            d.name.text
+        );
         let mut invariants: Vec<String> = invs.iter().map(|i| show_invariant(i, &preds)).collect();
         invariants.sort();
         let gs = groups(&invs, &init, &reachable);
@@ -872,6 +914,197 @@ mod tests {
         assert_eq!(f.num_groups, 5);
     }
 
+    fn strings(xs: &[&str]) -> Vec<String> {
+        xs.iter().map(|s| s.to_string()).collect()
+    }
+
+    const GRIPPER: &str = "(define (domain gripper)
+      (:requirements :strips)
+      (:predicates (room ?r) (ball ?b) (gripper ?g) (at-robby ?r) (at ?b ?r) (free ?g) (carry ?o ?g))
+      (:action move :parameters (?from ?to)
+        :precondition (and (room ?from) (room ?to) (at-robby ?from))
+        :effect (and (at-robby ?to) (not (at-robby ?from))))
+      (:action pick :parameters (?obj ?room ?gripper)
+        :precondition (and (ball ?obj) (room ?room) (gripper ?gripper)
+                           (at ?obj ?room) (at-robby ?room) (free ?gripper))
+        :effect (and (carry ?obj ?gripper) (not (at ?obj ?room)) (not (free ?gripper))))
+      (:action drop :parameters (?obj ?room ?gripper)
+        :precondition (and (ball ?obj) (room ?room) (gripper ?gripper)
+                           (carry ?obj ?gripper) (at-robby ?room))
+        :effect (and (at ?obj ?room) (free ?gripper) (not (carry ?obj ?gripper)))))";
+
+    #[test]
+    fn gripper_invariants_place_the_robot_the_balls_and_the_grippers() {
+        let f = analyse(
+            GRIPPER,
+            "(define (problem p) (:domain gripper) (:objects r1 r2 b1 left)
+              (:init (room r1) (room r2) (ball b1) (gripper left)
+                     (at-robby r1) (at b1 r1) (free left))
+              (:goal (at b1 r2)))",
+        );
+        // `move` has no `(not (= ?from ?to))`: moving to the room the
+        // robot is in adds an atom that is already true, which is fine.
+        assert_eq!(
+            f.invariants,
+            strings(&[
+                "{at(X,?) carry(X,?)}",
+                "{at-robby(?)}",
+                "{carry(?,X) free(X)}"
+            ])
+        );
+        let expected: BTreeSet<BTreeSet<String>> = [
+            vec!["at-robby(r1)", "at-robby(r2)"],
+            vec!["at(b1, r1)", "at(b1, r2)", "carry(b1, left)"],
+            vec!["carry(b1, left)", "free(left)"],
+        ]
+        .iter()
+        .map(|g| g.iter().map(|s| s.to_string()).collect())
+        .collect();
+        assert_eq!(f.groups, expected);
+    }
+
+    /// Two objects move at once; only the inequality keeps the two add
+    /// effects out of one instance.
+    fn pair_move(precondition_extra: &str) -> String {
+        format!(
+            "(define (domain pair)
+              (:requirements :strips :equality)
+              (:predicates (at ?x ?l))
+              (:action move2 :parameters (?x ?y ?k1 ?k2 ?l1 ?l2)
+                :precondition (and (at ?x ?k1) (at ?y ?k2) {precondition_extra})
+                :effect (and (not (at ?x ?k1)) (not (at ?y ?k2)) (at ?x ?l1) (at ?y ?l2))))"
+        )
+    }
+
+    const PAIR_PROBLEM: &str = "(define (problem p) (:domain pair) (:objects a b l m)
+      (:init (at a l) (at b m)) (:goal (at a m)))";
+
+    #[test]
+    fn an_inequality_keeps_two_adds_apart() {
+        let f = analyse(&pair_move("(not (= ?x ?y))"), PAIR_PROBLEM);
+        assert_eq!(f.invariants, strings(&["{at(X,?)}"]));
+        // Every object can be anywhere (objects are untyped).
+        let group = |x: &str| -> BTreeSet<String> {
+            ["a", "b", "l", "m"]
+                .iter()
+                .map(|l| format!("at({x}, {l})"))
+                .collect()
+        };
+        assert_eq!(f.groups, [group("a"), group("b")].into_iter().collect());
+    }
+
+    #[test]
+    fn without_the_inequality_the_action_is_too_heavy() {
+        // With ?x = ?y it adds (at x l1) and (at x l2): two places at once.
+        let f = analyse(&pair_move(""), PAIR_PROBLEM);
+        assert!(f.invariants.is_empty(), "{:?}", f.invariants);
+        assert_eq!(f.num_groups, 0);
+    }
+
+    #[test]
+    fn two_instances_of_a_quantified_add_are_too_heavy() {
+        // `spread` puts the thing everywhere at once; `step` alone would
+        // keep one place per thing.
+        let domain = "(define (domain spread)
+          (:requirements :adl)
+          (:predicates (at ?x ?l) (link ?k ?l))
+          (:action step :parameters (?x ?k ?l)
+            :precondition (and (at ?x ?k) (link ?k ?l))
+            :effect (and (not (at ?x ?k)) (at ?x ?l)))
+          (:action spread :parameters (?x ?k)
+            :precondition (at ?x ?k)
+            :effect (and (not (at ?x ?k)) (forall (?l) (when (link ?k ?l) (at ?x ?l))))))";
+        let problem = "(define (problem p) (:domain spread) (:objects t u v)
+          (:init (at t u) (link u v)) (:goal (at t v)))";
+        assert!(analyse(domain, problem).invariants.is_empty());
+        // The same domain with `spread` adding a single atom is fine.
+        let single =
+            without_spread.replace("(forall (?l) (when (link ?k ?l) (at ?x ?l)))", "(at ?x ?k)");
+        assert_eq!(
+            analyse(&single, problem).invariants,
+            strings(&["{at(X,?)}"])
+        );
+    }
+
+    #[test]
+    fn groups_need_exactly_one_true_initial_atom_and_two_members() {
+        let inv = Invariant::canonical(vec![Part {
+            pred: 0,
+            order: vec![0],
+            counted: Some(1),
+        }]);
+        let o = |i| ObjId(i);
+        let atom = |x, y| (0u32, vec![o(x), o(y)]);
+        // Instance 1 has one true atom and two reachable ones; 2 has two
+        // true atoms; 3 has none; 4 has a single reachable atom.
+        let init = [atom(1, 5), atom(2, 5), atom(2, 6), atom(4, 5)];
+        let reachable = [
+            atom(1, 5),
+            atom(1, 6),
+            atom(2, 5),
+            atom(2, 6),
+            atom(3, 5),
+            atom(3, 6),
+            atom(4, 5),
+        ];
+        let mut gs = groups(&[inv], &init, &reachable);
+        gs.iter_mut().for_each(|g| g.sort());
+        assert_eq!(gs, [vec![atom(1, 5), atom(1, 6)]]);
+    }
+
+    #[test]
+    fn canonical_form_ignores_the_order_of_parts_and_parameters() {
+        // {p(X,Y) q(Y,X)} written from either side.
+        let a = Invariant::canonical(vec![
+            Part {
+                pred: 0,
+                order: vec![0, 1],
+                counted: None,
+            },
+            Part {
+                pred: 1,
+                order: vec![1, 0],
+                counted: Some(2),
+            },
+        ]);
+        let b = Invariant::canonical(vec![
+            Part {
+                pred: 1,
+                order: vec![0, 1],
+                counted: Some(2),
+            },
+            Part {
+                pred: 0,
+                order: vec![1, 0],
+                counted: None,
+            },
+        ]);
+        assert_eq!(a, b);
+        assert_eq!(a.parts[1].order, vec![1, 0]);
+    }
+
+    #[test]
+    fn negative_conditions_are_relaxed_like_the_translators() {
+        let f = analyse(
+            "(define (domain d)
+              (:requirements :strips :negative-preconditions)
+              (:predicates (at ?x ?l) (fragile ?l))
+              (:action go :parameters (?x ?k ?l)
+                :precondition (and (at ?x ?k) (not (fragile ?l)))
+                :effect (and (not (at ?x ?k)) (at ?x ?l))))",
+            "(define (problem p) (:domain d) (:objects t u v)
+              (:init (at t u) (fragile v)) (:goal (at t u)))",
+        );
+        // `(at t v)` is unreachable, but the translator's relaxed
+        // exploration (ignoring the static negative condition) reaches
+        // it, and its group has it.
+        let group: BTreeSet<String> = ["at(t, t)", "at(t, u)", "at(t, v)"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        assert_eq!(f.groups, [group].into_iter().collect());
+    }
+
     /// The groups of Fast Downward's translator for one task: with
     /// `--full-encoding` every group becomes a variable of its own, and
     /// with `--keep-unreachable-facts` and `--keep-unimportant-variables`
@@ -929,7 +1162,8 @@ mod tests {
     }
 
     /// The comparison the lead's `fd_order` relies on: on the STRIPS
-    /// targets, the set of groups equals the translator's.
+    /// targets, the groups (with their multiplicity) equal the
+    /// translator's.
     #[test]
     fn groups_equal_the_translators_on_the_ipc_strips_targets() {
         let Ok(ipc) = std::env::var("ARMPLAN_IPC_DIR") else {
@@ -964,19 +1198,18 @@ mod tests {
                 let problem_path = dir.join("instances").join(format!("instance-{i}.pddl"));
                 let problem = std::fs::read_to_string(&problem_path).expect("problem file");
                 let ours = analyse(&domain, &problem);
-                let theirs: BTreeSet<BTreeSet<String>> =
-                    fd_groups(&fd, &domain_path, &problem_path)
-                        .into_iter()
-                        .collect();
-                if ours.groups == theirs {
-                    report.push(format!("{name} {i}: {} groups equal", theirs.len()));
+                let listed = fd_groups(&fd, &domain_path, &problem_path);
+                let count = listed.len();
+                let theirs: BTreeSet<BTreeSet<String>> = listed.into_iter().collect();
+                if ours.groups == theirs && ours.num_groups == count {
+                    report.push(format!("{name} {i}: {count} groups equal"));
                 } else {
                     mismatches += 1;
                     let only_ours: Vec<_> = ours.groups.difference(&theirs).collect();
                     let only_theirs: Vec<_> = theirs.difference(&ours.groups).collect();
                     report.push(format!(
-                        "{name} {i}: MISMATCH, invariants {:?}\n  only ours: {only_ours:?}\n  only fd: {only_theirs:?}",
-                        ours.invariants
+                        "{name} {i}: MISMATCH ({} groups, fd {count}), invariants {:?}\n  only ours: {only_ours:?}\n  only fd: {only_theirs:?}",
+                        ours.num_groups, ours.invariants
                     ));
                 }
             }
