@@ -1018,8 +1018,7 @@ mod tests {
           (:init (at t u) (link u v)) (:goal (at t v)))";
         assert!(analyse(domain, problem).invariants.is_empty());
         // The same domain with `spread` adding a single atom is fine.
-        let single =
-            without_spread.replace("(forall (?l) (when (link ?k ?l) (at ?x ?l)))", "(at ?x ?k)");
+        let single = domain.replace("(forall (?l) (when (link ?k ?l) (at ?x ?l)))", "(at ?x ?k)");
         assert_eq!(
             analyse(&single, problem).invariants,
             strings(&["{at(X,?)}"])
