@@ -839,15 +839,7 @@ mod tests {
                     .map(move |t| (p, t.to_vec()))
             })
             .collect();
-        let t0 = std::time::Instant::now();
         let invs = synthesize(&actions, &preds, DEFAULT_MAX_CANDIDATES);
-        let t1 = t0.elapsed();
-        let _ = groups(&invs, &init, &reachable);
-        eprintln!(
-            "TIME synth {t1:?} groups {:?} {}",
-            t0.elapsed() - t1,
-            d.name.text
-        );
         let mut invariants: Vec<String> = invs.iter().map(|i| show_invariant(i, &preds)).collect();
         invariants.sort();
         let gs = groups(&invs, &init, &reachable);
@@ -1140,13 +1132,14 @@ mod tests {
                 continue;
             }
             let _name = lines.next();
-            let _layer = lines.next();
+            let layer = lines.next();
             let n: usize = lines
                 .next()
                 .and_then(|l| l.parse().ok())
                 .expect("a value count");
             let values: Vec<&str> = (0..n).filter_map(|_| lines.next()).collect();
-            if values.iter().any(|v| v.starts_with("NegatedAtom")) {
+            // Derived variables (layer >= 0) come from axioms, not groups.
+            if layer != Some("-1") || values.iter().any(|v| v.starts_with("NegatedAtom")) {
                 continue;
             }
             out.push(
@@ -1161,10 +1154,10 @@ mod tests {
     }
 
     /// The comparison the lead's `fd_order` relies on: on the STRIPS
-    /// targets, the groups (with their multiplicity) equal the
-    /// translator's.
+    /// targets (and one task of each ADL domain), the groups (with their
+    /// multiplicity) equal the translator's.
     #[test]
-    fn groups_equal_the_translators_on_the_ipc_strips_targets() {
+    fn groups_equal_the_translators_on_the_ipc_targets() {
         let Ok(ipc) = std::env::var("ARMPLAN_IPC_DIR") else {
             eprintln!("SKIPPED: ARMPLAN_IPC_DIR is not set");
             return;
@@ -1179,13 +1172,19 @@ mod tests {
                 return;
             }
         };
-        let targets: [(&str, &[u32]); 6] = [
+        let targets: [(&str, &[u32]); 11] = [
             ("blocksworld", &[5, 10, 15]),
             ("gripper", &[1, 2, 3]),
             ("logistics", &[1, 5, 10]),
             ("depots", &[1, 2, 3]),
             ("driverlog", &[1, 3]),
             ("mystery", &[1, 3, 11]),
+            // ADL: few groups, but conditional and quantified effects.
+            ("assembly-adl", &[1]),
+            ("elevator-adl-full", &[1]),
+            ("elevator-adl-simple", &[1]),
+            ("movie-adl", &[1]),
+            ("schedule-adl", &[1]),
         ];
         let mut report = Vec::new();
         let mut mismatches = 0;
