@@ -506,7 +506,8 @@ fn heavy_pair(
 /// instance true without making another atom of it false: for some
 /// identification of variables, the added atom is not a guaranteed-true
 /// atom, and no delete effect that fires with it removes a
-/// guaranteed-true atom of the same instance other than the added one.
+/// guaranteed-true atom of the same instance that no add effect of the
+/// action adds back (the added atom itself included).
 fn add_unbalanced(action: &Action, gi: usize, add: &LAtom, part: &Part, inv: &Invariant) -> bool {
     let g = &action.groups[gi];
     let known: Vec<&LAtom> = action.pre.atoms.iter().chain(&g.cond.atoms).collect();
@@ -524,10 +525,30 @@ fn add_unbalanced(action: &Action, gi: usize, add: &LAtom, part: &Part, inv: &In
             }
         }
     }
+    // Every add effect that may fire with this one, including other
+    // instances of its own quantified group (renamed): a delete of an atom
+    // that is also added removes nothing, since adds win.
+    let mut adds: Vec<LAtom> = Vec::new();
+    for (hi, h) in action.groups.iter().enumerate() {
+        if h.cond.unsat {
+            continue;
+        }
+        for a in &h.adds {
+            if dels.iter().any(|(d, _)| d.pred == a.pred) {
+                adds.push(a.clone());
+                if hi == gi && !h.vars.is_empty() {
+                    adds.push(renamed(a, &h.vars, action.num_vars));
+                }
+            }
+        }
+    }
     let mut terms = Vec::new();
     push_terms(&mut terms, &add.args);
     for (d, _) in &dels {
         push_terms(&mut terms, &d.args);
+    }
+    for a in &adds {
+        push_terms(&mut terms, &a.args);
     }
     for l in &known {
         if l.pred == add.pred || dels.iter().any(|(d, _)| d.pred == l.pred) {
@@ -546,6 +567,7 @@ fn add_unbalanced(action: &Action, gi: usize, add: &LAtom, part: &Part, inv: &In
         let balanced = dels.iter().any(|&(d, p)| {
             same_terms(b, &p.instance(&d.args), &inst)
                 && !same_atom(b, d, add)
+                && !adds.iter().any(|a| same_atom(b, d, a))
                 && known.iter().any(|l| same_atom(b, l, d))
         });
         !balanced
@@ -1015,6 +1037,36 @@ mod tests {
             analyse(&single, problem).invariants,
             strings(&["{at(X,?)}"])
         );
+    }
+
+    #[test]
+    fn a_delete_that_is_added_back_balances_nothing() {
+        // `f` deletes and re-adds `(a ?x)`: adds win, so `(a x)` stays
+        // true next to the new `(b x)`, and {a(X) b(X)} is no invariant
+        // (the translator agrees: both facts stay binary variables). What
+        // remains is about `a` alone, which `f` never changes: its only
+        // add is of an atom already true.
+        let domain = "(define (domain t) (:requirements :strips)
+          (:predicates (a ?x) (b ?x))
+          (:action f :parameters (?x) :precondition (a ?x)
+            :effect (and (not (a ?x)) (a ?x) (b ?x))))";
+        let problem = "(define (problem p) (:domain t) (:objects o) (:init (a o)) (:goal (b o)))";
+        assert_eq!(
+            analyse(domain, problem).invariants,
+            strings(&["{a(?)}", "{a(X)}"])
+        );
+        // Without the re-add, `(a x)` really goes and `(b x)` takes its
+        // place; `a` is never added, so `a` alone is trivially invariant.
+        let moved = domain.replace("(not (a ?x)) (a ?x) (b ?x)", "(not (a ?x)) (b ?x)");
+        let f = analyse(&moved, problem);
+        assert_eq!(
+            f.invariants,
+            strings(&["{a(?) b(?)}", "{a(?)}", "{a(X) b(X)}", "{a(X)}"])
+        );
+        // {a(o), b(o)} twice, from {a(?) b(?)} and {a(X) b(X)}: the
+        // translator also makes two variables of it.
+        assert_eq!(f.num_groups, 2);
+        assert_eq!(f.groups.len(), 1);
     }
 
     #[test]
