@@ -83,7 +83,7 @@ fn fact_keys(
 ) -> Vec<u64> {
     let n = inputs.atoms.len();
     let coverable: Vec<bool> = (0..n)
-        .map(|a| reached[a] && inputs.preds.fluent[inputs.atoms.list[a].0 as usize])
+        .map(|a| inputs.preds.fluent[inputs.atoms.list[a].0 as usize])
         .collect();
     let name = |a: u32| -> (&str, Vec<&str>) {
         let (pred, args) = &inputs.atoms.list[a as usize];
@@ -110,6 +110,7 @@ fn fact_keys(
         num_atoms: n,
         comp_atom: atom_of_comp,
         coverable: &coverable,
+        survives: reached,
         name: &name,
         groups: inputs.groups.clone(),
         ops,

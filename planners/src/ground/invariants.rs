@@ -51,7 +51,6 @@
 
 // `ground/fd_order.rs` is the caller; until it is merged only the tests
 // use this module.
-#![cfg_attr(not(test), allow(dead_code))]
 
 use std::collections::VecDeque;
 

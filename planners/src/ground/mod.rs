@@ -227,7 +227,10 @@ pub fn ground_with(
             }
         }
     }
-    let atoms = std::mem::take(&mut inst.atoms);
+    let mut atoms = std::mem::take(&mut inst.atoms);
+    let groups = mutex_groups(
+        &actions, &preds, &universe, problem, &program, &model, options, &mut atoms,
+    )?;
     finalize::finalize(
         ops,
         finalize::Inputs {
@@ -241,38 +244,81 @@ pub fn ground_with(
             max_facts: options.max_facts,
             max_dnf: options.max_disjuncts,
             prune_irrelevant: options.prune_irrelevant,
-            groups: dev_groups(&atoms, &preds, &universe),
+            groups,
         },
     )
 }
 
-// DEV ONLY (not to be committed): groups read from a file, one group per
-// line, atoms separated by '|', each atom 'pred arg arg'.
-fn dev_groups(
-    atoms: &instantiate::Atoms,
+/// The mutex groups of invariant synthesis, over interned atoms (see
+/// `invariants`). Groups are instantiated over the atoms of a relaxed
+/// exploration that ignores negative conditions, as Fast Downward's
+/// translator does, because which groups become variables depends on
+/// their sizes; that exploration is run again only when some action has a
+/// negative condition.
+#[allow(clippy::too_many_arguments)]
+fn mutex_groups(
+    actions: &[normalize::NormAction],
     preds: &Predicates,
     universe: &Universe,
-) -> Vec<Vec<u32>> {
-    let Ok(path) = std::env::var("ARMPLAN_DEV_GROUPS") else {
-        return Vec::new();
-    };
-    let text = std::fs::read_to_string(path).unwrap_or_default();
-    let mut index: rustc_hash::FxHashMap<String, u32> = Default::default();
-    for (i, (p, args)) in atoms.list.iter().enumerate() {
-        let mut s = preds.names[*p as usize].clone();
-        for a in args.iter() {
-            s.push(' ');
-            s.push_str(universe.name(*a));
-        }
-        index.insert(s, i as u32);
+    problem: &Problem,
+    program: &program::Program,
+    model: &reachability::Model,
+    options: &GroundOptions,
+    atoms: &mut instantiate::Atoms,
+) -> Result<Vec<Vec<instantiate::AtomId>>, GroundError> {
+    let invs = invariants::synthesize(actions, preds, invariants::DEFAULT_MAX_CANDIDATES);
+    if invs.is_empty() {
+        return Ok(Vec::new());
     }
-    text.lines()
-        .map(|l| {
-            l.split('|')
-                .filter_map(|a| index.get(a.trim()).copied())
+    let relaxed = invariants::without_negative_conditions(actions);
+    let same = relaxed.iter().zip(actions).all(|(r, a)| {
+        r.pre == a.pre
+            && r.effects
+                .iter()
+                .zip(&a.effects)
+                .all(|(x, y)| x.cond == y.cond)
+    });
+    let relaxed_model;
+    let model = if same {
+        model
+    } else {
+        let program = program::build(&relaxed, preds, universe, problem)?;
+        relaxed_model = reachability::evaluate(
+            &program.arities,
+            &program.rules,
+            &program.facts,
+            universe.num_objects(),
+            &reachability::EvalLimits {
+                first_action_pred: program.first_action_pred,
+                max_atoms: options.max_facts,
+                max_actions: options.max_operators,
+                cancel: options.cancel.as_deref(),
+            },
+        )?;
+        &relaxed_model
+    };
+    let mut init = Vec::new();
+    for (p, args) in &program.facts {
+        if (*p as usize) < preds.len() && preds.fluent[*p as usize] {
+            init.push((*p, args.clone()));
+        }
+    }
+    let mut reachable = Vec::new();
+    for p in 0..preds.len() {
+        if preds.fluent[p] {
+            for t in model.relations[p].iter() {
+                reachable.push((p as u32, t.to_vec()));
+            }
+        }
+    }
+    Ok(invariants::groups(&invs, &init, &reachable)
+        .into_iter()
+        .map(|g| {
+            g.into_iter()
+                .filter_map(|(p, args)| atoms.get(p, &args))
                 .collect()
         })
-        .collect()
+        .collect())
 }
 
 #[cfg(test)]

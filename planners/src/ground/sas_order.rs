@@ -58,8 +58,10 @@ pub(super) struct Inputs<'a> {
     pub num_atoms: usize,
     /// For a complement `num_atoms + i`, the atom it negates.
     pub comp_atom: &'a [u32],
-    /// Atoms that take part in groups: reachable atoms of fluent predicates.
+    /// Atoms that take part in groups: atoms of fluent predicates.
     pub coverable: &'a [bool],
+    /// Facts still reachable once mutex-violating operators are gone.
+    pub survives: &'a [bool],
     /// The name of an atom, `(predicate, arguments)`, the key of the value
     /// order.
     pub name: &'a dyn Fn(u32) -> (&'a str, Vec<&'a str>),
@@ -71,7 +73,25 @@ pub(super) struct Inputs<'a> {
 
 /// Sort key of each provisional fact (see the module documentation).
 pub(super) fn fact_keys(inp: Inputs<'_>) -> Vec<u64> {
-    let groups = cover(inp.groups, inp.coverable, inp.num_atoms);
+    // The candidates in name order (each group sorted, then the groups as
+    // lists), which decides the cover's ties.
+    let mut candidates: Vec<Vec<(u32, (&str, Vec<&str>))>> = inp
+        .groups
+        .into_iter()
+        .map(|g| {
+            let mut g: Vec<(u32, (&str, Vec<&str>))> =
+                g.into_iter().map(|a| (a, (inp.name)(a))).collect();
+            g.sort_by(|x, y| x.1.cmp(&y.1));
+            g.dedup_by(|x, y| x.0 == y.0);
+            g
+        })
+        .collect();
+    candidates.sort_by(|x, y| x.iter().map(|e| &e.1).cmp(y.iter().map(|e| &e.1)));
+    let candidates: Vec<Vec<u32>> = candidates
+        .into_iter()
+        .map(|g| g.into_iter().map(|(a, _)| a).collect())
+        .collect();
+    let groups = cover(candidates, inp.coverable, inp.num_atoms);
     let mut groups: Vec<Vec<(u32, (&str, Vec<&str>))>> = groups
         .into_iter()
         .map(|g| {
@@ -86,9 +106,15 @@ pub(super) fn fact_keys(inp: Inputs<'_>) -> Vec<u64> {
     let mut var_of = vec![NO_VAR; inp.num_facts];
     let mut value_of = vec![0u32; inp.num_facts];
     for (v, g) in groups.iter().enumerate() {
-        for (i, (a, _)) in g.iter().enumerate() {
+        // Values are numbered among the atoms that survive reachability
+        // (Fast Downward drops unreachable values before ordering).
+        let mut i = 0u32;
+        for (a, _) in g {
             var_of[*a as usize] = v as u32;
-            value_of[*a as usize] = 2 * i as u32;
+            value_of[*a as usize] = 2 * i;
+            if inp.survives[*a as usize] {
+                i += 1;
+            }
         }
     }
     for (i, &a) in inp.comp_atom.iter().enumerate() {
@@ -192,8 +218,6 @@ fn cover(groups: Vec<Vec<u32>>, coverable: &[bool], num_atoms: usize) -> Vec<Vec
         .into_iter()
         .map(|mut g| {
             g.retain(|&a| (a as usize) < num_atoms && coverable[a as usize]);
-            g.sort_unstable();
-            g.dedup();
             g
         })
         .collect();
@@ -223,7 +247,7 @@ fn cover(groups: Vec<Vec<u32>>, coverable: &[bool], num_atoms: usize) -> Vec<Vec
         for &a in &taken {
             covered[a as usize] = true;
             for &j in &of_atom[&a] {
-                if let Ok(k) = sets[j].binary_search(&a) {
+                if let Some(k) = sets[j].iter().position(|&x| x == a) {
                     sets[j].remove(k);
                 }
             }

@@ -684,9 +684,9 @@ impl Exploration {
         if open_goals == 0 {
             return 0;
         }
-        for f in state_facts_descending(state) {
-            self.fact_cost[f as usize] = 0;
-            queue.push(0, f);
+        for f in state.facts() {
+            self.fact_cost[f.index()] = 0;
+            queue.push(0, f.0);
         }
         for &o in rt.no_pre() {
             self.fire(rt, o, rt.cost(o), queue);
