@@ -373,8 +373,8 @@ mod tests {
   0 (at x)
   1 (at y)
   2 (at z)
-  3 (visited y)
-  4 (visited z)
+  3 (visited z)
+  4 (visited y)
 init: (at x)
 goal: (visited z)
 operators: 2
@@ -412,7 +412,9 @@ operators: 2
         let full = ground_with(&d, &p, &options).unwrap();
         let names: Vec<String> = full.operators.iter().map(|o| o.plan_name()).collect();
         assert_eq!(names, ["(go x q)", "(go x y)"]);
-        let facts: Vec<String> = full.facts.iter().map(|f| f.to_string()).collect();
+        // Sorted by name: the task's own order is Fast Downward's.
+        let mut facts: Vec<String> = full.facts.iter().map(|f| f.to_string()).collect();
+        facts.sort();
         assert_eq!(
             facts,
             ["(at q)", "(at x)", "(at y)", "(visited q)", "(visited y)"]
@@ -468,14 +470,18 @@ operators: 0
         assert_eq!(
             printed(SWITCH, problem),
             "facts: 5
-  0 (on a)
-  1 (not (on a))
-  2 (on master)
-  3 (not (on master))
-  4 (power)
-init: (on a) (not (on master)) (power)
-goal: (not (on a)) (on master)
+  0 (power)
+  1 (on master)
+  2 (not (on master))
+  3 (on a)
+  4 (not (on a))
+init: (power) (not (on master)) (on a)
+goal: (on master) (not (on a))
 operators: 3
+  (cut) cost 1
+    pre: (power)
+    add: (not (on a))
+    del: (power) (on a)
   (toggle a) cost 1
     pre: (power)
     when (on a): add (not (on a)); del (on a)
@@ -483,10 +489,6 @@ operators: 3
   (toggle master) cost 1
     when (on master): add (not (on master)); del (on master)
     when (not (on master)): add (on master); del (not (on master))
-  (cut) cost 1
-    pre: (power)
-    add: (not (on a))
-    del: (on a) (power)
 "
         );
     }
@@ -537,7 +539,8 @@ operators: 3
             "(define (problem x) (:domain d) (:objects i1 i2 - item) (:init) (:goal (shipped)))";
         let task = ground_text(domain, problem).unwrap();
         let ship = task.operators.iter().find(|o| o.action == "ship").unwrap();
-        let pre: Vec<String> = ship.pre.iter().map(|&f| task.fact(f).to_string()).collect();
+        let mut pre: Vec<String> = ship.pre.iter().map(|&f| task.fact(f).to_string()).collect();
+        pre.sort();
         assert_eq!(pre, ["(ready i1)", "(ready i2)"]);
     }
 
@@ -557,14 +560,17 @@ operators: 3
         assert_eq!(
             printed(domain, problem),
             "facts: 5
-  0 (goal-reached)
-  1 (p)
-  2 (not (p))
-  3 (q)
-  4 (not (q))
-init: (p) (not (q))
+  0 (q)
+  1 (not (q))
+  2 (p)
+  3 (not (p))
+  4 (goal-reached)
+init: (not (q)) (p)
 goal: (goal-reached)
 operators: 3
+  (finish) cost 1
+    pre: (not (p))
+    add: (goal-reached)
   (flip) cost 1
     pre: (p)
     del: (p)
@@ -573,9 +579,6 @@ operators: 3
   (setq) cost 1
     add: (q)
     del: (not (q))
-  (finish) cost 1
-    pre: (not (p))
-    add: (goal-reached)
 "
         );
     }
@@ -641,11 +644,12 @@ operators: 3
           (:goal (and (visited y) (not (road x y)))))";
         let task = ground_text(MOVE, problem).unwrap();
         assert!(task.operators.is_empty());
-        let goal: Vec<String> = task
+        let mut goal: Vec<String> = task
             .goal
             .iter()
             .map(|&f| task.fact(f).to_string())
             .collect();
+        goal.sort();
         assert_eq!(goal, ["(not (road x y))", "(visited y)"]);
         assert!(!task.init.iter().any(|f| task.goal.contains(f)));
     }

@@ -73,35 +73,9 @@ pub(super) struct Inputs<'a> {
 
 /// Sort key of each provisional fact (see the module documentation).
 pub(super) fn fact_keys(inp: Inputs<'_>) -> Vec<u64> {
-    // The candidates in name order (each group sorted, then the groups as
-    // lists), which decides the cover's ties.
-    let mut candidates: Vec<Vec<(u32, (&str, Vec<&str>))>> = inp
-        .groups
-        .into_iter()
-        .map(|g| {
-            let mut g: Vec<(u32, (&str, Vec<&str>))> =
-                g.into_iter().map(|a| (a, (inp.name)(a))).collect();
-            g.sort_by(|x, y| x.1.cmp(&y.1));
-            g.dedup_by(|x, y| x.0 == y.0);
-            g
-        })
-        .collect();
-    candidates.sort_by(|x, y| x.iter().map(|e| &e.1).cmp(y.iter().map(|e| &e.1)));
-    let candidates: Vec<Vec<u32>> = candidates
-        .into_iter()
-        .map(|g| g.into_iter().map(|(a, _)| a).collect())
-        .collect();
-    let groups = cover(candidates, inp.coverable, inp.num_atoms);
-    let mut groups: Vec<Vec<(u32, (&str, Vec<&str>))>> = groups
-        .into_iter()
-        .map(|g| {
-            let mut g: Vec<(u32, (&str, Vec<&str>))> =
-                g.into_iter().map(|a| (a, (inp.name)(a))).collect();
-            g.sort_by(|x, y| x.1.cmp(&y.1));
-            g
-        })
-        .collect();
-    groups.sort_by(|x, y| x.iter().map(|e| &e.1).cmp(y.iter().map(|e| &e.1)));
+    // The candidates in name order, which decides the cover's ties.
+    let candidates = in_name_order(inp.groups, inp.name);
+    let groups = in_name_order(cover(candidates, inp.coverable, inp.num_atoms), inp.name);
     const NO_VAR: u32 = u32::MAX;
     let mut var_of = vec![NO_VAR; inp.num_facts];
     let mut value_of = vec![0u32; inp.num_facts];
@@ -109,7 +83,7 @@ pub(super) fn fact_keys(inp: Inputs<'_>) -> Vec<u64> {
         // Values are numbered among the atoms that survive reachability
         // (Fast Downward drops unreachable values before ordering).
         let mut i = 0u32;
-        for (a, _) in g {
+        for a in g {
             var_of[*a as usize] = v as u32;
             value_of[*a as usize] = 2 * i;
             if inp.survives[*a as usize] {
@@ -206,6 +180,28 @@ pub(super) fn fact_keys(inp: Inputs<'_>) -> Vec<u64> {
             Some(v) => ((position[v as usize] as u64) << 32) | value_of[f as usize] as u64,
             None => u64::MAX,
         })
+        .collect()
+}
+
+/// The atom name of the value order: `(predicate, arguments)`.
+type Name<'a> = (&'a str, Vec<&'a str>);
+
+/// `groups` with each group sorted by atom name (duplicates removed) and
+/// the groups sorted as lists of names.
+fn in_name_order<'a>(groups: Vec<Vec<u32>>, name: &dyn Fn(u32) -> Name<'a>) -> Vec<Vec<u32>> {
+    let mut named: Vec<Vec<(u32, Name<'a>)>> = groups
+        .into_iter()
+        .map(|g| {
+            let mut g: Vec<(u32, Name<'a>)> = g.into_iter().map(|a| (a, name(a))).collect();
+            g.sort_by(|x, y| x.1.cmp(&y.1));
+            g.dedup_by(|x, y| x.0 == y.0);
+            g
+        })
+        .collect();
+    named.sort_by(|x, y| x.iter().map(|e| &e.1).cmp(y.iter().map(|e| &e.1)));
+    named
+        .into_iter()
+        .map(|g| g.into_iter().map(|(a, _)| a).collect())
         .collect()
 }
 

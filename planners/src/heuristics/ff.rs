@@ -15,14 +15,14 @@
 //!    (this is where FF beats h-add's double counting).
 //!
 //! Which supporter wins a tie decides the relaxed plan, so FF's value
-//! depends on the order in which facts of equal cost settle; ours (see
-//! `relaxed::state_facts_descending`) is not Fast Downward's, whose order
-//! follows its finite-domain variables, so values may differ on ties (the
-//! test `equal_cost_supporters_go_to_the_fact_settled_first` shows such a
-//! tie). Apart from that order the computation is Fast Downward's: with the
-//! state's facts pushed in Fast Downward's variable order (a diagnostic
-//! experiment, not a mode of this crate), our values equal its values on
-//! every state of the searches compared in `search::lazy`.
+//! depends on the order in which facts of equal cost settle (the test
+//! `equal_cost_supporters_go_to_the_fact_settled_first` shows such a tie).
+//! That order follows the task's fact numbering, which the grounder makes
+//! Fast Downward's (`ground::sas_order`), so our values are its values: on
+//! the 17 IPC tasks and 13 scenarios of the comparison run, lazy greedy
+//! search with FF expands the same states as Fast Downward's on all but
+//! one (the fragile-blocks scenario, whose negative conditions Fast
+//! Downward encodes differently).
 //!
 //! Helpful actions (preferred operators) are the relaxed plan's operators
 //! that are applicable in the state. As in Fast Downward, an operator
@@ -270,24 +270,27 @@ mod tests {
     fn equal_cost_supporters_go_to_the_fact_settled_first() {
         // Both "arm holds o" facts cost 2 and both down operators give
         // "o on A" cost 3: the tie goes to the arm whose fact settles
-        // first. State facts settle in increasing order (0 before 1), so
-        // put1 fires first, "arm 1 empty" is pushed first and, popped last
-        // in the cost-1 bucket, makes take1 fire last: "arm 1 holds o" is
-        // pushed last at cost 2 and settles first. Arm 1 supports "o on A".
+        // first. The state's facts are pushed in increasing order (0, then
+        // 1) and equal costs leave the queue last in first out, so 1
+        // settles first: put2 fires first, "arm 2 empty" is pushed first
+        // and, popped last in the cost-1 bucket, makes take2 fire last:
+        // "arm 2 holds o" is pushed last at cost 2 and settles first. Arm 2
+        // supports "o on A".
         //
-        // With arm 2 the versatile one, B needs arm 2 as well: two takes,
-        // two puts, downA1, downB = 6 (the optimal relaxed plan costs 4).
-        // Renaming the arms, so that arm 1 is the versatile one, gives 4:
-        // the value depends on the numbering alone. This is the tie that
-        // separates our FF from Fast Downward's on the large-warehouse
-        // scenario, whose numbering follows its finite-domain variables.
+        // With arm 2 the versatile one, B is reached by arm 2 too: put2,
+        // take2, downA2, downB = 4, the optimal relaxed plan. Renaming the
+        // arms, so that arm 1 is the versatile one, gives 6 (two puts, two
+        // takes, downA2, downB): the value depends on the numbering alone.
+        // This is why the grounder numbers facts as Fast Downward does
+        // (`ground::sas_order`): with its numbering our values are its
+        // values.
         assert_eq!(
             ff(&two_arms(2)),
-            (HValue::Finite(6), vec![0, 1, 2, 3, 4, 6], vec![0, 1])
+            (HValue::Finite(4), vec![1, 3, 5, 6], vec![1])
         );
         assert_eq!(
             ff(&two_arms(1)),
-            (HValue::Finite(4), vec![0, 2, 4, 6], vec![0])
+            (HValue::Finite(6), vec![0, 1, 2, 3, 5, 6], vec![0, 1])
         );
     }
 

@@ -55,9 +55,13 @@
 //! LM-cut's value depends on how ties between supporters are broken. Like
 //! Fast Downward we pick the last precondition settled, and on a
 //! re-evaluation keep the current supporter unless another precondition is
-//! strictly more expensive; but facts of equal cost settle in an order of
-//! our own (see `relaxed::state_facts_descending`), so values may differ
-//! from Fast Downward's on ties (on the IPC tasks, by one or two, rarely).
+//! strictly more expensive. Facts of equal cost settle in the order of
+//! the task's fact numbering, which the grounder makes Fast Downward's
+//! (`ground::sas_order`); values still differ from Fast Downward's on some
+//! ties, because the backward check above and the incremental update meet
+//! supporters in an order of their own (on the tasks of the comparison run,
+//! mystery instance 11 and the fragile-blocks scenario expand visibly
+//! different counts).
 //!
 //! - admissible: yes (each cut is a landmark and costs are partitioned);
 //!   consistent: no; safe: yes (a dead end means h-max is infinite);
@@ -67,7 +71,7 @@
 
 #[cfg(test)]
 use super::relaxed::state_facts;
-use super::relaxed::{add_costs, state_facts_descending, RadixHeap, RelaxedTask, INF, NONE};
+use super::relaxed::{add_costs, RadixHeap, RelaxedTask, INF, NONE};
 use super::{HValue, Heuristic, HeuristicError};
 use crate::state::StateRef;
 use crate::task::{Cost, Task};
@@ -267,9 +271,10 @@ impl Work {
             ..
         } = self;
         let (pre_of, eff) = (rt.pre_of_lists(), rt.eff_lists());
-        // The order decides ties between supporters (see
-        // `state_facts_descending`).
-        for f in std::iter::once(*always_true).chain(state_facts_descending(state)) {
+        // The order decides ties between supporters: the state's facts in
+        // increasing order, which is Fast Downward's (see
+        // `ground::sas_order`).
+        for f in std::iter::once(*always_true).chain(state.facts().map(|f| f.0)) {
             fact_cost[f as usize] = 0;
             queue.push(0, f);
         }

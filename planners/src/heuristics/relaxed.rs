@@ -345,30 +345,6 @@ pub(crate) fn state_facts<'a>(state: StateRef<'a>) -> impl Iterator<Item = u32> 
     state.facts().map(|f: FactId| f.0)
 }
 
-/// The true facts of `state` as relaxed-task indices, in decreasing order.
-///
-/// Explorations push the state's facts in this order. Facts of equal cost
-/// leave the queue last-in first-out, so the state's facts settle in
-/// increasing order, and ties between supporters (which decide FF's
-/// relaxed plan and LM-cut's cuts) are broken that way. Of the two
-/// directions it is the one that agrees more often with Fast Downward's
-/// values on the IPC tasks (Fast Downward's own order follows its
-/// finite-domain variables, which we do not have).
-#[inline]
-pub(crate) fn state_facts_descending<'a>(state: StateRef<'a>) -> impl Iterator<Item = u32> + 'a {
-    state.words().iter().enumerate().rev().flat_map(|(wi, &w)| {
-        let mut bits = w;
-        std::iter::from_fn(move || {
-            if bits == 0 {
-                return None;
-            }
-            let b = 63 - bits.leading_zeros();
-            bits &= !(1u64 << b);
-            Some(wi as u32 * 64 + b)
-        })
-    })
-}
-
 /// Lists of indices stored back to back: list `i` is
 /// `items[start[i]..start[i + 1]]`.
 #[derive(Clone, Copy, Debug)]
@@ -684,6 +660,11 @@ impl Exploration {
         if open_goals == 0 {
             return 0;
         }
+        // The state's facts in increasing order: facts of equal cost leave
+        // the queue last in first out, and this is the order in which Fast
+        // Downward's exploration meets them once the grounder numbers facts
+        // as it does (`ground::sas_order`), so supporter ties, which decide
+        // FF's relaxed plan, go the same way.
         for f in state.facts() {
             self.fact_cost[f.index()] = 0;
             queue.push(0, f.0);
@@ -791,16 +772,13 @@ mod tests {
     }
 
     #[test]
-    fn state_facts_come_in_both_orders() {
+    fn state_facts_come_in_increasing_order() {
         let s = State::from_facts(
             200,
             &[FactId(0), FactId(5), FactId(63), FactId(64), FactId(199)],
         );
         let up: Vec<u32> = state_facts(s.as_ref()).collect();
-        let mut down: Vec<u32> = state_facts_descending(s.as_ref()).collect();
         assert_eq!(up, [0, 5, 63, 64, 199]);
-        down.reverse();
-        assert_eq!(down, up);
     }
 
     #[test]

@@ -16,21 +16,19 @@
 //! the successor generator's order: Fast Downward's defaults
 //! `randomize_successors=false` and `preferred_successors_first=false`.
 //!
-//! Expansion counts differ from Fast Downward's only through two orders
-//! that both follow its finite-domain variables, which our STRIPS task does
-//! not have: the order of the applicable operators (Fast Downward's
-//! successor generator yields them sorted by their preconditions as
-//! `(variable, value)` pairs; ours see [`SuccessorGenerator`]), which
-//! decides which of the equally keyed edges is taken first, and the order
-//! in which FF's exploration settles facts of equal cost (see
-//! `heuristics::ff`). Substituting both orders, read from Fast Downward's
-//! `output.sas` in a diagnostic experiment, made `lazy_greedy([ff()],
-//! preferred=[ff()])` reproduce Fast Downward's expanded and evaluated
-//! counts, its progress trace and its plan exactly on 28 of 28 tasks (IPC
-//! blocks, gripper, logistics, depots, driverlog, mystery and every
-//! scenario). Greedy search is very sensitive to these ties: on the large
-//! warehouse, random orders gave between 144 and 2432 expansions (Fast
-//! Downward 184, ours 784).
+//! Expansion counts depend on two orders: the order of the applicable
+//! operators, which decides which of the equally keyed edges is taken
+//! first, and the order in which FF's exploration settles facts of equal
+//! cost (see `heuristics::ff`). Both follow the task's numbering, which the
+//! grounder makes Fast Downward's (`ground::sas_order`): its variables in
+//! its order, its operators sorted by name, and the successor generator
+//! yields operators sorted by their preconditions in that numbering, as
+//! Fast Downward's does. `lazy_greedy([ff()], preferred=[ff()])` then
+//! expands the same states as Fast Downward's on all but one of the 30
+//! tasks of the comparison run (the large warehouse: 184, as Fast Downward;
+//! with our earlier, name-sorted numbering it was 784). Greedy search is
+//! very sensitive to these ties: on the large warehouse, random orders gave
+//! between 144 and 2432 expansions.
 //!
 //! Invariants: every state is New until its first evaluation and then
 //! Closed or DeadEnd (lazy search has no Open states); a closed state's g is

@@ -13,18 +13,15 @@
 //! many operators is tested once, and an operator is reached only when all
 //! of its preconditions hold (no applicability test is left to do).
 //!
-//! The global order puts facts that occur in many preconditions first
-//! (ties by fact id). That makes shared facts (`handempty`, `(at truck l)`)
-//! into high, shared tree levels, so the root's edge list stays short and
-//! the walk rejects whole groups of operators with one bit test.
-//!
-//! `applicable` yields operators in the lexicographic order of their
-//! preconditions sorted by that global order (ties by operator id). Fast Downward's generator yields
-//! them lexicographically in their `(variable, value)` precondition lists,
-//! an order of its finite-domain encoding, so the two generators list the
-//! same operators in different orders; searches that break ties by
-//! insertion order (lazy search above all) then try different successors
-//! first.
+//! The global order is the fact numbering, which the grounder makes Fast
+//! Downward's (`ground::sas_order`: facts grouped by finite-domain
+//! variable, variables in causal-graph order). `applicable` therefore
+//! yields operators in the lexicographic order of their sorted
+//! preconditions, ties by operator id (operators are sorted by name), which
+//! is the order in which Fast Downward's generator yields them
+//! (lexicographically in their `(variable, value)` precondition lists), so
+//! searches that break ties by insertion order try successors in the same
+//! order as Fast Downward's.
 //!
 //! The tree is stored flattened in pre-order: each node records its test
 //! fact, the range of its immediate operators, and `skip`, the index just
@@ -63,20 +60,8 @@ pub struct SuccessorGenerator {
 
 impl SuccessorGenerator {
     pub fn new(task: &Task) -> SuccessorGenerator {
-        let mut count = vec![0u32; task.facts.len()];
-        for op in &task.operators {
-            for f in &op.pre {
-                count[f.index()] += 1;
-            }
-        }
-        let mut order: Vec<u32> = (0..task.facts.len() as u32).collect();
-        if std::env::var_os("ARMPLAN_DEV_FREQ").is_some() {
-            order.sort_by_key(|&f| (std::cmp::Reverse(count[f as usize]), f));
-        }
-        let mut rank = vec![0u32; task.facts.len()];
-        for (r, &f) in order.iter().enumerate() {
-            rank[f as usize] = r as u32;
-        }
+        // The order is the numbering itself: rank and fact coincide.
+        let rank: Vec<u32> = (0..task.facts.len() as u32).collect();
         // Each operator's precondition as ranks, sorted: the trie key.
         let mut keyed: Vec<(Vec<u32>, OpId)> = task
             .operators
@@ -95,7 +80,7 @@ impl SuccessorGenerator {
             nodes: Vec::new(),
             ops: Vec::new(),
         };
-        gen.build(&keyed, 0, ROOT, &order);
+        gen.build(&keyed, 0, ROOT, &rank);
         gen
     }
 
