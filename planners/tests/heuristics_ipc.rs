@@ -26,8 +26,11 @@
 //! translator compiles quantified preconditions into axioms. FF's relaxed
 //! plan and LM-cut's cuts also depend on how ties between equally cheap
 //! supporters are broken, which follows the order in which facts of equal
-//! cost are settled: Fast Downward's order follows its variables, ours our
-//! fact numbering, so a few values differ by one. For those, and on every
+//! cost are settled. That order follows the fact numbering, which the
+//! grounder makes Fast Downward's (its variables in its order), so the
+//! values agree; the one LM-cut difference left comes from the order in
+//! which our backward cut search hands operators to the incremental h-max
+//! update. For it, and on every
 //! task, the values are cross-checked against each other and against the
 //! optimal cost: h-max ≤ LM-cut ≤ optimal cost, and for tasks without
 //! conditional effects h-max ≤ FF ≤ h-add.
@@ -128,26 +131,6 @@ enum Ours {
 
 /// Our values where they differ from [`FD`], and why.
 const DIFFERENT: &[(&str, u32, HeuristicKind, Ours, &str)] = &[
-    // Ties between equally cheap h-add supporters are broken in another
-    // order (see the module documentation); FF 15 is still a valid relaxed
-    // plan (checked: h-max 5 ≤ 15 ≤ h-add 20).
-    (
-        "depots",
-        2,
-        HeuristicKind::Ff,
-        Ours::Value(15),
-        "supporter ties",
-    ),
-    // LM-cut's cuts depend on h-max supporter ties; ours settle facts of
-    // equal cost in another order. Both 12 and Fast Downward's 11 are
-    // admissible (h-max 4 ≤ 12 ≤ optimal 16).
-    (
-        "driverlog",
-        4,
-        HeuristicKind::LmCut,
-        Ours::Value(12),
-        "supporter ties",
-    ),
     // Our cut is found backwards from the operators into the goal zone,
     // so its operators reach the incremental h-max update in another order
     // than Fast Downward's forward search gives them, and the update breaks
