@@ -9,9 +9,13 @@
 //!    operator that may both add and delete `p` adds `not p` only under the
 //!    negation of every add condition; that negation may need further
 //!    complements, so this runs to a fixpoint).
-//! 2. **Ground relaxed reachability** from the initial state over the
-//!    operators and conditional effects: operators and effects that can
-//!    never fire are removed, and so are facts that can never become true.
+//! 2. **Mutex pruning and ground relaxed reachability.** Operators whose
+//!    precondition contains two atoms of one mutex group (from invariant
+//!    synthesis), and conditional effects whose condition does, can never
+//!    fire and are removed, as Fast Downward's translator removes them.
+//!    Then relaxed reachability from the initial state over the operators
+//!    and conditional effects: operators and effects that can never fire
+//!    are removed, and so are facts that can never become true.
 //! 3. **Static facts and clean-up**, to a fixpoint: a fact that no
 //!    remaining operator adds or deletes and that is true initially is
 //!    removed from preconditions, effect conditions and the goal; effect
@@ -21,10 +25,12 @@
 //!    requires false, deleting one the operator also adds) are removed, and
 //!    operators left without effects are dropped, as Fast Downward's
 //!    translator drops them.
-//! 4. **Numbering.** The remaining facts are sorted by predicate name, then
-//!    argument names, then polarity, and every fact list is sorted; the
-//!    operators are sorted by action (domain order), arguments and
-//!    precondition. Goal facts that are unreachable are kept (and false
+//! 4. **Numbering.** The remaining facts are sorted by Fast Downward's
+//!    `(variable, value)` order (`sas_order`, computed before relevance
+//!    pruning, as the translator orders before pruning), then by name, and
+//!    every fact list is sorted; the operators are sorted by action name,
+//!    argument names and precondition, as Fast Downward sorts operators by
+//!    name. Goal facts that are unreachable are kept (and false
 //!    initially), so that an unsolvable goal stays visible in the task.
 
 use rustc_hash::FxHashMap;
