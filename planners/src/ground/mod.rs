@@ -331,6 +331,55 @@ mod tests {
         :precondition (and (at ?a) (road ?a ?b))
         :effect (and (not (at ?a)) (at ?b) (visited ?b))))";
 
+    /// A truck `t` between places `a` and `b`, a package `p`. Invariant
+    /// synthesis finds {at(t, ?)} and {at(p, ?), in(p, ?)}; both become
+    /// finite-domain variables, values in name order. The causal graph has
+    /// one arc, truck -> package (loading needs the truck's place), so the
+    /// truck's variable comes first although its atoms sort after the
+    /// package's. `check` needs the truck at two places at once, which
+    /// the mutex group rules out: it is dropped before reachability, so
+    /// `(checked)` is unreachable (relaxed reachability alone would reach
+    /// it, and the irrelevant operators are kept here).
+    #[test]
+    fn facts_are_numbered_by_fast_downwards_variables_and_mutex_violations_dropped() {
+        let domain = "(define (domain truck)
+          (:requirements :strips :typing :equality)
+          (:types place locatable - object truck package - locatable)
+          (:predicates (at ?x - locatable ?l - place) (in ?p - package ?t - truck) (checked))
+          (:action drive :parameters (?t - truck ?from ?to - place)
+            :precondition (at ?t ?from)
+            :effect (and (at ?t ?to) (not (at ?t ?from))))
+          (:action load :parameters (?p - package ?t - truck ?l - place)
+            :precondition (and (at ?t ?l) (at ?p ?l))
+            :effect (and (in ?p ?t) (not (at ?p ?l))))
+          (:action unload :parameters (?p - package ?t - truck ?l - place)
+            :precondition (and (at ?t ?l) (in ?p ?t))
+            :effect (and (at ?p ?l) (not (in ?p ?t))))
+          (:action check :parameters (?t - truck ?l1 ?l2 - place)
+            :precondition (and (at ?t ?l1) (at ?t ?l2) (not (= ?l1 ?l2)))
+            :effect (checked)))";
+        let problem = "(define (problem move-p) (:domain truck)
+          (:objects t - truck p - package a b - place)
+          (:init (at t a) (at p a))
+          (:goal (at p b)))";
+        let text = printed_full(domain, problem);
+        let facts: Vec<&str> = text.lines().skip(1).take(5).collect();
+        assert_eq!(
+            facts,
+            [
+                "  0 (at t a)",
+                "  1 (at t b)",
+                "  2 (at p a)",
+                "  3 (at p b)",
+                "  4 (in p t)"
+            ],
+            "{text}"
+        );
+        assert!(text.starts_with("facts: 5\n"), "{text}");
+        assert!(!text.contains("check"), "{text}");
+        assert!(!text.contains("(checked)"), "{text}");
+    }
+
     #[test]
     fn strips_task_by_reachability_with_static_roads_compiled_away() {
         // Roads x->y, y->z, and w->x from the unreachable w: only the two

@@ -402,3 +402,68 @@ fn max_dag(graph: &[Vec<(u32, u32)>], scc: &[u32], goal_var: &[bool]) -> Vec<u32
 
 /// See [`max_dag`].
 const GOAL_BONUS: u64 = 100_000;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Adjacency lists with weights from `(source, target, weight)` arcs.
+    fn graph(n: usize, arcs: &[(u32, u32, u32)]) -> Vec<Vec<(u32, u32)>> {
+        let mut g = vec![Vec::new(); n];
+        for &(s, t, w) in arcs {
+            g[s as usize].push((t, w));
+        }
+        for e in &mut g {
+            e.sort_unstable();
+        }
+        g
+    }
+
+    #[test]
+    fn cover_takes_the_largest_group_last_in_first_out_and_shrinks_the_rest() {
+        // [0 1 2] goes first; [2 3] loses 2; of the two groups of size 2
+        // that were queued, the later one, [3 4], is taken; [2 3] has
+        // nothing left; 5 is left over and becomes its own group.
+        let groups = vec![vec![0, 1, 2], vec![2, 3], vec![3, 4]];
+        assert_eq!(
+            cover(groups, &[true; 6], 6),
+            vec![vec![0, 1, 2], vec![3, 4], vec![5]]
+        );
+        // Atoms that may not be covered (static predicates) are ignored.
+        let coverable = [true, true, false, true];
+        assert_eq!(
+            cover(vec![vec![0, 1, 2], vec![2, 3]], &coverable, 4),
+            vec![vec![0, 1], vec![3]]
+        );
+    }
+
+    #[test]
+    fn components_come_in_topological_order_with_vertices_as_reached() {
+        // 0 <-> 1 -> 2, and 3 alone. Tarjan from 0 reaches 1, then 2,
+        // whose component is complete first; {0, 1} follows, then {3}.
+        // Reversed: {3}, {0, 1} (in the order reached), {2}.
+        let g = graph(4, &[(0, 1, 1), (1, 0, 1), (1, 2, 1)]);
+        assert_eq!(sccs(&g), vec![vec![3], vec![0, 1], vec![2]]);
+        // 2 -> 1 -> 0: sources first.
+        let g = graph(3, &[(2, 1, 1), (1, 0, 1)]);
+        assert_eq!(sccs(&g), vec![vec![2], vec![1], vec![0]]);
+    }
+
+    #[test]
+    fn a_component_is_ordered_by_least_incoming_weight() {
+        // Arcs 0->1 (5), 1->0 (1), 1->2 (2), 2->0 (3). Incoming weights:
+        // 0: 4, 1: 5, 2: 2. Take 2; 0 drops to 1: take 0; 1 drops to 0.
+        let g = graph(3, &[(0, 1, 5), (1, 0, 1), (1, 2, 2), (2, 0, 3)]);
+        assert_eq!(max_dag(&g, &[0, 1, 2], &[false; 3]), vec![2, 0, 1]);
+        // With 2 a goal variable its arcs weigh 100 000 more, and twice:
+        // 2 starts at 100 004, so 0 (4) goes first, then 1 (5 - 5 = 0),
+        // then 2.
+        assert_eq!(
+            max_dag(&g, &[0, 1, 2], &[false, false, true]),
+            vec![0, 1, 2]
+        );
+        // Equal weights: first come first served, in the component's order.
+        let g = graph(2, &[(0, 1, 1), (1, 0, 1)]);
+        assert_eq!(max_dag(&g, &[1, 0], &[false; 2]), vec![1, 0]);
+    }
+}
