@@ -4,7 +4,7 @@
 //! only through tie order. The grounder numbers facts and operators as
 //! Fast Downward's translator does (`ground::sas_order`, fed by invariant
 //! synthesis), which makes the orders, and so the counts, equal. This test
-//! pins that on small IPC tasks: blind and h-max A* (whose values cannot
+//! pins that on seven small IPC tasks: blind and h-max A* (whose values cannot
 //! depend on ties, so only the successor order matters), lazy greedy FF
 //! with preferred operators (which also depends on FF's supporter ties)
 //! and LM-cut A*.
@@ -48,6 +48,7 @@ fn expansion_counts_equal_fast_downwards() {
     };
     let tasks: &[(&str, u32)] = &[
         ("blocksworld", 5),
+        ("blocksworld", 10),
         ("gripper", 1),
         ("logistics", 1),
         ("depots", 1),

@@ -16,13 +16,15 @@
 //! The steps, on the operators left after reachability and static-fact
 //! removal:
 //! 1. **Cover.** From the candidate groups (instances of invariants, over
-//!    reachable fluent atoms), repeatedly take a largest group and remove
-//!    its atoms from the others, until no group has two atoms left; every
-//!    atom not covered becomes a group of its own (a binary variable).
-//! 2. **Variables.** The groups, each sorted by atom name, are sorted as
-//!    lists; a group's position is its variable's provisional number, an
-//!    atom's position in it its value. Variables none of whose atoms any
-//!    operator changes are dropped (constants).
+//!    reachable fluent atoms), taken in name order (each group sorted by
+//!    atom name, then the groups as lists), repeatedly take a largest
+//!    group (the last queued among equals) and remove its atoms from the
+//!    others, until no group has two atoms left; every atom not covered
+//!    becomes a group of its own (a binary variable).
+//! 2. **Variables.** The groups, in name order again; a group's position
+//!    is its variable's provisional number, an atom's position in it (among
+//!    the atoms still reachable) its value. Variables none of whose atoms
+//!    any operator changes are dropped (constants).
 //! 3. **Causal graph.** An arc from `u` to `v` (`u ≠ v`) weighs the number
 //!    of operator effects on `v` whose operator has a precondition on `u`,
 //!    or whose effect condition tests `u`.
@@ -31,7 +33,13 @@
 //!    successors in increasing order); inside a component, variables are
 //!    taken one at a time, each time one whose arcs from the variables not
 //!    yet taken weigh least (first come first served on ties), so the arcs
-//!    that go against the order weigh little.
+//!    that go against the order weigh little; arcs into goal variables
+//!    weigh more (see [`max_dag`]), which puts goal variables last.
+//!
+//! Fast Downward's translator is not documented down to these tie rules;
+//! they were established by comparing its `output.sas` (with and without
+//! `--skip-variable-reordering`) on the IPC tasks and scenarios, where this
+//! module reproduces its variable order exactly.
 //!
 //! The result is a sort key per fact: its variable's position in the order,
 //! then its value. A complement fact `not p` (from a negative condition)

@@ -57,11 +57,14 @@
 //! re-evaluation keep the current supporter unless another precondition is
 //! strictly more expensive. Facts of equal cost settle in the order of
 //! the task's fact numbering, which the grounder makes Fast Downward's
-//! (`ground::sas_order`); values still differ from Fast Downward's on some
-//! ties, because the backward check above and the incremental update meet
-//! supporters in an order of their own (on the tasks of the comparison run,
-//! mystery instance 11 and the fragile-blocks scenario expand visibly
-//! different counts).
+//! (`ground::sas_order`), and the update meets the operators a fact
+//! supports in increasing order after the first exploration, as Fast
+//! Downward's does (its supported lists are in the order supporters were
+//! assigned; an operator that changes supporter joins the end). A* with
+//! LM-cut then expands as many states as Fast Downward's on 22 of 29 IPC
+//! tasks and scenarios checked; where not (mystery instance 11: 10 against
+//! 8, initial value 6 against 7; depots 3: 7 464 against 7 543), some tie
+//! in the goal zone or the cut still goes another way.
 //!
 //! - admissible: yes (each cut is a landmark and costs are partitioned);
 //!   consistent: no; safe: yes (a dead end means h-max is infinite);
@@ -160,6 +163,7 @@ impl LmCut {
             sups: SupporterLists {
                 of: vec![NONE; no],
                 head: vec![NONE; nf],
+                tail: vec![NONE; nf],
                 next: vec![NONE; no],
                 prev: vec![NONE; no],
             },
@@ -189,8 +193,12 @@ impl LmCut {
 struct SupporterLists {
     /// Per operator: its supporter, `NONE` while unreached.
     of: Vec<u32>,
-    /// Per fact: the first operator it supports.
+    /// Per fact: the first and the last operator it supports. Operators
+    /// join at the end, so a fact's list is in the order its operators got
+    /// it as supporter: after the first exploration, increasing operator
+    /// order, the order in which Fast Downward's update meets them.
     head: Vec<u32>,
+    tail: Vec<u32>,
     /// Per operator: the next and previous operators of its supporter's
     /// list.
     next: Vec<u32>,
@@ -201,13 +209,15 @@ impl SupporterLists {
     /// Makes `f` the supporter of `o`, which has none.
     #[inline]
     fn link(&mut self, o: u32, f: u32) {
-        let head = self.head[f as usize];
-        self.next[o as usize] = head;
-        self.prev[o as usize] = NONE;
-        if head != NONE {
-            self.prev[head as usize] = o;
+        let tail = self.tail[f as usize];
+        self.prev[o as usize] = tail;
+        self.next[o as usize] = NONE;
+        if tail == NONE {
+            self.head[f as usize] = o;
+        } else {
+            self.next[tail as usize] = o;
         }
-        self.head[f as usize] = o;
+        self.tail[f as usize] = o;
         self.of[o as usize] = f;
     }
 
@@ -220,7 +230,9 @@ impl SupporterLists {
         } else {
             self.next[prev as usize] = next;
         }
-        if next != NONE {
+        if next == NONE {
+            self.tail[self.of[o as usize] as usize] = prev;
+        } else {
             self.prev[next as usize] = prev;
         }
         self.of[o as usize] = NONE;
@@ -256,6 +268,7 @@ impl Work {
         self.unsat.copy_from_slice(&self.pre_count);
         self.sups.of.fill(NONE);
         self.sups.head.fill(NONE);
+        self.sups.tail.fill(NONE);
         self.fact_cost.fill(INF);
         self.achiever.fill(NONE);
         self.queue.clear();
