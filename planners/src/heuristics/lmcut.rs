@@ -46,11 +46,11 @@
 //! round's number, so starting a round clears them without touching the
 //! facts.
 //!
-//! The order in which the cut's operators reach the update decides some
-//! supporter ties, and ours (the order the backward check finds them) is
-//! not the forward search's: on depots instance 3 the initial value is 18
-//! where Fast Downward says 17, and A* expands 7 106 states instead of
-//! 7 025 before the change (Fast Downward: 7 543).
+//! The cut's operators reach the update in the order the backward check
+//! finds them, not in the forward search's order; handing them over in
+//! the forward order changed no expansion count on 29 IPC tasks and
+//! scenarios, so the cheaper order stays. On depots instance 3 the initial
+//! value is 18 where Fast Downward says 17.
 //!
 //! LM-cut's value depends on how ties between supporters are broken. Like
 //! Fast Downward we pick the last precondition settled, and on a
