@@ -49,7 +49,8 @@
 //! The cut's operators reach the update in the order the backward check
 //! finds them, not in the forward search's order; handing them over in
 //! the forward order changed no expansion count on 29 IPC tasks and
-//! scenarios, so the cheaper order stays. On depots instance 3 the initial
+//! scenarios (measured before the supported lists kept their order, see
+//! below), so the cheaper order stays. On depots instance 3 the initial
 //! value is 18 where Fast Downward says 17.
 //!
 //! LM-cut's value depends on how ties between supporters are broken. Like
