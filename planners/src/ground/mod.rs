@@ -15,9 +15,13 @@
 //! 4. `instantiate`: each reachable binding's precondition and effect
 //!    conditions evaluated with quantifiers expanded and static atoms
 //!    decided, split into disjunctive normal form;
-//! 5. `finalize`: complementary facts for negative conditions, ground
-//!    relaxed reachability, removal of static facts and of operators that
-//!    can never apply or do nothing, and the final numbering.
+//! 5. `invariants`: mutex groups by lifted invariant synthesis, over the
+//!    relaxed model's atoms;
+//! 6. `finalize`: complementary facts for negative conditions, removal of
+//!    operators whose precondition breaks a mutex group, ground relaxed
+//!    reachability, removal of static facts and of operators that can
+//!    never apply or do nothing, and the final numbering, in Fast
+//!    Downward's `(variable, value)` order (`sas_order`).
 //!
 //! How names map across layers:
 //!
