@@ -118,7 +118,7 @@ fn fact_keys(
         coverable: &coverable,
         survives: reached,
         name: &name,
-        groups: inputs.groups.clone(),
+        groups: &inputs.groups,
         ops,
         goal,
     })

@@ -50,7 +50,7 @@
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, VecDeque};
 
-use rustc_hash::FxHashMap;
+use rustc_hash::{FxHashMap, FxHashSet};
 
 /// An operator as this module sees it: its precondition and its effects,
 /// each effect a condition and the facts it adds or deletes.
@@ -74,7 +74,7 @@ pub(super) struct Inputs<'a> {
     /// order.
     pub name: &'a dyn Fn(u32) -> (&'a str, Vec<&'a str>),
     /// Candidate groups over atom ids.
-    pub groups: Vec<Vec<u32>>,
+    pub groups: &'a [Vec<u32>],
     pub ops: Vec<OpView<'a>>,
     pub goal: &'a [u32],
 }
@@ -83,7 +83,7 @@ pub(super) struct Inputs<'a> {
 pub(super) fn fact_keys(inp: Inputs<'_>) -> Vec<u64> {
     // The candidates in name order, which decides the cover's ties.
     let candidates = in_name_order(inp.groups, inp.name);
-    let groups = in_name_order(cover(candidates, inp.coverable, inp.num_atoms), inp.name);
+    let groups = in_name_order(&cover(candidates, inp.coverable, inp.num_atoms), inp.name);
     const NO_VAR: u32 = u32::MAX;
     let mut var_of = vec![NO_VAR; inp.num_facts];
     let mut value_of = vec![0u32; inp.num_facts];
@@ -196,11 +196,11 @@ type Name<'a> = (&'a str, Vec<&'a str>);
 
 /// `groups` with each group sorted by atom name (duplicates removed) and
 /// the groups sorted as lists of names.
-fn in_name_order<'a>(groups: Vec<Vec<u32>>, name: &dyn Fn(u32) -> Name<'a>) -> Vec<Vec<u32>> {
+fn in_name_order<'a>(groups: &[Vec<u32>], name: &dyn Fn(u32) -> Name<'a>) -> Vec<Vec<u32>> {
     let mut named: Vec<Vec<(u32, Name<'a>)>> = groups
-        .into_iter()
+        .iter()
         .map(|g| {
-            let mut g: Vec<(u32, Name<'a>)> = g.into_iter().map(|a| (a, name(a))).collect();
+            let mut g: Vec<(u32, Name<'a>)> = g.iter().map(|&a| (a, name(a))).collect();
             g.sort_by(|x, y| x.1.cmp(&y.1));
             g.dedup_by(|x, y| x.0 == y.0);
             g
@@ -342,13 +342,13 @@ fn sccs(graph: &[Vec<(u32, u32)>]) -> Vec<Vec<u32>> {
 /// reproduces from its historical preprocessor, and we follow them so that
 /// the order is the same.
 fn max_dag(graph: &[Vec<(u32, u32)>], scc: &[u32], goal_var: &[bool]) -> Vec<u32> {
-    let inside: FxHashMap<u32, ()> = scc.iter().map(|&v| (v, ())).collect();
+    let inside: FxHashSet<u32> = scc.iter().copied().collect();
     let mut edges: FxHashMap<u32, Vec<(u32, u64)>> = FxHashMap::default();
     let mut incoming: FxHashMap<u32, u64> = scc.iter().map(|&v| (v, 0)).collect();
     for &u in scc {
         let out = edges.entry(u).or_default();
         for &(w, wt) in &graph[u as usize] {
-            if inside.contains_key(&w) {
+            if inside.contains(&w) {
                 if goal_var[w as usize] {
                     out.push((w, GOAL_BONUS + wt as u64));
                 }
@@ -371,13 +371,13 @@ fn max_dag(graph: &[Vec<(u32, u32)>], scc: &[u32], goal_var: &[bool]) -> Vec<u32
             })
             .push_back(v);
     }
-    let mut done: FxHashMap<u32, ()> = FxHashMap::default();
+    let mut done: FxHashSet<u32> = FxHashSet::default();
     let mut result = Vec::with_capacity(scc.len());
     while let Some(&Reverse(key)) = heap.peek() {
         let q = waiting.get_mut(&key).expect("every heap key has a queue");
         let mut pick = None;
         while let Some(v) = q.pop_front() {
-            if !done.contains_key(&v) && incoming[&v] == key {
+            if !done.contains(&v) && incoming[&v] == key {
                 pick = Some(v);
                 break;
             }
@@ -387,11 +387,11 @@ fn max_dag(graph: &[Vec<(u32, u32)>], scc: &[u32], goal_var: &[bool]) -> Vec<u32
             heap.pop();
         }
         let Some(v) = pick else { continue };
-        done.insert(v, ());
+        done.insert(v);
         result.push(v);
         for &(w, wt) in &edges[&v] {
             let wt = wt % GOAL_BONUS;
-            if wt == 0 || done.contains_key(&w) {
+            if wt == 0 || done.contains(&w) {
                 continue;
             }
             let nw = incoming[&w] - wt;
