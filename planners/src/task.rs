@@ -122,6 +122,13 @@ pub struct Task {
     /// Whether the problem declares `(:metric minimize (total-cost))`. When
     /// it does not, every operator costs 1, as in Fast Downward.
     pub uses_action_costs: bool,
+    /// Per fact: the finite-domain variable (mutex group) it belongs to, as
+    /// Fast Downward's translator first numbers its variables (before it
+    /// orders them along the causal graph), `u32::MAX` for none; empty if
+    /// unknown (a task built by hand). Only tie-breaking reads it: Fast
+    /// Downward lists an operator's preconditions on the variables it
+    /// changes in this order (see [`Task::fd_precondition_order`]).
+    pub fact_var: Vec<u32>,
 }
 
 /// The size of a ground task, as the CLI reports it.
@@ -157,6 +164,30 @@ impl Task {
             operators: self.operators.len(),
             conditional_effects: self.operators.iter().map(|o| o.cond_effects.len()).sum(),
         }
+    }
+
+    /// The precondition of operator `o` in the order Fast Downward's
+    /// search component lists it: first the facts on variables the
+    /// operator does not change (its prevail conditions), by fact id, then
+    /// those on variables it changes, by [`Task::fact_var`] (the order its
+    /// translator keeps effects in; variables are renumbered later, their
+    /// effects not re-sorted). LM-cut breaks ties between equally expensive
+    /// preconditions by this order. Without variables (a hand-built task)
+    /// every fact is its own variable, changed when the operator deletes
+    /// it and does not add it back.
+    pub fn fd_precondition_order(&self, o: OpId) -> Vec<FactId> {
+        let op = self.operator(o);
+        let var = |f: FactId| self.fact_var.get(f.index()).copied().unwrap_or(u32::MAX);
+        let changed = |p: FactId| {
+            let deleted = op.del.binary_search(&p).is_ok() && op.add.binary_search(&p).is_err();
+            deleted || (var(p) != u32::MAX && op.add.iter().any(|&q| q != p && var(q) == var(p)))
+        };
+        let (mut prevail, mut changes): (Vec<FactId>, Vec<FactId>) =
+            op.pre.iter().partition(|&&p| !changed(p));
+        prevail.sort_unstable();
+        changes.sort_by_key(|&p| (var(p), p));
+        prevail.extend(changes);
+        prevail
     }
 
     /// Whether any operator has conditional effects (some heuristics, like
@@ -196,5 +227,61 @@ impl Task {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn op(pre: &[u32], add: &[u32], del: &[u32]) -> Operator {
+        let ids = |v: &[u32]| v.iter().map(|&f| FactId(f)).collect();
+        Operator {
+            action: "o".into(),
+            args: Vec::new(),
+            pre: ids(pre),
+            add: ids(add),
+            del: ids(del),
+            cond_effects: Vec::new(),
+            cost: 1,
+        }
+    }
+
+    #[test]
+    fn preconditions_come_prevail_first_then_changed_variables_in_variable_order() {
+        // Facts a b c d e; variables (first numbering): d = 0, {b, c} = 1,
+        // e = 2, a = 3.
+        let fact = |n: &str| Fact {
+            predicate: n.into(),
+            args: Vec::new(),
+            negated: false,
+        };
+        let mut t = Task {
+            facts: ["a", "b", "c", "d", "e"].into_iter().map(fact).collect(),
+            operators: vec![
+                // b and d change (deleted), a and e do not.
+                op(&[0, 1, 3, 4], &[2], &[1, 3]),
+                // b changes because c, of b's variable, is added; a is
+                // deleted and added back, so it does not change.
+                op(&[0, 1], &[0, 2], &[0]),
+            ],
+            init: Vec::new(),
+            goal: Vec::new(),
+            uses_action_costs: false,
+            fact_var: vec![3, 1, 1, 0, 2],
+        };
+        let order = |t: &Task, o: u32| -> Vec<u32> {
+            t.fd_precondition_order(OpId(o))
+                .iter()
+                .map(|f| f.0)
+                .collect()
+        };
+        // Prevail a, e by id; then d (variable 0) before b (variable 1).
+        assert_eq!(order(&t, 0), [0, 4, 3, 1]);
+        assert_eq!(order(&t, 1), [0, 1]);
+        // Without variables a fact changes only when it is deleted for good.
+        t.fact_var.clear();
+        assert_eq!(order(&t, 0), [0, 4, 1, 3]);
+        assert_eq!(order(&t, 1), [0, 1]);
     }
 }

@@ -4,7 +4,7 @@
 //! only through tie order. The grounder numbers facts and operators as
 //! Fast Downward's translator does (`ground::sas_order`, fed by invariant
 //! synthesis), which makes the orders, and so the counts, equal. This test
-//! pins that on seven small IPC tasks: blind and h-max A* (whose values cannot
+//! pins that on eight small IPC tasks: blind and h-max A* (whose values cannot
 //! depend on ties, so only the successor order matters), lazy greedy FF
 //! with preferred operators (which also depends on FF's supporter ties)
 //! and LM-cut A*.
@@ -54,6 +54,9 @@ fn expansion_counts_equal_fast_downwards() {
         ("depots", 1),
         ("driverlog", 1),
         ("mystery", 3),
+        // LM-cut: 10 against 8 until preconditions followed Fast Downward's
+        // order (`Task::fd_precondition_order`).
+        ("mystery", 11),
     ];
     let configs = [
         "astar(blind())",

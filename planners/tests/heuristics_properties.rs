@@ -59,6 +59,7 @@ fn build(n: u32, raw_ops: &[RawOp], init: u8, goal: u8) -> Task {
         init: facts_of(init, n),
         goal: facts_of(goal, n),
         uses_action_costs: true,
+        fact_var: Vec::new(),
     }
 }
 

@@ -86,7 +86,7 @@ fn fact_keys(
     reached: &[bool],
     atom_of_comp: &[AtomId],
     goal: &[u32],
-) -> Vec<u64> {
+) -> sas_order::Order {
     let n = inputs.atoms.len();
     let coverable: Vec<bool> = (0..n)
         .map(|a| inputs.preds.fluent[inputs.atoms.list[a].0 as usize])
@@ -452,7 +452,8 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
         entries = now;
     }
     drop_subsumed(&mut work);
-    let keys = fact_keys(&work, &inputs, &reached, &atom_of_comp, &goal);
+    let sas_order::Order { keys, first_var } =
+        fact_keys(&work, &inputs, &reached, &atom_of_comp, &goal);
     if goal.iter().any(|&f| !reached[f as usize]) {
         // Some goal fact can never become true: the task is unsolvable, and
         // like Fast Downward's translator we keep only the goal to say so.
@@ -625,6 +626,7 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
         .filter(|&f| init[f as usize] && used[f as usize])
         .collect();
     let task = Task {
+        fact_var: kept.iter().map(|&(_, f)| first_var[f]).collect(),
         facts: kept.into_iter().map(|(f, _)| f).collect(),
         operators,
         init: map(&init_facts),

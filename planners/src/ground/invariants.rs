@@ -712,7 +712,6 @@ pub(crate) fn synthesize(
 /// actions instead gives the translator's reachable atoms, whose groups
 /// are the translator's groups (its greedy choice of variables depends on
 /// group sizes, before unreachable values are pruned).
-#[cfg(test)]
 pub(crate) fn without_negative_conditions(actions: &[NormAction]) -> Vec<NormAction> {
     fn relax(f: &Formula) -> Formula {
         match f {

@@ -232,7 +232,9 @@ pub fn ground_with(
         }
     }
     let mut atoms = std::mem::take(&mut inst.atoms);
-    let groups = mutex_groups(&actions, &preds, &program, &model, &mut atoms);
+    let groups = mutex_groups(
+        &actions, &preds, &universe, problem, &program, &model, options, &mut atoms,
+    )?;
     finalize::finalize(
         ops,
         finalize::Inputs {
@@ -252,27 +254,53 @@ pub fn ground_with(
 }
 
 /// The mutex groups of invariant synthesis, over interned atoms (see
-/// `invariants`), instantiated over the atoms of the relaxed model.
-///
-/// Fast Downward's translator instantiates them over a relaxed exploration
-/// that also ignores negative conditions, so where a negated static atom
-/// filters bindings (`(not (fragile ?b))`) its groups can hold atoms ours
-/// lack. Those atoms are unreachable, so the translator drops them again
-/// before search; running a second exploration to include them cost the
-/// large warehouse a quarter of its grounding time and changed no
-/// expansion count of any scenario under blind, h-max and lazy FF search,
-/// so we do not.
+/// `invariants`). Groups are instantiated over the atoms of a relaxed
+/// exploration that ignores negative conditions, as Fast Downward's
+/// translator does, because which groups become variables depends on
+/// their sizes; that exploration is run again only when some action has a
+/// negative condition.
+#[allow(clippy::too_many_arguments)]
 fn mutex_groups(
     actions: &[normalize::NormAction],
     preds: &Predicates,
+    universe: &Universe,
+    problem: &Problem,
     program: &program::Program,
     model: &reachability::Model,
+    options: &GroundOptions,
     atoms: &mut instantiate::Atoms,
-) -> Vec<Vec<instantiate::AtomId>> {
+) -> Result<Vec<Vec<instantiate::AtomId>>, GroundError> {
     let invs = invariants::synthesize(actions, preds, invariants::DEFAULT_MAX_CANDIDATES);
     if invs.is_empty() {
-        return Vec::new();
+        return Ok(Vec::new());
     }
+    let relaxed = invariants::without_negative_conditions(actions);
+    let same = relaxed.iter().zip(actions).all(|(r, a)| {
+        r.pre == a.pre
+            && r.effects
+                .iter()
+                .zip(&a.effects)
+                .all(|(x, y)| x.cond == y.cond)
+    });
+    let relaxed_model;
+    let model = if same {
+        model
+    } else {
+        let program = program::build(&relaxed, preds, universe, problem)?;
+        relaxed_model = reachability::evaluate(
+            &program.arities,
+            &program.rules,
+            &program.facts,
+            universe.num_objects(),
+            &reachability::EvalLimits {
+                first_action_pred: program.first_action_pred,
+                max_atoms: options.max_facts,
+                max_actions: options.max_operators,
+                cancel: options.cancel.as_deref(),
+            },
+        )?;
+        &relaxed_model
+    };
     let mut init = Vec::new();
     for (p, args) in &program.facts {
         if (*p as usize) < preds.len() && preds.fluent[*p as usize] {
@@ -287,14 +315,17 @@ fn mutex_groups(
             }
         }
     }
-    invariants::groups(&invs, &init, &reachable)
+    Ok(invariants::groups(&invs, &init, &reachable)
         .into_iter()
         .map(|g| {
+            // Atoms only the exploration without negative conditions
+            // reaches are interned too: they count for the cover's group
+            // sizes, and no operator uses them.
             g.into_iter()
-                .filter_map(|(p, args)| atoms.get(p, &args))
+                .map(|(p, args)| atoms.intern(p, &args))
                 .collect()
         })
-        .collect()
+        .collect())
 }
 
 #[cfg(test)]

@@ -80,7 +80,7 @@ pub(super) struct Inputs<'a> {
 }
 
 /// Sort key of each provisional fact (see the module documentation).
-pub(super) fn fact_keys(inp: Inputs<'_>) -> Vec<u64> {
+pub(super) fn fact_keys(inp: Inputs<'_>) -> Order {
     // The candidates in name order, which decides the cover's ties.
     let candidates = in_name_order(inp.groups, inp.name);
     let groups = in_name_order(&cover(candidates, inp.coverable, inp.num_atoms), inp.name);
@@ -160,14 +160,12 @@ pub(super) fn fact_keys(inp: Inputs<'_>) -> Vec<u64> {
             e
         })
         .collect();
-    // Step 4: the order. Variables whose goal value is not their first
-    // value weigh more as targets (see `max_dag`).
+    // Step 4: the order. Goal variables weigh more as targets (see
+    // `max_dag`).
     let mut goal_var = vec![false; n];
     for &f in inp.goal {
         if let Some(v) = var(f) {
-            if value_of[f as usize] != 0 {
-                goal_var[v as usize] = true;
-            }
+            goal_var[v as usize] = true;
         }
     }
     let mut position = vec![u32::MAX; n];
@@ -183,12 +181,26 @@ pub(super) fn fact_keys(inp: Inputs<'_>) -> Vec<u64> {
             next += 1;
         }
     }
-    (0..inp.num_facts as u32)
-        .map(|f| match var(f) {
-            Some(v) => ((position[v as usize] as u64) << 32) | value_of[f as usize] as u64,
-            None => u64::MAX,
-        })
-        .collect()
+    Order {
+        keys: (0..inp.num_facts as u32)
+            .map(|f| match var(f) {
+                Some(v) => ((position[v as usize] as u64) << 32) | value_of[f as usize] as u64,
+                None => u64::MAX,
+            })
+            .collect(),
+        first_var: var_of,
+    }
+}
+
+/// What [`fact_keys`] computes, per fact.
+pub(super) struct Order {
+    /// The sort key: its variable's position in the order, then its value;
+    /// `u64::MAX` outside every kept variable.
+    pub keys: Vec<u64>,
+    /// Its variable's number before the causal-graph reordering (the
+    /// groups in name order), `u32::MAX` if none. Fast Downward keeps an
+    /// operator's effects in this order (see [`crate::task::Task::fact_var`]).
+    pub first_var: Vec<u32>,
 }
 
 /// The atom name of the value order: `(predicate, arguments)`.
@@ -337,8 +349,7 @@ fn sccs(graph: &[Vec<(u32, u32)>]) -> Vec<Vec<u32>> {
 /// component's order, then the order in which weights dropped). An arc
 /// into a goal variable counts twice, plus a constant [`GOAL_BONUS`] that
 /// is never paid off, so goal variables come after the others of their
-/// component; a goal variable whose goal value is its first value does not
-/// count as one. These are the weights Fast Downward's translator
+/// component. These are the weights Fast Downward's translator
 /// reproduces from its historical preprocessor, and we follow them so that
 /// the order is the same.
 fn max_dag(graph: &[Vec<(u32, u32)>], scc: &[u32], goal_var: &[bool]) -> Vec<u32> {

@@ -20,9 +20,7 @@
 //! That order follows the task's fact numbering, which the grounder makes
 //! Fast Downward's (`ground::sas_order`), so our values are its values: on
 //! the 17 IPC tasks and 13 scenarios of the comparison run, lazy greedy
-//! search with FF expands the same states as Fast Downward's on all but
-//! one (the fragile-blocks scenario, whose negative conditions Fast
-//! Downward encodes differently).
+//! search with FF expands the same states as Fast Downward's.
 //!
 //! Helpful actions (preferred operators) are the relaxed plan's operators
 //! that are applicable in the state. As in Fast Downward, an operator

@@ -46,26 +46,38 @@
 //! round's number, so starting a round clears them without touching the
 //! facts.
 //!
-//! The cut's operators reach the update in the order the backward check
-//! finds them, not in the forward search's order; handing them over in
-//! the forward order changed no expansion count on 29 IPC tasks and
-//! scenarios (measured before the supported lists kept their order, see
-//! below), so the cheaper order stays. On depots instance 3 the initial
-//! value is 18 where Fast Downward says 17.
+//! LM-cut's value depends on how ties between supporters are broken, and
+//! we break them as Fast Downward does:
+//! - the first exploration picks the last precondition settled; facts of
+//!   equal cost settle last in, first out, starting from the state's facts
+//!   pushed in increasing order and then the always-true fact, in the
+//!   task's fact numbering, which the grounder makes Fast Downward's
+//!   (`ground::sas_order`);
+//! - a re-evaluation keeps the current supporter unless a precondition is
+//!   strictly more expensive, scanning the preconditions in Fast Downward's
+//!   order: those on variables the operator does not change first, then
+//!   those it changes, in its translator's first variable numbering
+//!   ([`crate::task::Task::fd_precondition_order`]). Sorted by fact id
+//!   instead, mystery instance 11 starts at 6 instead of 7 and A* expands
+//!   10 states instead of 8;
+//! - the update meets the operators a fact supports in increasing order,
+//!   as Fast Downward, which scans the operators the fact is a
+//!   precondition of. Our lists keep the order in which operators got
+//!   their supporter, which is increasing after the first exploration; a
+//!   list that an operator joined out of order is sorted before it is
+//!   read (depots instance 3: 7 540 expansions instead of 7 543 without).
 //!
-//! LM-cut's value depends on how ties between supporters are broken. Like
-//! Fast Downward we pick the last precondition settled, and on a
-//! re-evaluation keep the current supporter unless another precondition is
-//! strictly more expensive. Facts of equal cost settle in the order of
-//! the task's fact numbering, which the grounder makes Fast Downward's
-//! (`ground::sas_order`), and the update meets the operators a fact
-//! supports in increasing order after the first exploration, as Fast
-//! Downward's does (its supported lists are in the order supporters were
-//! assigned; an operator that changes supporter joins the end). A* with
-//! LM-cut then expands as many states as Fast Downward's on 22 of 29 IPC
-//! tasks and scenarios checked; where not (mystery instance 11: 10 against
-//! 8, initial value 6 against 7; depots 3: 7 464 against 7 543), some tie
-//! in the goal zone or the cut still goes another way.
+//! One tie stays ours: the cut's operators reach the update in the order
+//! the backward check finds them. Fast Downward hands them over in its
+//! forward search's order, which only a forward search yields; ordering
+//! the cut that way (searching forward only in the rounds where two cut
+//! operators offer different facts at one cost) made LM-cut's counts equal
+//! on depots 3 as well, but cost 45% more instructions on gripper instance
+//! 3 (valgrind: 789 against 543 million). With the backward order, A* with LM-cut
+//! expands as many states as Fast Downward's on 28 of the 29 IPC tasks and
+//! scenarios checked (all but the large warehouse, which neither finishes);
+//! on depots 3 it expands 7 465 against 7 543, starting at 18 where Fast
+//! Downward starts at 17.
 //!
 //! - admissible: yes (each cut is a landmark and costs are partitioned);
 //!   consistent: no; safe: yes (a dead end means h-max is infinite);
@@ -138,6 +150,8 @@ struct Work {
     /// The goal-zone search's stack: a fact and its next achiever.
     zone_stack: Vec<(u32, u32)>,
     cut: Vec<u32>,
+    /// The operators one fact supports, in increasing order.
+    ops_buf: Vec<u32>,
     queue: RadixHeap,
 }
 
@@ -167,6 +181,7 @@ impl LmCut {
                 tail: vec![NONE; nf],
                 next: vec![NONE; no],
                 prev: vec![NONE; no],
+                unsorted: vec![false; nf],
             },
             supporter_cost: vec![INF; no],
             fact_cost: vec![INF; nf],
@@ -182,6 +197,7 @@ impl LmCut {
             into_zone: vec![0; no],
             zone_stack: Vec::with_capacity(nf),
             cut: Vec::with_capacity(no),
+            ops_buf: Vec::new(),
             queue: RadixHeap::new(nf),
         };
         Ok(LmCut { rt, w })
@@ -204,6 +220,9 @@ struct SupporterLists {
     /// list.
     next: Vec<u32>,
     prev: Vec<u32>,
+    /// Per fact: whether an operator joined its list after a higher
+    /// numbered one, so that the list may be out of operator order.
+    unsorted: Vec<bool>,
 }
 
 impl SupporterLists {
@@ -217,9 +236,25 @@ impl SupporterLists {
             self.head[f as usize] = o;
         } else {
             self.next[tail as usize] = o;
+            if tail > o {
+                self.unsorted[f as usize] = true;
+            }
         }
         self.tail[f as usize] = o;
         self.of[o as usize] = f;
+    }
+
+    /// The operators `f` supports, in increasing order, into `out`.
+    fn collect_sorted(&self, f: u32, out: &mut Vec<u32>) {
+        out.clear();
+        let mut o = self.head[f as usize];
+        while o != NONE {
+            out.push(o);
+            o = self.next[o as usize];
+        }
+        if self.unsorted[f as usize] {
+            out.sort_unstable();
+        }
     }
 
     /// Removes `o` from its supporter's list.
@@ -270,6 +305,7 @@ impl Work {
         self.sups.of.fill(NONE);
         self.sups.head.fill(NONE);
         self.sups.tail.fill(NONE);
+        self.sups.unsorted.fill(false);
         self.fact_cost.fill(INF);
         self.achiever.fill(NONE);
         self.queue.clear();
@@ -286,9 +322,13 @@ impl Work {
         } = self;
         let (pre_of, eff) = (rt.pre_of_lists(), rt.eff_lists());
         // The order decides ties between supporters: the state's facts in
-        // increasing order, which is Fast Downward's (see
-        // `ground::sas_order`).
-        for f in std::iter::once(*always_true).chain(state.facts().map(|f| f.0)) {
+        // increasing order, then the always-true fact, as Fast Downward
+        // pushes them (see `ground::sas_order` for the numbering).
+        for f in state
+            .facts()
+            .map(|f| f.0)
+            .chain(std::iter::once(*always_true))
+        {
             fact_cost[f as usize] = 0;
             queue.push(0, f);
         }
@@ -601,6 +641,7 @@ impl Work {
             fact_cost,
             achiever,
             cut,
+            ops_buf,
             queue,
             ..
         } = self;
@@ -620,11 +661,28 @@ impl Work {
             if c > fact_cost[f as usize] {
                 continue;
             }
-            let mut o = sups.head[f as usize];
+            // The operators `f` supports in increasing order, as Fast
+            // Downward meets them (it scans the operators `f` is a
+            // precondition of): straight from the list while it is in
+            // order, else from a sorted copy. No operator joins `f`'s list
+            // meanwhile (a new supporter costs more than `f`).
+            let in_order = !sups.unsorted[f as usize];
+            let mut i = 0;
+            let mut o = if in_order {
+                sups.head[f as usize]
+            } else {
+                sups.collect_sorted(f, ops_buf);
+                ops_buf.first().copied().unwrap_or(NONE)
+            };
             while o != NONE {
                 let oi = o as usize;
                 // `o` may move to another list below.
-                let next = sups.next[oi];
+                let next = if in_order {
+                    sups.next[oi]
+                } else {
+                    i += 1;
+                    ops_buf.get(i).copied().unwrap_or(NONE)
+                };
                 if supporter_cost[oi] <= c {
                     o = next;
                     continue;

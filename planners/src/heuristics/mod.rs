@@ -154,6 +154,7 @@ pub(crate) mod testing {
             init: facts(init),
             goal: facts(goal),
             uses_action_costs: true,
+            fact_var: Vec::new(),
         };
         debug_assert_eq!(t.check(), Ok(()));
         t

@@ -143,6 +143,14 @@ impl RelaxedTask {
             if eff.is_empty() {
                 continue;
             }
+            if artificial && task.operators[origin as usize].cond_effects.is_empty() {
+                // LM-cut breaks supporter ties in Fast Downward's order.
+                pre = task
+                    .fd_precondition_order(OpId(origin))
+                    .into_iter()
+                    .map(|f| f.0)
+                    .collect();
+            }
             if pre.is_empty() && artificial {
                 pre.push(always);
             }

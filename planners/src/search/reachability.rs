@@ -186,6 +186,7 @@ mod tests {
             init: vec![FactId(0)],
             goal: vec![FactId(3), FactId(4)],
             uses_action_costs: false,
+            fact_var: Vec::new(),
         };
         let s = State::initial(&t);
         assert_eq!(
@@ -203,6 +204,7 @@ mod tests {
             init: vec![],
             goal: vec![FactId(1)],
             uses_action_costs: false,
+            fact_var: Vec::new(),
         };
         assert!(unreachable_goals(&t, State::initial(&t).as_ref()).is_empty());
     }

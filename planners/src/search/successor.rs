@@ -172,6 +172,7 @@ mod tests {
             init: vec![],
             goal: vec![],
             uses_action_costs: false,
+            fact_var: Vec::new(),
         }
     }
 

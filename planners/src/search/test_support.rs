@@ -41,6 +41,7 @@ pub fn roads(places: &[&str], edges: &[(&str, &str, Cost)], init: &str, goal: &s
         init: vec![at(init)],
         goal: vec![at(goal)],
         uses_action_costs: edges.iter().any(|e| e.2 != 1),
+        fact_var: Vec::new(),
     };
     debug_assert_eq!(t.check(), Ok(()));
     t
