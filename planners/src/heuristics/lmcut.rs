@@ -152,7 +152,7 @@ struct Work {
     cut: Vec<u32>,
     /// The operators one fact supports, in increasing order.
     ops_buf: Vec<u32>,
-    queue: RadixHeap,
+    queue: Queue,
 }
 
 impl LmCut {
@@ -198,7 +198,7 @@ impl LmCut {
             zone_stack: Vec::with_capacity(nf),
             cut: Vec::with_capacity(no),
             ops_buf: Vec::new(),
-            queue: RadixHeap::new(nf),
+            queue: Queue::new(&rt),
         };
         Ok(LmCut { rt, w })
     }
@@ -275,6 +275,88 @@ impl SupporterLists {
     }
 }
 
+/// The explorations' priority queue. Equally expensive facts leave last in,
+/// first out in both forms, as from Fast Downward's bucket queue, which
+/// decides LM-cut's supporter ties. Buckets indexed by cost when h-max
+/// values are small (at most the number of facts times the largest
+/// operator cost), where a push or a pop is a vector push or pop; a radix
+/// heap otherwise.
+#[derive(Clone, Debug)]
+enum Queue {
+    Buckets {
+        buckets: Vec<Vec<u32>>,
+        /// The bucket of the last popped key: no key below it is queued.
+        cur: usize,
+        len: usize,
+    },
+    Radix(RadixHeap),
+}
+
+impl Queue {
+    /// The most buckets [`Queue::Buckets`] may use.
+    const MAX_BUCKETS: u64 = 1 << 12;
+
+    fn new(rt: &RelaxedTask) -> Queue {
+        let max_cost = rt.costs().iter().copied().max().unwrap_or(0);
+        let bound = max_cost.saturating_mul(rt.num_facts() as u64);
+        if bound < Queue::MAX_BUCKETS {
+            Queue::Buckets {
+                buckets: vec![Vec::new(); bound as usize + 1],
+                cur: 0,
+                len: 0,
+            }
+        } else {
+            Queue::Radix(RadixHeap::new(rt.num_facts()))
+        }
+    }
+
+    fn clear(&mut self) {
+        match self {
+            Queue::Buckets { buckets, cur, len } => {
+                if *len > 0 {
+                    buckets.iter_mut().for_each(Vec::clear);
+                }
+                *cur = 0;
+                *len = 0;
+            }
+            Queue::Radix(q) => q.clear(),
+        }
+    }
+
+    /// Queues `item` at `key`, which is at least the last popped key (and
+    /// a finite h-max value).
+    #[inline]
+    fn push(&mut self, key: Cost, item: u32) {
+        match self {
+            Queue::Buckets { buckets, cur, len } => {
+                debug_assert!(key as usize >= *cur);
+                buckets[key as usize].push(item);
+                *len += 1;
+            }
+            Queue::Radix(q) => q.push(key, item),
+        }
+    }
+
+    #[inline]
+    fn pop(&mut self) -> Option<(Cost, u32)> {
+        match self {
+            Queue::Buckets { buckets, cur, len } => {
+                if *len == 0 {
+                    return None;
+                }
+                *len -= 1;
+                loop {
+                    if let Some(item) = buckets[*cur].pop() {
+                        return Some((*cur as Cost, item));
+                    }
+                    *cur += 1;
+                }
+            }
+            Queue::Radix(q) => q.pop(),
+        }
+    }
+}
+
 /// Offers `target`, the cost of reaching the effects of operator `o`, to
 /// those effects: where it is an improvement, lowers their cost, records
 /// `o` as their achiever and queues them.
@@ -285,7 +367,7 @@ fn offer(
     target: Cost,
     fact_cost: &mut [Cost],
     achiever: &mut [u32],
-    queue: &mut RadixHeap,
+    queue: &mut Queue,
 ) {
     for &e in effects {
         if target < fact_cost[e as usize] {
@@ -903,11 +985,19 @@ mod tests {
                 .collect();
             let t = task(5, operators, &bits(init), &bits(goal));
             let mut lm = LmCut::new(&t).expect("STRIPS");
+            let buckets = matches!(lm.w.queue, Queue::Buckets { .. });
+            proptest::prop_assert!(buckets);
+            // The same with the radix heap, which must leave ties in the
+            // same order.
+            let mut radix = LmCut::new(&t).expect("STRIPS");
+            radix.w.queue = Queue::Radix(RadixHeap::new(radix.rt.num_facts()));
             let mut hmax = crate::heuristics::HMax::new(&t);
             let total: Cost = t.operators.iter().map(|o| o.cost).sum();
             for m in 0u8..32 {
                 let s = State::from_facts(5, &bits(m).into_iter().map(FactId).collect::<Vec<_>>());
                 let (l, h) = (lm.evaluate(s.as_ref(), false), hmax.evaluate(s.as_ref(), false));
+                proptest::prop_assert_eq!(l, radix.evaluate(s.as_ref(), false));
+                proptest::prop_assert_eq!(&lm.w.sups.of, &radix.w.sups.of);
                 proptest::prop_assert_eq!(l.is_dead_end(), h.is_dead_end());
                 if let (HValue::Finite(l), HValue::Finite(h)) = (l, h) {
                     proptest::prop_assert!(h <= l && l <= total, "h-max {} lmcut {} total {}", h, l, total);
