@@ -213,6 +213,9 @@ impl Task {
             }
             Ok(())
         };
+        if !self.fact_var.is_empty() && self.fact_var.len() != n {
+            return Err("fact_var: one entry per fact, or none".into());
+        }
         list_ok("init", &self.init)?;
         list_ok("goal", &self.goal)?;
         for o in &self.operators {

@@ -180,20 +180,27 @@ pub fn run_cell_repeated(
     repeat: usize,
 ) -> Row {
     let mut best = run_cell(task, backend, config, limits, check);
-    if !best.status.is_solved() {
-        return best;
-    }
     for _ in 1..repeat {
-        let row = run_cell(task, backend, config, limits, check);
-        if !row.status.is_solved() {
-            // A later run failing is news the report must show.
-            return row;
-        }
-        if row.total_time < best.total_time {
-            best = row;
+        if !keep_faster(&mut best, || run_cell(task, backend, config, limits, check)) {
+            break;
         }
     }
     best
+}
+
+/// One more run of a cell whose best row so far is `best`: runs it only if
+/// `best` solved the task, and keeps the faster row, or the new one if it
+/// failed (a later run failing is news the report must show). Returns
+/// whether it ran.
+fn keep_faster(best: &mut Row, run: impl FnOnce() -> Row) -> bool {
+    if !best.status.is_solved() {
+        return false;
+    }
+    let row = run();
+    if !row.status.is_solved() || row.total_time < best.total_time {
+        *best = row;
+    }
+    true
 }
 
 /// Resets this process's peak resident memory (`VmHWM`), which an
@@ -227,6 +234,16 @@ fn reset_peak_memory() {
 /// Runs the whole grid, `jobs` cells at a time (1: sequentially, in order),
 /// each cell `repeat` times (see [`run_cell_repeated`]), calling `done`
 /// after each cell. Rows are returned in grid order.
+///
+/// Sequentially, the repeats are interleaved: a first pass runs every
+/// cell once, and each further pass runs every cell that solved its task
+/// again, so the runs of one cell are spread over the whole measurement.
+/// The speed of this shared machine drifts by up to 1.7× over minutes
+/// (the same binary searched gripper instance 3 with LM-cut in 0.053 s
+/// and, a few minutes later, 0.086 s); back-to-back repeats could then
+/// catch one backend's cells in a slow phase and the other's in a fast
+/// one, which interleaving evens out. `done` sees each cell once, after
+/// the first pass.
 #[allow(clippy::too_many_arguments)]
 pub fn run_grid(
     tasks: &[Task],
@@ -249,7 +266,23 @@ pub fn run_grid(
         row
     };
     if jobs <= 1 {
-        return cells.iter().map(run).collect();
+        let once = |&(t, b, c): &(usize, usize, usize)| {
+            run_cell(&tasks[t], &backends[b], &configs[c], limits, check)
+        };
+        let mut best: Vec<Row> = cells
+            .iter()
+            .map(|cell| {
+                let row = once(cell);
+                done(&row);
+                row
+            })
+            .collect();
+        for _ in 1..repeat {
+            for (row, cell) in best.iter_mut().zip(&cells) {
+                keep_faster(row, || once(cell));
+            }
+        }
+        return best;
     }
     let slots: Vec<Mutex<Option<Row>>> = cells.iter().map(|_| Mutex::new(None)).collect();
     let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs).build();
@@ -425,6 +458,35 @@ mod tests {
         // The second run (call 1) slept 1 ms against 60 and 40.
         assert_eq!(row.expanded, Some(1));
         assert!(row.total_time < Duration::from_millis(40));
+    }
+
+    #[test]
+    fn sequential_repeats_are_interleaved_across_cells() {
+        // Two cells share one backend's schedule: back to back, the first
+        // cell would get the two slow runs; interleaved, each cell gets one
+        // slow and one fast run.
+        let task = one_step_task();
+        let configs = [
+            SearchConfig::parse("astar(blind())").expect("config"),
+            SearchConfig::parse("astar(hmax())").expect("config"),
+        ];
+        let (backend, calls) = scheduled(&[60, 60, 1, 1], true);
+        let rows = run_grid(
+            std::slice::from_ref(&task),
+            std::slice::from_ref(&backend),
+            &configs,
+            &Limits::default(),
+            1,
+            2,
+            &validate_plan,
+            &|_| {},
+        );
+        assert_eq!(calls.load(std::sync::atomic::Ordering::SeqCst), 4);
+        assert_eq!(rows.len(), 2);
+        for row in &rows {
+            assert_eq!(row.status, Status::Solved);
+            assert!(row.total_time < Duration::from_millis(40), "{row:?}");
+        }
     }
 
     #[test]
