@@ -12,7 +12,9 @@
 //! - when one backend proves the task unsolvable, the other finds no plan
 //!   (the mystery set has unsolvable instances);
 //! - a satisficing configuration (`lazy_greedy([ff()], preferred=[ff()])`)
-//!   also runs on a subset, whose plans must be valid.
+//!   also runs on a subset, whose plans must be valid;
+//! - on every scenario, both backends expand the same number of states
+//!   under four configurations.
 //!
 //! Fast Downward missing: every test prints `SKIPPED: ...` and returns,
 //! unless `ARMPLAN_REQUIRE_FD=1`, when it fails. IPC tasks: read from
@@ -230,6 +232,54 @@ fn scenarios_agree_with_fast_downward() {
             cross_check(&fd, &task, &SearchConfig::lazy_greedy_ff())
         );
     }
+}
+
+/// The configurations of `scenario_expansion_counts_equal_fast_downwards`.
+const EXPANSION_CONFIGS: [&str; 4] = [
+    "astar(blind())",
+    "astar(hmax())",
+    "lazy_greedy([ff()], preferred=[ff()])",
+    "astar(lmcut())",
+];
+
+/// On every scenario, the native searches expand exactly as many states as
+/// Fast Downward's (the IPC counterpart is `planners/tests/fd_expansions.rs`).
+/// Both planners run the same algorithms, so the counts differ only
+/// through tie order. The scenarios exercise what those IPC tasks do not:
+/// action costs, a negative precondition on a static predicate (the
+/// translator's mutex groups then come from an exploration that ignores
+/// it), goals on a variable's first value, and zero-cost operators.
+/// `large-warehouse` runs lazy greedy FF only (see `OPTIMAL_OUT_OF_REACH`).
+#[test]
+fn scenario_expansion_counts_equal_fast_downwards() {
+    let Some(fd) = fast_downward("scenario_expansion_counts_equal_fast_downwards") else {
+        return;
+    };
+    let mut differences = Vec::new();
+    for task in scenario_tasks() {
+        for config in EXPANSION_CONFIGS {
+            if OPTIMAL_OUT_OF_REACH.iter().any(|s| task.name.contains(s))
+                && !config.starts_with("lazy")
+            {
+                continue;
+            }
+            let c = SearchConfig::parse(config).unwrap();
+            let mut counts = Vec::new();
+            for planner in [&NativePlanner as &dyn Planner, &fd] {
+                match solve(planner, &task, &c) {
+                    Outcome::Solved { stats, .. } => counts.push(stats.expanded),
+                    other => panic!("{} {} {config}: {other:?}", task.name, planner.name()),
+                }
+            }
+            if counts[0] != counts[1] {
+                differences.push(format!(
+                    "{} {config}: native {}, fast downward {}",
+                    task.name, counts[0], counts[1]
+                ));
+            }
+        }
+    }
+    assert!(differences.is_empty(), "{}", differences.join("\n"));
 }
 
 /// One test per group of domains, so that `cargo test` runs them side by

@@ -62,9 +62,9 @@ struct Node {
 const ROOT: u32 = u32::MAX;
 /// A group node: `ops_start` indexes `groups`, `skip` is past the group.
 const GROUP: u32 = u32::MAX - 1;
-/// A sibling inside a group, reached by the group node's jump; arriving
-/// at it otherwise means its predecessor's subtree is done, so `skip` is
-/// past the group. Its own test fact is in `member_fact` (for building).
+/// A sibling inside a group, reached by the group node's jump (which
+/// stands for its test); arriving at it otherwise means its predecessor's
+/// subtree is done, so its `skip` is past the group.
 const MEMBER: u32 = u32::MAX - 2;
 const NO_NODE: u32 = u32::MAX;
 
