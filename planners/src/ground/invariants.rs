@@ -789,7 +789,7 @@ mod tests {
 
     use super::*;
     use crate::ground::universe::Universe;
-    use crate::ground::{normalize, program, reachability};
+    use crate::ground::{explore, normalize};
     use crate::pddl::parse_task;
 
     /// What the module finds for one task, in readable form.
@@ -831,20 +831,8 @@ mod tests {
             .map(|a| normalize::action(a, &mut universe, &preds).expect("action normalises"))
             .collect();
         let relaxed = without_negative_conditions(&actions);
-        let program = program::build(&relaxed, &preds, &universe, &p).expect("program builds");
-        let model = reachability::evaluate(
-            &program.arities,
-            &program.rules,
-            &program.facts,
-            universe.num_objects(),
-            &reachability::EvalLimits {
-                first_action_pred: program.first_action_pred,
-                max_atoms: 5_000_000,
-                max_actions: 5_000_000,
-                cancel: None,
-            },
-        )
-        .expect("model computes");
+        let (program, model) =
+            explore(&relaxed, &preds, &universe, &p, &Default::default()).expect("model computes");
         let fluent = |p: u32| (p as usize) < preds.len() && preds.fluent[p as usize];
         let init: Vec<(u32, Vec<ObjId>)> = program
             .facts

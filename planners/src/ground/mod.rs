@@ -162,19 +162,7 @@ pub fn ground_with(
         let g = scope.condition(&problem.goal, true)?;
         (g, scope.num_vars)
     };
-    let program = program::build(&actions, &preds, &universe, problem)?;
-    let model = reachability::evaluate(
-        &program.arities,
-        &program.rules,
-        &program.facts,
-        universe.num_objects(),
-        &reachability::EvalLimits {
-            first_action_pred: program.first_action_pred,
-            max_atoms: options.max_facts,
-            max_actions: options.max_operators,
-            cancel,
-        },
-    )?;
+    let (program, model) = explore(&actions, &preds, &universe, problem, options)?;
 
     let mut inst = Instantiator::new(
         &universe,
@@ -253,6 +241,31 @@ pub fn ground_with(
     )
 }
 
+/// The relaxed task of `actions` as Datalog rules and its least model,
+/// within the caps of `options`.
+pub(crate) fn explore(
+    actions: &[normalize::NormAction],
+    preds: &Predicates,
+    universe: &Universe,
+    problem: &Problem,
+    options: &GroundOptions,
+) -> Result<(program::Program, reachability::Model), GroundError> {
+    let program = program::build(actions, preds, universe, problem)?;
+    let model = reachability::evaluate(
+        &program.arities,
+        &program.rules,
+        &program.facts,
+        universe.num_objects(),
+        &reachability::EvalLimits {
+            first_action_pred: program.first_action_pred,
+            max_atoms: options.max_facts,
+            max_actions: options.max_operators,
+            cancel: options.cancel.as_deref(),
+        },
+    )?;
+    Ok((program, model))
+}
+
 /// The mutex groups of invariant synthesis, over interned atoms (see
 /// `invariants`). Groups are instantiated over the atoms of a relaxed
 /// exploration that ignores negative conditions, as Fast Downward's
@@ -286,19 +299,7 @@ fn mutex_groups(
     let model = if same {
         model
     } else {
-        let program = program::build(&relaxed, preds, universe, problem)?;
-        relaxed_model = reachability::evaluate(
-            &program.arities,
-            &program.rules,
-            &program.facts,
-            universe.num_objects(),
-            &reachability::EvalLimits {
-                first_action_pred: program.first_action_pred,
-                max_atoms: options.max_facts,
-                max_actions: options.max_operators,
-                cancel: options.cancel.as_deref(),
-            },
-        )?;
+        relaxed_model = explore(&relaxed, preds, universe, problem, options)?.1;
         &relaxed_model
     };
     let mut init = Vec::new();
