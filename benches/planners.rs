@@ -141,9 +141,11 @@ fn search_tasks() -> Vec<(String, Domain, Problem)> {
     files.retain(|p| p.extension().is_some_and(|e| e == "toml"));
     files.sort();
     for f in files {
-        let t = armplan::compare::tasks::load_scenario(&f)
-            .unwrap_or_else(|e| panic!("{}: {e:#}", f.display()));
-        tasks.push((t.name, t.domain, t.problem));
+        let s = workshop::scenario::Scenario::load(&f)
+            .unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+        let name = f.file_stem().unwrap().to_string_lossy().into_owned();
+        let problem = workshop::pddl::export::problem(&s.world, &s.goal, &s.name);
+        tasks.push((name, workshop::pddl::export::domain().clone(), problem));
     }
     if let Some(dir) = ipc_dir() {
         for (domain, n) in SEARCH_TASKS {

@@ -24,11 +24,10 @@
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use armplan::compare::{tasks, Task};
 use planners::config::{HeuristicKind, SearchConfig};
 use planners::fast_downward::FastDownward;
 use planners::native::NativePlanner;
-use planners::pddl::ast::Effect;
+use planners::pddl::ast::{Domain, Effect, Problem};
 use planners::planner::{Limits, Outcome, Planner, PlanningInput};
 
 /// The IPC tasks of the suite: domain folder and instance numbers.
@@ -94,8 +93,50 @@ fn ipc_task(dir: &Path, domain: &str, n: u32) -> Task {
         .join(domain)
         .join("instances")
         .join(format!("instance-{n}.pddl"));
-    let mut loaded = tasks::load(&[d, p]).unwrap_or_else(|e| panic!("{domain}-{n}: {e:#}"));
-    loaded.remove(0)
+    let read =
+        |f: &Path| std::fs::read_to_string(f).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+    let (dt, pt) = (read(&d), read(&p));
+    let (domain_ast, problem) =
+        planners::pddl::parse_task(&dt, &d.display().to_string(), &pt, &p.display().to_string())
+            .unwrap_or_else(|e| panic!("{domain}-{n}: {e}"));
+    Task {
+        name: format!("{}/instance-{n}", domain_ast.name),
+        domain: domain_ast,
+        problem,
+    }
+}
+
+/// A task of the suite: a name for messages, its domain and problem.
+struct Task {
+    name: String,
+    domain: Domain,
+    problem: Problem,
+}
+
+/// A scenario as the application plans it: the robot-arm domain and the
+/// problem generated from the scenario's world and goal.
+fn load_scenario(path: &Path) -> Task {
+    let scenario = workshop::scenario::Scenario::load(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    Task {
+        name: path.file_stem().unwrap().to_string_lossy().into_owned(),
+        domain: workshop::pddl::export::domain().clone(),
+        problem: workshop::pddl::export::problem(&scenario.world, &scenario.goal, &scenario.name),
+    }
+}
+
+/// The independent validator's verdict: the plan must apply, reach the
+/// goal, and cost what it claims.
+fn validate_plan(task: &Task, plan: &planners::plan::Plan) -> Result<(), String> {
+    use planners::validate::Validation;
+    match planners::validate::validate(&task.domain, &task.problem, plan) {
+        Validation::Valid { cost, .. } if cost == plan.cost => Ok(()),
+        Validation::Valid { cost, .. } => Err(format!(
+            "the plan claims cost {} but its actions cost {cost}",
+            plan.cost
+        )),
+        invalid => Err(invalid.to_string()),
+    }
 }
 
 fn has_conditional_effects(task: &Task) -> bool {
@@ -138,7 +179,7 @@ fn solve(planner: &dyn Planner, task: &Task, config: &SearchConfig) -> Outcome {
 /// The plan of an outcome, checked by the validator; `None` without a plan.
 fn checked_cost(task: &Task, backend: &str, config: &SearchConfig, o: &Outcome) -> Option<u64> {
     let plan = o.plan()?;
-    if let Err(why) = armplan::compare::validate_plan(task, plan) {
+    if let Err(why) = validate_plan(task, plan) {
         panic!("{} {backend} {config}: invalid plan: {why}", task.name);
     }
     Some(plan.cost)
@@ -195,10 +236,7 @@ fn scenario_tasks() -> Vec<Task> {
         .collect();
     files.sort();
     assert!(!files.is_empty(), "no scenario in {}", dir.display());
-    files
-        .iter()
-        .map(|f| tasks::load_scenario(f).unwrap_or_else(|e| panic!("{}: {e:#}", f.display())))
-        .collect()
+    files.iter().map(|f| load_scenario(f)).collect()
 }
 
 #[test]

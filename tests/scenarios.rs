@@ -4,18 +4,21 @@
 
 use std::path::PathBuf;
 
-use armplan::pddl_generator::{problem, problem_text};
-use armplan::planner_interface::{plan, Planned};
-use armplan::problem_import::import_text;
-use armplan::scenario::{Scenario, SCENARIO_DIR};
-use armplan::scenario_gen::{generate, GenParams};
-use armplan::world::World;
+use workshop::pddl::export::{problem, problem_text};
+use workshop::pddl::import::import_text;
+use workshop::planning::{plan, Planned};
+use workshop::scenario::Scenario;
+
+/// The repository's scenarios folder.
+const SCENARIO_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios");
 use planners::config::{HeuristicKind, SearchConfig};
 use planners::native::NativePlanner;
 use planners::planner::Limits;
 use rand::rngs::StdRng;
 use rand::seq::SliceRandom;
 use rand::SeedableRng;
+use workshop::scenario::generate::{generate, GenParams};
+use workshop::world::World;
 
 /// The optimal plan costs, derived by hand and cross-checked with Fast
 /// Downward's `astar(lmcut())` on the extracted problems. A block whose
@@ -142,7 +145,7 @@ fn every_scenario_is_planned_executed_and_reaches_its_goal() {
         assert!(s.goal.holds(&sol.final_world), "{}", s.name);
         // The independent validator accepts the plan as returned and as
         // executed (moves possibly handed to other arms), at the same cost.
-        let domain = armplan::pddl_generator::domain();
+        let domain = workshop::pddl::export::domain();
         for p in [&sol.planner_plan, &sol.plan] {
             assert_eq!(
                 planners::validate::validate(domain, &planned.problem, p),

@@ -4,8 +4,11 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use armplan::pddl_generator::problem_text;
-use armplan::scenario::{Scenario, SCENARIO_DIR};
+use workshop::pddl::export::problem_text;
+use workshop::scenario::Scenario;
+
+/// The repository's scenarios folder.
+const SCENARIO_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios");
 
 fn armplan(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_armplan"))

@@ -6,15 +6,15 @@
 //! itself, so the checks are about the domains, not the simulation; the
 //! simulation's refusal is checked too.
 
-use armplan::pddl_generator::{domain, DOMAIN_PDDL};
-use armplan::plan_executor::execute;
-use armplan::scenario::Scenario;
 use planners::config::{HeuristicKind, SearchConfig};
 use planners::pddl::ast::RequirementKind;
 use planners::pddl::{parse_domain, parse_task};
 use planners::plan::{Plan, PlanStep};
 use planners::planner::Limits;
 use planners::validate::{validate, FailureReason, Validation};
+use workshop::execution::executor::execute;
+use workshop::pddl::export::{domain, DOMAIN_PDDL};
+use workshop::scenario::Scenario;
 
 const SAMPLE_DOMAIN: &str = include_str!("data/assignment_domain.pddl");
 const SAMPLE_PROBLEM: &str = include_str!("data/assignment_problem_two_arms.pddl");
@@ -115,7 +115,7 @@ fn our_domain_and_the_simulation_refuse_it() {
          (pick-up arm2 block_e table2)
          (stack arm1 block_d block_e table2)",
     );
-    let problem = armplan::pddl_generator::problem(&s.world, &s.goal, &s.name);
+    let problem = workshop::pddl::export::problem(&s.world, &s.goal, &s.name);
     match validate(domain(), &problem, &plan(ours.clone())) {
         Validation::StepFailed(f) => {
             assert_eq!(f.index, 3);
@@ -146,7 +146,7 @@ fn optimal_two_arm_plans_of_our_domain_never_stack_onto_held_blocks() {
     // Two arms legitimately reach cost 10 too (one holds block_d while the
     // other moves block_e), but through moves the simulation accepts.
     let s = Scenario::default_scenario();
-    let planned = armplan::planner_interface::plan(
+    let planned = workshop::planning::plan(
         &s.world,
         &s.goal,
         &s.name,

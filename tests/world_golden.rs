@@ -6,9 +6,9 @@
 
 use std::path::Path;
 
-use armplan::pddl_generator::problem_text;
-use armplan::problem_import::import_text;
-use armplan::scenario::{Scenario, ScenarioError};
+use workshop::pddl::export::problem_text;
+use workshop::pddl::import::import_text;
+use workshop::scenario::{Scenario, ScenarioError};
 
 const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data");
 
@@ -52,7 +52,7 @@ fn a_hand_written_problem_imports_to_its_golden_scenario() {
     assert_eq!((size("base"), size("cup"), size("lid")), (2, 1, 1));
     golden("hand_written_problem.toml", &s.to_toml());
     // And it plans: the goal is reachable through the cart.
-    let planned = armplan::planner_interface::plan(
+    let planned = workshop::planning::plan(
         &s.world,
         &s.goal,
         &s.name,

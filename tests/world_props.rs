@@ -2,20 +2,20 @@
 //! keep the invariants, refused operations change nothing, and parallel
 //! schedules of random valid plans replay in any order within a time step.
 
-use armplan::block::BlockId;
-use armplan::location::ZoneId;
-use armplan::pddl_generator::{problem, problem_text};
-use armplan::plan_executor::PlanExecutor;
-use armplan::problem_import::import_text;
-use armplan::robot_arm::{ArmId, Operation};
-use armplan::scenario::Scenario;
-use armplan::scenario_gen::{generate, GenParams};
-use armplan::schedule::Schedule;
-use armplan::world::World;
 use proptest::prelude::*;
 use rand::rngs::StdRng;
 use rand::seq::SliceRandom;
 use rand::{Rng, SeedableRng};
+use workshop::execution::executor::PlanExecutor;
+use workshop::execution::schedule::Schedule;
+use workshop::pddl::export::{problem, problem_text};
+use workshop::pddl::import::import_text;
+use workshop::scenario::generate::{generate, GenParams};
+use workshop::scenario::Scenario;
+use workshop::world::BlockId;
+use workshop::world::World;
+use workshop::world::ZoneId;
+use workshop::world::{ArmId, Operation};
 
 fn params() -> impl Strategy<Value = GenParams> {
     (1usize..10, 1usize..4, 1usize..6, any::<u64>()).prop_map(|(blocks, arms, zones, seed)| {
@@ -122,9 +122,9 @@ proptest! {
             // In-range ids only: the validator would refuse unknown objects
             // for another reason.
             let mut op = random_op(&w, &mut rng);
-            while armplan::plan_executor::to_operation(
+            while workshop::execution::executor::to_operation(
                 ws,
-                &armplan::plan_executor::to_plan_step(ws, &op),
+                &workshop::execution::executor::to_plan_step(ws, &op),
             )
             .is_err()
             {
@@ -132,11 +132,11 @@ proptest! {
             }
             let mut steps: Vec<_> = walk
                 .iter()
-                .map(|o| armplan::plan_executor::to_plan_step(ws, o))
+                .map(|o| workshop::execution::executor::to_plan_step(ws, o))
                 .collect();
-            steps.push(armplan::plan_executor::to_plan_step(ws, &op));
+            steps.push(workshop::execution::executor::to_plan_step(ws, &op));
             let plan = planners::plan::Plan { cost: 0, steps, general_cost: true };
-            let verdict = planners::validate::validate(armplan::pddl_generator::domain(), &problem, &plan);
+            let verdict = planners::validate::validate(workshop::pddl::export::domain(), &problem, &plan);
             let refused_by_pddl = match &verdict {
                 planners::validate::Validation::StepFailed(f) => {
                     prop_assert_eq!(f.index, walk.len() + 1, "{:?}", verdict);
@@ -271,7 +271,7 @@ proptest! {
         let ops = random_walk(&s.world, len, &mut rng);
         let all: Vec<usize> = (0..ops.len()).collect();
         let sequential = replay(&s.world, &ops, &all).unwrap();
-        let moved = armplan::schedule::reassign_arms(s.world.workspace(), &ops);
+        let moved = workshop::execution::schedule::reassign_arms(s.world.workspace(), &ops);
         prop_assert_eq!(moved.len(), ops.len());
         for (a, b) in ops.iter().zip(&moved) {
             prop_assert_eq!((a.kind(), a.block(), a.other_block(), a.zone()), (b.kind(), b.block(), b.other_block(), b.zone()));
@@ -365,7 +365,7 @@ proptest! {
         seed in any::<u64>(),
     ) {
         let s = generate(&GenParams { blocks, arms, zones, seed }).unwrap();
-        let planned = armplan::planner_interface::plan(
+        let planned = workshop::planning::plan(
             &s.world,
             &s.goal,
             &s.name,

@@ -6,8 +6,8 @@ use std::process::ExitCode;
 
 use anyhow::Context;
 
-use crate::pddl_generator::{problem_text, write_atomically};
-use crate::scenario::Scenario;
+use workshop::pddl::export::{problem_text, write_atomically};
+use workshop::scenario::Scenario;
 
 #[derive(clap::Args, Debug, Default)]
 pub struct Args {

@@ -5,8 +5,8 @@ use std::process::ExitCode;
 
 use anyhow::Context;
 
-use crate::pddl_generator::write_atomically;
-use crate::scenario_gen::{generate, GenParams};
+use workshop::pddl::export::write_atomically;
+use workshop::scenario::generate::{generate, GenParams};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {

@@ -6,8 +6,8 @@ use std::process::ExitCode;
 
 use anyhow::Context;
 
-use crate::pddl_generator::write_atomically;
-use crate::problem_import::import_text;
+use workshop::pddl::export::write_atomically;
+use workshop::pddl::import::import_text;
 
 #[derive(clap::Args, Debug, Default)]
 pub struct Args {

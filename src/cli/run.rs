@@ -25,8 +25,8 @@ use planners::native::NativePlanner;
 use planners::planner::{Limits, Outcome, Planner};
 
 use crate::cli::plan::Backend;
-use crate::planner_interface::{plan, Planned, PlanningError};
-use crate::scenario::Scenario;
+use workshop::planning::{plan, Planned, PlanningError};
+use workshop::scenario::Scenario;
 
 /// Not reaching the goal is an outcome with its own exit code.
 const GOAL_NOT_REACHED: u8 = 1;
@@ -54,7 +54,7 @@ pub struct Args {
 impl Default for Args {
     fn default() -> Args {
         Args {
-            scenario: PathBuf::from(crate::scenario::DEFAULT_SCENARIO),
+            scenario: PathBuf::from(crate::repo::DEFAULT_SCENARIO),
             search: "astar(lmcut())".into(),
             backend: Backend::Native,
             fd_path: None,

@@ -94,9 +94,9 @@ fn stem(path: &Path) -> String {
 /// the scenario's world and goal, as the GUI and `armplan run` plan it.
 pub fn load_scenario(path: &Path) -> anyhow::Result<Task> {
     let start = Instant::now();
-    let scenario = crate::scenario::Scenario::load(path)?;
-    let domain = crate::pddl_generator::domain().clone();
-    let problem = crate::pddl_generator::problem(&scenario.world, &scenario.goal, &scenario.name);
+    let scenario = workshop::scenario::Scenario::load(path)?;
+    let domain = workshop::pddl::export::domain().clone();
+    let problem = workshop::pddl::export::problem(&scenario.world, &scenario.goal, &scenario.name);
     Ok(Task {
         name: stem(path),
         domain,
@@ -149,14 +149,14 @@ mod tests {
     fn scenarios_and_pddl_tasks_mix() {
         let (dir, mut paths) = files(&[("domain.pddl", DOMAIN), ("p1.pddl", PROBLEM)]);
         let scenario = dir.path().join("default.toml");
-        std::fs::write(&scenario, crate::scenario::DEFAULT_SCENARIO_TOML).unwrap();
+        std::fs::write(&scenario, workshop::scenario::DEFAULT_SCENARIO_TOML).unwrap();
         paths.insert(0, scenario);
         let tasks = load(&paths).unwrap();
         let names: Vec<&str> = tasks.iter().map(|t| t.name.as_str()).collect();
         assert_eq!(names, ["default", "d/p1"]);
         assert_eq!(
             tasks[0].domain.name.text,
-            crate::pddl_generator::DOMAIN_NAME
+            workshop::pddl::export::DOMAIN_NAME
         );
     }
 

@@ -16,8 +16,8 @@
 //! that do not move but whose slot shifts (a tower removed or added beside
 //! them) slide smoothly from their old slot to their new one.
 
-use crate::block::BlockId;
-use crate::world::{Event, World};
+use workshop::world::BlockId;
+use workshop::world::{Event, World};
 
 use super::geom::{smoothstep, Pt, Rect};
 use super::layout::SceneGeometry;
@@ -205,8 +205,8 @@ impl Animation {
 mod tests {
     use super::*;
     use crate::gui::layout::Layout;
-    use crate::robot_arm::Operation;
-    use crate::scenario::Scenario;
+    use workshop::scenario::Scenario;
+    use workshop::world::Operation;
 
     fn setup() -> (Scenario, SceneGeometry) {
         let sc = Scenario::default_scenario();
@@ -267,7 +267,7 @@ mod tests {
         assert!((p.blocks[a].y - p.arms[0].grip.y).abs() < 1e-3);
         assert_eq!(p.moving, vec![BlockId(a as u32)]);
         // The idle arm stays at home.
-        assert_eq!(p.arms[1].grip, geo.home(crate::robot_arm::ArmId(1)));
+        assert_eq!(p.arms[1].grip, geo.home(workshop::world::ArmId(1)));
     }
 
     #[test]

@@ -9,7 +9,7 @@
 //! unit-tested without a window.
 //!
 //! Invariants:
-//! - the world changes only through [`crate::world::World::apply`], one
+//! - the world changes only through [`workshop::world::World::apply`], one
 //!   whole time step of the schedule at a time (a time step whose operation
 //!   fails is rolled back entirely); between two frames the world is always
 //!   at a step boundary, whatever the animation shows;
@@ -29,18 +29,18 @@ use planners::plan::Plan;
 use planners::planner::{Outcome, Progress, Stats};
 use planners::task::Cost;
 
-use crate::block::BlockId;
-use crate::goal::Goal;
-use crate::plan_executor::PlanExecutor;
-use crate::scenario::Scenario;
-use crate::schedule::Schedule;
-use crate::world::World;
+use workshop::execution::executor::PlanExecutor;
+use workshop::execution::schedule::Schedule;
+use workshop::goal::Goal;
+use workshop::scenario::Scenario;
+use workshop::world::BlockId;
+use workshop::world::World;
 
 use super::animation::Animation;
 use super::goal_edit::{self, DropTarget};
 use super::layout;
 use super::planning::{self, Backend, Backends, PlanRequest, PlanResult, PlanningJob, CONFIGS};
-use crate::planner_interface::PlanningError;
+use workshop::planning::PlanningError;
 
 /// How long one time step lasts at speed 1, in seconds.
 pub const STEP_SECONDS: f32 = 1.6;
@@ -84,6 +84,7 @@ pub enum UiEvent {
     Press(ButtonId),
     SetSpeed(f32),
     /// Loads a scenario file that is not in the list.
+    #[cfg(test)]
     LoadFile(PathBuf),
     /// Starts dragging a block in the goal view (Define Goal only).
     Drag(BlockId),
@@ -349,6 +350,7 @@ impl App {
         match event {
             UiEvent::Press(b) => self.press(b),
             UiEvent::SetSpeed(s) => self.speed = s.clamp(MIN_SPEED, MAX_SPEED),
+            #[cfg(test)]
             UiEvent::LoadFile(path) => self.load_path(&path),
             UiEvent::Drag(b) => {
                 if self.define_goal {
@@ -789,7 +791,8 @@ impl App {
     }
 
     /// Blocks until the planning job ends or `timeout` passes, then
-    /// collects its result (tests and the screenshot mode).
+    /// collects its result.
+    #[cfg(test)]
     pub fn wait_for_planner(&mut self, timeout: Duration) -> bool {
         let Some(job) = &self.job else { return true };
         match job.wait(timeout) {
@@ -806,7 +809,7 @@ impl App {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scenario::SCENARIO_DIR;
+    use crate::repo::SCENARIO_DIR;
 
     fn app_for(name: &str) -> App {
         let sc = Scenario::load(format!("{SCENARIO_DIR}/{name}.toml")).unwrap();
@@ -984,7 +987,7 @@ mod tests {
         // A goal the validator refuses: a block on itself is impossible to
         // build with drops, so write it directly.
         let a = app.world.workspace().blocks()[0].id;
-        app.goal = Goal::new(vec![crate::goal::Relation::On { top: a, bottom: a }]);
+        app.goal = Goal::new(vec![workshop::goal::Relation::On { top: a, bottom: a }]);
         app.handle(UiEvent::Press(ButtonId::Plan));
         assert!(!app.is_planning());
         assert!(
@@ -1055,7 +1058,7 @@ relations = ["arm1 holds a"]
         app.handle(UiEvent::Press(ButtonId::ClearGoal));
         assert!(app.goal.is_empty());
         app.handle(UiEvent::Drag(fragile));
-        app.handle(UiEvent::Drop(DropTarget::Zone(crate::location::ZoneId(0))));
+        app.handle(UiEvent::Drop(DropTarget::Zone(workshop::world::ZoneId(0))));
         assert_eq!(app.goal.relations.len(), 1, "{:?}", app.notices);
         app.handle(UiEvent::Drag(other));
         app.handle(UiEvent::Drop(DropTarget::Block(fragile)));

@@ -122,6 +122,7 @@ pub fn record(f: impl FnOnce()) -> Vec<Cmd> {
 }
 
 /// Whether drawing calls are being recorded now.
+#[cfg(test)]
 pub fn recording() -> bool {
     RECORDING.with(|r| r.borrow().is_some())
 }

@@ -16,8 +16,8 @@ use super::canvas::{
     draw_triangle, TextRun,
 };
 
-use crate::block::{Block, BlockId, Shape};
-use crate::world::Position;
+use workshop::world::Position;
+use workshop::world::{Block, BlockId, Shape};
 
 use super::animation::{still, ArmPose, ScenePose};
 use super::app::{App, Level};
@@ -886,7 +886,7 @@ pub fn draw_menu(fonts: &Fonts, ui: &Ui, mouse: Pt) {
 
 /// "table1–table3" when `reach` is three or more zones in a row (by
 /// index), in order; `None` otherwise. `names` are the zones' names.
-fn reach_range(reach: &[crate::location::ZoneId], names: &[String]) -> Option<String> {
+fn reach_range(reach: &[workshop::world::ZoneId], names: &[String]) -> Option<String> {
     let contiguous = reach.windows(2).all(|p| p[1].index() == p[0].index() + 1);
     match (names.first(), names.last()) {
         (Some(first), Some(last)) if reach.len() >= 3 && contiguous => {
@@ -1261,7 +1261,7 @@ mod tests {
 
     #[test]
     fn contiguous_reaches_are_shown_as_a_range() {
-        use crate::location::ZoneId;
+        use workshop::world::ZoneId;
         let names = |n: &[&str]| n.iter().map(|s| s.to_string()).collect::<Vec<_>>();
         assert_eq!(
             reach_range(

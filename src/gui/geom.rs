@@ -23,6 +23,7 @@ impl Pt {
         Pt::new(lerp(self.x, to.x, t), lerp(self.y, to.y, t))
     }
 
+    #[cfg(test)]
     pub fn dist(self, other: Pt) -> f32 {
         ((self.x - other.x).powi(2) + (self.y - other.y).powi(2)).sqrt()
     }
@@ -127,7 +128,7 @@ impl Rgba {
         Rgba::new(r as f32 / 255.0, g as f32 / 255.0, b as f32 / 255.0, 1.0)
     }
 
-    pub fn from_model(c: crate::block::Colour) -> Rgba {
+    pub fn from_model(c: workshop::world::Colour) -> Rgba {
         Rgba::rgb8(c.r, c.g, c.b)
     }
 

@@ -14,10 +14,10 @@
 //! forbidden zones, zones no arm can bring the block to) and shows the same
 //! message.
 
-use crate::block::BlockId;
-use crate::goal::{Goal, Relation};
-use crate::location::ZoneId;
-use crate::world::World;
+use workshop::goal::{Goal, Relation};
+use workshop::world::BlockId;
+use workshop::world::World;
+use workshop::world::ZoneId;
 
 /// Where a dragged block is dropped in the goal view.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -190,10 +190,10 @@ pub fn goal_from_world(world: &World) -> Goal {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scenario::Scenario;
+    use workshop::scenario::Scenario;
 
     fn load(name: &str) -> Scenario {
-        Scenario::load(format!("{}/{name}.toml", crate::scenario::SCENARIO_DIR)).unwrap()
+        Scenario::load(format!("{}/{name}.toml", crate::repo::SCENARIO_DIR)).unwrap()
     }
 
     #[test]

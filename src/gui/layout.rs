@@ -17,10 +17,10 @@
 //! free or holding arm rests at its *home* point above the towers, so a
 //! static world has exactly one picture.
 
-use crate::block::{Block, BlockId};
-use crate::robot_arm::ArmId;
-use crate::workspace::Workspace;
-use crate::world::{Spot, World};
+use workshop::world::ArmId;
+use workshop::world::Workspace;
+use workshop::world::{Block, BlockId};
+use workshop::world::{Spot, World};
 
 use super::geom::{Pt, Rect};
 
@@ -406,7 +406,7 @@ impl SceneGeometry {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scenario::Scenario;
+    use workshop::scenario::Scenario;
 
     #[test]
     fn window_regions_tile_the_window() {

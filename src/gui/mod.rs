@@ -41,7 +41,8 @@ use macroquad::prelude::{
     screen_width, KeyCode, MouseButton,
 };
 
-use crate::scenario::{Scenario, SCENARIO_DIR};
+use crate::repo::SCENARIO_DIR;
+use workshop::scenario::Scenario;
 
 use app::{App, Level, UiEvent};
 use geom::Pt;

@@ -25,10 +25,10 @@ use planners::fast_downward::FastDownward;
 use planners::native::NativePlanner;
 use planners::planner::{Limits, Planner, Progress};
 
-use crate::goal::Goal;
-use crate::pddl_generator;
-use crate::planner_interface::{self, Planned, PlanningError};
-use crate::world::World;
+use workshop::goal::Goal;
+use workshop::pddl::export;
+use workshop::planning::{self, Planned, PlanningError};
+use workshop::world::World;
 
 /// A planning backend the GUI offers.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -89,6 +89,7 @@ impl Backends {
     }
 
     /// Only the native planner, and Fast Downward missing for `why`.
+    #[cfg(test)]
     pub fn native_only(why: &str) -> Backends {
         Backends {
             native: Arc::new(NativePlanner),
@@ -127,14 +128,13 @@ pub struct PlanRequest {
     pub time_limit: Option<Duration>,
 }
 
-/// What came back: as from [`crate::planner_interface::plan`], which the
+/// What came back: as from [`workshop::planning::plan`], which the
 /// CLI's `armplan run` calls too, so the window shows the same validated
 /// plan and the same schedule (with moves handed to idle arms).
 #[derive(Debug)]
 pub struct PlanResult {
     pub request: PlanRequest,
     pub outcome: Result<Planned, PlanningError>,
-    pub elapsed: Duration,
 }
 
 /// One planner call running on its own thread.
@@ -143,8 +143,6 @@ pub struct PlanningJob {
     progress: Arc<Mutex<Progress>>,
     rx: Receiver<PlanResult>,
     started: Instant,
-    pub backend: Backend,
-    pub config_text: String,
 }
 
 impl PlanningJob {
@@ -153,8 +151,6 @@ impl PlanningJob {
         let cancel = Arc::new(AtomicBool::new(false));
         let progress = Arc::new(Mutex::new(Progress::default()));
         let (tx, rx) = mpsc::channel();
-        let backend = request.backend;
-        let config_text = request.config_text.clone();
         let limits = Limits {
             time: request.time_limit,
             memory_mb: None,
@@ -170,7 +166,7 @@ impl PlanningJob {
         };
         let started = Instant::now();
         std::thread::spawn(move || {
-            let outcome = planner_interface::plan(
+            let outcome = planning::plan(
                 &request.world,
                 &request.goal,
                 &request.name,
@@ -180,19 +176,13 @@ impl PlanningJob {
             );
             // The receiver is gone when the job was dropped: nobody wants
             // the result any more.
-            let _ = tx.send(PlanResult {
-                request,
-                outcome,
-                elapsed: started.elapsed(),
-            });
+            let _ = tx.send(PlanResult { request, outcome });
         });
         PlanningJob {
             cancel,
             progress,
             rx,
             started,
-            backend,
-            config_text,
         }
     }
 
@@ -202,6 +192,7 @@ impl PlanningJob {
     }
 
     /// Waits at most `timeout` for the result.
+    #[cfg(test)]
     pub fn wait(&self, timeout: Duration) -> Option<PlanResult> {
         self.rx.recv_timeout(timeout).ok()
     }
@@ -239,15 +230,15 @@ pub fn extract_problem(
     name: &str,
     path: &Path,
 ) -> std::io::Result<std::path::PathBuf> {
-    let text = pddl_generator::problem_text(world, goal, name);
-    pddl_generator::write_atomically(path, &text)?;
+    let text = export::problem_text(world, goal, name);
+    export::write_atomically(path, &text)?;
     Ok(std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf()))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scenario::Scenario;
+    use workshop::scenario::Scenario;
 
     fn request(sc: &Scenario, config: &str) -> PlanRequest {
         PlanRequest {
@@ -289,7 +280,7 @@ mod tests {
         let solution = planned.solution.expect("and has a plan");
         assert_eq!(solution.plan.cost, 10, "the known optimum");
         let mut world = sc.world.clone();
-        crate::plan_executor::execute(&mut world, &solution.plan).unwrap();
+        workshop::execution::executor::execute(&mut world, &solution.plan).unwrap();
         assert!(sc.goal.holds(&world));
         assert_eq!(
             backends.unavailable(Backend::FastDownward),
@@ -301,7 +292,7 @@ mod tests {
     fn a_cancelled_job_reports_cancelled() {
         let sc = Scenario::load(format!(
             "{}/large-warehouse.toml",
-            crate::scenario::SCENARIO_DIR
+            crate::repo::SCENARIO_DIR
         ))
         .unwrap();
         let job = PlanningJob::start(Arc::new(NativePlanner), request(&sc, "astar(blind())"));

@@ -12,8 +12,8 @@
 //! about 0.56 em per character); the toolbar shrinks its font when the
 //! window is too narrow for all the buttons.
 
-use crate::block::BlockId;
-use crate::location::ZoneId;
+use workshop::world::BlockId;
+use workshop::world::ZoneId;
 
 use super::app::{App, ButtonId, Menu, UiEvent, MAX_SPEED, MIN_SPEED};
 use super::geom::{Pt, Rect};
@@ -492,11 +492,11 @@ fn goal_view(app: &App, l: &Layout) -> GoalView {
                     match t.zone {
                         _ if !t.on_table => true,
                         Some(z) => {
-                            app.world.position(b) == Some(crate::world::Position::OnTable(z))
+                            app.world.position(b) == Some(workshop::world::Position::OnTable(z))
                         }
                         None => matches!(
                             app.world.position(b),
-                            Some(crate::world::Position::OnTable(_))
+                            Some(workshop::world::Position::OnTable(_))
                         ),
                     }
                 } else {
@@ -565,8 +565,6 @@ pub enum Key {
     Space,
     Escape,
     Enter,
-    Up,
-    Down,
 }
 
 /// The event a key stands for. With a menu open, digits choose its entries.
@@ -588,7 +586,7 @@ pub fn shortcut(app: &App, key: Key) -> Option<UiEvent> {
             }
         }
         Key::Space => press(ButtonId::Pause),
-        Key::Enter | Key::Up | Key::Down => None,
+        Key::Enter => None,
         Key::Char(c) => match c.to_ascii_lowercase() {
             'e' => press(ButtonId::Extract),
             'g' => press(ButtonId::DefineGoal),
@@ -615,7 +613,8 @@ mod tests {
     use super::*;
     use crate::gui::app::list_scenarios;
     use crate::gui::planning::Backends;
-    use crate::scenario::{Scenario, SCENARIO_DIR};
+    use crate::repo::SCENARIO_DIR;
+    use workshop::scenario::Scenario;
 
     fn app() -> App {
         App::new(

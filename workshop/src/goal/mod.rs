@@ -26,10 +26,10 @@
 
 use std::collections::BTreeSet;
 
-use crate::block::BlockId;
-use crate::location::ZoneId;
-use crate::robot_arm::ArmId;
-use crate::workspace::Workspace;
+use crate::world::ArmId;
+use crate::world::BlockId;
+use crate::world::Workspace;
+use crate::world::ZoneId;
 use crate::world::{Fact, Position, World};
 
 /// One relation the goal asks for.
@@ -660,9 +660,9 @@ mod tests {
     use std::sync::Arc;
 
     use super::*;
-    use crate::block::Block;
-    use crate::location::Location;
-    use crate::robot_arm::RobotArm;
+    use crate::world::Block;
+    use crate::world::RobotArm;
+    use crate::world::Zone;
 
     /// t1: [a b] [c]   t2: [d]   t3: -   t4: [e] (reached by nobody)
     /// arm1 reaches t1, t2; arm2 reaches t2, t3.
@@ -670,7 +670,7 @@ mod tests {
     fn world() -> World {
         let zones = ["t1", "t2", "t3", "t4"]
             .iter()
-            .map(|n| Location {
+            .map(|n| Zone {
                 id: ZoneId(0),
                 name: n.to_string(),
             })

@@ -1,7 +1,7 @@
 //! Import: a PDDL problem of `domain.pddl` (generated or hand-written)
 //! loaded as a scenario.
 //!
-//! This is the inverse of [`crate::pddl_generator`]. Objects become arms,
+//! This is the inverse of [`crate::pddl::export`]. Objects become arms,
 //! blocks and zones in declaration order; towers are rebuilt from `on-table`
 //! (in `:init` order) upwards along `on`; reach, forbidden zones, fragility
 //! and move costs come from the static facts; the goal's atoms become
@@ -30,13 +30,13 @@ use std::sync::Arc;
 use planners::pddl::ast::{Condition, Domain, InitEntry, Problem, Term};
 use planners::pddl::diagnostic::Diagnostic;
 
-use crate::block::{Block, BlockId, Colour};
 use crate::goal::{Goal, Relation};
-use crate::location::{Location, ZoneId};
-use crate::robot_arm::{ArmId, RobotArm};
 use crate::scenario::Scenario;
-use crate::workspace::{Workspace, WorkspaceError};
 use crate::world::World;
+use crate::world::{ArmId, RobotArm};
+use crate::world::{Block, BlockId, Colour};
+use crate::world::{Workspace, WorkspaceError};
+use crate::world::{Zone, ZoneId};
 
 /// Why a problem cannot be loaded into the simulation.
 #[derive(Debug, thiserror::Error)]
@@ -59,7 +59,7 @@ fn invalid<T>(message: String) -> Result<T, ImportError> {
 /// Parses `text` as a problem of `domain.pddl`, checks it against the
 /// domain and imports it.
 pub fn import_text(text: &str, file: &str) -> Result<Scenario, ImportError> {
-    let domain = crate::pddl_generator::domain();
+    let domain = crate::pddl::export::domain();
     let problem = planners::pddl::parse_problem(text, file)?;
     planners::pddl::check_problem(domain, &problem, text, file)?;
     import_problem(domain, &problem)
@@ -82,11 +82,11 @@ fn atom_text(predicate: &str, args: &[&str]) -> String {
 /// Imports a problem already checked against `domain` (the robot-arm
 /// domain; any other domain's problems are refused by name).
 pub fn import_problem(domain: &Domain, problem: &Problem) -> Result<Scenario, ImportError> {
-    if domain.name.as_str() != crate::pddl_generator::DOMAIN_NAME {
+    if domain.name.as_str() != crate::pddl::export::DOMAIN_NAME {
         return invalid(format!(
             "the domain is `{}`, not the robot-arm domain `{}`",
             domain.name,
-            crate::pddl_generator::DOMAIN_NAME
+            crate::pddl::export::DOMAIN_NAME
         ));
     }
     // Objects by type, in declaration order.
@@ -98,7 +98,7 @@ pub fn import_problem(domain: &Domain, problem: &Problem) -> Result<Scenario, Im
         match ty {
             "arm" => arm_names.push(o.name.text.clone()),
             "block" => block_names.push(o.name.text.clone()),
-            "location" => zones.push(Location {
+            "location" => zones.push(Zone {
                 id: ZoneId(zones.len() as u32),
                 name: o.name.text.clone(),
             }),
@@ -575,7 +575,7 @@ fn sizes_from_fits(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::pddl_generator::{problem, problem_text};
+    use crate::pddl::export::{problem, problem_text};
 
     fn round_trip(s: &Scenario) -> Scenario {
         let text = problem_text(&s.world, &s.goal, &s.name);

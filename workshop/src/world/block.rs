@@ -17,9 +17,9 @@ use std::fmt;
 
 use planners::task::Cost;
 
-use crate::location::ZoneId;
+use crate::world::ZoneId;
 
-/// Index of a block in [`crate::workspace::Workspace::blocks`].
+/// Index of a block in [`crate::world::Workspace::blocks`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct BlockId(pub u32);
 
@@ -119,7 +119,7 @@ impl fmt::Display for Colour {
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Block {
     pub id: BlockId,
-    /// A valid PDDL name, lower-case (see [`crate::workspace::is_valid_name`]).
+    /// A valid PDDL name, lower-case (see [`crate::world::is_valid_name`]).
     pub name: String,
     pub shape: Shape,
     /// At least 1. Only the order of sizes matters to the rules.

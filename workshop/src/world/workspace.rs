@@ -1,6 +1,6 @@
 //! The workspace: the fixed part of a workshop (zones, arms, blocks).
 //!
-//! A [`Workspace`] owns every [`Location`], [`RobotArm`] and [`Block`] and
+//! A [`Workspace`] owns every [`Zone`], [`RobotArm`] and [`Block`] and
 //! answers the static questions the rules ask: can this arm reach that zone
 //! (`can-reach`), may this block be put there (`can-place`), may this block
 //! go on that one (`fits-on`, `fragile`). It never changes once built; the
@@ -18,9 +18,9 @@
 //! - reach and forbidden lists are sorted, duplicate-free and name existing
 //!   zones; sizes are at least 1.
 
-use crate::block::{Block, BlockId};
-use crate::location::{Location, ZoneId};
-use crate::robot_arm::{ArmId, RobotArm};
+use crate::world::{ArmId, RobotArm};
+use crate::world::{Block, BlockId};
+use crate::world::{Zone, ZoneId};
 
 /// The largest number of zones a workspace may have. The assignment asks for
 /// 3 to 5; the model allows a few more so hand-written problems still load,
@@ -64,7 +64,7 @@ pub const RESERVED_NAMES: [&str; 6] = ["table", "object", "arm", "block", "locat
 /// The fixed description of a workshop.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Workspace {
-    zones: Vec<Location>,
+    zones: Vec<Zone>,
     arms: Vec<RobotArm>,
     blocks: Vec<Block>,
 }
@@ -74,7 +74,7 @@ impl Workspace {
     /// reassigned from positions, so callers may leave them at any value;
     /// reach and forbidden lists are sorted and deduplicated.
     pub fn new(
-        mut zones: Vec<Location>,
+        mut zones: Vec<Zone>,
         mut arms: Vec<RobotArm>,
         mut blocks: Vec<Block>,
     ) -> Result<Workspace, WorkspaceError> {
@@ -138,7 +138,7 @@ impl Workspace {
     }
 
     /// The zones, in display order (`zones()[i].id == ZoneId(i)`).
-    pub fn zones(&self) -> &[Location] {
+    pub fn zones(&self) -> &[Zone] {
         &self.zones
     }
 
@@ -150,7 +150,7 @@ impl Workspace {
         &self.blocks
     }
 
-    pub fn zone(&self, id: ZoneId) -> Option<&Location> {
+    pub fn zone(&self, id: ZoneId) -> Option<&Zone> {
         self.zones.get(id.index())
     }
 
@@ -256,8 +256,8 @@ impl Workspace {
 mod tests {
     use super::*;
 
-    fn zone(name: &str) -> Location {
-        Location {
+    fn zone(name: &str) -> Zone {
+        Zone {
             id: ZoneId(0),
             name: name.into(),
         }

@@ -1,18 +1,18 @@
 //! Zones (tables) of the workspace.
 //!
-//! A [`Location`] is one zone where towers of blocks stand: `table1`,
+//! A [`Zone`] is one zone where towers of blocks stand: `table1`,
 //! `depot_zone`. Its PDDL type is `location`. A zone has room for any number
 //! of towers; which arm reaches it and which block may be put in it are
-//! properties of the arm ([`crate::robot_arm::RobotArm::reach`]) and of the
-//! block ([`crate::block::Block::forbidden`]), because that is how the PDDL
+//! properties of the arm ([`crate::world::RobotArm::reach`]) and of the
+//! block ([`crate::world::Block::forbidden`]), because that is how the PDDL
 //! domain states them (`can-reach`, `can-place`).
 //!
 //! Zones are identified across modules by [`ZoneId`], their index in
-//! [`crate::workspace::Workspace::zones`]; names are for people and PDDL.
+//! [`crate::world::Workspace::zones`]; names are for people and PDDL.
 
 use std::fmt;
 
-/// Index of a zone in [`crate::workspace::Workspace::zones`].
+/// Index of a zone in [`crate::world::Workspace::zones`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct ZoneId(pub u32);
 
@@ -30,8 +30,8 @@ impl fmt::Display for ZoneId {
 
 /// A zone of the workspace (a table, a depot).
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
-pub struct Location {
+pub struct Zone {
     pub id: ZoneId,
-    /// A valid PDDL name, lower-case (see [`crate::workspace::is_valid_name`]).
+    /// A valid PDDL name, lower-case (see [`crate::world::is_valid_name`]).
     pub name: String,
 }

@@ -21,9 +21,9 @@
 use planners::plan::{Plan, PlanStep};
 use planners::task::Cost;
 
-use crate::robot_arm::{ActionKind, Operation};
-use crate::workspace::Workspace;
+use crate::world::Workspace;
 use crate::world::{ActionError, Event, World};
+use crate::world::{ActionKind, Operation};
 
 /// Why a plan step does not name an operation of this workspace.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]

@@ -13,10 +13,10 @@
 
 use std::fmt;
 
-use crate::block::BlockId;
-use crate::location::ZoneId;
+use crate::world::BlockId;
+use crate::world::ZoneId;
 
-/// Index of an arm in [`crate::workspace::Workspace::arms`].
+/// Index of an arm in [`crate::world::Workspace::arms`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct ArmId(pub u32);
 
@@ -36,7 +36,7 @@ impl fmt::Display for ArmId {
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct RobotArm {
     pub id: ArmId,
-    /// A valid PDDL name, lower-case (see [`crate::workspace::is_valid_name`]).
+    /// A valid PDDL name, lower-case (see [`crate::world::is_valid_name`]).
     pub name: String,
     /// The zones this arm can work in, sorted, without duplicates.
     pub reach: Vec<ZoneId>,
@@ -161,7 +161,7 @@ impl Operation {
     }
 
     /// The zone the arm works in: every operation touches exactly one zone,
-    /// which is what the collision rule of [`crate::schedule`] is about.
+    /// which is what the collision rule of [`crate::execution::schedule`] is about.
     pub fn zone(&self) -> ZoneId {
         match *self {
             Operation::PickUp { zone, .. }

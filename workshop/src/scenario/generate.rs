@@ -31,13 +31,13 @@ use rand::rngs::StdRng;
 use rand::seq::SliceRandom;
 use rand::{Rng, SeedableRng};
 
-use crate::block::{Block, BlockId, Colour, Shape};
 use crate::goal::{Goal, Relation};
-use crate::location::{Location, ZoneId};
-use crate::robot_arm::{ArmId, RobotArm};
 use crate::scenario::Scenario;
-use crate::workspace::{Workspace, MAX_ZONES};
 use crate::world::World;
+use crate::world::{ArmId, RobotArm};
+use crate::world::{Block, BlockId, Colour, Shape};
+use crate::world::{Workspace, MAX_ZONES};
+use crate::world::{Zone, ZoneId};
 
 /// What to generate.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -148,8 +148,8 @@ pub fn generate(p: &GenParams) -> Result<Scenario, GenError> {
         return Err(GenError::Zones(p.zones));
     }
     let mut rng = StdRng::seed_from_u64(p.seed);
-    let zones: Vec<Location> = (0..p.zones)
-        .map(|i| Location {
+    let zones: Vec<Zone> = (0..p.zones)
+        .map(|i| Zone {
             id: ZoneId(i as u32),
             name: format!("table{}", i + 1),
         })

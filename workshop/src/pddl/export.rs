@@ -19,7 +19,7 @@
 //! | goal relations                      | a conjunction of atoms ([`Goal::facts`]) |
 //!
 //! The `:init` lists facts arm by arm, then zone by zone and tower by tower
-//! in display order, so the importer ([`crate::problem_import`]) recovers
+//! in display order, so the importer ([`crate::pddl::import`]) recovers
 //! the towers in the same order. Shapes and colours are not expressed.
 //!
 //! Files are written atomically ([`write_atomically`]): a reader (Fast
@@ -38,7 +38,7 @@ use crate::goal::Goal;
 use crate::world::{Fact, World};
 
 /// The text of `domain.pddl`, compiled in.
-pub const DOMAIN_PDDL: &str = include_str!("../domain.pddl");
+pub const DOMAIN_PDDL: &str = include_str!("../../../domain.pddl");
 
 /// The name in `(define (domain ...))` of `domain.pddl`.
 pub const DOMAIN_NAME: &str = "robot-arm-workshop";
@@ -257,7 +257,7 @@ mod tests {
         let names: Vec<&str> = d.actions.iter().map(|a| a.name.as_str()).collect();
         assert_eq!(names, ["pick-up", "put-down", "stack", "unstack"]);
         for a in &d.actions {
-            let kind = crate::robot_arm::ActionKind::from_pddl_name(a.name.as_str()).unwrap();
+            let kind = crate::world::ActionKind::from_pddl_name(a.name.as_str()).unwrap();
             assert_eq!(a.parameters.len(), kind.arity(), "{}", a.name);
         }
     }

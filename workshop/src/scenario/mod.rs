@@ -41,26 +41,24 @@ use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-use crate::block::{Block, BlockId, Colour, Shape};
 use crate::goal::{Goal, GoalError, Relation};
-use crate::location::{Location, ZoneId};
-use crate::robot_arm::{ArmId, RobotArm};
-use crate::workspace::{Workspace, WorkspaceError};
 use crate::world::World;
+use crate::world::{ArmId, RobotArm};
+use crate::world::{Block, BlockId, Colour, Shape};
+use crate::world::{Workspace, WorkspaceError};
+use crate::world::{Zone, ZoneId};
 
-/// The scenario the GUI opens by default: the assignment's five-block,
-/// three-table example (section 6.4) with two arms.
-pub const DEFAULT_SCENARIO: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/scenarios/five-blocks-two-arms.toml"
-);
+pub mod generate;
 
-/// The text of [`DEFAULT_SCENARIO`], compiled in so that the binary works
-/// from any directory.
-pub const DEFAULT_SCENARIO_TOML: &str = include_str!("../scenarios/five-blocks-two-arms.toml");
+/// The file name of the scenario the application opens by default: the
+/// assignment's five-block, three-table example (section 6.4) with two
+/// arms, in the repository's `scenarios/` folder.
+pub const DEFAULT_SCENARIO_FILE: &str = "five-blocks-two-arms.toml";
 
-/// The scenarios directory of the source tree.
-pub const SCENARIO_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios");
+/// The text of the default scenario, compiled in so that a program using
+/// the library works from any directory.
+pub const DEFAULT_SCENARIO_TOML: &str =
+    include_str!("../../../scenarios/five-blocks-two-arms.toml");
 
 /// A loaded scenario.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -223,11 +221,11 @@ impl ScenarioFile {
                     invalid(format!("{what} names zone `{name}`, which is not declared"))
                 })
         };
-        let zones: Vec<Location> = self
+        let zones: Vec<Zone> = self
             .zones
             .iter()
             .enumerate()
-            .map(|(i, z)| Location {
+            .map(|(i, z)| Zone {
                 id: ZoneId(i as u32),
                 name: z.name.clone(),
             })
@@ -583,6 +581,10 @@ relations = ["b clear", "arm1 empty"]
         assert_eq!(s.workspace().arms().len(), 2);
         assert_eq!(s.workspace().blocks().len(), 5);
         s.goal.validate(&s.world).unwrap();
-        assert_eq!(Scenario::load(DEFAULT_SCENARIO).unwrap(), s);
+        let file = format!(
+            "{}/../scenarios/{DEFAULT_SCENARIO_FILE}",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        assert_eq!(Scenario::load(file).unwrap(), s);
     }
 }

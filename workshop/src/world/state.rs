@@ -34,10 +34,10 @@ use std::sync::Arc;
 
 use planners::task::Cost;
 
-use crate::block::BlockId;
-use crate::location::ZoneId;
-use crate::robot_arm::{ActionKind, ArmId, Operation};
-use crate::workspace::Workspace;
+use crate::world::BlockId;
+use crate::world::Workspace;
+use crate::world::ZoneId;
+use crate::world::{ActionKind, ArmId, Operation};
 
 /// Where a block rests, in the vocabulary of the PDDL predicates.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -965,9 +965,9 @@ impl fmt::Display for World {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::block::Block;
-    use crate::location::Location;
-    use crate::robot_arm::RobotArm;
+    use crate::world::Block;
+    use crate::world::RobotArm;
+    use crate::world::Zone;
 
     /// t1: [a b] [c]   t2: [d]   t3: -
     /// arm1 reaches t1, t2; arm2 reaches t2, t3.
@@ -976,7 +976,7 @@ mod tests {
     fn world() -> World {
         let zones = ["t1", "t2", "t3"]
             .iter()
-            .map(|n| Location {
+            .map(|n| Zone {
                 id: ZoneId(0),
                 name: n.to_string(),
             })
@@ -1261,7 +1261,7 @@ mod tests {
     fn fragile_blocks_support_nothing() {
         // A workspace where the fragile block is the largest, so only the
         // fragile rule refuses.
-        let zones = vec![Location {
+        let zones = vec![Zone {
             id: ZoneId(0),
             name: "t".into(),
         }];
@@ -1372,7 +1372,7 @@ mod tests {
         let names: Vec<String> = w
             .applicable()
             .iter()
-            .map(|op| crate::plan_executor::to_plan_step(ws, op).to_string())
+            .map(|op| crate::execution::executor::to_plan_step(ws, op).to_string())
             .collect();
         // arm1 reaches t1 and t2 (tops b, c, d); arm2 reaches t2 (top d).
         assert_eq!(
@@ -1394,7 +1394,7 @@ mod tests {
         let names: Vec<String> = w2
             .applicable()
             .iter()
-            .map(|op| crate::plan_executor::to_plan_step(ws, op).to_string())
+            .map(|op| crate::execution::executor::to_plan_step(ws, op).to_string())
             .collect();
         // d (size 2) fits on b (2) and not on c (1, fragile); d may not go
         // on t3; arm2 does not reach t1.

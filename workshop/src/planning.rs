@@ -3,7 +3,7 @@
 //! [`plan`] is what the CLI and the GUI call. It
 //! 1. validates the goal against the world ([`Goal::validate`]), so that an
 //!    impossible goal is reported with its reason before any search;
-//! 2. builds the problem AST ([`crate::pddl_generator::problem`]) for the
+//! 2. builds the problem AST ([`crate::pddl::export::problem`]) for the
 //!    compiled-in domain;
 //! 3. calls the backend through the [`Planner`] trait (the native engine or
 //!    Fast Downward: the caller picks, this module does not care);
@@ -13,7 +13,7 @@
 //!    plan either refuses (a backend bug or a domain/simulation mismatch)
 //!    is an error here, not a surprise during animation; then lifts it to a
 //!    partial order and a
-//!    parallel schedule ([`crate::schedule`]), handing moves to idle arms
+//!    parallel schedule ([`crate::execution::schedule`]), handing moves to idle arms
 //!    when that shortens the makespan.
 //!
 //! "No plan", "time limit" and "cancelled" are [`Outcome`]s, not errors, as
@@ -24,10 +24,10 @@ use planners::pddl::ast::Problem;
 use planners::plan::Plan;
 use planners::planner::{Limits, Outcome, PlanError, Planner, PlanningInput, Stats};
 
+use crate::execution::executor::{to_plan_step, translate, ExecutionError, PlanExecutor};
+use crate::execution::schedule::{PartialOrder, Schedule};
 use crate::goal::{Goal, GoalError};
-use crate::plan_executor::{to_plan_step, translate, ExecutionError, PlanExecutor};
-use crate::robot_arm::Operation;
-use crate::schedule::{PartialOrder, Schedule};
+use crate::world::Operation;
 use crate::world::World;
 
 /// Why planning did not run or its result is unusable.
@@ -58,7 +58,7 @@ pub enum PlanningError {
 pub struct Solution {
     /// The plan that is executed and scheduled: the backend's plan, possibly
     /// with some moves handed to other arms for parallelism
-    /// ([`crate::schedule::reassign_arms`]); same steps in the same order,
+    /// ([`crate::execution::schedule::reassign_arms`]); same steps in the same order,
     /// same blocks and zones, same cost.
     pub plan: Plan,
     /// The plan as the backend returned it.
@@ -107,8 +107,8 @@ pub fn plan(
     limits: &Limits,
 ) -> Result<Planned, PlanningError> {
     goal.validate(world)?;
-    let domain = crate::pddl_generator::domain();
-    let problem = crate::pddl_generator::problem(world, goal, name);
+    let domain = crate::pddl::export::domain();
+    let problem = crate::pddl::export::problem(world, goal, name);
     let outcome = planner.solve(
         PlanningInput {
             domain,
@@ -140,7 +140,7 @@ pub fn validate_plan(problem: &Problem, plan: &Plan, backend: &str) -> Result<()
         backend: backend.to_string(),
         reason,
     };
-    match validate(crate::pddl_generator::domain(), problem, plan) {
+    match validate(crate::pddl::export::domain(), problem, plan) {
         Validation::Valid { .. } => Ok(()),
         Validation::StepFailed(f) => {
             Err(reject(format!("step {} {}: {}", f.index, f.step, f.reason)))
@@ -319,8 +319,8 @@ mod tests {
         let s = Scenario::default_scenario();
         let backend = canned(&TWO_ARMS);
         let goal = Goal::new(vec![Relation::On {
-            top: crate::block::BlockId(0),
-            bottom: crate::block::BlockId(0),
+            top: crate::world::BlockId(0),
+            bottom: crate::world::BlockId(0),
         }]);
         let err = plan(
             &s.world,
@@ -361,8 +361,8 @@ mod tests {
         let steps = match bad
             .solve(
                 PlanningInput {
-                    domain: crate::pddl_generator::domain(),
-                    problem: &crate::pddl_generator::problem(&s.world, &s.goal, "x"),
+                    domain: crate::pddl::export::domain(),
+                    problem: &crate::pddl::export::problem(&s.world, &s.goal, "x"),
                 },
                 &config,
                 &Limits::default(),

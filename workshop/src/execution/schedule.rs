@@ -45,9 +45,9 @@
 
 use petgraph::graph::{DiGraph, NodeIndex};
 
-use crate::robot_arm::{ArmId, Operation};
-use crate::workspace::Workspace;
 use crate::world::Fact;
+use crate::world::Workspace;
+use crate::world::{ArmId, Operation};
 
 /// Why one step must precede another; the fact is the one they share.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -429,9 +429,9 @@ pub fn reassign_arms(ws: &Workspace, ops: &[Operation]) -> Vec<Operation> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::block::BlockId;
-    use crate::location::ZoneId;
-    use crate::robot_arm::ArmId;
+    use crate::world::ArmId;
+    use crate::world::BlockId;
+    use crate::world::ZoneId;
 
     const A1: ArmId = ArmId(0);
     const A2: ArmId = ArmId(1);
@@ -536,11 +536,11 @@ mod tests {
 
     #[test]
     fn moves_are_handed_to_idle_arms_that_reach_both_zones() {
-        use crate::block::Block;
-        use crate::location::Location;
-        use crate::robot_arm::RobotArm;
+        use crate::world::Block;
+        use crate::world::RobotArm;
+        use crate::world::Zone;
         let zones = (1..=4)
-            .map(|i| Location {
+            .map(|i| Zone {
                 id: ZoneId(0),
                 name: format!("t{i}"),
             })

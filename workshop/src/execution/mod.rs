@@ -1,0 +1,7 @@
+//! From a plan to moving arms: [`executor`] turns plan steps into checked
+//! operations on the world, one whole step at a time; [`schedule`] lifts a
+//! sequential plan to a partial order and spreads it over time steps in
+//! which several arms act at once.
+
+pub mod executor;
+pub mod schedule;

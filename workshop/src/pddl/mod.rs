@@ -1,0 +1,7 @@
+//! The world in PDDL, both ways: [`export`] writes the world and a goal as a
+//! problem of `domain.pddl`, [`import`] reads such a problem back as a
+//! scenario. Scenario → PDDL → scenario is lossless for everything the
+//! domain expresses.
+
+pub mod export;
+pub mod import;
