@@ -209,34 +209,61 @@ fn invalid(message: String) -> ScenarioError {
     ScenarioError::Invalid(message)
 }
 
+/// The id of the block called `name`, which `what` refers to.
+fn block_id(ws: &Workspace, name: &str, what: &str) -> Result<BlockId, ScenarioError> {
+    ws.block_id(name).ok_or_else(|| {
+        invalid(format!(
+            "{what} names block `{name}`, which is not declared"
+        ))
+    })
+}
+
 impl ScenarioFile {
+    /// Resolves every name and builds the scenario; each part is a step
+    /// below, in the order the file's sections depend on each other.
     fn resolve(self) -> Result<Scenario, ScenarioError> {
-        let zone_names: Vec<&str> = self.zones.iter().map(|z| z.name.as_str()).collect();
-        let zone_id = |name: &str, what: &str| -> Result<ZoneId, ScenarioError> {
-            zone_names
-                .iter()
-                .position(|z| *z == name)
-                .map(|i| ZoneId(i as u32))
-                .ok_or_else(|| {
-                    invalid(format!("{what} names zone `{name}`, which is not declared"))
-                })
-        };
-        let zones: Vec<Zone> = self
-            .zones
+        let zones = self.resolve_zones();
+        let arms = self.resolve_arms()?;
+        let blocks = self.resolve_blocks(&zones)?;
+        let ws = Arc::new(Workspace::new(zones, arms, blocks)?);
+        let world = self.initial_world(&ws)?;
+        let goal = self.resolve_goal(&ws)?;
+        Ok(Scenario {
+            name: self.name,
+            description: self.description,
+            world,
+            goal,
+        })
+    }
+
+    /// The id of the zone called `name`, which `what` refers to.
+    fn zone_id(&self, name: &str, what: &str) -> Result<ZoneId, ScenarioError> {
+        self.zones
+            .iter()
+            .position(|z| z.name == name)
+            .map(|i| ZoneId(i as u32))
+            .ok_or_else(|| invalid(format!("{what} names zone `{name}`, which is not declared")))
+    }
+
+    fn resolve_zones(&self) -> Vec<Zone> {
+        self.zones
             .iter()
             .enumerate()
             .map(|(i, z)| Zone {
                 id: ZoneId(i as u32),
                 name: z.name.clone(),
             })
-            .collect();
+            .collect()
+    }
+
+    fn resolve_arms(&self) -> Result<Vec<RobotArm>, ScenarioError> {
         let mut arms = Vec::new();
         for (i, a) in self.arms.iter().enumerate() {
             let reach = match &a.reach {
-                None => (0..zones.len()).map(|z| ZoneId(z as u32)).collect(),
+                None => (0..self.zones.len()).map(|z| ZoneId(z as u32)).collect(),
                 Some(names) => names
                     .iter()
-                    .map(|n| zone_id(n, &format!("the reach of arm {}", a.name)))
+                    .map(|n| self.zone_id(n, &format!("the reach of arm {}", a.name)))
                     .collect::<Result<Vec<_>, _>>()?,
             };
             arms.push(RobotArm {
@@ -245,68 +272,78 @@ impl ScenarioFile {
                 reach,
             });
         }
-        let mut blocks = Vec::new();
-        for (i, b) in self.blocks.iter().enumerate() {
-            let mut block = Block::new(BlockId(i as u32), b.name.clone());
-            if let Some(s) = &b.shape {
-                block.shape = Shape::parse(s).ok_or_else(|| {
-                    invalid(format!(
-                        "block {} has shape `{s}`; expected `cube` or `cylinder`",
-                        b.name
-                    ))
-                })?;
-            }
-            if let Some(size) = b.size {
-                block.size = size;
-            }
-            if let Some(c) = &b.colour {
-                block.colour = Colour::parse(c).ok_or_else(|| {
-                    invalid(format!(
-                        "block {} has colour `{c}`; expected one of {} or `#rrggbb`",
-                        b.name,
-                        Colour::PALETTE.map(|(n, _)| n).join(", ")
-                    ))
-                })?;
-            }
-            block.fragile = b.fragile.unwrap_or(false);
-            if let Some(cost) = b.move_cost {
-                block.move_cost = cost;
-            }
-            let what = format!("block {}", b.name);
-            block.forbidden = match (&b.forbidden, &b.allowed) {
-                (Some(_), Some(_)) => {
-                    return Err(invalid(format!(
-                        "block {} gives both `forbidden` and `allowed`; give one",
-                        b.name
-                    )))
-                }
-                (Some(f), None) => f
-                    .iter()
-                    .map(|n| zone_id(n, &what))
-                    .collect::<Result<Vec<_>, _>>()?,
-                (None, Some(a)) => {
-                    let allowed = a
-                        .iter()
-                        .map(|n| zone_id(n, &what))
-                        .collect::<Result<BTreeSet<_>, _>>()?;
-                    zones
-                        .iter()
-                        .map(|z| z.id)
-                        .filter(|z| !allowed.contains(z))
-                        .collect()
-                }
-                (None, None) => Vec::new(),
-            };
-            blocks.push(block);
-        }
-        let ws = Arc::new(Workspace::new(zones, arms, blocks)?);
-        let block_id = |name: &str, what: &str| -> Result<BlockId, ScenarioError> {
-            ws.block_id(name).ok_or_else(|| {
+        Ok(arms)
+    }
+
+    fn resolve_blocks(&self, zones: &[Zone]) -> Result<Vec<Block>, ScenarioError> {
+        self.blocks
+            .iter()
+            .enumerate()
+            .map(|(i, b)| self.resolve_block(BlockId(i as u32), b, zones))
+            .collect()
+    }
+
+    fn resolve_block(
+        &self,
+        id: BlockId,
+        b: &BlockFile,
+        zones: &[Zone],
+    ) -> Result<Block, ScenarioError> {
+        let mut block = Block::new(id, b.name.clone());
+        if let Some(s) = &b.shape {
+            block.shape = Shape::parse(s).ok_or_else(|| {
                 invalid(format!(
-                    "{what} names block `{name}`, which is not declared"
+                    "block {} has shape `{s}`; expected `cube` or `cylinder`",
+                    b.name
                 ))
-            })
+            })?;
+        }
+        if let Some(size) = b.size {
+            block.size = size;
+        }
+        if let Some(c) = &b.colour {
+            block.colour = Colour::parse(c).ok_or_else(|| {
+                invalid(format!(
+                    "block {} has colour `{c}`; expected one of {} or `#rrggbb`",
+                    b.name,
+                    Colour::PALETTE.map(|(n, _)| n).join(", ")
+                ))
+            })?;
+        }
+        block.fragile = b.fragile.unwrap_or(false);
+        if let Some(cost) = b.move_cost {
+            block.move_cost = cost;
+        }
+        let what = format!("block {}", b.name);
+        block.forbidden = match (&b.forbidden, &b.allowed) {
+            (Some(_), Some(_)) => {
+                return Err(invalid(format!(
+                    "block {} gives both `forbidden` and `allowed`; give one",
+                    b.name
+                )))
+            }
+            (Some(f), None) => f
+                .iter()
+                .map(|n| self.zone_id(n, &what))
+                .collect::<Result<Vec<_>, _>>()?,
+            (None, Some(a)) => {
+                let allowed = a
+                    .iter()
+                    .map(|n| self.zone_id(n, &what))
+                    .collect::<Result<BTreeSet<_>, _>>()?;
+                zones
+                    .iter()
+                    .map(|z| z.id)
+                    .filter(|z| !allowed.contains(z))
+                    .collect()
+            }
+            (None, None) => Vec::new(),
         };
+        Ok(block)
+    }
+
+    /// The initial arrangement: the zones' towers and the arms' grippers.
+    fn initial_world(&self, ws: &Arc<Workspace>) -> Result<World, ScenarioError> {
         let mut stacks = Vec::new();
         for z in &self.zones {
             let what = format!("zone {}", z.name);
@@ -318,7 +355,7 @@ impl ScenarioFile {
                 towers.push(
                     tower
                         .iter()
-                        .map(|n| block_id(n, &what))
+                        .map(|n| block_id(ws, n, &what))
                         .collect::<Result<Vec<_>, _>>()?,
                 );
             }
@@ -330,26 +367,29 @@ impl ScenarioFile {
             .map(|a| {
                 a.holding
                     .as_deref()
-                    .map(|n| block_id(n, &format!("arm {}", a.name)))
+                    .map(|n| block_id(ws, n, &format!("arm {}", a.name)))
                     .transpose()
             })
             .collect::<Result<Vec<_>, _>>()?;
-        let world = World::new(ws.clone(), stacks, held).map_err(|e| {
+        World::new(ws.clone(), stacks, held).map_err(|e| {
             invalid(format!(
                 "the initial arrangement is not possible: {e}; list every block exactly once, in the stacks of a zone or as an arm's `holding`"
             ))
-        })?;
+        })
+    }
+
+    fn resolve_goal(&self, ws: &Workspace) -> Result<Goal, ScenarioError> {
         let mut relations = Vec::new();
         for t in &self.goal.towers {
             let zone = t
                 .zone
                 .as_deref()
-                .map(|n| zone_id(n, "a goal tower"))
+                .map(|n| self.zone_id(n, "a goal tower"))
                 .transpose()?;
             let ids = t
                 .blocks
                 .iter()
-                .map(|n| block_id(n, "a goal tower"))
+                .map(|n| block_id(ws, n, "a goal tower"))
                 .collect::<Result<Vec<_>, _>>()?;
             if ids.is_empty() {
                 return Err(invalid("a goal tower has no blocks".into()));
@@ -357,14 +397,9 @@ impl ScenarioFile {
             relations.extend(Goal::tower(zone, &ids));
         }
         for r in &self.goal.relations {
-            relations.push(Relation::parse(r, &ws)?);
+            relations.push(Relation::parse(r, ws)?);
         }
-        Ok(Scenario {
-            name: self.name,
-            description: self.description,
-            world,
-            goal: Goal::new(relations),
-        })
+        Ok(Goal::new(relations))
     }
 
     fn from_scenario(s: &Scenario) -> ScenarioFile {

@@ -1,0 +1,207 @@
+//! Tidy checks over the source tree, in the style of rust-analyzer's: rules
+//! of the architecture that the compiler does not check by itself.
+//!
+//! - every Rust file of the three crates starts with a `//!` doc comment;
+//! - the model crate (`workshop`) and the planner library (`planners`)
+//!   depend on no GUI, CLI, plotting or progress-bar crate, and import none;
+//! - nothing outside the binary prints: no `print!`, `println!`, `eprint!`
+//!   or `eprintln!` in the two libraries' non-test code;
+//! - no `todo!`, `unimplemented!` or `dbg!` anywhere, and no `.unwrap()`
+//!   outside tests.
+//!
+//! Test code (a `#[cfg(test)] mod NAME { ... }` block, and the libraries'
+//! `test_support` modules) is exempt from the printing and `unwrap` rules.
+
+use std::path::{Path, PathBuf};
+
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+
+/// The crates whose sources are checked, with whether the crate may print.
+const CRATES: [(&str, bool); 3] = [
+    ("src", true),
+    ("workshop/src", false),
+    ("planners/src", false),
+];
+
+/// Crates the libraries must not depend on.
+const APP_ONLY: [&str; 6] = [
+    "macroquad",
+    "clap",
+    "plotters",
+    "indicatif",
+    "rayon",
+    "ctrlc",
+];
+
+fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .flatten()
+        .map(|e| e.path())
+        .collect();
+    entries.sort();
+    for p in entries {
+        if p.is_dir() {
+            rust_files(&p, out);
+        } else if p.extension().is_some_and(|e| e == "rs") {
+            out.push(p);
+        }
+    }
+}
+
+fn files_of(krate: &str) -> Vec<PathBuf> {
+    let mut files = Vec::new();
+    rust_files(&Path::new(ROOT).join(krate), &mut files);
+    assert!(!files.is_empty(), "no Rust file under {krate}");
+    files
+}
+
+fn read(p: &Path) -> String {
+    std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+/// The file's lines with their numbers, without `#[cfg(test)] mod` blocks.
+fn non_test_lines(text: &str) -> Vec<(usize, &str)> {
+    let lines: Vec<&str> = text.lines().collect();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < lines.len() {
+        let starts_test_module = lines[i].trim() == "#[cfg(test)]"
+            && lines
+                .get(i + 1)
+                .is_some_and(|l| l.trim_start().starts_with("mod ") && l.trim_end().ends_with('{'));
+        if starts_test_module {
+            let indent = lines[i + 1].len() - lines[i + 1].trim_start().len();
+            let close = format!("{}}}", " ".repeat(indent));
+            i += 2;
+            while i < lines.len() && lines[i].trim_end() != close {
+                i += 1;
+            }
+            i += 1;
+            continue;
+        }
+        out.push((i + 1, lines[i]));
+        i += 1;
+    }
+    out
+}
+
+/// Whether `line` (code, not a comment) uses `token`.
+fn uses(line: &str, token: &str) -> bool {
+    let code = line.trim_start();
+    !code.starts_with("//") && code.contains(token)
+}
+
+fn relative(p: &Path) -> String {
+    p.strip_prefix(ROOT).unwrap_or(p).display().to_string()
+}
+
+#[test]
+fn every_module_has_a_doc_comment() {
+    let mut missing = Vec::new();
+    for (krate, _) in CRATES {
+        for f in files_of(krate) {
+            if !read(&f).starts_with("//!") {
+                missing.push(relative(&f));
+            }
+        }
+    }
+    assert!(
+        missing.is_empty(),
+        "files without a `//!` module doc: {missing:?}"
+    );
+}
+
+#[test]
+fn the_libraries_depend_on_no_application_crate() {
+    for manifest in ["workshop/Cargo.toml", "planners/Cargo.toml"] {
+        let text = read(&Path::new(ROOT).join(manifest));
+        for dep in APP_ONLY {
+            let declared = text.lines().any(|l| {
+                l.trim_start().starts_with(&format!("{dep} "))
+                    || l.trim_start().starts_with(&format!("{dep}="))
+            });
+            assert!(!declared, "{manifest} depends on {dep}");
+        }
+    }
+    let mut found = Vec::new();
+    for krate in ["workshop/src", "planners/src"] {
+        for f in files_of(krate) {
+            let text = read(&f);
+            for (n, line) in non_test_lines(&text) {
+                for dep in APP_ONLY {
+                    if uses(line, &format!("{dep}::")) {
+                        found.push(format!("{}:{n}: {}", relative(&f), line.trim()));
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "application crates used by a library: {found:#?}"
+    );
+}
+
+#[test]
+fn only_the_binary_prints() {
+    let mut found = Vec::new();
+    for (krate, may_print) in CRATES {
+        if may_print {
+            continue;
+        }
+        for f in files_of(krate) {
+            if f.ends_with("test_support.rs") {
+                continue;
+            }
+            let text = read(&f);
+            for (n, line) in non_test_lines(&text) {
+                if ["print!(", "println!(", "eprint!(", "eprintln!("]
+                    .iter()
+                    .any(|m| uses(line, m))
+                {
+                    found.push(format!("{}:{n}: {}", relative(&f), line.trim()));
+                }
+            }
+        }
+    }
+    assert!(found.is_empty(), "printing outside the binary: {found:#?}");
+}
+
+#[test]
+fn no_placeholders_and_no_unwrap_outside_tests() {
+    let mut found = Vec::new();
+    for (krate, _) in CRATES {
+        for f in files_of(krate) {
+            let text = read(&f);
+            for (n, line) in text.lines().enumerate() {
+                if ["todo!(", "unimplemented!(", "dbg!("]
+                    .iter()
+                    .any(|m| uses(line, m))
+                {
+                    found.push(format!("{}:{}: {}", relative(&f), n + 1, line.trim()));
+                }
+            }
+            if f.ends_with("test_support.rs") {
+                continue;
+            }
+            for (n, line) in non_test_lines(&text) {
+                if uses(line, ".unwrap()") {
+                    found.push(format!("{}:{n}: {}", relative(&f), line.trim()));
+                }
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "placeholders or unwrap outside tests: {found:#?}"
+    );
+}
+
+#[test]
+fn the_test_module_filter_drops_exactly_the_test_module() {
+    let text =
+        "//! doc\nfn a() {}\n#[cfg(test)]\nmod tests {\n    fn b() { x.unwrap() }\n}\nfn c() {}\n";
+    let kept: Vec<&str> = non_test_lines(text).into_iter().map(|(_, l)| l).collect();
+    assert_eq!(kept, ["//! doc", "fn a() {}", "fn c() {}"]);
+}
