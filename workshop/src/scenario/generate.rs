@@ -136,18 +136,9 @@ fn arrange(
     stacks
 }
 
-/// Generates a scenario (see the module documentation).
-pub fn generate(p: &GenParams) -> Result<Scenario, GenError> {
-    if p.blocks == 0 || p.blocks > MAX_BLOCKS {
-        return Err(GenError::Blocks(p.blocks));
-    }
-    if p.arms == 0 || p.arms > MAX_ARMS {
-        return Err(GenError::Arms(p.arms));
-    }
-    if p.zones == 0 || p.zones > MAX_ZONES {
-        return Err(GenError::Zones(p.zones));
-    }
-    let mut rng = StdRng::seed_from_u64(p.seed);
+/// The random workspace of `p`: zones `table1`..., arms with overlapping
+/// windows of reach, blocks with random properties.
+fn random_workspace(p: &GenParams, rng: &mut StdRng) -> Arc<Workspace> {
     let zones: Vec<Zone> = (0..p.zones)
         .map(|i| Zone {
             id: ZoneId(i as u32),
@@ -195,22 +186,12 @@ pub fn generate(p: &GenParams) -> Result<Scenario, GenError> {
         .collect();
     // Zone lists are in range and names are unique and valid, so the
     // workspace invariants hold by construction.
-    let ws = Arc::new(Workspace::new(zones, arms, blocks).expect("generated workspaces are valid"));
+    Arc::new(Workspace::new(zones, arms, blocks).expect("generated workspaces are valid"))
+}
 
-    let allowed = |b: BlockId| -> Vec<ZoneId> {
-        ws.zones()
-            .iter()
-            .map(|z| z.id)
-            .filter(|&z| ws.can_place(b, z))
-            .collect()
-    };
-    let initial = arrange(&ws, &mut rng, &|b, rng| {
-        let zs = allowed(b);
-        zs[rng.gen_range(0..zs.len())]
-    });
-    let held = vec![None; ws.arms().len()];
-    let world = World::new(ws.clone(), initial, held).expect("arrangements place every block once");
-
+/// A goal reachable from `world`: random towers in zones each block can be
+/// carried to, and a few lone blocks' zones.
+fn random_goal(ws: &Workspace, world: &World, rng: &mut StdRng) -> Vec<Relation> {
     // Goal zones among the zones each block can be carried to.
     let reachable: Vec<Vec<ZoneId>> = ws
         .blocks()
@@ -220,7 +201,7 @@ pub fn generate(p: &GenParams) -> Result<Scenario, GenError> {
             ws.zones_reachable_by(b.id, from)
         })
         .collect();
-    let target = arrange(&ws, &mut rng, &|b, rng| {
+    let target = arrange(ws, rng, &|b, rng| {
         let zs = &reachable[b.index()];
         zs[rng.gen_range(0..zs.len())]
     });
@@ -247,6 +228,37 @@ pub fn generate(p: &GenParams) -> Result<Scenario, GenError> {
             });
         }
     }
+    relations
+}
+
+/// Generates a scenario (see the module documentation).
+pub fn generate(p: &GenParams) -> Result<Scenario, GenError> {
+    if p.blocks == 0 || p.blocks > MAX_BLOCKS {
+        return Err(GenError::Blocks(p.blocks));
+    }
+    if p.arms == 0 || p.arms > MAX_ARMS {
+        return Err(GenError::Arms(p.arms));
+    }
+    if p.zones == 0 || p.zones > MAX_ZONES {
+        return Err(GenError::Zones(p.zones));
+    }
+    let mut rng = StdRng::seed_from_u64(p.seed);
+    let ws = random_workspace(p, &mut rng);
+    let allowed = |b: BlockId| -> Vec<ZoneId> {
+        ws.zones()
+            .iter()
+            .map(|z| z.id)
+            .filter(|&z| ws.can_place(b, z))
+            .collect()
+    };
+    let initial = arrange(&ws, &mut rng, &|b, rng| {
+        let zs = allowed(b);
+        zs[rng.gen_range(0..zs.len())]
+    });
+    let held = vec![None; ws.arms().len()];
+    let world = World::new(ws.clone(), initial, held).expect("arrangements place every block once");
+
+    let relations = random_goal(&ws, &world, &mut rng);
     Ok(Scenario {
         name: format!(
             "generated-b{}-a{}-z{}-s{}",

@@ -466,116 +466,147 @@ impl World {
     /// Checks `op` against every precondition without changing anything, and
     /// returns the event that applying it would produce.
     pub fn check(&self, op: &Operation) -> Result<Event, ActionError> {
-        let ws = &*self.workspace;
         self.check_ids(op)?;
-        let cost = ws.block(op.block()).map_or(0, |b| b.move_cost);
-        let event = |from, to| Event {
-            op: *op,
-            from,
-            to,
-            cost,
-        };
-        match *op {
-            Operation::PickUp { arm, block, zone } => {
-                self.require_empty(arm)?;
-                self.require_reach(arm, zone)?;
-                let (z, stack, level) = self.require_in_zone(block)?;
-                if level > 0 {
-                    return Err(ActionError::NotOnTable {
-                        block: ws.block_name(block),
-                        below: ws.block_name(self.stacks[z.index()][stack][level - 1]),
-                    });
-                }
-                self.require_zone(block, z, zone)?;
-                self.require_clear(block)?;
-                Ok(event(
-                    Spot::Zone {
-                        zone,
-                        stack,
-                        level: 0,
-                    },
-                    Spot::Gripper(arm),
-                ))
-            }
-            Operation::PutDown { arm, block, zone } => {
-                self.require_holding(arm, block)?;
-                self.require_reach(arm, zone)?;
-                self.require_can_place(block, zone)?;
-                Ok(event(
-                    Spot::Gripper(arm),
-                    Spot::Zone {
-                        zone,
-                        stack: self.stacks[zone.index()].len(),
-                        level: 0,
-                    },
-                ))
-            }
+        let (from, to) = match *op {
+            Operation::PickUp { arm, block, zone } => self.check_pick_up(arm, block, zone)?,
+            Operation::PutDown { arm, block, zone } => self.check_put_down(arm, block, zone)?,
             Operation::Stack {
                 arm,
                 top,
                 bottom,
                 zone,
-            } => {
-                self.require_holding(arm, top)?;
-                if top == bottom {
-                    return Err(ActionError::OnItself {
-                        block: ws.block_name(top),
-                    });
-                }
-                let (z, stack, level) = self.require_in_zone(bottom)?;
-                self.require_clear(bottom)?;
-                self.require_zone(bottom, z, zone)?;
-                self.require_reach(arm, zone)?;
-                self.require_can_place(top, zone)?;
-                let (t, b) = (&ws.blocks()[top.index()], &ws.blocks()[bottom.index()]);
-                if !t.fits_on(b) {
-                    return Err(ActionError::TooLarge {
-                        top: t.name.clone(),
-                        top_size: t.size,
-                        bottom: b.name.clone(),
-                        bottom_size: b.size,
-                    });
-                }
-                if b.fragile {
-                    return Err(ActionError::Fragile {
-                        block: b.name.clone(),
-                    });
-                }
-                Ok(event(
-                    Spot::Gripper(arm),
-                    Spot::Zone {
-                        zone,
-                        stack,
-                        level: level + 1,
-                    },
-                ))
-            }
+            } => self.check_stack(arm, top, bottom, zone)?,
             Operation::Unstack {
                 arm,
                 top,
                 bottom,
                 zone,
-            } => {
-                self.require_empty(arm)?;
-                self.require_reach(arm, zone)?;
-                let (z, stack, level) = self.require_in_zone(top)?;
-                let below = (level > 0).then(|| self.stacks[z.index()][stack][level - 1]);
-                if below != Some(bottom) {
-                    let actual = match below {
-                        Some(b) => format!("on {}", ws.block_name(b)),
-                        None => format!("on the table at {}", ws.zone_name(z)),
-                    };
-                    return Err(ActionError::NotOn {
-                        top: ws.block_name(top),
-                        bottom: ws.block_name(bottom),
-                        actual,
-                    });
-                }
-                self.require_zone(top, z, zone)?;
-                self.require_clear(top)?;
-                Ok(event(Spot::Zone { zone, stack, level }, Spot::Gripper(arm)))
-            }
+            } => self.check_unstack(arm, top, bottom, zone)?,
+        };
+        let cost = self.workspace.block(op.block()).map_or(0, |b| b.move_cost);
+        Ok(Event {
+            op: *op,
+            from,
+            to,
+            cost,
+        })
+    }
+
+    /// `pick-up`'s preconditions, in the domain's order; the move's ends.
+    fn check_pick_up(
+        &self,
+        arm: ArmId,
+        block: BlockId,
+        zone: ZoneId,
+    ) -> Result<(Spot, Spot), ActionError> {
+        let ws = &*self.workspace;
+        self.require_empty(arm)?;
+        self.require_reach(arm, zone)?;
+        let (z, stack, level) = self.require_in_zone(block)?;
+        if level > 0 {
+            return Err(ActionError::NotOnTable {
+                block: ws.block_name(block),
+                below: ws.block_name(self.stacks[z.index()][stack][level - 1]),
+            });
         }
+        self.require_zone(block, z, zone)?;
+        self.require_clear(block)?;
+        let from = Spot::Zone {
+            zone,
+            stack,
+            level: 0,
+        };
+        Ok((from, Spot::Gripper(arm)))
+    }
+
+    /// `put-down`'s preconditions; a put-down starts a new tower.
+    fn check_put_down(
+        &self,
+        arm: ArmId,
+        block: BlockId,
+        zone: ZoneId,
+    ) -> Result<(Spot, Spot), ActionError> {
+        self.require_holding(arm, block)?;
+        self.require_reach(arm, zone)?;
+        self.require_can_place(block, zone)?;
+        let to = Spot::Zone {
+            zone,
+            stack: self.stacks[zone.index()].len(),
+            level: 0,
+        };
+        Ok((Spot::Gripper(arm), to))
+    }
+
+    /// `stack`'s preconditions, then the static rules on sizes and
+    /// fragility.
+    fn check_stack(
+        &self,
+        arm: ArmId,
+        top: BlockId,
+        bottom: BlockId,
+        zone: ZoneId,
+    ) -> Result<(Spot, Spot), ActionError> {
+        let ws = &*self.workspace;
+        self.require_holding(arm, top)?;
+        if top == bottom {
+            return Err(ActionError::OnItself {
+                block: ws.block_name(top),
+            });
+        }
+        let (z, stack, level) = self.require_in_zone(bottom)?;
+        self.require_clear(bottom)?;
+        self.require_zone(bottom, z, zone)?;
+        self.require_reach(arm, zone)?;
+        self.require_can_place(top, zone)?;
+        let (t, b) = (&ws.blocks()[top.index()], &ws.blocks()[bottom.index()]);
+        if !t.fits_on(b) {
+            return Err(ActionError::TooLarge {
+                top: t.name.clone(),
+                top_size: t.size,
+                bottom: b.name.clone(),
+                bottom_size: b.size,
+            });
+        }
+        if b.fragile {
+            return Err(ActionError::Fragile {
+                block: b.name.clone(),
+            });
+        }
+        let to = Spot::Zone {
+            zone,
+            stack,
+            level: level + 1,
+        };
+        Ok((Spot::Gripper(arm), to))
+    }
+
+    /// `unstack`'s preconditions, in the domain's order.
+    fn check_unstack(
+        &self,
+        arm: ArmId,
+        top: BlockId,
+        bottom: BlockId,
+        zone: ZoneId,
+    ) -> Result<(Spot, Spot), ActionError> {
+        let ws = &*self.workspace;
+        self.require_empty(arm)?;
+        self.require_reach(arm, zone)?;
+        let (z, stack, level) = self.require_in_zone(top)?;
+        let below = (level > 0).then(|| self.stacks[z.index()][stack][level - 1]);
+        if below != Some(bottom) {
+            let actual = match below {
+                Some(b) => format!("on {}", ws.block_name(b)),
+                None => format!("on the table at {}", ws.zone_name(z)),
+            };
+            return Err(ActionError::NotOn {
+                top: ws.block_name(top),
+                bottom: ws.block_name(bottom),
+                actual,
+            });
+        }
+        self.require_zone(top, z, zone)?;
+        self.require_clear(top)?;
+        Ok((Spot::Zone { zone, stack, level }, Spot::Gripper(arm)))
     }
 
     /// Checks `op` and performs it. On error nothing changes.
@@ -667,96 +698,15 @@ impl World {
     /// The relational half of the invariant check, on the derived facts.
     fn check_facts(&self) -> Result<(), InvariantError> {
         let ws = &*self.workspace;
-        let facts = self.facts();
-        let n = ws.blocks().len();
-        let mut places = vec![0usize; n];
-        let mut below: Vec<Option<BlockId>> = vec![None; n];
-        let mut under = vec![0usize; n];
-        let mut zone: Vec<Option<ZoneId>> = vec![None; n];
-        let mut held = vec![false; n];
-        let mut clear = vec![false; n];
-        let mut arm_state = vec![0usize; ws.arms().len()];
-        for f in &facts {
-            match *f {
-                Fact::ArmEmpty(a) => arm_state[a.index()] += 1,
-                Fact::Holding(a, b) => {
-                    arm_state[a.index()] += 1;
-                    places[b.index()] += 1;
-                    held[b.index()] = true;
-                }
-                Fact::OnTable(b) => places[b.index()] += 1,
-                Fact::On(x, y) => {
-                    places[x.index()] += 1;
-                    below[x.index()] = Some(y);
-                    under[y.index()] += 1;
-                }
-                Fact::Clear(b) => clear[b.index()] = true,
-                Fact::At(b, z) => {
-                    if zone[b.index()].replace(z).is_some() {
-                        return Err(InvariantError(format!(
-                            "{} is at two zones",
-                            ws.block_name(b)
-                        )));
-                    }
-                }
-            }
-        }
-        let name = |i: usize| ws.block_name(BlockId(i as u32));
-        if let Some(a) = arm_state.iter().position(|&c| c != 1) {
+        let t = FactTally::of(self)?;
+        if let Some(a) = t.arm_state.iter().position(|&c| c != 1) {
             return Err(InvariantError(format!(
                 "{} is neither empty nor holding exactly one block",
                 ws.arm_name(ArmId(a as u32))
             )));
         }
-        for b in 0..n {
-            if places[b] != 1 {
-                return Err(InvariantError(format!(
-                    "{} rests in {} places",
-                    name(b),
-                    places[b]
-                )));
-            }
-            if under[b] > 1 {
-                return Err(InvariantError(format!(
-                    "{} blocks are on {}",
-                    under[b],
-                    name(b)
-                )));
-            }
-            if clear[b] != (under[b] == 0 && !held[b]) {
-                return Err(InvariantError(format!(
-                    "(clear {}) is inconsistent",
-                    name(b)
-                )));
-            }
-            if held[b] == zone[b].is_some() {
-                return Err(InvariantError(format!(
-                    "the zone of {} is inconsistent",
-                    name(b)
-                )));
-            }
-            if let Some(y) = below[b] {
-                if zone[b] != zone[y.index()] {
-                    return Err(InvariantError(format!(
-                        "{} and {} are in one tower but in different zones",
-                        name(b),
-                        ws.block_name(y)
-                    )));
-                }
-            }
-            // Acyclic: going down from b reaches the table in < n steps.
-            let mut cur = b;
-            let mut steps = 0;
-            while let Some(y) = below[cur] {
-                cur = y.index();
-                steps += 1;
-                if steps > n {
-                    return Err(InvariantError(format!(
-                        "the tower of {} is a cycle",
-                        name(b)
-                    )));
-                }
-            }
+        for b in 0..ws.blocks().len() {
+            t.check_block(ws, b)?;
         }
         Ok(())
     }
@@ -927,6 +877,101 @@ impl World {
                 above: self.workspace.block_name(above),
             }),
         }
+    }
+}
+
+/// The derived facts of a world, counted per block and per arm, for
+/// [`World::check_invariants`].
+struct FactTally {
+    /// Per block: how many facts place it (held, on the table, on a block).
+    places: Vec<usize>,
+    below: Vec<Option<BlockId>>,
+    /// Per block: how many blocks are on it.
+    under: Vec<usize>,
+    zone: Vec<Option<ZoneId>>,
+    held: Vec<bool>,
+    clear: Vec<bool>,
+    /// Per arm: how many of `arm-empty` and `holding` hold for it.
+    arm_state: Vec<usize>,
+}
+
+impl FactTally {
+    fn of(world: &World) -> Result<FactTally, InvariantError> {
+        let ws = &*world.workspace;
+        let n = ws.blocks().len();
+        let mut t = FactTally {
+            places: vec![0; n],
+            below: vec![None; n],
+            under: vec![0; n],
+            zone: vec![None; n],
+            held: vec![false; n],
+            clear: vec![false; n],
+            arm_state: vec![0; ws.arms().len()],
+        };
+        for f in &world.facts() {
+            match *f {
+                Fact::ArmEmpty(a) => t.arm_state[a.index()] += 1,
+                Fact::Holding(a, b) => {
+                    t.arm_state[a.index()] += 1;
+                    t.places[b.index()] += 1;
+                    t.held[b.index()] = true;
+                }
+                Fact::OnTable(b) => t.places[b.index()] += 1,
+                Fact::On(x, y) => {
+                    t.places[x.index()] += 1;
+                    t.below[x.index()] = Some(y);
+                    t.under[y.index()] += 1;
+                }
+                Fact::Clear(b) => t.clear[b.index()] = true,
+                Fact::At(b, z) => {
+                    if t.zone[b.index()].replace(z).is_some() {
+                        return Err(InvariantError(format!(
+                            "{} is at two zones",
+                            ws.block_name(b)
+                        )));
+                    }
+                }
+            }
+        }
+        Ok(t)
+    }
+
+    /// The facts about block `b` are those of one place in one tower.
+    fn check_block(&self, ws: &Workspace, b: usize) -> Result<(), InvariantError> {
+        let name = |i: usize| ws.block_name(BlockId(i as u32));
+        let fail = |what: String| Err(InvariantError(what));
+        if self.places[b] != 1 {
+            return fail(format!("{} rests in {} places", name(b), self.places[b]));
+        }
+        if self.under[b] > 1 {
+            return fail(format!("{} blocks are on {}", self.under[b], name(b)));
+        }
+        if self.clear[b] != (self.under[b] == 0 && !self.held[b]) {
+            return fail(format!("(clear {}) is inconsistent", name(b)));
+        }
+        if self.held[b] == self.zone[b].is_some() {
+            return fail(format!("the zone of {} is inconsistent", name(b)));
+        }
+        if let Some(y) = self.below[b] {
+            if self.zone[b] != self.zone[y.index()] {
+                return fail(format!(
+                    "{} and {} are in one tower but in different zones",
+                    name(b),
+                    ws.block_name(y)
+                ));
+            }
+        }
+        // Acyclic: going down from b reaches the table in < n steps.
+        let mut cur = b;
+        let mut steps = 0;
+        while let Some(y) = self.below[cur] {
+            cur = y.index();
+            steps += 1;
+            if steps > self.places.len() {
+                return fail(format!("the tower of {} is a cycle", name(b)));
+            }
+        }
+        Ok(())
     }
 }
 
