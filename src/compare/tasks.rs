@@ -49,8 +49,7 @@ pub fn load(paths: &[PathBuf]) -> anyhow::Result<Vec<Task>> {
                     prev.display()
                 );
             }
-            let d =
-                planners::pddl::parse_domain(&text, &file).map_err(|e| anyhow::anyhow!("{e}"))?;
+            let d = planners::pddl::parse_domain(&text, &file)?;
             domain = Some((d, path.clone(), start.elapsed(), false));
             continue;
         }
@@ -62,8 +61,7 @@ pub fn load(paths: &[PathBuf]) -> anyhow::Result<Vec<Task>> {
             );
         };
         let problem = planners::pddl::parse_problem(&text, &file)
-            .and_then(|p| planners::pddl::check_problem(d, &p, &text, &file).map(|()| p))
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
+            .and_then(|p| planners::pddl::check_problem(d, &p, &text, &file).map(|()| p))?;
         *used = true;
         tasks.push(Task {
             name: format!("{}/{}", d.name, stem(path)),
