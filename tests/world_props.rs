@@ -295,6 +295,55 @@ proptest! {
     }
 
     #[test]
+    fn exact_schedules_keep_the_rules_and_beat_or_equal_the_greedy_one(
+        p in params(),
+        walk_seed in any::<u64>(),
+        len in 0usize..16,
+    ) {
+        let s = generate(&p).unwrap();
+        let ws = s.world.workspace();
+        let mut rng = StdRng::seed_from_u64(walk_seed);
+        let ops = random_walk(&s.world, len, &mut rng);
+        let all: Vec<usize> = (0..ops.len()).collect();
+        let sequential = replay(&s.world, &ops, &all).unwrap();
+        let deadline = std::time::Instant::now() + std::time::Duration::from_millis(200);
+        let exact = workshop::execution::exact::schedule_exact(ws, &ops, Some(deadline));
+        let greedy = Schedule::best_of(ws, &ops).2;
+        prop_assert!(exact.schedule.makespan() <= greedy.makespan());
+        prop_assert!(exact.lower_bound <= exact.schedule.makespan());
+        prop_assert_eq!(exact.optimal, exact.lower_bound == exact.schedule.makespan());
+        // The same steps, maybe by other arms, in time order.
+        let key = |o: &Operation| (o.kind() as u8, o.block(), o.other_block(), o.zone());
+        let mut before: Vec<_> = ops.iter().map(key).collect();
+        let mut after: Vec<_> = exact.ops.iter().map(key).collect();
+        before.sort();
+        after.sort();
+        prop_assert_eq!(before, after);
+        for (t, step) in exact.schedule.time_steps.iter().enumerate() {
+            for (x, &i) in step.iter().enumerate() {
+                prop_assert_eq!(exact.schedule.time_of[i], t);
+                for &j in &step[x + 1..] {
+                    prop_assert_ne!(exact.ops[i].arm(), exact.ops[j].arm());
+                    prop_assert_ne!(exact.ops[i].zone(), exact.ops[j].zone());
+                }
+            }
+        }
+        // Any order within each time step executes and ends where the plan
+        // ends.
+        for _ in 0..10 {
+            let mut l = Vec::new();
+            for step in &exact.schedule.time_steps {
+                let mut st = step.clone();
+                st.shuffle(&mut rng);
+                l.extend(st);
+            }
+            let end = replay(&s.world, &exact.ops, &l);
+            prop_assert!(end.is_ok(), "{:?}", end);
+            prop_assert!(end.unwrap().same_arrangement(&sequential));
+        }
+    }
+
+    #[test]
     fn generated_scenarios_survive_pddl_and_toml(p in params()) {
         let s = generate(&p).unwrap();
         let text = problem_text(&s.world, &s.goal, &s.name);

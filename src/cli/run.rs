@@ -152,9 +152,14 @@ pub fn report(s: &Scenario, planned: &Planned, config: &SearchConfig) -> String 
     } else {
         ""
     };
+    let makespan_note = if sol.makespan_optimal {
+        " (the shortest schedule of this plan)".to_string()
+    } else {
+        format!(" (lower bound {})", sol.makespan_lower_bound)
+    };
     let _ = writeln!(
         out,
-        "plan: {} steps, cost {}{optimal}, makespan {} time steps",
+        "plan: {} steps, cost {}{optimal}, makespan {} time steps{makespan_note}",
         sol.plan.len(),
         sol.plan.cost,
         sol.schedule.makespan()

@@ -11,10 +11,12 @@
 //!    validator (`planners::validate`) on the problem, and by translating
 //!    it to operations and replaying it on a copy of the world, so that a
 //!    plan either refuses (a backend bug or a domain/simulation mismatch)
-//!    is an error here, not a surprise during animation; then lifts it to a
-//!    partial order and a
-//!    parallel schedule ([`crate::execution::schedule`]), handing moves to idle arms
-//!    when that shortens the makespan.
+//!    is an error here, not a surprise during animation;
+//! 5. schedules it for several arms: the shortest schedule over every order
+//!    the plan's partial order allows and every arm that can do each move
+//!    ([`crate::execution::exact`], at most [`SCHEDULE_TIME`]; the greedy
+//!    schedule of [`crate::execution::schedule`] is its first bound), with
+//!    a proved lower bound on the makespan.
 //!
 //! "No plan", "time limit" and "cancelled" are [`Outcome`]s, not errors, as
 //! in the `planners` crate.
@@ -25,6 +27,9 @@ use planners::plan::Plan;
 use planners::planner::{Limits, Outcome, PlanError, Planner, PlanningInput, Stats};
 
 use crate::execution::executor::{to_plan_step, translate, ExecutionError, PlanExecutor};
+use std::time::{Duration, Instant};
+
+use crate::execution::exact::schedule_exact;
 use crate::execution::schedule::{PartialOrder, Schedule};
 use crate::goal::{Goal, GoalError};
 use crate::world::Operation;
@@ -53,13 +58,17 @@ pub enum PlanningError {
     GoalMissed { backend: String, missing: String },
 }
 
+/// How long the exact scheduler may search for the shortest schedule of a
+/// plan before it settles for the best one found.
+pub const SCHEDULE_TIME: Duration = Duration::from_secs(1);
+
 /// A plan that executes in the simulation, with its parallel schedule.
 #[derive(Clone, Debug)]
 pub struct Solution {
-    /// The plan that is executed and scheduled: the backend's plan, possibly
-    /// with some moves handed to other arms for parallelism
-    /// ([`crate::execution::schedule::reassign_arms`]); same steps in the same order,
-    /// same blocks and zones, same cost.
+    /// The plan that is executed and scheduled: the backend's steps in the
+    /// order of the shortest schedule found, possibly with some moves handed
+    /// to other arms for parallelism ([`crate::execution::exact`]); same
+    /// steps, blocks and zones, same cost.
     pub plan: Plan,
     /// The plan as the backend returned it.
     pub planner_plan: Plan,
@@ -67,6 +76,10 @@ pub struct Solution {
     pub operations: Vec<Operation>,
     pub order: PartialOrder,
     pub schedule: Schedule,
+    /// A proved lower bound on the makespan of any schedule of the plan.
+    pub makespan_lower_bound: usize,
+    /// Whether `schedule` is proved to be the plan's shortest.
+    pub makespan_optimal: bool,
     /// The world after executing the plan.
     pub final_world: World,
 }
@@ -179,11 +192,16 @@ pub fn check_plan(
                 .join(", "),
         });
     }
-    let (mut operations, mut order, mut schedule) =
-        Schedule::best_of(world.workspace(), &operations_as_planned);
+    let exact = schedule_exact(
+        world.workspace(),
+        &operations_as_planned,
+        Some(Instant::now() + SCHEDULE_TIME),
+    );
+    let mut operations = exact.ops;
+    let mut schedule = exact.schedule;
     if operations != operations_as_planned {
-        // Reassignment keeps the plan valid by construction; replaying it is
-        // cheap insurance that the executed plan is the one we checked.
+        // The scheduler keeps the plan valid by construction; replaying it
+        // is cheap insurance that the executed plan is the one we checked.
         let mut again = world.clone();
         let replayed = PlanExecutor::from_operations(world.workspace(), operations.clone())
             .run(&mut again)
@@ -191,11 +209,12 @@ pub fn check_plan(
         debug_assert!(replayed && again.same_arrangement(&final_world));
         if !(replayed && again.same_arrangement(&final_world)) {
             operations = operations_as_planned.clone();
-            (order, schedule) = Schedule::of(&operations);
+            schedule = Schedule::of(&operations).1;
         } else {
             final_world = again;
         }
     }
+    let order = PartialOrder::new(&operations);
     let executed = Plan {
         steps: operations
             .iter()
@@ -209,6 +228,8 @@ pub fn check_plan(
         planner_plan: plan.clone(),
         operations,
         order,
+        makespan_lower_bound: exact.lower_bound.min(schedule.makespan()),
+        makespan_optimal: exact.optimal && schedule.makespan() == exact.lower_bound,
         schedule,
         final_world,
     })

@@ -281,10 +281,10 @@ impl Schedule {
 /// `None` for a block held at the start, `place` is `None` for a block
 /// still held at the end: such moves keep their arm.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-struct Move {
-    grasp: Option<usize>,
-    place: Option<usize>,
-    arm: ArmId,
+pub(crate) struct Move {
+    pub(crate) grasp: Option<usize>,
+    pub(crate) place: Option<usize>,
+    pub(crate) arm: ArmId,
 }
 
 impl Move {
@@ -298,7 +298,8 @@ impl Move {
     }
 }
 
-fn moves(ops: &[Operation]) -> Vec<Move> {
+/// The moves of a plan, in the order their first step comes.
+pub(crate) fn moves(ops: &[Operation]) -> Vec<Move> {
     let mut open: std::collections::HashMap<ArmId, usize> = Default::default();
     let mut moves: Vec<Move> = Vec::new();
     for (i, op) in ops.iter().enumerate() {
@@ -324,7 +325,8 @@ fn moves(ops: &[Operation]) -> Vec<Move> {
     moves
 }
 
-fn with_arm(op: &Operation, arm: ArmId) -> Operation {
+/// `op` done by `arm` instead.
+pub(crate) fn with_arm(op: &Operation, arm: ArmId) -> Operation {
     match *op {
         Operation::PickUp { block, zone, .. } => Operation::PickUp { arm, block, zone },
         Operation::PutDown { block, zone, .. } => Operation::PutDown { arm, block, zone },

@@ -1,0 +1,728 @@
+//! The shortest schedule of a plan: an exact branch and bound over every
+//! order the plan's partial order allows and over every arm that can do each
+//! move, with a lower bound that it proves or reports.
+//!
+//! **What may change.** A plan's steps keep their blocks and zones; what the
+//! scheduler chooses is when each step acts and which arm does each *move*
+//! (a grasp and the placing action that ends it, see
+//! [`super::schedule`]). A move can go to any arm that reaches both of its
+//! zones; a move of a block held at the start or still held at the end keeps
+//! its arm.
+//!
+//! **The rules of a schedule**, with every action lasting one time step:
+//! - the *block order*: step `j` acts after step `i` when `i` comes first in
+//!   the plan and the two interfere on a fact about blocks (the
+//!   interference of [`super::schedule::interference`] over every fact but
+//!   `arm-empty` and `holding`); a move's placing action acts after its
+//!   grasp;
+//! - an arm does one action per time step and holds one block at a time: it
+//!   grasps only when its gripper is empty, and the next action after a
+//!   grasp is the move's placing action (possibly after waiting);
+//! - at most one arm works in a zone in a time step.
+//!
+//! Every schedule that keeps these rules, read in time order, is a valid
+//! plan of the same cost that reaches the same arrangement: the block facts
+//! keep the producers and protections of the original plan, and each arm
+//! alternates empty and holding exactly as the `arm-empty`/`holding` facts
+//! require. The greedy scheduler of [`super::schedule`] keeps them too, so
+//! it gives the first upper bound.
+//!
+//! **The lower bound** ([`lower_bound`]) is the largest of: the longest
+//! chain of the block order (critical path), the busiest zone's number of
+//! steps, and the steps each group of arms must do divided by the group's
+//! size (for every set of arms that is the only one able to do some moves,
+//! those moves' steps over the set's size, rounded up; the set of all arms
+//! gives the plan length over the number of arms).
+//!
+//! **The search** tries makespans from the lower bound up: for a makespan
+//! `T`, a depth-first search fills time steps one after the other, choosing
+//! a non-empty set of ready steps (and an arm for each grasp) that keeps the
+//! rules. A state (steps done, what each arm holds, the time) that failed
+//! for `T` is remembered and not searched again; a partial schedule is cut
+//! when some step's earliest time plus the chain after it, a zone's
+//! remaining steps or the arms' remaining work exceeds `T`. Arms with the
+//! same reach, an empty gripper and no grasp pinned to them are
+//! interchangeable, so only the first of them is tried for a grasp. The first makespan that succeeds is
+//! optimal. At the deadline the search stops with the best schedule found
+//! and the bound proved so far.
+//!
+//! Plans of more than 128 steps are not searched: they get the greedy
+//! schedule and the lower bound.
+
+use std::collections::HashSet;
+use std::time::Instant;
+
+use crate::world::{ArmId, Fact, Operation, Workspace, ZoneId};
+
+use super::schedule::{effects, with_arm, Schedule};
+
+/// The largest plan the exact search takes on (its sets of steps are
+/// 128-bit masks).
+pub const MAX_EXACT_STEPS: usize = 128;
+
+/// A schedule with its proof status.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ExactSchedule {
+    /// The plan's steps in time order, each with the arm that does it.
+    pub ops: Vec<Operation>,
+    /// The schedule of [`ExactSchedule::ops`].
+    pub schedule: Schedule,
+    /// A proved lower bound on the makespan of any schedule of the plan.
+    pub lower_bound: usize,
+    /// Whether [`ExactSchedule::schedule`] is proved shortest (its makespan
+    /// equals [`ExactSchedule::lower_bound`]).
+    pub optimal: bool,
+}
+
+/// The plan's structure as the search sees it.
+struct Problem {
+    n: usize,
+    ops: Vec<Operation>,
+    /// Per step: the steps that must act before it, as a mask.
+    preds: Vec<u128>,
+    /// Per step: the longest chain of the block order that starts with it.
+    tail: Vec<usize>,
+    /// Per step: its move.
+    move_of: Vec<usize>,
+    /// Per move: the arms that can do it.
+    capable: Vec<Vec<ArmId>>,
+    /// Per move: whether the step is its grasp.
+    is_grasp: Vec<bool>,
+    /// Per arm: the move whose block it holds at the start.
+    held_at_start: Vec<Option<usize>>,
+    /// Per arm: its reach, for the interchangeability of arms.
+    reach: Vec<Vec<ZoneId>>,
+    /// Per arm: whether a grasp is pinned to it (a block it still holds at
+    /// the end), which makes it unlike every other arm.
+    pinned: Vec<bool>,
+    zones: usize,
+}
+
+/// Whether the fact is about an arm's gripper rather than about blocks.
+fn is_gripper_fact(f: &Fact) -> bool {
+    matches!(f, Fact::ArmEmpty(_) | Fact::Holding(..))
+}
+
+/// Whether `later` must act after `earlier` because of a fact about blocks.
+fn block_interference(earlier: &Operation, later: &Operation) -> bool {
+    let strip =
+        |v: Vec<Fact>| -> Vec<Fact> { v.into_iter().filter(|f| !is_gripper_fact(f)).collect() };
+    let (pi, ai, di) = effects(earlier);
+    let (pj, aj, dj) = effects(later);
+    let (pi, ai, di, pj, aj, dj) = (
+        strip(pi),
+        strip(ai),
+        strip(di),
+        strip(pj),
+        strip(aj),
+        strip(dj),
+    );
+    let meet = |a: &[Fact], b: &[Fact]| a.iter().any(|f| b.contains(f));
+    meet(&ai, &pj) || meet(&di, &pj) || meet(&pi, &dj) || meet(&ai, &dj) || meet(&di, &aj)
+}
+
+impl Problem {
+    fn new(ws: &Workspace, ops: &[Operation]) -> Problem {
+        let n = ops.len();
+        let moves = super::schedule::moves(ops);
+        let mut move_of = vec![0; n];
+        let mut is_grasp = vec![false; n];
+        let mut preds = vec![0u128; n];
+        let arms = ws.arms().len();
+        let mut held_at_start = vec![None; arms];
+        let mut pinned = vec![false; arms];
+        let mut capable = Vec::with_capacity(moves.len());
+        for (m, mv) in moves.iter().enumerate() {
+            if let Some(g) = mv.grasp {
+                move_of[g] = m;
+                is_grasp[g] = true;
+            } else {
+                held_at_start[mv.arm.index()] = Some(m);
+            }
+            if let Some(p) = mv.place {
+                move_of[p] = m;
+            }
+            if let (Some(g), Some(p)) = (mv.grasp, mv.place) {
+                preds[p] |= 1 << g;
+                let zones = (ops[g].zone(), ops[p].zone());
+                capable.push(
+                    ws.arms()
+                        .iter()
+                        .filter(|a| a.can_reach(zones.0) && a.can_reach(zones.1))
+                        .map(|a| a.id)
+                        .collect(),
+                );
+            } else {
+                capable.push(vec![mv.arm]);
+                if mv.grasp.is_some() {
+                    pinned[mv.arm.index()] = true;
+                }
+            }
+        }
+        for j in 0..n {
+            for i in 0..j {
+                if block_interference(&ops[i], &ops[j]) {
+                    preds[j] |= 1 << i;
+                }
+            }
+        }
+        let mut tail = vec![1; n];
+        for i in (0..n).rev() {
+            for j in i + 1..n {
+                if preds[j] >> i & 1 == 1 {
+                    tail[i] = tail[i].max(tail[j] + 1);
+                }
+            }
+        }
+        Problem {
+            n,
+            ops: ops.to_vec(),
+            preds,
+            tail,
+            move_of,
+            capable,
+            is_grasp,
+            held_at_start,
+            reach: ws.arms().iter().map(|a| a.reach.clone()).collect(),
+            pinned,
+            zones: ws.zones().len(),
+        }
+    }
+
+    fn all(&self) -> u128 {
+        if self.n == 128 {
+            u128::MAX
+        } else {
+            (1u128 << self.n) - 1
+        }
+    }
+}
+
+/// A proved lower bound on the makespan of any schedule of `ops` (see the
+/// module documentation).
+pub fn lower_bound(ws: &Workspace, ops: &[Operation]) -> usize {
+    if ops.is_empty() {
+        return 0;
+    }
+    if ops.len() > MAX_EXACT_STEPS {
+        // The chain bound needs the block order; the load bounds do not.
+        return load_bound(ws, ops);
+    }
+    let p = Problem::new(ws, ops);
+    let chain = p.tail.iter().copied().max().unwrap_or(0);
+    chain.max(load_bound(ws, ops))
+}
+
+/// The zone and arm-group load bounds.
+fn load_bound(ws: &Workspace, ops: &[Operation]) -> usize {
+    let mut per_zone = vec![0usize; ws.zones().len()];
+    for op in ops {
+        per_zone[op.zone().index()] += 1;
+    }
+    let zone = per_zone.into_iter().max().unwrap_or(0);
+    // Steps per set of capable arms; a set's steps go to its arms only.
+    let moves = super::schedule::moves(ops);
+    let mut groups: Vec<(Vec<ArmId>, usize)> = Vec::new();
+    for mv in &moves {
+        let steps = usize::from(mv.grasp.is_some()) + usize::from(mv.place.is_some());
+        let arms: Vec<ArmId> = match (mv.grasp, mv.place) {
+            (Some(g), Some(p)) => ws
+                .arms()
+                .iter()
+                .filter(|a| a.can_reach(ops[g].zone()) && a.can_reach(ops[p].zone()))
+                .map(|a| a.id)
+                .collect(),
+            _ => vec![mv.arm],
+        };
+        match groups.iter_mut().find(|(a, _)| *a == arms) {
+            Some((_, s)) => *s += steps,
+            None => groups.push((arms, steps)),
+        }
+    }
+    // A set of arms must do every step whose capable set it contains.
+    let mut arm_bound = 0;
+    for (arms, _) in &groups {
+        let steps: usize = groups
+            .iter()
+            .filter(|(other, _)| other.iter().all(|a| arms.contains(a)))
+            .map(|(_, s)| s)
+            .sum();
+        arm_bound = arm_bound.max(steps.div_ceil(arms.len().max(1)));
+    }
+    let all_arms = ops.len().div_ceil(ws.arms().len().max(1));
+    zone.max(arm_bound).max(all_arms)
+}
+
+/// The search for one makespan.
+struct Search<'a> {
+    p: &'a Problem,
+    makespan: usize,
+    failed: HashSet<(u128, usize, Vec<Option<usize>>)>,
+    deadline: Option<Instant>,
+    nodes: u64,
+    out_of_time: bool,
+    /// The chosen (step, arm) sets, one per time step, on the current path.
+    path: Vec<Vec<(usize, ArmId)>>,
+    /// Per arm: the move whose block it holds now.
+    holding: Vec<Option<usize>>,
+    /// The (step, arm) pairs chosen so far for the time step being filled.
+    chosen: Vec<(usize, ArmId)>,
+}
+
+impl Search<'_> {
+    /// Whether the steps not in `done` can still finish by the makespan
+    /// when the next time step is `t`.
+    fn can_finish(&self, done: u128, t: usize) -> bool {
+        let p = self.p;
+        let left = self.makespan.saturating_sub(t);
+        let mut est = vec![0usize; p.n];
+        let mut zone_load = vec![0usize; p.zones];
+        let mut remaining = 0;
+        for i in 0..p.n {
+            if done >> i & 1 == 1 {
+                continue;
+            }
+            remaining += 1;
+            zone_load[p.ops[i].zone().index()] += 1;
+            let mut e = t;
+            let mut preds = p.preds[i] & !done;
+            while preds != 0 {
+                let k = preds.trailing_zeros() as usize;
+                preds &= preds - 1;
+                e = e.max(est[k] + 1);
+            }
+            est[i] = e;
+            if e + p.tail[i] > self.makespan {
+                return false;
+            }
+        }
+        zone_load.iter().all(|&z| z <= left) && remaining <= left * p.reach.len()
+    }
+
+    /// Fills time step `t` onwards.
+    fn fill(&mut self, done: u128, t: usize) -> bool {
+        if done == self.p.all() {
+            return true;
+        }
+        if t >= self.makespan || !self.can_finish(done, t) {
+            return false;
+        }
+        self.nodes += 1;
+        if self.nodes.is_multiple_of(1024) && self.deadline.is_some_and(|d| Instant::now() >= d) {
+            self.out_of_time = true;
+        }
+        if self.out_of_time {
+            return false;
+        }
+        let key = (done, t, self.holding.clone());
+        if self.failed.contains(&key) {
+            return false;
+        }
+        let p = self.p;
+        let mut ready: Vec<usize> = (0..p.n)
+            .filter(|&i| done >> i & 1 == 0 && p.preds[i] & !done == 0)
+            .collect();
+        // Steps with the longest chain after them first: they are the ones
+        // a short schedule cannot delay.
+        ready.sort_by_key(|&i| std::cmp::Reverse(p.tail[i]));
+        let chosen = std::mem::take(&mut self.chosen);
+        let found = self.choose(&ready, 0, done, t, (0, 0));
+        self.chosen = chosen;
+        if found {
+            return true;
+        }
+        if !self.out_of_time {
+            self.failed.insert(key);
+        }
+        false
+    }
+
+    /// Chooses, from `ready[k..]`, more steps for time step `t` (the arms
+    /// and zones already used this step are the masks of `used`), then goes
+    /// on to `t + 1`.
+    fn choose(
+        &mut self,
+        ready: &[usize],
+        k: usize,
+        done: u128,
+        t: usize,
+        used: (u64, u64),
+    ) -> bool {
+        let p = self.p;
+        let (arms_used, zones_used) = used;
+        if k == ready.len() {
+            if self.chosen.is_empty() {
+                return false;
+            }
+            let now = self.chosen.iter().fold(done, |d, &(i, _)| d | 1 << i);
+            // Grasps take their arm, placing actions free it.
+            let before = self.holding.clone();
+            for &(i, arm) in &self.chosen {
+                self.holding[arm.index()] = if p.is_grasp[i] {
+                    Some(p.move_of[i])
+                } else {
+                    None
+                };
+            }
+            let step = std::mem::take(&mut self.chosen);
+            self.path.push(step.clone());
+            let found = self.fill(now, t + 1);
+            self.chosen = step;
+            if found {
+                return true;
+            }
+            self.path.pop();
+            self.holding = before;
+            return false;
+        }
+        let i = ready[k];
+        let zone = p.ops[i].zone().index();
+        if zones_used >> zone & 1 == 0 {
+            let m = p.move_of[i];
+            let candidates: Vec<ArmId> = if p.is_grasp[i] {
+                self.free_arms(m, arms_used)
+            } else {
+                // The arm that holds the move's block places it.
+                (0..self.holding.len())
+                    .filter(|&a| self.holding[a] == Some(m) && arms_used >> a & 1 == 0)
+                    .map(|a| ArmId(a as u32))
+                    .collect()
+            };
+            for arm in candidates {
+                self.chosen.push((i, arm));
+                let used = (arms_used | 1 << arm.index(), zones_used | 1 << zone);
+                let ok = self.choose(ready, k + 1, done, t, used);
+                self.chosen.pop();
+                if ok {
+                    return true;
+                }
+                if self.out_of_time {
+                    return false;
+                }
+            }
+        }
+        self.choose(ready, k + 1, done, t, used)
+    }
+
+    /// The arms that can grasp for move `m` now, one per class of
+    /// interchangeable arms (same reach, empty gripper, unused this step).
+    fn free_arms(&self, m: usize, arms_used: u64) -> Vec<ArmId> {
+        let p = self.p;
+        let mut out: Vec<ArmId> = Vec::new();
+        for &arm in &p.capable[m] {
+            let a = arm.index();
+            if self.holding[a].is_some() || arms_used >> a & 1 == 1 {
+                continue;
+            }
+            let same = |o: &ArmId| {
+                p.reach[o.index()] == p.reach[a] && !p.pinned[o.index()] && !p.pinned[a]
+            };
+            if out.iter().any(same) {
+                continue;
+            }
+            out.push(arm);
+        }
+        out
+    }
+}
+
+/// The shortest schedule of `ops` (a valid sequential plan in `ws`), or the
+/// best one found by `deadline` (see the module documentation).
+pub fn schedule_exact(
+    ws: &Workspace,
+    ops: &[Operation],
+    deadline: Option<Instant>,
+) -> ExactSchedule {
+    let (greedy_ops, _, greedy) = Schedule::best_of(ws, ops);
+    let lower = lower_bound(ws, ops);
+    let from_greedy = |ops: Vec<Operation>, schedule: Schedule, lower: usize| {
+        let (ops, schedule) = in_time_order(&ops, &schedule);
+        ExactSchedule {
+            optimal: schedule.makespan() == lower,
+            ops,
+            schedule,
+            lower_bound: lower,
+        }
+    };
+    // Arms and zones are 64-bit masks in the search.
+    let small = ops.len() <= MAX_EXACT_STEPS && ws.arms().len() <= 64 && ws.zones().len() <= 64;
+    if !small || greedy.makespan() <= lower {
+        return from_greedy(greedy_ops, greedy, lower);
+    }
+    let p = Problem::new(ws, ops);
+    let mut proved = lower;
+    for makespan in lower..greedy.makespan() {
+        let mut search = Search {
+            p: &p,
+            makespan,
+            failed: HashSet::new(),
+            deadline,
+            nodes: 0,
+            out_of_time: false,
+            path: Vec::new(),
+            holding: p.held_at_start.clone(),
+            chosen: Vec::new(),
+        };
+        if search.fill(0, 0) {
+            let (ops, schedule) = from_path(&p, &search.path);
+            return ExactSchedule {
+                ops,
+                schedule,
+                lower_bound: makespan,
+                optimal: true,
+            };
+        }
+        if search.out_of_time {
+            break;
+        }
+        proved = makespan + 1;
+    }
+    from_greedy(greedy_ops, greedy, proved)
+}
+
+/// The steps of a search path in time order, with their arms.
+fn from_path(p: &Problem, path: &[Vec<(usize, ArmId)>]) -> (Vec<Operation>, Schedule) {
+    let mut ops = Vec::with_capacity(p.n);
+    let mut time_steps = Vec::with_capacity(path.len());
+    let mut time_of = Vec::with_capacity(p.n);
+    for (t, set) in path.iter().enumerate() {
+        let mut set = set.clone();
+        set.sort_unstable();
+        let mut step = Vec::new();
+        for (i, arm) in set {
+            step.push(ops.len());
+            time_of.push(t);
+            ops.push(with_arm(&p.ops[i], arm));
+        }
+        time_steps.push(step);
+    }
+    (
+        ops,
+        Schedule {
+            time_steps,
+            time_of,
+        },
+    )
+}
+
+/// A schedule's plan rewritten in time order (plan order within a time
+/// step), with the schedule renumbered to match.
+fn in_time_order(ops: &[Operation], schedule: &Schedule) -> (Vec<Operation>, Schedule) {
+    let mut out = Vec::with_capacity(ops.len());
+    let mut time_steps = Vec::with_capacity(schedule.time_steps.len());
+    let mut time_of = Vec::with_capacity(ops.len());
+    for (t, step) in schedule.time_steps.iter().enumerate() {
+        let mut renumbered = Vec::with_capacity(step.len());
+        for &i in step {
+            renumbered.push(out.len());
+            time_of.push(t);
+            out.push(ops[i]);
+        }
+        time_steps.push(renumbered);
+    }
+    (
+        out,
+        Schedule {
+            time_steps,
+            time_of,
+        },
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::rngs::StdRng;
+    use rand::seq::SliceRandom;
+    use rand::SeedableRng;
+
+    use super::*;
+    use crate::execution::schedule::PartialOrder;
+    use crate::scenario::generate::{generate, GenParams};
+    use crate::world::World;
+
+    fn walk(w: &World, len: usize, rng: &mut StdRng) -> Vec<Operation> {
+        let mut w = w.clone();
+        let mut ops = Vec::new();
+        for _ in 0..len {
+            let Some(op) = w.applicable().choose(rng).copied() else {
+                break;
+            };
+            w.apply(&op).unwrap();
+            ops.push(op);
+        }
+        ops
+    }
+
+    /// The shortest schedule by brute force: every arm for every free move,
+    /// and for each such plan every map of steps to time steps below
+    /// `limit` that keeps its partial order (arms and zones once per time
+    /// step). Assignments whose sequential plan is not valid (an arm asked
+    /// to grasp while it holds a block) are skipped.
+    fn brute_force(world: &World, ops: &[Operation], limit: usize) -> usize {
+        let ws = world.workspace();
+        let moves = super::super::schedule::moves(ops);
+        let choices: Vec<Vec<ArmId>> = moves
+            .iter()
+            .map(|mv| match (mv.grasp, mv.place) {
+                (Some(g), Some(p)) => ws
+                    .arms()
+                    .iter()
+                    .filter(|a| a.can_reach(ops[g].zone()) && a.can_reach(ops[p].zone()))
+                    .map(|a| a.id)
+                    .collect(),
+                _ => vec![mv.arm],
+            })
+            .collect();
+        let mut best = limit;
+        let mut pick = vec![0usize; moves.len()];
+        loop {
+            let mut plan = ops.to_vec();
+            for (m, mv) in moves.iter().enumerate() {
+                for s in [mv.grasp, mv.place].into_iter().flatten() {
+                    plan[s] = with_arm(&plan[s], choices[m][pick[m]]);
+                }
+            }
+            let mut w = world.clone();
+            if plan.iter().all(|op| w.apply(op).is_ok()) {
+                let order = PartialOrder::new(&plan);
+                let mut times = vec![0; plan.len()];
+                best = best.min(shortest(&plan, &order, &mut times, 0, best));
+            }
+            // Next assignment, as an odometer.
+            let mut m = 0;
+            while m < moves.len() {
+                pick[m] += 1;
+                if pick[m] < choices[m].len() {
+                    break;
+                }
+                pick[m] = 0;
+                m += 1;
+            }
+            if m == moves.len() {
+                return best;
+            }
+        }
+    }
+
+    fn shortest(
+        plan: &[Operation],
+        order: &PartialOrder,
+        times: &mut Vec<usize>,
+        i: usize,
+        limit: usize,
+    ) -> usize {
+        if i == plan.len() {
+            return times.iter().map(|t| t + 1).max().unwrap_or(0);
+        }
+        let mut best = limit;
+        let earliest = order
+            .predecessors(i)
+            .iter()
+            .map(|&p| times[p] + 1)
+            .max()
+            .unwrap_or(0);
+        let mut t = earliest;
+        while t < best {
+            let clash = (0..i).any(|k| {
+                times[k] == t
+                    && (plan[k].arm() == plan[i].arm() || plan[k].zone() == plan[i].zone())
+            });
+            if clash {
+                t += 1;
+                continue;
+            }
+            times[i] = t;
+            best = best.min(shortest(plan, order, times, i + 1, best));
+            t += 1;
+        }
+        best
+    }
+
+    #[test]
+    fn exact_makespans_equal_brute_force_on_tiny_plans() {
+        let mut improved = 0;
+        for seed in 0..60u64 {
+            let s = generate(&GenParams {
+                blocks: 4,
+                arms: 2,
+                zones: 3,
+                seed,
+            })
+            .unwrap();
+            let ws = s.world.workspace();
+            let mut rng = StdRng::seed_from_u64(seed);
+            let ops = walk(&s.world, 7, &mut rng);
+            let greedy = Schedule::best_of(ws, &ops).2.makespan();
+            let exact = schedule_exact(ws, &ops, None);
+            assert!(
+                exact.optimal,
+                "seed {seed}: no deadline, so the search finishes"
+            );
+            assert_eq!(exact.schedule.makespan(), exact.lower_bound, "seed {seed}");
+            let brute = brute_force(&s.world, &ops, greedy);
+            // The exact search also reorders one arm's moves, which the
+            // brute force's per-plan partial orders keep in plan order.
+            assert!(
+                exact.schedule.makespan() <= brute,
+                "seed {seed}: exact {} brute {brute}",
+                exact.schedule.makespan()
+            );
+            assert!(lower_bound(ws, &ops) <= exact.schedule.makespan());
+            if exact.schedule.makespan() < greedy {
+                improved += 1;
+            }
+            // Read in time order, the schedule is a valid plan reaching the
+            // same arrangement.
+            let mut end = s.world.clone();
+            for op in &exact.ops {
+                end.apply(op).unwrap();
+            }
+            let mut sequential = s.world.clone();
+            for op in &ops {
+                sequential.apply(op).unwrap();
+            }
+            assert!(end.same_arrangement(&sequential), "seed {seed}");
+        }
+        assert!(improved > 0, "the exact schedule never beat the greedy one");
+    }
+
+    #[test]
+    fn the_lower_bound_counts_the_busiest_zone_and_the_chain() {
+        let s = generate(&GenParams {
+            blocks: 3,
+            arms: 3,
+            zones: 1,
+            seed: 7,
+        })
+        .unwrap();
+        let ws = s.world.workspace();
+        let mut rng = StdRng::seed_from_u64(1);
+        let ops = walk(&s.world, 6, &mut rng);
+        // One zone: every step waits for the zone.
+        assert_eq!(lower_bound(ws, &ops), ops.len());
+        let exact = schedule_exact(ws, &ops, None);
+        assert_eq!(exact.schedule.makespan(), ops.len());
+        assert!(exact.optimal);
+    }
+
+    #[test]
+    fn a_passed_deadline_returns_a_valid_schedule_and_a_bound() {
+        let s = generate(&GenParams {
+            blocks: 9,
+            arms: 3,
+            zones: 5,
+            seed: 3,
+        })
+        .unwrap();
+        let ws = s.world.workspace();
+        let mut rng = StdRng::seed_from_u64(3);
+        let ops = walk(&s.world, 40, &mut rng);
+        let exact = schedule_exact(ws, &ops, Some(Instant::now()));
+        assert!(exact.lower_bound <= exact.schedule.makespan());
+        assert_eq!(exact.ops.len(), ops.len());
+        let mut end = s.world.clone();
+        for op in &exact.ops {
+            end.apply(op).unwrap();
+        }
+    }
+}
