@@ -3,7 +3,8 @@
 //!
 //! The output is the plan as a step log grouped by parallel time step
 //! (which arm does what, where), the plan length, cost and makespan, the
-//! search statistics, the final arrangement, and `goal reached` or why not.
+//! search statistics, the schedule as a text Gantt chart (a row per arm), the
+//! final arrangement, and `goal reached` or why not.
 //!
 //! | exit code | meaning |
 //! |---|---|
@@ -205,6 +206,12 @@ pub fn report(s: &Scenario, planned: &Planned, config: &SearchConfig) -> String 
             }
         }
     }
+    let _ = writeln!(out, "schedule by arm:");
+    out.push_str(&workshop::execution::schedule::gantt(
+        sol.final_world.workspace(),
+        &sol.operations,
+        &sol.schedule,
+    ));
     let _ = writeln!(out, "final arrangement:");
     for line in world.to_string().lines() {
         let _ = writeln!(out, "  {line}");

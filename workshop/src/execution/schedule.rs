@@ -47,7 +47,7 @@ use petgraph::graph::{DiGraph, NodeIndex};
 
 use crate::world::Fact;
 use crate::world::Workspace;
-use crate::world::{ArmId, Operation};
+use crate::world::{ActionKind, ArmId, Operation};
 
 /// Why one step must precede another; the fact is the one they share.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -277,6 +277,61 @@ impl Schedule {
     }
 }
 
+/// The schedule as a text Gantt chart: a row per arm, a column per time
+/// step, each cell the action's letter (`P`ick-up, `D` put-down, `S`tack,
+/// `U`nstack) and the moved block's short name (the part after its last
+/// `_`), `.` where the arm waits.
+///
+/// ```text
+///         t1  t2  t3
+///   arm1  Pa  Sa  .
+///   arm2  .   Ub  Db
+/// ```
+pub fn gantt(ws: &Workspace, ops: &[Operation], schedule: &Schedule) -> String {
+    let short = |op: &Operation| {
+        let letter = match op.kind() {
+            ActionKind::PickUp => 'P',
+            ActionKind::PutDown => 'D',
+            ActionKind::Stack => 'S',
+            ActionKind::Unstack => 'U',
+        };
+        let name = ws.block_name(op.block());
+        let tail = name.rsplit('_').next().unwrap_or(&name).to_string();
+        format!("{letter}{tail}")
+    };
+    let arms = ws.arms();
+    let mut cells = vec![vec![".".to_string(); schedule.makespan()]; arms.len()];
+    for (t, step) in schedule.time_steps.iter().enumerate() {
+        for &i in step {
+            cells[ops[i].arm().index()][t] = short(&ops[i]);
+        }
+    }
+    let header: Vec<String> = (1..=schedule.makespan()).map(|t| format!("t{t}")).collect();
+    let width: Vec<usize> = (0..schedule.makespan())
+        .map(|t| {
+            cells
+                .iter()
+                .map(|row| row[t].len())
+                .chain([header[t].len()])
+                .max()
+                .unwrap_or(1)
+        })
+        .collect();
+    let label = arms.iter().map(|a| a.name.len()).max().unwrap_or(0);
+    let row = |first: &str, cols: &[String]| {
+        let mut line = format!("  {first:label$}");
+        for (c, w) in cols.iter().zip(&width) {
+            line.push_str(&format!("  {c:w$}"));
+        }
+        line.trim_end().to_string() + "\n"
+    };
+    let mut out = row("", &header);
+    for (a, arm) in arms.iter().enumerate() {
+        out.push_str(&row(&arm.name, &cells[a]));
+    }
+    out
+}
+
 /// A grasp and the placing action that ends it, by one arm. `grasp` is
 /// `None` for a block held at the start, `place` is `None` for a block
 /// still held at the end: such moves keep their arm.
@@ -456,6 +511,30 @@ mod tests {
             block: BlockId(b),
             zone,
         }
+    }
+
+    #[test]
+    fn the_gantt_chart_has_a_row_per_arm_and_a_column_per_time_step() {
+        let ws = crate::scenario::Scenario::default_scenario()
+            .world
+            .workspace()
+            .clone();
+        let d = ws.block_id("block_d").unwrap();
+        let ops = [
+            Operation::PickUp {
+                arm: A1,
+                block: d,
+                zone: T1,
+            },
+            Operation::PutDown {
+                arm: A1,
+                block: d,
+                zone: T2,
+            },
+        ];
+        let (_, schedule) = Schedule::of(&ops);
+        let chart = gantt(&ws, &ops, &schedule);
+        assert_eq!(chart, "        t1  t2\n  arm1  Pd  Dd\n  arm2  .   .\n");
     }
 
     #[test]
