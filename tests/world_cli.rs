@@ -70,16 +70,36 @@ fn run_shows_parallel_time_steps() {
         out.contains("plan: 12 steps, cost 12 (optimal), makespan 6 time steps"),
         "{out}"
     );
-    // Every time step has two steps: one per arm.
+    // Every time step of the log has two steps: one per arm.
     let steps = out.lines().filter(|l| l.contains("  step ")).count();
     let time_steps = out
         .lines()
         .filter(|l| {
             let t = l.trim_start();
-            t.starts_with('t') && t[1..].starts_with(|c: char| c.is_ascii_digit())
+            t.starts_with('t')
+                && t[1..].starts_with(|c: char| c.is_ascii_digit())
+                && t.contains(" step ")
         })
         .count();
     assert_eq!((steps, time_steps), (12, 6), "{out}");
+    // The chart: a header of six time steps, then one busy row per arm.
+    let chart: Vec<&str> = out
+        .lines()
+        .skip_while(|l| *l != "schedule by arm:")
+        .skip(1)
+        .take(3)
+        .collect();
+    assert_eq!(chart[0].split_whitespace().count(), 6, "{out}");
+    for arm in ["arm1", "arm2"] {
+        let row = chart
+            .iter()
+            .find(|l| l.trim_start().starts_with(arm))
+            .unwrap();
+        assert!(
+            !row.contains('.'),
+            "{arm} waits in a schedule where both arms always work: {out}"
+        );
+    }
 }
 
 #[test]
