@@ -16,10 +16,13 @@
 //! - [`planning`]: planning a world with a backend behind the `Planner`
 //!   trait (goal validation, problem, plan check, schedule);
 //! - [`execution`]: plan steps executed on the world, and the parallel
-//!   schedule of several arms.
+//!   schedule of several arms;
+//! - [`makespan`]: planning for time: plans whose parallel execution is
+//!   shortest.
 
 pub mod execution;
 pub mod goal;
+pub mod makespan;
 pub mod pddl;
 pub mod planning;
 pub mod scenario;

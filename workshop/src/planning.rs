@@ -24,7 +24,9 @@
 use planners::config::SearchConfig;
 use planners::pddl::ast::Problem;
 use planners::plan::Plan;
-use planners::planner::{Limits, Outcome, PlanError, Planner, PlanningInput, Stats};
+use planners::planner::{
+    Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Stats, Unsolvability,
+};
 
 use crate::execution::executor::{to_plan_step, translate, ExecutionError, PlanExecutor};
 use std::time::{Duration, Instant};
@@ -32,6 +34,7 @@ use std::time::{Duration, Instant};
 use crate::execution::exact::schedule_exact;
 use crate::execution::schedule::{PartialOrder, Schedule};
 use crate::goal::{Goal, GoalError};
+use crate::makespan::MakespanOutcome;
 use crate::world::Operation;
 use crate::world::World;
 
@@ -144,6 +147,128 @@ pub fn plan(
         outcome,
         solution,
     })
+}
+
+/// Plans `goal` from `world` for the shortest parallel execution
+/// ([`crate::makespan`]) within `limits` (time and cancel flag), then checks
+/// the plan as [`plan`] does. The search's own statistics fill
+/// [`Stats::expanded`]; when it stops at its limit, the outcome is
+/// [`Outcome::LimitReached`] and [`MakespanSearch::lower_bound`] says what it
+/// proved.
+pub fn plan_for_makespan(
+    world: &World,
+    goal: &Goal,
+    name: &str,
+    limits: &Limits,
+) -> Result<(Planned, MakespanSearch), PlanningError> {
+    goal.validate(world)?;
+    let problem = crate::pddl::export::problem(world, goal, name);
+    let started = Instant::now();
+    let deadline = limits.time.map(|t| started + t);
+    let cancel = limits.cancel.clone();
+    let stop = move || {
+        deadline.is_some_and(|d| Instant::now() >= d)
+            || cancel
+                .as_ref()
+                .is_some_and(|c| c.load(std::sync::atomic::Ordering::Relaxed))
+    };
+    let found = crate::makespan::plan_makespan(world, goal, &stop);
+    let backend = MAKESPAN_BACKEND.to_string();
+    let stats = |expanded: usize| Stats {
+        expanded: expanded as u64,
+        search_time: started.elapsed(),
+        total_time: started.elapsed(),
+        ..Stats::default()
+    };
+    let (outcome, search) = match found {
+        MakespanOutcome::Solved {
+            plan: parallel,
+            expanded,
+        } => {
+            let plan = Plan {
+                steps: parallel
+                    .operations()
+                    .iter()
+                    .map(|op| to_plan_step(world.workspace(), op))
+                    .collect(),
+                cost: parallel.cost,
+                general_cost: true,
+            };
+            let search = MakespanSearch {
+                lower_bound: parallel.makespan(),
+                optimal: true,
+            };
+            (
+                Outcome::Solved {
+                    plan,
+                    stats: stats(expanded),
+                },
+                search,
+            )
+        }
+        MakespanOutcome::Unsolvable { expanded } => (
+            Outcome::Unsolvable {
+                reason: Unsolvability::SearchExhausted,
+                stats: stats(expanded),
+            },
+            MakespanSearch {
+                lower_bound: 0,
+                optimal: false,
+            },
+        ),
+        MakespanOutcome::LimitReached {
+            lower_bound,
+            expanded,
+        } => {
+            let cancelled = limits
+                .cancel
+                .as_ref()
+                .is_some_and(|c| c.load(std::sync::atomic::Ordering::Relaxed));
+            let outcome = if cancelled {
+                Outcome::Cancelled {
+                    stats: stats(expanded),
+                }
+            } else {
+                Outcome::LimitReached {
+                    which: Limit::Time,
+                    stats: stats(expanded),
+                }
+            };
+            (
+                outcome,
+                MakespanSearch {
+                    lower_bound,
+                    optimal: false,
+                },
+            )
+        }
+    };
+    let solution = match outcome.plan() {
+        Some(plan) => {
+            validate_plan(&problem, plan, &backend)?;
+            Some(check_plan(world, goal, plan, &backend)?)
+        }
+        None => None,
+    };
+    let planned = Planned {
+        backend,
+        problem,
+        outcome,
+        solution,
+    };
+    Ok((planned, search))
+}
+
+/// The name [`plan_for_makespan`]'s results carry as their backend.
+pub const MAKESPAN_BACKEND: &str = "native (makespan)";
+
+/// What the makespan search proved.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MakespanSearch {
+    /// A lower bound on the makespan of every plan of the task.
+    pub lower_bound: usize,
+    /// Whether the plan found is makespan-optimal.
+    pub optimal: bool,
 }
 
 /// Checks `plan` with the independent validator on `problem`.
@@ -302,6 +427,33 @@ mod tests {
             steps: steps.to_vec(),
             calls: AtomicUsize::new(0),
         }
+    }
+
+    #[test]
+    fn planning_for_makespan_beats_the_cost_plans_schedule_and_checks_the_plan() {
+        let s = Scenario::default_scenario();
+        let (planned, search) =
+            plan_for_makespan(&s.world, &s.goal, "default", &Limits::default()).unwrap();
+        let sol = planned.solution.expect("solved");
+        assert!(search.optimal);
+        // The schedule of the makespan-optimal plan is as short as the plan.
+        assert_eq!(sol.schedule.makespan(), search.lower_bound);
+        assert!(sol.makespan_optimal);
+        let config = SearchConfig::parse("astar(lmcut())").unwrap();
+        let by_cost = plan(
+            &s.world,
+            &s.goal,
+            "default",
+            &planners::native::NativePlanner,
+            &config,
+            &Limits::default(),
+        )
+        .unwrap()
+        .solution
+        .unwrap();
+        assert!(sol.schedule.makespan() <= by_cost.schedule.makespan());
+        assert!(sol.plan.cost >= by_cost.plan.cost);
+        assert!(s.goal.holds(&sol.final_world));
     }
 
     #[test]
