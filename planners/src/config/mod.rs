@@ -1,0 +1,275 @@
+//! Search configurations in Fast Downward's syntax.
+//!
+//! Users write the same strings for both backends:
+//! `astar(lmcut())`, `lazy_greedy([ff()], preferred=[ff()])`,
+//! `eager_wastar([add()], w=5)`, or an alias such as `seq-opt-lmcut`.
+//! [`SearchConfig::parse`] turns such a string into a [`SearchConfig`]; its
+//! `Display` writes the canonical Fast Downward form back, which is what the
+//! Fast Downward adapter passes on the command line.
+
+use std::fmt;
+
+/// A heuristic named in a configuration.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum HeuristicKind {
+    /// `blind()`: 0 in goal states, the cheapest operator cost elsewhere.
+    Blind,
+    /// `goalcount()`: the number of unsatisfied goal facts.
+    GoalCount,
+    /// `hmax()`.
+    HMax,
+    /// `add()`.
+    Add,
+    /// `ff()`.
+    Ff,
+    /// `lmcut()`.
+    LmCut,
+}
+
+impl HeuristicKind {
+    pub const ALL: [HeuristicKind; 6] = [
+        HeuristicKind::Blind,
+        HeuristicKind::GoalCount,
+        HeuristicKind::HMax,
+        HeuristicKind::Add,
+        HeuristicKind::Ff,
+        HeuristicKind::LmCut,
+    ];
+
+    /// The name as written in a configuration, without parentheses.
+    pub fn name(self) -> &'static str {
+        match self {
+            HeuristicKind::Blind => "blind",
+            HeuristicKind::GoalCount => "goalcount",
+            HeuristicKind::HMax => "hmax",
+            HeuristicKind::Add => "add",
+            HeuristicKind::Ff => "ff",
+            HeuristicKind::LmCut => "lmcut",
+        }
+    }
+
+    /// Whether the heuristic never overestimates, so A* with it is optimal.
+    pub fn is_admissible(self) -> bool {
+        matches!(
+            self,
+            HeuristicKind::Blind | HeuristicKind::HMax | HeuristicKind::LmCut
+        )
+    }
+}
+
+impl fmt::Display for HeuristicKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}()", self.name())
+    }
+}
+
+/// Which search engine runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Engine {
+    /// `astar(h)`: best-first on g + h, ties broken on h, then FIFO.
+    AStar,
+    /// `eager_greedy([h...])`.
+    EagerGreedy,
+    /// `lazy_greedy([h...])`.
+    LazyGreedy,
+    /// `eager_wastar([h...], w=W)`.
+    EagerWAStar,
+    /// `lazy_wastar([h...], w=W)`.
+    LazyWAStar,
+}
+
+/// A parsed search configuration.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct SearchConfig {
+    pub engine: Engine,
+    /// The evaluated heuristics (one for `astar`; several alternate in the
+    /// greedy and weighted searches, as Fast Downward's alternation open list).
+    pub heuristics: Vec<HeuristicKind>,
+    /// Heuristics whose preferred operators are used (`preferred=[...]`).
+    pub preferred: Vec<HeuristicKind>,
+    /// The weight of weighted A* (`w=`); 1 for the other engines.
+    pub weight: u32,
+    /// The alias the user wrote, if any (`seq-opt-lmcut`), kept so messages
+    /// can echo it.
+    pub alias: Option<String>,
+}
+
+impl SearchConfig {
+    /// `astar(h)`.
+    pub fn astar(h: HeuristicKind) -> SearchConfig {
+        SearchConfig {
+            engine: Engine::AStar,
+            heuristics: vec![h],
+            preferred: vec![],
+            weight: 1,
+            alias: None,
+        }
+    }
+
+    /// `lazy_greedy([ff()], preferred=[ff()])`, the fast satisficing search.
+    pub fn lazy_greedy_ff() -> SearchConfig {
+        SearchConfig {
+            engine: Engine::LazyGreedy,
+            heuristics: vec![HeuristicKind::Ff],
+            preferred: vec![HeuristicKind::Ff],
+            weight: 1,
+            alias: None,
+        }
+    }
+
+    /// Whether this configuration guarantees optimal plans.
+    pub fn is_optimal(&self) -> bool {
+        self.engine == Engine::AStar && self.heuristics.iter().all(|h| h.is_admissible())
+    }
+}
+
+impl fmt::Display for SearchConfig {
+    /// The canonical Fast Downward form (aliases are written expanded).
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let list = |hs: &[HeuristicKind]| {
+            hs.iter()
+                .map(|h| h.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let hs = list(&self.heuristics);
+        let pref = if self.preferred.is_empty() {
+            String::new()
+        } else {
+            format!(", preferred=[{}]", list(&self.preferred))
+        };
+        match self.engine {
+            Engine::AStar => write!(f, "astar({hs})"),
+            Engine::EagerGreedy => write!(f, "eager_greedy([{hs}]{pref})"),
+            Engine::LazyGreedy => write!(f, "lazy_greedy([{hs}]{pref})"),
+            Engine::EagerWAStar => write!(f, "eager_wastar([{hs}]{pref}, w={})", self.weight),
+            Engine::LazyWAStar => write!(f, "lazy_wastar([{hs}]{pref}, w={})", self.weight),
+        }
+    }
+}
+
+/// A configuration string that could not be parsed.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{message} at column {column} of `{input}`; {accepted}")]
+pub struct ConfigError {
+    pub input: String,
+    /// 1-based column of the offending character.
+    pub column: usize,
+    pub message: String,
+    /// What is accepted at that point, e.g. "expected one of: astar, ...".
+    pub accepted: String,
+}
+
+mod bind;
+mod lexer;
+mod options;
+mod parser;
+#[cfg(test)]
+mod tests;
+
+// A configuration string is tokenized ([`lexer`]), parsed by recursive
+// descent into a small expression tree ([`parser`]: calls with positional
+// and keyword arguments, lists, integers, names, strings), and the tree is
+// then checked ([`bind`]) against the signatures ([`options`]) of the
+// engines and heuristics the native planner supports. The signatures and
+// their positional order are Fast Downward's (as printed by
+// `downward --help lazy_greedy` etc.), so a string Fast Downward accepts for
+// these engines means the same here; options we do not implement are
+// accepted only with Fast Downward's default value, and anything else is a
+// [`ConfigError`] that says what is accepted there.
+
+/// The aliases the native planner accepts (also in `--search`, for
+/// convenience), with the configuration each stands for.
+///
+/// - `seq-opt-lmcut` is Fast Downward's alias of the same name.
+/// - `armplan-sat` is our satisficing default, modelled on Fast Downward's
+///   `lama-first` but honestly different: lazy greedy search alternating
+///   between FF and goal count (LAMA alternates FF and the landmark-count
+///   heuristic, which the native planner does not have; goal facts are the
+///   simplest landmarks), with FF's helpful actions as preferred operators
+///   and Fast Downward's boost of 1000. LAMA also plans with unit costs in
+///   this first iteration; we keep the real costs.
+pub const ALIASES: [(&str, &str); 2] = [
+    ("seq-opt-lmcut", "astar(lmcut())"),
+    (
+        "armplan-sat",
+        "lazy_greedy([ff(), goalcount()], preferred=[ff()])",
+    ),
+];
+
+/// Fast Downward aliases that need components the native planner lacks.
+const FAST_DOWNWARD_ONLY_ALIASES: [&str; 6] = [
+    "lama-first",
+    "lama",
+    "seq-sat-lama-2011",
+    "seq-opt-bjolp",
+    "seq-sat-fd-autotune-1",
+    "seq-sat-fd-autotune-2",
+];
+
+impl SearchConfig {
+    /// The configuration of an alias (see [`ALIASES`]).
+    pub fn alias(name: &str) -> Option<SearchConfig> {
+        let (_, expansion) = ALIASES.iter().find(|(a, _)| *a == name)?;
+        let mut c = SearchConfig::parse(expansion).ok()?;
+        c.alias = Some(name.to_string());
+        Some(c)
+    }
+
+    /// Parses a configuration in Fast Downward's syntax, or an alias.
+    ///
+    /// Accepted: `astar(H)`, `eager_greedy([H, ...], preferred=[H, ...])`,
+    /// `lazy_greedy([H, ...], preferred=[H, ...])`,
+    /// `eager_wastar([H, ...], preferred=[...], w=N)`,
+    /// `lazy_wastar([H, ...], preferred=[...], w=N)`, `let(name, H, SEARCH)`,
+    /// with `H` one of `blind()`, `goalcount()`, `hmax()`, `add()`, `ff()`,
+    /// `lmcut()` or a name bound by `let`; arguments by position (in Fast
+    /// Downward's order) or by keyword; names case-insensitive; whitespace
+    /// anywhere between tokens.
+    pub fn parse(input: &str) -> Result<SearchConfig, ConfigError> {
+        let trimmed = input.trim();
+        if !trimmed.is_empty()
+            && trimmed
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
+            && trimmed.contains('-')
+        {
+            return parse_alias(input, trimmed);
+        }
+        let expr = parser::parse(input)?;
+        bind::search_config(input, &expr, &mut Vec::new())
+    }
+}
+
+fn parse_alias(input: &str, name: &str) -> Result<SearchConfig, ConfigError> {
+    let lower = name.to_ascii_lowercase();
+    if let Some(c) = SearchConfig::alias(&lower) {
+        return Ok(c);
+    }
+    let column = input.chars().take_while(|c| c.is_whitespace()).count() + 1;
+    let aliases = ALIASES.map(|(a, _)| a).join(", ");
+    let message = if FAST_DOWNWARD_ONLY_ALIASES.contains(&lower.as_str()) {
+        format!(
+            "alias `{name}` needs heuristics the native planner does not have (use it with the Fast Downward backend)"
+        )
+    } else {
+        format!("unknown alias `{name}`")
+    };
+    Err(error(
+        input,
+        column,
+        message,
+        &format!(
+            "expected one of the aliases {aliases}, or a search such as astar(lmcut()) or lazy_greedy([ff()], preferred=[ff()])"
+        ),
+    ))
+}
+
+fn error(input: &str, column: usize, message: impl Into<String>, accepted: &str) -> ConfigError {
+    ConfigError {
+        input: input.to_string(),
+        column,
+        message: message.into(),
+        accepted: accepted.to_string(),
+    }
+}

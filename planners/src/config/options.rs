@@ -1,0 +1,131 @@
+//! The signatures of the search engines the native planner runs, in Fast
+//! Downward's parameter order, and what each parameter accepts.
+
+use super::Engine;
+
+/// What a parameter of an engine accepts.
+#[derive(Clone, Copy, Debug)]
+pub(super) enum ParamKind {
+    /// One heuristic.
+    Eval,
+    /// A list `[...]` of heuristics.
+    EvalList,
+    /// A non-negative integer weight.
+    Weight,
+    /// An option we do not implement, accepted only with Fast Downward's
+    /// default value (written as Fast Downward writes it).
+    Default(&'static str),
+    /// Any integer (`random_seed`: it matters only with randomization,
+    /// which is off).
+    AnyInt,
+    /// Any string (`description`: a label for logs).
+    AnyStr,
+    /// `silent`, `normal`, `verbose` or `debug` (the native planner does
+    /// not log, so any level is accepted).
+    Verbosity,
+    /// Not supported at all (`lazy_evaluator`).
+    Unsupported,
+}
+
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Param {
+    pub(super) name: &'static str,
+    pub(super) kind: ParamKind,
+    pub(super) required: bool,
+}
+
+const fn p(name: &'static str, kind: ParamKind) -> Param {
+    Param {
+        name,
+        kind,
+        required: false,
+    }
+}
+
+const fn req(name: &'static str, kind: ParamKind) -> Param {
+    Param {
+        name,
+        kind,
+        required: true,
+    }
+}
+
+use ParamKind::{AnyInt, AnyStr, Default as Def, Eval, EvalList, Unsupported, Verbosity, Weight};
+
+const ASTAR_PARAMS: &[Param] = &[
+    req("eval", Eval),
+    p("lazy_evaluator", Unsupported),
+    p("pruning", Def("null()")),
+    p("cost_type", Def("normal")),
+    p("bound", Def("infinity")),
+    p("max_time", Def("infinity")),
+    p("description", AnyStr),
+    p("verbosity", Verbosity),
+];
+const EAGER_GREEDY_PARAMS: &[Param] = &[
+    req("evals", EvalList),
+    p("preferred", EvalList),
+    p("boost", Def("0")),
+    p("pruning", Def("null()")),
+    p("cost_type", Def("normal")),
+    p("bound", Def("infinity")),
+    p("max_time", Def("infinity")),
+    p("description", AnyStr),
+    p("verbosity", Verbosity),
+];
+const LAZY_GREEDY_PARAMS: &[Param] = &[
+    req("evals", EvalList),
+    p("boost", Def("1000")),
+    p("reopen_closed", Def("false")),
+    p("preferred", EvalList),
+    p("randomize_successors", Def("false")),
+    p("preferred_successors_first", Def("false")),
+    p("random_seed", AnyInt),
+    p("cost_type", Def("normal")),
+    p("bound", Def("infinity")),
+    p("max_time", Def("infinity")),
+    p("description", AnyStr),
+    p("verbosity", Verbosity),
+];
+const EAGER_WASTAR_PARAMS: &[Param] = &[
+    req("evals", EvalList),
+    p("preferred", EvalList),
+    p("reopen_closed", Def("true")),
+    p("boost", Def("0")),
+    p("w", Weight),
+    p("pruning", Def("null()")),
+    p("cost_type", Def("normal")),
+    p("bound", Def("infinity")),
+    p("max_time", Def("infinity")),
+    p("description", AnyStr),
+    p("verbosity", Verbosity),
+];
+const LAZY_WASTAR_PARAMS: &[Param] = &[
+    req("evals", EvalList),
+    p("preferred", EvalList),
+    p("reopen_closed", Def("true")),
+    p("boost", Def("1000")),
+    p("w", Weight),
+    p("randomize_successors", Def("false")),
+    p("preferred_successors_first", Def("false")),
+    p("random_seed", AnyInt),
+    p("cost_type", Def("normal")),
+    p("bound", Def("infinity")),
+    p("max_time", Def("infinity")),
+    p("description", AnyStr),
+    p("verbosity", Verbosity),
+];
+
+pub(super) const ENGINES: [(&str, Engine, &[Param]); 5] = [
+    ("astar", Engine::AStar, ASTAR_PARAMS),
+    ("eager_greedy", Engine::EagerGreedy, EAGER_GREEDY_PARAMS),
+    ("lazy_greedy", Engine::LazyGreedy, LAZY_GREEDY_PARAMS),
+    ("eager_wastar", Engine::EagerWAStar, EAGER_WASTAR_PARAMS),
+    ("lazy_wastar", Engine::LazyWAStar, LAZY_WASTAR_PARAMS),
+];
+
+impl PartialEq for ParamKind {
+    fn eq(&self, other: &ParamKind) -> bool {
+        std::mem::discriminant(self) == std::mem::discriminant(other)
+    }
+}

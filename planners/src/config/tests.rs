@@ -1,0 +1,220 @@
+//! Parsing, display and error tests of search configurations.
+
+use super::*;
+use HeuristicKind::*;
+
+fn ok(s: &str) -> SearchConfig {
+    SearchConfig::parse(s).unwrap_or_else(|e| panic!("{s}: {e}"))
+}
+
+fn err(s: &str) -> ConfigError {
+    match SearchConfig::parse(s) {
+        Ok(c) => panic!("{s} parsed as {c:?}"),
+        Err(e) => e,
+    }
+}
+
+fn config(engine: Engine, h: &[HeuristicKind], pref: &[HeuristicKind], w: u32) -> SearchConfig {
+    SearchConfig {
+        engine,
+        heuristics: h.to_vec(),
+        preferred: pref.to_vec(),
+        weight: w,
+        alias: None,
+    }
+}
+
+#[test]
+fn parses_the_documented_forms() {
+    assert_eq!(ok("astar(lmcut())"), SearchConfig::astar(LmCut));
+    assert_eq!(ok("astar(eval=blind())"), SearchConfig::astar(Blind));
+    assert_eq!(
+        ok("eager_greedy([ff(), goalcount()], preferred=[ff()])"),
+        config(Engine::EagerGreedy, &[Ff, GoalCount], &[Ff], 1)
+    );
+    assert_eq!(
+        ok("lazy_greedy([ff()], preferred=[ff()])"),
+        SearchConfig::lazy_greedy_ff()
+    );
+    assert_eq!(
+        ok("eager_wastar([add()], w=5)"),
+        config(Engine::EagerWAStar, &[Add], &[], 5)
+    );
+    assert_eq!(
+        ok("lazy_wastar([hmax()], w=3, preferred=[add()])"),
+        config(Engine::LazyWAStar, &[HMax], &[Add], 3)
+    );
+}
+
+#[test]
+fn ignores_whitespace_and_case() {
+    assert_eq!(
+        ok("  LAZY_GREEDY( [ FF( ) ] ,\n\tpreferred = [ff()] ) "),
+        SearchConfig::lazy_greedy_ff()
+    );
+}
+
+#[test]
+fn positional_arguments_follow_fast_downwards_order() {
+    // lazy_greedy(evals, boost, reopen_closed, preferred, ...) and
+    // lazy_wastar(evals, preferred, reopen_closed, boost, w, ...), as
+    // `downward --help` prints them.
+    assert_eq!(
+        ok("lazy_greedy([ff()], 1000, false, [ff()])"),
+        SearchConfig::lazy_greedy_ff()
+    );
+    assert_eq!(
+        ok("lazy_wastar([ff()], [], true, 1000, 3)"),
+        config(Engine::LazyWAStar, &[Ff], &[], 3)
+    );
+    assert_eq!(
+        ok("eager_greedy([ff()], [add()], 0)"),
+        config(Engine::EagerGreedy, &[Ff], &[Add], 1)
+    );
+}
+
+#[test]
+fn accepts_fast_downward_defaults_of_unimplemented_options() {
+    assert_eq!(
+        ok("lazy_greedy([ff()], preferred=[ff()], boost=1000, reopen_closed=false, cost_type=normal, verbosity=silent)"),
+        SearchConfig::lazy_greedy_ff()
+    );
+    assert_eq!(
+        ok("astar(lmcut(), pruning=null(), bound=infinity, description=\"x\")"),
+        SearchConfig::astar(LmCut)
+    );
+    let e = err("lazy_greedy([ff()], boost=500)");
+    assert_eq!(e.column, 27);
+    assert!(e.message.contains("only boost=1000"), "{e}");
+}
+
+#[test]
+fn let_binds_a_heuristic_for_both_roles() {
+    assert_eq!(
+        ok("let(h, ff(), lazy_greedy([h], preferred=[h]))"),
+        SearchConfig::lazy_greedy_ff()
+    );
+    assert_eq!(
+        ok("let(a, add(), let(b, goalcount(), eager_greedy([a, b])))"),
+        config(Engine::EagerGreedy, &[Add, GoalCount], &[], 1)
+    );
+    let e = err("let(h, ff(), astar(g))");
+    assert_eq!(e.message, "unknown name `g`");
+    assert!(e.accepted.contains("bound by let: h"), "{e}");
+}
+
+#[test]
+fn aliases_expand_and_remember_their_name() {
+    let c = ok("seq-opt-lmcut");
+    assert_eq!(c.engine, Engine::AStar);
+    assert_eq!(c.heuristics, [LmCut]);
+    assert_eq!(c.alias.as_deref(), Some("seq-opt-lmcut"));
+    let c = ok(" armplan-sat ");
+    assert_eq!(
+        (c.engine, c.heuristics.as_slice(), c.preferred.as_slice()),
+        (Engine::LazyGreedy, &[Ff, GoalCount][..], &[Ff][..])
+    );
+    let e = err("lama-first");
+    assert!(e.message.contains("Fast Downward backend"), "{e}");
+    let e = err("seq-opt-foo");
+    assert_eq!(e.message, "unknown alias `seq-opt-foo`");
+    assert!(e.accepted.contains("seq-opt-lmcut"));
+}
+
+#[test]
+fn display_round_trips_through_parse() {
+    let lists: [&[HeuristicKind]; 3] = [&[Ff], &[Add, GoalCount], &[]];
+    for engine in [
+        Engine::EagerGreedy,
+        Engine::LazyGreedy,
+        Engine::EagerWAStar,
+        Engine::LazyWAStar,
+    ] {
+        for h in &lists[..2] {
+            for pref in lists {
+                let w = if matches!(engine, Engine::EagerWAStar | Engine::LazyWAStar) {
+                    7
+                } else {
+                    1
+                };
+                let c = config(engine, h, pref, w);
+                assert_eq!(ok(&c.to_string()), c, "{c}");
+            }
+        }
+    }
+    for h in HeuristicKind::ALL {
+        assert_eq!(
+            ok(&SearchConfig::astar(h).to_string()),
+            SearchConfig::astar(h)
+        );
+    }
+}
+
+#[test]
+fn errors_point_at_the_problem_and_list_what_is_accepted() {
+    let e = err("astra(lmcut())");
+    assert_eq!(
+        (e.column, e.message.as_str()),
+        (1, "unknown search engine `astra`")
+    );
+    assert!(e.accepted.contains("astar(H)") && e.accepted.contains("lazy_greedy"));
+    let e = err("astar(lmcount())");
+    assert_eq!(
+        (e.column, e.message.as_str()),
+        (7, "unknown heuristic `lmcount`")
+    );
+    assert!(e.accepted.contains("lmcut()") && e.accepted.contains("goalcount()"));
+    let e = err("eager_greedy(ff())");
+    assert_eq!(e.column, 14);
+    assert!(e.message.contains("write [ff()]"), "{e}");
+    let e = err("eager_wastar([ff()], w=2.5)");
+    assert_eq!(e.column, 24);
+    let e = err("eager_wastar([ff()], w=-1)");
+    assert!(e.message.contains("out of range"), "{e}");
+    let e = err("astar()");
+    assert_eq!(e.message, "astar needs the argument `eval`");
+    let e = err("astar(lmcut()) x");
+    assert_eq!(
+        (e.column, e.message.as_str()),
+        (16, "unexpected name `x` after the configuration")
+    );
+    let e = err("astar(lmcut()");
+    assert_eq!(e.column, 14);
+    assert!(e.accepted.contains("`)`"));
+    let e = err("astar(lmcut(), eval=ff())");
+    assert!(e.message.contains("given twice"), "{e}");
+    let e = err("astar(lmcut(), 1, 2, 3, 4, 5, 6, 7, 8)");
+    assert!(e.message.contains("too many arguments"), "{e}");
+    let e = err("lazy_greedy([ff()], prefered=[ff()])");
+    assert_eq!(e.message, "unknown parameter `prefered` of lazy_greedy");
+    assert!(e.accepted.contains("preferred"));
+    let e = err("eager_greedy([])");
+    assert!(e.message.contains("at least one heuristic"), "{e}");
+    let e = err("ff()");
+    assert!(e.message.contains("is a heuristic"), "{e}");
+    let e = err("astar(lmcut(cost_type=one))");
+    assert!(e.message.contains("takes no arguments"), "{e}");
+    let e = err("astar(lmcut)");
+    assert_eq!(e.message, "write `lmcut()` with parentheses");
+    let e = err("");
+    assert_eq!(e.column, 1);
+    let e = err("astar(lmcut()) ;");
+    assert_eq!(e.message, "unexpected character `;`");
+    // The Display form names the column and the alternatives.
+    assert_eq!(
+        err("astar(foo())").to_string(),
+        "unknown heuristic `foo` at column 7 of `astar(foo())`; expected one of: blind(), goalcount(), hmax(), add(), ff(), lmcut()"
+    );
+}
+
+#[test]
+fn hostile_input_is_an_error_not_a_crash() {
+    let deep = "astar(".repeat(100_000);
+    let e = err(&deep);
+    assert!(e.message.contains("nested too deeply"), "{e}");
+    let brackets = "[".repeat(100_000);
+    assert!(SearchConfig::parse(&brackets).is_err());
+    assert!(SearchConfig::parse("astar(\"unterminated").is_err());
+    assert!(SearchConfig::parse("eager_wastar([ff()], w=99999999999999999999999)").is_err());
+    assert!(SearchConfig::parse("é(ß)").is_err());
+}
