@@ -19,16 +19,15 @@
 //! path its parents describe.
 
 use super::control::Control;
+use super::core::Core;
 use super::evaluator::{Evaluators, Want};
 use super::narrow::CostVec;
-use super::node::{SearchSpace, Status};
-use super::open_list::{KeyKind, OpenList};
-use super::registry::{StateId, StateRegistry};
-use super::successor::SuccessorGenerator;
-use super::{EngineSpec, SearchOutcome, SearchStats, REGISTRY_FULL};
+use super::node::Status;
+use super::open_list::KeyKind;
+use super::registry::StateId;
+use super::{EngineSpec, SearchOutcome, SearchResult, Stop};
 use crate::heuristics::HValue;
-use crate::planner::Progress;
-use crate::state::{apply_into, words_for, State, StateRef};
+use crate::state::{apply_into, State, StateRef};
 use crate::task::{Cost, OpId, Task};
 
 /// Cached heuristic values of each state, one per open-list evaluator,
@@ -63,205 +62,187 @@ impl HCache {
     }
 }
 
-/// The engine; [`super::search`] owns the statistics it fills in.
+/// The engine.
 pub(crate) fn run(
     task: &Task,
     spec: &EngineSpec,
     evals: &mut Evaluators<'_>,
     control: &mut Control<'_>,
-    stats: &mut SearchStats,
-) -> SearchOutcome {
-    let words = words_for(task.facts.len());
-    let successors = SuccessorGenerator::new(task);
-    let mut registry = StateRegistry::new(words);
-    let mut space = SearchSpace::new();
-    let open_evals: Vec<usize> = evals.open().to_vec();
-    let mut open: OpenList<StateId> =
-        OpenList::new(spec.key, &open_evals, evals.uses_preferred(), spec.boost);
-    let mut cache = HCache {
-        per_state: if spec.reopen_closed {
-            open_evals.len()
-        } else {
-            0
+) -> SearchResult {
+    let mut core = Core::new(task, spec, evals);
+    let mut eager = Eager {
+        cache: HCache {
+            per_state: if spec.reopen_closed {
+                core.open_evals.len()
+            } else {
+                0
+            },
+            values: CostVec::default(),
         },
-        values: CostVec::default(),
+        reopen_closed: spec.reopen_closed,
+        is_astar: spec.key == KeyKind::FThenH,
+        last_f: None,
+        child: vec![0; core.words],
+        applicable: Vec::new(),
     };
-    let base_memory = (successors.memory_bytes()) as u64;
-    let mut best_h: Vec<Option<Cost>> = vec![None; open_evals.len()];
-    let is_astar = spec.key == KeyKind::FThenH;
-    let mut last_f: Option<Cost> = None;
+    let ended = eager.search(&mut core, evals, control);
+    core.finish(ended)
+}
 
-    let initial = State::initial(task);
-    let Ok((init_id, _)) = registry.insert(initial.words()) else {
-        return SearchOutcome::Stopped(REGISTRY_FULL);
-    };
-    space.ensure(init_id);
-    let dead = evals.evaluate(initial.as_ref(), Want::Values);
-    stats.evaluated += 1;
-    stats.initial_h = evals.first_value();
-    if dead {
-        // Fast Downward reports "Initial state is a dead end" and does not
-        // count it among the dead ends of eager search.
-        space.set_status(init_id, Status::DeadEnd);
-        stats.registered = registry.len() as u64;
-        return SearchOutcome::Exhausted;
-    }
-    space.open_initial(init_id);
-    if spec.reopen_closed {
-        cache.store(init_id, open_evals.iter().map(|&i| evals.values()[i]));
-    }
-    note_progress(evals, &open_evals, &mut best_h);
-    open.insert(0, evals.values(), false, init_id);
+/// The state of the eager loop beyond the [`Core`].
+struct Eager {
+    cache: HCache,
+    reopen_closed: bool,
+    /// A* reports progress by f-layer, the other engines by best h.
+    is_astar: bool,
+    /// The f-value of the last A* expansion.
+    last_f: Option<Cost>,
+    /// Buffers for a successor state and the applicable operators.
+    child: Vec<u64>,
+    applicable: Vec<OpId>,
+}
 
-    let mut parent = vec![0u64; words];
-    let mut child = vec![0u64; words];
-    let mut applicable: Vec<OpId> = Vec::new();
-    loop {
-        let memory = || {
-            (registry.memory_bytes() + space.memory_bytes() + open.memory_bytes()) as u64
-                + base_memory
-                + cache.values.memory_bytes() as u64
-        };
-        let snapshot = || Progress {
-            expanded: stats.expanded,
-            evaluated: stats.evaluated,
-            generated: stats.generated,
-            bound: if is_astar { last_f } else { best_h[0] },
-            elapsed: Default::default(),
-        };
-        if let Some(stop) = control.tick(memory, snapshot) {
-            stats.registered = registry.len() as u64;
-            return SearchOutcome::Stopped(stop);
+impl Eager {
+    fn search(
+        &mut self,
+        core: &mut Core<'_, StateId>,
+        evals: &mut Evaluators<'_>,
+        control: &mut Control<'_>,
+    ) -> Result<SearchOutcome, Stop> {
+        let task = core.task;
+        let initial = State::initial(task);
+        let init_id = core.register(initial.words())?;
+        let dead = evals.evaluate(initial.as_ref(), Want::Values);
+        core.stats.evaluated += 1;
+        core.stats.initial_h = evals.first_value();
+        if dead {
+            // Fast Downward reports "Initial state is a dead end" and does not
+            // count it among the dead ends of eager search.
+            core.space.set_status(init_id, Status::DeadEnd);
+            return Ok(SearchOutcome::Exhausted);
         }
+        core.space.open_initial(init_id);
+        if self.reopen_closed {
+            self.cache
+                .store(init_id, core.open_evals.iter().map(|&i| evals.values()[i]));
+        }
+        core.note_progress(evals);
+        core.open.insert(0, evals.values(), false, init_id);
 
-        // Take the next open state; entries of states closed since they
-        // were inserted are stale.
-        let id = loop {
-            match open.pop() {
-                None => {
-                    stats.registered = registry.len() as u64;
-                    return SearchOutcome::Exhausted;
+        let mut parent = vec![0u64; core.words];
+        loop {
+            let bound = if self.is_astar {
+                self.last_f
+            } else {
+                core.best_h[0]
+            };
+            core.tick(control, || self.cache.values.memory_bytes() as u64, bound)?;
+
+            // Take the next open state; entries of states closed since they
+            // were inserted are stale.
+            let id = loop {
+                match core.open.pop() {
+                    None => return Ok(SearchOutcome::Exhausted),
+                    Some(id) if core.space.status(id) == Status::Open => break id,
+                    Some(_) => continue,
                 }
-                Some(id) if space.status(id) == Status::Open => break id,
-                Some(_) => continue,
-            }
-        };
-        space.set_status(id, Status::Closed);
-        stats.expanded += 1;
-        let g = space.g(id);
-        parent.copy_from_slice(registry.get(id).words());
-        let state = StateRef::new(&parent);
+            };
+            core.space.set_status(id, Status::Closed);
+            core.stats.expanded += 1;
+            let g = core.space.g(id);
+            parent.copy_from_slice(core.registry.get(id).words());
+            let state = StateRef::new(&parent);
 
-        if is_astar {
-            let f = g + cache.get(id, 0).finite().unwrap_or(0);
-            if last_f.is_none_or(|l| f > l) {
-                last_f = Some(f);
-                control.report(|| Progress {
-                    expanded: stats.expanded,
-                    evaluated: stats.evaluated,
-                    generated: stats.generated,
-                    bound: Some(f),
-                    elapsed: Default::default(),
+            if self.is_astar {
+                let f = g + self.cache.get(id, 0).finite().unwrap_or(0);
+                if self.last_f.is_none_or(|l| f > l) {
+                    self.last_f = Some(f);
+                    core.report(control, Some(f));
+                }
+            }
+
+            if state.contains_all(&task.goal) {
+                return Ok(SearchOutcome::Solved {
+                    plan: core.space.path_to(id),
+                    cost: g,
                 });
             }
+            self.expand(core, evals, control, id, state)?;
         }
+    }
 
-        if state.contains_all(&task.goal) {
-            stats.registered = registry.len() as u64;
-            return SearchOutcome::Solved {
-                plan: space.path_to(id),
-                cost: g,
-            };
-        }
-
+    /// Generates the successors of the closed state `id` (packed in
+    /// `state`), evaluates the new ones and inserts them, and reopens or
+    /// re-parents the ones reached more cheaply.
+    fn expand(
+        &mut self,
+        core: &mut Core<'_, StateId>,
+        evals: &mut Evaluators<'_>,
+        control: &mut Control<'_>,
+        id: StateId,
+        state: StateRef<'_>,
+    ) -> Result<(), Stop> {
+        let task = core.task;
+        let g = core.space.g(id);
         if evals.uses_preferred() {
             evals.evaluate(state, Want::Preferred);
         }
-        applicable.clear();
-        successors.applicable(state, &mut applicable);
-        for &op_id in &applicable {
+        self.applicable.clear();
+        core.successors.applicable(state, &mut self.applicable);
+        for &op_id in &self.applicable {
             let op = task.operator(op_id);
-            apply_into(op, state, &mut child);
-            stats.generated += 1;
-            let Ok((sid, _)) = registry.insert(&child) else {
-                stats.registered = registry.len() as u64;
-                return SearchOutcome::Stopped(REGISTRY_FULL);
-            };
-            space.ensure(sid);
+            apply_into(op, state, &mut self.child);
+            core.stats.generated += 1;
+            let sid = core.register(&self.child)?;
             let new_g = g.saturating_add(op.cost);
             let preferred = evals.is_preferred_op(op_id);
-            match space.status(sid) {
+            match core.space.status(sid) {
                 Status::DeadEnd => {}
                 Status::New => {
-                    let dead = evals.evaluate(StateRef::new(&child), Want::Values);
-                    stats.evaluated += 1;
+                    let dead = evals.evaluate(StateRef::new(&self.child), Want::Values);
+                    core.stats.evaluated += 1;
                     if let Some(stop) = control.poll() {
-                        stats.registered = registry.len() as u64;
-                        return SearchOutcome::Stopped(stop);
+                        return Err(stop);
                     }
                     if dead {
-                        space.set_status(sid, Status::DeadEnd);
-                        stats.dead_ends += 1;
+                        core.space.set_status(sid, Status::DeadEnd);
+                        core.stats.dead_ends += 1;
                         continue;
                     }
-                    space.open(sid, id, op_id, new_g);
-                    if spec.reopen_closed {
-                        cache.store(sid, open_evals.iter().map(|&i| evals.values()[i]));
+                    core.space.open(sid, id, op_id, new_g);
+                    if self.reopen_closed {
+                        self.cache
+                            .store(sid, core.open_evals.iter().map(|&i| evals.values()[i]));
                     }
-                    open.insert(new_g, evals.values(), preferred, sid);
-                    if note_progress(evals, &open_evals, &mut best_h) {
-                        open.boost_preferred();
-                        if !is_astar {
-                            control.report(|| Progress {
-                                expanded: stats.expanded,
-                                evaluated: stats.evaluated,
-                                generated: stats.generated,
-                                bound: best_h[0],
-                                elapsed: Default::default(),
-                            });
+                    core.open.insert(new_g, evals.values(), preferred, sid);
+                    if core.note_progress(evals) {
+                        core.open.boost_preferred();
+                        if !self.is_astar {
+                            core.report(control, core.best_h[0]);
                         }
                     }
                 }
                 status @ (Status::Open | Status::Closed) => {
-                    if new_g >= space.g(sid) {
+                    if new_g >= core.space.g(sid) {
                         continue;
                     }
-                    if spec.reopen_closed {
+                    if self.reopen_closed {
                         if status == Status::Closed {
-                            stats.reopened += 1;
+                            core.stats.reopened += 1;
                         }
-                        space.open(sid, id, op_id, new_g);
-                        for (k, &i) in open_evals.iter().enumerate() {
-                            evals.set_value(i, cache.get(sid, k));
+                        core.space.open(sid, id, op_id, new_g);
+                        for (k, &i) in core.open_evals.iter().enumerate() {
+                            evals.set_value(i, self.cache.get(sid, k));
                         }
-                        open.insert(new_g, evals.values(), preferred, sid);
+                        core.open.insert(new_g, evals.values(), preferred, sid);
                     } else {
-                        space.set_parent(sid, id, op_id, new_g);
+                        core.space.set_parent(sid, id, op_id, new_g);
                     }
                 }
             }
         }
+        Ok(())
     }
-}
-
-/// Records new best values of the open-list evaluators; true if one
-/// improved (Fast Downward's "New best heuristic value", which triggers
-/// boosting).
-pub(crate) fn note_progress(
-    evals: &Evaluators<'_>,
-    open_evals: &[usize],
-    best: &mut [Option<Cost>],
-) -> bool {
-    let mut improved = false;
-    for (k, &i) in open_evals.iter().enumerate() {
-        if let Some(v) = evals.values()[i].finite() {
-            if best[k].is_none_or(|b| v < b) {
-                best[k] = Some(v);
-                improved = true;
-            }
-        }
-    }
-    improved
 }
 
 #[cfg(test)]

@@ -35,15 +35,12 @@
 //! the cost of the path its parents describe.
 
 use super::control::Control;
-use super::eager::note_progress;
+use super::core::Core;
 use super::evaluator::{Evaluators, Want};
-use super::node::{SearchSpace, Status};
-use super::open_list::OpenList;
-use super::registry::{StateId, StateRegistry};
-use super::successor::SuccessorGenerator;
-use super::{EngineSpec, SearchOutcome, SearchStats, REGISTRY_FULL};
-use crate::planner::Progress;
-use crate::state::{apply_into, words_for, State, StateRef};
+use super::node::Status;
+use super::registry::StateId;
+use super::{EngineSpec, SearchOutcome, SearchResult, Stop};
+use crate::state::{apply_into, State, StateRef};
 use crate::task::{Cost, OpId, Task};
 
 /// An open-list entry: the successor of `parent` under `op`.
@@ -53,136 +50,151 @@ struct Edge {
     op: OpId,
 }
 
-/// The engine; [`super::search`] owns the statistics it fills in.
+/// The engine.
 pub(crate) fn run(
     task: &Task,
     spec: &EngineSpec,
     evals: &mut Evaluators<'_>,
     control: &mut Control<'_>,
-    stats: &mut SearchStats,
-) -> SearchOutcome {
-    let words = words_for(task.facts.len());
-    let successors = SuccessorGenerator::new(task);
-    let mut registry = StateRegistry::new(words);
-    let mut space = SearchSpace::new();
-    let open_evals: Vec<usize> = evals.open().to_vec();
-    let mut open: OpenList<Edge> =
-        OpenList::new(spec.key, &open_evals, evals.uses_preferred(), spec.boost);
-    let want = if evals.uses_preferred() {
-        Want::Both
-    } else {
-        Want::Values
+) -> SearchResult {
+    let mut core = Core::new(task, spec, evals);
+    let mut lazy = Lazy {
+        want: if evals.uses_preferred() {
+            Want::Both
+        } else {
+            Want::Values
+        },
+        reopen_closed: spec.reopen_closed,
+        current: StateId(0),
+        edge: None,
+        g: 0,
+        buf: vec![0; core.words],
+        applicable: Vec::new(),
     };
-    let base_memory = successors.memory_bytes() as u64;
-    let mut best_h: Vec<Option<Cost>> = vec![None; open_evals.len()];
+    let ended = lazy.search(&mut core, evals, control);
+    core.finish(ended)
+}
 
-    let initial = State::initial(task);
-    let Ok((init_id, _)) = registry.insert(initial.words()) else {
-        return SearchOutcome::Stopped(REGISTRY_FULL);
-    };
-    space.ensure(init_id);
+/// The state of the lazy loop beyond the [`Core`].
+struct Lazy {
+    /// What an evaluation computes: values, and preferred operators when
+    /// some evaluator supplies them.
+    want: Want,
+    reopen_closed: bool,
+    /// The state to handle next, the edge it was reached by (`None` for
+    /// the initial state), and its g.
+    current: StateId,
+    edge: Option<Edge>,
+    g: Cost,
+    /// Buffers for the current state and its applicable operators.
+    buf: Vec<u64>,
+    applicable: Vec<OpId>,
+}
 
-    // The state to handle next, the edge it was reached by, and its g.
-    let mut current = init_id;
-    let mut edge: Option<Edge> = None;
-    let mut g: Cost = 0;
-    let mut buf = vec![0u64; words];
-    let mut applicable: Vec<OpId> = Vec::new();
-    loop {
-        let memory = || {
-            (registry.memory_bytes() + space.memory_bytes() + open.memory_bytes()) as u64
-                + base_memory
-        };
-        let snapshot = || Progress {
-            expanded: stats.expanded,
-            evaluated: stats.evaluated,
-            generated: stats.generated,
-            bound: best_h[0],
-            elapsed: Default::default(),
-        };
-        if let Some(stop) = control.tick(memory, snapshot) {
-            stats.registered = registry.len() as u64;
-            return SearchOutcome::Stopped(stop);
-        }
-
-        let status = space.status(current);
-        let reopen = spec.reopen_closed && status == Status::Closed && g < space.g(current);
-        if status == Status::New || reopen {
-            buf.copy_from_slice(registry.get(current).words());
-            let state = StateRef::new(&buf);
-            let dead = evals.evaluate(state, want);
-            stats.evaluated += 1;
-            if edge.is_none() {
-                stats.initial_h = evals.first_value();
+impl Lazy {
+    fn search(
+        &mut self,
+        core: &mut Core<'_, Edge>,
+        evals: &mut Evaluators<'_>,
+        control: &mut Control<'_>,
+    ) -> Result<SearchOutcome, Stop> {
+        let initial = State::initial(core.task);
+        self.current = core.register(initial.words())?;
+        loop {
+            core.tick(control, || 0, core.best_h[0])?;
+            let status = core.space.status(self.current);
+            let reopen = self.reopen_closed
+                && status == Status::Closed
+                && self.g < core.space.g(self.current);
+            if status == Status::New || reopen {
+                if let Some(solved) = self.visit(core, evals, control, reopen) {
+                    return Ok(solved);
+                }
             }
-            if dead {
-                space.set_status(current, Status::DeadEnd);
-                stats.dead_ends += 1;
-            } else {
-                match edge {
-                    None => space.open_initial(current),
-                    Some(e) => {
-                        if reopen {
-                            stats.reopened += 1;
-                        }
-                        space.open(current, e.parent, e.op, g);
-                    }
-                }
-                space.set_status(current, Status::Closed);
-                if state.contains_all(&task.goal) {
-                    stats.registered = registry.len() as u64;
-                    return SearchOutcome::Solved {
-                        plan: space.path_to(current),
-                        cost: g,
-                    };
-                }
-                // The initial state sets the first best values; only later
-                // improvements count as progress (and boost).
-                if note_progress(evals, &open_evals, &mut best_h) && edge.is_some() {
-                    open.boost_preferred();
-                    control.report(|| Progress {
-                        expanded: stats.expanded,
-                        evaluated: stats.evaluated,
-                        generated: stats.generated,
-                        bound: best_h[0],
-                        elapsed: Default::default(),
-                    });
-                }
-                applicable.clear();
-                successors.applicable(state, &mut applicable);
-                stats.generated += applicable.len() as u64;
-                for &op in &applicable {
-                    let new_g = g.saturating_add(task.operator(op).cost);
-                    let preferred = evals.is_preferred_op(op);
-                    open.insert(
-                        new_g,
-                        evals.values(),
-                        preferred,
-                        Edge {
-                            parent: current,
-                            op,
-                        },
-                    );
-                }
-                stats.expanded += 1;
+            if !self.take_next_edge(core)? {
+                return Ok(SearchOutcome::Exhausted);
             }
         }
+    }
 
-        // Take the next edge and build its successor.
-        let Some(e) = open.pop() else {
-            stats.registered = registry.len() as u64;
-            return SearchOutcome::Exhausted;
+    /// Evaluates the current state, new or `reopen`ed: marks a dead end, or
+    /// closes it and returns the plan if it is a goal state, or expands it
+    /// by inserting one edge per applicable operator.
+    fn visit(
+        &mut self,
+        core: &mut Core<'_, Edge>,
+        evals: &mut Evaluators<'_>,
+        control: &Control<'_>,
+        reopen: bool,
+    ) -> Option<SearchOutcome> {
+        let task = core.task;
+        let current = self.current;
+        self.buf.copy_from_slice(core.registry.get(current).words());
+        let state = StateRef::new(&self.buf);
+        let dead = evals.evaluate(state, self.want);
+        core.stats.evaluated += 1;
+        if self.edge.is_none() {
+            core.stats.initial_h = evals.first_value();
+        }
+        if dead {
+            core.space.set_status(current, Status::DeadEnd);
+            core.stats.dead_ends += 1;
+            return None;
+        }
+        match self.edge {
+            None => core.space.open_initial(current),
+            Some(e) => {
+                if reopen {
+                    core.stats.reopened += 1;
+                }
+                core.space.open(current, e.parent, e.op, self.g);
+            }
+        }
+        core.space.set_status(current, Status::Closed);
+        if state.contains_all(&task.goal) {
+            return Some(SearchOutcome::Solved {
+                plan: core.space.path_to(current),
+                cost: self.g,
+            });
+        }
+        // The initial state sets the first best values; only later
+        // improvements count as progress (and boost).
+        if core.note_progress(evals) && self.edge.is_some() {
+            core.open.boost_preferred();
+            core.report(control, core.best_h[0]);
+        }
+        self.applicable.clear();
+        core.successors.applicable(state, &mut self.applicable);
+        core.stats.generated += self.applicable.len() as u64;
+        for &op in &self.applicable {
+            let new_g = self.g.saturating_add(task.operator(op).cost);
+            let preferred = evals.is_preferred_op(op);
+            core.open.insert(
+                new_g,
+                evals.values(),
+                preferred,
+                Edge {
+                    parent: current,
+                    op,
+                },
+            );
+        }
+        core.stats.expanded += 1;
+        None
+    }
+
+    /// Takes the next edge and makes its successor the current state;
+    /// false when the open list is empty.
+    fn take_next_edge(&mut self, core: &mut Core<'_, Edge>) -> Result<bool, Stop> {
+        let Some(e) = core.open.pop() else {
+            return Ok(false);
         };
-        let op = task.operator(e.op);
-        apply_into(op, registry.get(e.parent), &mut buf);
-        let Ok((sid, _)) = registry.insert(&buf) else {
-            stats.registered = registry.len() as u64;
-            return SearchOutcome::Stopped(REGISTRY_FULL);
-        };
-        space.ensure(sid);
-        g = space.g(e.parent).saturating_add(op.cost);
-        current = sid;
-        edge = Some(e);
+        let op = core.task.operator(e.op);
+        apply_into(op, core.registry.get(e.parent), &mut self.buf);
+        self.current = core.register(&self.buf)?;
+        self.g = core.space.g(e.parent).saturating_add(op.cost);
+        self.edge = Some(e);
+        Ok(true)
     }
 }
 

@@ -11,6 +11,8 @@
 //! - [`open_list`]: bucket queues with Fast Downward's tie-breaking, and its
 //!   alternation open list with preferred-operator boosting;
 //! - [`evaluator`]: the configured heuristics and their roles;
+//! - `core`: what the two loops share: registry, search space, open list,
+//!   statistics and the per-expansion check of limits and progress;
 //! - [`eager`], [`lazy`]: the two search loops;
 //! - [`reachability`]: the relaxed-reachability check run before search;
 //! - [`control`]: time and memory limits, cancellation, progress.
@@ -41,6 +43,7 @@
 //! the counts can differ slightly.
 
 pub mod control;
+mod core;
 pub mod eager;
 pub mod evaluator;
 pub mod lazy;
@@ -164,10 +167,8 @@ pub fn search(
     evaluators: &mut Evaluators<'_>,
     control: &mut Control<'_>,
 ) -> SearchResult {
-    let mut stats = SearchStats::default();
     let run = if spec.lazy { lazy::run } else { eager::run };
-    let outcome = run(task, spec, evaluators, control, &mut stats);
-    SearchResult { outcome, stats }
+    run(task, spec, evaluators, control)
 }
 
 /// An estimate of the bytes `task` holds, charged to the memory limit
