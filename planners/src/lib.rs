@@ -16,19 +16,33 @@
 //!
 //! The library knows nothing about robots, arms or graphics, and never prints.
 
+#![warn(missing_docs, unreachable_pub)]
+
 pub mod config;
 pub mod fast_downward;
 pub mod ground;
 pub mod heuristics;
-pub mod native;
+mod native;
 pub mod pddl;
-pub mod plan;
-pub mod planner;
-pub mod portfolio;
+mod plan;
+mod planner;
+mod portfolio;
 pub mod search;
 pub mod state;
 pub mod task;
-pub mod validate;
+mod validate;
+
+pub use config::{ConfigError, SearchConfig};
+pub use fast_downward::FastDownward;
+pub use native::NativePlanner;
+pub use plan::{parse_plan, Plan, PlanStep};
+pub use planner::{
+    Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Progress, ProgressFn, Stats,
+    Unsolvability,
+};
+pub use portfolio::Portfolio;
+pub use task::{Cost, Task};
+pub use validate::{validate, FailureReason, Validation};
 
 /// Plans with the native backend: grounds `problem`, checks that its goal
 /// is relaxed-reachable, searches with `config` within `limits`, and

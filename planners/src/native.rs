@@ -32,8 +32,8 @@ use crate::plan::{Plan, PlanStep};
 use crate::planner::{
     Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Stats, Unsolvability,
 };
-use crate::search::control::{peak_memory_kb, Control};
 use crate::search::{self, reachability, EngineSpec, Evaluators, SearchOutcome, Stop};
+use crate::search::{peak_memory_kb, Control};
 use crate::state::{apply, State};
 use crate::task::{Cost, OpId, Task};
 use crate::validate::Validation;
@@ -59,7 +59,7 @@ impl Planner for NativePlanner {
 
 /// Parses the domain and problem texts, then solves as [`solve_from`];
 /// parsing counts towards the grounding time and the time limit.
-pub fn solve_text(
+pub(crate) fn solve_text(
     domain_text: &str,
     domain_file: &str,
     problem_text: &str,
@@ -75,7 +75,7 @@ pub fn solve_text(
 
 /// Solves a parsed task. `start` is when the call began: the time limit
 /// and the reported grounding time (parsing included) count from it.
-pub fn solve_from(
+pub(crate) fn solve_from(
     domain: &Domain,
     problem: &Problem,
     config: &SearchConfig,

@@ -28,7 +28,7 @@ use crate::config::{HeuristicKind, SearchConfig};
 use crate::planner::{Limits, Outcome, PlanError, Planner, PlanningInput};
 
 /// The backend's name, as the CLI and GUI spell it.
-pub const NAME: &str = "portfolio";
+pub(crate) const NAME: &str = "portfolio";
 
 /// How often the coordinator looks at the caller's cancel flag.
 const POLL: Duration = Duration::from_millis(10);

@@ -19,7 +19,7 @@ use std::path::PathBuf;
 
 use fd_support::fast_downward;
 use planners::config::SearchConfig;
-use planners::planner::{Limits, Outcome, Planner, PlanningInput};
+use planners::{Limits, Outcome, Planner, PlanningInput};
 
 fn ipc_dir() -> Option<PathBuf> {
     match std::env::var_os("ARMPLAN_IPC_DIR") {

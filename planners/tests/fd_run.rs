@@ -11,9 +11,9 @@ use std::time::{Duration, Instant};
 
 use fd_support::{fast_downward, TinyTask, ONCE, STACK, SWITCHES};
 use planners::config::{HeuristicKind, SearchConfig};
-use planners::fast_downward::process::live_group_members;
+use planners::fast_downward::live_group_members;
 use planners::fast_downward::{Ending, Run};
-use planners::planner::Limits;
+use planners::Limits;
 
 fn write_task(dir: &std::path::Path, task: &TinyTask) -> (PathBuf, PathBuf) {
     let d = dir.join("domain.pddl");

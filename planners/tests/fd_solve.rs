@@ -8,8 +8,8 @@ use std::time::Duration;
 
 use fd_support::{fast_downward, TinyTask, ONCE, STACK, SWITCHES};
 use planners::config::{HeuristicKind, SearchConfig};
-use planners::plan::{Plan, PlanStep};
-use planners::planner::{Limit, Limits, Outcome, PlanError, PlanningInput, Unsolvability};
+use planners::{Limit, Limits, Outcome, PlanError, PlanningInput, Unsolvability};
+use planners::{Plan, PlanStep};
 
 fn parse(task: &TinyTask) -> (planners::pddl::ast::Domain, planners::pddl::ast::Problem) {
     planners::pddl::parse_task(task.domain, "domain.pddl", task.problem, "problem.pddl").unwrap()

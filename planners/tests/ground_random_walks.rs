@@ -13,10 +13,10 @@ use std::path::{Path, PathBuf};
 
 use planners::ground::{ground_with, GroundOptions};
 use planners::pddl::parse_task;
-use planners::plan::{Plan, PlanStep};
 use planners::state::{apply, State};
 use planners::task::Task;
-use planners::validate::{validate, Validation};
+use planners::{validate, Validation};
+use planners::{Plan, PlanStep};
 
 struct Lcg(u64);
 

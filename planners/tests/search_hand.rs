@@ -4,8 +4,8 @@
 
 mod search_support;
 
-use planners::native::NativePlanner;
-use planners::planner::{Limits, Outcome, PlanError, Planner, PlanningInput, Unsolvability};
+use planners::NativePlanner;
+use planners::{Limits, Outcome, PlanError, Planner, PlanningInput, Unsolvability};
 use search_support::{config, cost, solve, BLOCKS, CONFIGS};
 
 /// The Sussman anomaly: C on A, B on the table; goal A on B on C.

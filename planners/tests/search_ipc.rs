@@ -12,7 +12,7 @@ mod search_support;
 
 use std::path::{Path, PathBuf};
 
-use planners::planner::{Limits, Outcome, Unsolvability};
+use planners::{Limits, Outcome, Unsolvability};
 use search_support::{config, cost, solve, CONFIGS};
 
 /// Optimal plan costs, as Fast Downward's `astar(lmcut())` found them on

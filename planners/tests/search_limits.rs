@@ -12,7 +12,7 @@ use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
-use planners::planner::{Limit, Limits, Outcome, Progress};
+use planners::{Limit, Limits, Outcome, Progress};
 use search_support::{solve, BLOCKS};
 
 /// A tower b1 (top) .. b12 (bottom) to be reversed.

@@ -24,10 +24,10 @@ use planners::ground::{ground_with, GroundOptions};
 use planners::pddl::ast::{Domain, Problem};
 use planners::pddl::diagnostic::DiagnosticKind;
 use planners::pddl::parse_task;
-use planners::plan::{parse_plan, Plan};
 use planners::state::{apply, State};
 use planners::task::{Cost, Task};
-use planners::validate::{validate, Validation};
+use planners::{parse_plan, Plan};
+use planners::{validate, Validation};
 
 fn data() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data")

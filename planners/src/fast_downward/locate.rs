@@ -23,10 +23,10 @@ use std::path::{Path, PathBuf};
 use crate::planner::PlanError;
 
 /// The install command the "not found" error names.
-pub const INSTALL_COMMAND: &str = "planners/install-fast-downward.sh";
+pub(super) const INSTALL_COMMAND: &str = "planners/install-fast-downward.sh";
 
 /// The environment variable naming an installation.
-pub const ENV_VAR: &str = "FAST_DOWNWARD";
+pub(super) const ENV_VAR: &str = "FAST_DOWNWARD";
 
 /// A runnable Fast Downward.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -58,7 +58,7 @@ impl Installation {
 /// Where to look; [`Search::from_environment`] fills it from the process's
 /// environment, tests build their own.
 #[derive(Clone, Debug, Default)]
-pub struct Search {
+pub(super) struct Search {
     /// `--fd-path`.
     pub explicit: Option<PathBuf>,
     /// The value of `FAST_DOWNWARD`, when set and not empty.
@@ -70,7 +70,7 @@ pub struct Search {
 }
 
 impl Search {
-    pub fn from_environment(explicit: Option<&Path>) -> Search {
+    pub(super) fn from_environment(explicit: Option<&Path>) -> Search {
         let env = std::env::var_os(ENV_VAR)
             .filter(|v| !v.is_empty())
             .map(PathBuf::from);
@@ -97,7 +97,7 @@ pub fn locate(explicit: Option<&Path>) -> Result<Installation, PlanError> {
 }
 
 /// [`locate`] over an explicit [`Search`].
-pub fn locate_in(search: &Search) -> Result<Installation, PlanError> {
+pub(super) fn locate_in(search: &Search) -> Result<Installation, PlanError> {
     for (given, source) in [(&search.explicit, "--fd-path"), (&search.env, ENV_VAR)] {
         if let Some(path) = given {
             return from_explicit(path, source);

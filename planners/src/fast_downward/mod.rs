@@ -34,10 +34,10 @@
 //! component (Python start-up and the translator), i.e. the wall time minus
 //! the search component's own total time.
 
-pub mod exit_code;
-pub mod locate;
-pub mod output;
-pub mod process;
+mod exit_code;
+mod locate;
+mod output;
+mod process;
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -54,7 +54,7 @@ use crate::validate::Validation;
 pub use exit_code::{ExitKind, FdExitCode};
 pub use locate::{locate, Installation};
 pub use output::FdLog;
-pub use process::Ending;
+pub use process::{live_group_members, Ending};
 
 /// The backend's name, as the CLI and GUI spell it.
 pub const NAME: &str = "fast-downward";

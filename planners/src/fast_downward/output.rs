@@ -42,7 +42,7 @@ pub struct FdLog {
 }
 
 /// Parses a whole log.
-pub fn parse_log(stdout: &str) -> FdLog {
+pub(super) fn parse_log(stdout: &str) -> FdLog {
     let mut log = FdLog::default();
     for line in stdout.lines() {
         parse_line(&mut log, line);
@@ -80,7 +80,7 @@ fn strip_prefix(line: &str) -> &str {
 }
 
 /// Parses one line into `log`; unknown lines are ignored.
-pub fn parse_line(log: &mut FdLog, raw: &str) {
+pub(super) fn parse_line(log: &mut FdLog, raw: &str) {
     let line = strip_prefix(raw);
     let stats = &mut log.stats;
     if let Some(rest) = line.strip_prefix("Translator facts: ") {
@@ -148,7 +148,7 @@ fn parse_seconds(s: &str) -> Option<Duration> {
 /// A progress line: `f = 15, 599478 evaluated, 315539 expanded` (A*) or
 /// `g=2, 3 evaluated, 2 expanded` (greedy searches). The bound is the
 /// f-value for A*; for greedy searches no bound is reported.
-pub fn parse_progress(line: &str) -> Option<Progress> {
+pub(super) fn parse_progress(line: &str) -> Option<Progress> {
     let line = strip_prefix(line);
     let (head, counts) = line.split_once(", ")?;
     let head = head.replace(' ', "");
@@ -175,7 +175,7 @@ pub fn parse_progress(line: &str) -> Option<Progress> {
 /// The last lines of Fast Downward's output that say what went wrong,
 /// without the driver's own bookkeeping lines (`INFO ...`, `... exit code:
 /// N`, `Driver aborting ...`), joined with `; `. At most `max_lines` lines.
-pub fn error_message(stdout: &str, stderr: &str, max_lines: usize) -> String {
+pub(super) fn error_message(stdout: &str, stderr: &str, max_lines: usize) -> String {
     let useful = |l: &&str| {
         let l = l.trim();
         !l.is_empty()

@@ -28,7 +28,7 @@ use std::time::{Duration, Instant};
 
 /// How often, at most, a running child is checked for having ended, for the
 /// deadline and for cancellation; this bounds how late a kill can be.
-pub const POLL: Duration = Duration::from_millis(20);
+pub(super) const POLL: Duration = Duration::from_millis(20);
 
 /// How a child process ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -45,7 +45,7 @@ pub enum Ending {
 
 /// The result of [`run`].
 #[derive(Clone, Debug)]
-pub struct Finished {
+pub(super) struct Finished {
     pub ending: Ending,
     pub stdout: String,
     pub stderr: String,
@@ -58,11 +58,11 @@ pub struct Finished {
 }
 
 /// A callback for each line of the child's stdout.
-pub type LineFn = Arc<dyn Fn(&str) + Send + Sync>;
+pub(super) type LineFn = Arc<dyn Fn(&str) + Send + Sync>;
 
 /// When and how to stop a child early.
 #[derive(Clone, Default)]
-pub struct Watch {
+pub(super) struct Watch {
     pub deadline: Option<Instant>,
     pub cancel: Option<Arc<AtomicBool>>,
     /// Called with each stdout line as it arrives (from a reader thread).
@@ -71,7 +71,7 @@ pub struct Watch {
 
 /// Runs `command` to completion in a process group of its own, killing the
 /// group at the deadline or on cancellation. Stdin is closed.
-pub fn run(mut command: Command, watch: &Watch) -> std::io::Result<Finished> {
+pub(super) fn run(mut command: Command, watch: &Watch) -> std::io::Result<Finished> {
     command
         .stdin(Stdio::null())
         .stdout(Stdio::piped())

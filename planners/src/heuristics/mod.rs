@@ -22,12 +22,12 @@
 //! over a radix heap. Constructors allocate everything; `evaluate` does
 //! not allocate (its buffers keep their capacity between calls).
 
-pub mod blind;
-pub mod ff;
-pub mod goalcount;
-pub mod hadd;
-pub mod hmax;
-pub mod lmcut;
+mod blind;
+mod ff;
+mod goalcount;
+mod hadd;
+mod hmax;
+mod lmcut;
 mod relaxed;
 
 use crate::config::HeuristicKind;

@@ -30,11 +30,11 @@ use super::diagnostic::{Diagnostic, DiagnosticKind};
 
 /// The deepest nesting of lists the reader accepts. Real PDDL rarely nests
 /// beyond 20 levels; the cap only exists to refuse hostile input.
-pub const MAX_DEPTH: usize = 256;
+pub(super) const MAX_DEPTH: usize = 256;
 
 /// A node of the S-expression tree.
 #[derive(Clone, Debug)]
-pub enum SExpr<'a> {
+pub(super) enum SExpr<'a> {
     /// A token that is not a parenthesis, as written (not lower-cased).
     Atom(&'a str, Span),
     /// `( ... )`; the span covers both parentheses.
@@ -42,14 +42,14 @@ pub enum SExpr<'a> {
 }
 
 impl<'a> SExpr<'a> {
-    pub fn span(&self) -> Span {
+    pub(super) fn span(&self) -> Span {
         match self {
             SExpr::Atom(_, s) | SExpr::List(_, s) => *s,
         }
     }
 
     /// The atom's text, if this is an atom.
-    pub fn atom(&self) -> Option<&'a str> {
+    pub(super) fn atom(&self) -> Option<&'a str> {
         match self {
             SExpr::Atom(t, _) => Some(t),
             SExpr::List(..) => None,
@@ -58,7 +58,7 @@ impl<'a> SExpr<'a> {
 
     /// A short, one-line description for "found ..." messages: the atom in
     /// backquotes, or the list's head such as `(and ...)`.
-    pub fn describe(&self) -> String {
+    pub(super) fn describe(&self) -> String {
         match self {
             SExpr::Atom(t, _) => format!("`{}`", shorten(t)),
             SExpr::List(items, _) => match items.first() {
@@ -72,7 +72,7 @@ impl<'a> SExpr<'a> {
 }
 
 /// Cuts a token to a length that fits in a one-line message.
-pub fn shorten(t: &str) -> String {
+pub(super) fn shorten(t: &str) -> String {
     const MAX: usize = 40;
     if t.chars().count() <= MAX {
         t.to_string()
@@ -186,7 +186,7 @@ fn line_column(text: &str, offset: usize) -> (usize, usize) {
 ///
 /// Fails on an unbalanced parenthesis, a control character, or nesting
 /// deeper than [`MAX_DEPTH`].
-pub fn read<'a>(text: &'a str, file: &str) -> Result<Vec<SExpr<'a>>, Box<Diagnostic>> {
+pub(super) fn read<'a>(text: &'a str, file: &str) -> Result<Vec<SExpr<'a>>, Box<Diagnostic>> {
     let mut lexer = Lexer { text, rest: text };
     // The open lists: where each started and the items read so far. The
     // bottom entry collects the top-level expressions.
@@ -249,7 +249,7 @@ pub fn read<'a>(text: &'a str, file: &str) -> Result<Vec<SExpr<'a>>, Box<Diagnos
 /// Whether the first tokens of `text` are `tokens` (atoms compared
 /// case-insensitively; `(` and `)` stand for parentheses). Reads only as
 /// many tokens as it compares.
-pub fn starts_with(text: &str, tokens: &[&str]) -> bool {
+pub(super) fn starts_with(text: &str, tokens: &[&str]) -> bool {
     let mut lexer = Lexer { text, rest: text };
     tokens.iter().all(|want| match lexer.next("") {
         Ok((Token::Open, _)) => *want == "(",

@@ -26,9 +26,9 @@ use std::time::{Duration, Instant};
 use crate::planner::{Limit, Progress};
 
 /// Expansions between two memory checks and progress reports (at most).
-pub const REPORT_EVERY: u64 = 4096;
+pub(super) const REPORT_EVERY: u64 = 4096;
 /// Time between two memory checks and progress reports (at most).
-pub const REPORT_INTERVAL: Duration = Duration::from_millis(200);
+pub(super) const REPORT_INTERVAL: Duration = Duration::from_millis(200);
 /// Largest number of polls between two reads of the clock.
 const MAX_INTERVAL: u64 = 1 << 16;
 
@@ -165,12 +165,13 @@ impl<'a> Control<'a> {
 
 /// The process's peak resident set size in KiB (`VmHWM` of
 /// `/proc/self/status`), where the platform provides it.
-pub fn peak_memory_kb() -> Option<u64> {
+pub(crate) fn peak_memory_kb() -> Option<u64> {
     proc_status_kb("VmHWM:")
 }
 
 /// The process's current resident set size in KiB (`VmRSS`).
-pub fn current_memory_kb() -> Option<u64> {
+#[cfg(test)]
+pub(super) fn current_memory_kb() -> Option<u64> {
     proc_status_kb("VmRSS:")
 }
 

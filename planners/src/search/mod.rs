@@ -42,18 +42,19 @@
 //! can expand states of an f-layer (or h-plateau) in a different order and
 //! the counts can differ slightly.
 
-pub mod control;
+mod control;
 mod core;
-pub mod eager;
-pub mod evaluator;
-pub mod lazy;
+mod eager;
+mod evaluator;
+mod lazy;
 mod narrow;
-pub mod node;
-pub mod open_list;
-pub mod reachability;
-pub mod registry;
-pub mod successor;
+mod node;
+mod open_list;
+pub(crate) mod reachability;
+mod registry;
+mod successor;
 
+pub(crate) use control::peak_memory_kb;
 pub use control::{Control, Stop};
 pub use evaluator::Evaluators;
 pub use registry::StateId;

@@ -23,7 +23,7 @@ use crate::task::{Cost, OpId};
 
 /// Where a state is in the search.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Status {
+pub(super) enum Status {
     /// Registered, but not reached by the search yet (lazy search registers
     /// a state before deciding what to do with it).
     New,
@@ -49,21 +49,21 @@ const NEW_INFO: Info = Info {
 
 /// See the module documentation.
 #[derive(Clone, Debug, Default)]
-pub struct SearchSpace {
+pub(super) struct SearchSpace {
     info: Vec<Info>,
     status: Vec<Status>,
     g: CostVec,
 }
 
 impl SearchSpace {
-    pub fn new() -> SearchSpace {
+    pub(super) fn new() -> SearchSpace {
         SearchSpace::default()
     }
 
     /// Makes room for `id` (states are registered in id order, so this
     /// appends at most the missing records, as `New`).
     #[inline(always)]
-    pub fn ensure(&mut self, id: StateId) {
+    pub(super) fn ensure(&mut self, id: StateId) {
         if id.index() == self.info.len() {
             // The common case: the registry has just numbered a new state.
             self.info.push(NEW_INFO);
@@ -82,22 +82,22 @@ impl SearchSpace {
     }
 
     #[inline]
-    pub fn status(&self, id: StateId) -> Status {
+    pub(super) fn status(&self, id: StateId) -> Status {
         self.status[id.index()]
     }
 
     #[inline]
-    pub fn set_status(&mut self, id: StateId, status: Status) {
+    pub(super) fn set_status(&mut self, id: StateId, status: Status) {
         self.status[id.index()] = status;
     }
 
     #[inline]
-    pub fn g(&self, id: StateId) -> Cost {
+    pub(super) fn g(&self, id: StateId) -> Cost {
         self.g.get(id.index())
     }
 
     /// Opens the initial state: g = 0, no parent.
-    pub fn open_initial(&mut self, id: StateId) {
+    pub(super) fn open_initial(&mut self, id: StateId) {
         self.ensure(id);
         self.info[id.index()] = NEW_INFO;
         self.g.set(id.index(), 0);
@@ -107,7 +107,7 @@ impl SearchSpace {
     /// Records that `id` is reached from `parent` by `op` with path cost
     /// `g`, and marks it open (this also reopens a closed state).
     #[inline]
-    pub fn open(&mut self, id: StateId, parent: StateId, op: OpId, g: Cost) {
+    pub(super) fn open(&mut self, id: StateId, parent: StateId, op: OpId, g: Cost) {
         self.set_parent(id, parent, op, g);
         self.status[id.index()] = Status::Open;
     }
@@ -116,7 +116,7 @@ impl SearchSpace {
     /// Downward's `update_parent`, used when closed states are not
     /// reopened).
     #[inline]
-    pub fn set_parent(&mut self, id: StateId, parent: StateId, op: OpId, g: Cost) {
+    pub(super) fn set_parent(&mut self, id: StateId, parent: StateId, op: OpId, g: Cost) {
         self.info[id.index()] = Info {
             parent: parent.0,
             op: op.0,
@@ -125,7 +125,7 @@ impl SearchSpace {
     }
 
     /// The operators on the path from the initial state to `id`, in order.
-    pub fn path_to(&self, id: StateId) -> Vec<OpId> {
+    pub(super) fn path_to(&self, id: StateId) -> Vec<OpId> {
         let mut ops = Vec::new();
         let mut cur = id.index();
         // The parent graph is a tree rooted at the initial state (module
@@ -138,15 +138,7 @@ impl SearchSpace {
         ops
     }
 
-    pub fn len(&self) -> usize {
-        self.info.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.info.is_empty()
-    }
-
-    pub fn memory_bytes(&self) -> usize {
+    pub(super) fn memory_bytes(&self) -> usize {
         self.info.capacity() * std::mem::size_of::<Info>()
             + self.status.capacity() * std::mem::size_of::<Status>()
             + self.g.memory_bytes()

@@ -33,7 +33,7 @@ use crate::heuristics::HValue;
 use crate::task::Cost;
 
 /// A queue key, compared lexicographically.
-pub type Key = [Cost; 2];
+pub(super) type Key = [Cost; 2];
 
 /// Entries keyed by [`Key`], popped by smallest key, FIFO among equal keys.
 ///
@@ -43,7 +43,7 @@ pub type Key = [Cost; 2];
 /// under few distinct keys, lazy search under one) and the bucket of the
 /// smallest key (popped until it is empty).
 #[derive(Clone, Debug)]
-pub struct BucketQueue<T> {
+pub(super) struct BucketQueue<T> {
     index: BTreeMap<Key, u32>,
     buckets: Vec<VecDeque<T>>,
     /// Indices of empty buckets, for reuse.
@@ -68,20 +68,21 @@ impl<T> Default for BucketQueue<T> {
 }
 
 impl<T> BucketQueue<T> {
-    pub fn new() -> BucketQueue<T> {
+    pub(super) fn new() -> BucketQueue<T> {
         BucketQueue::default()
     }
 
-    pub fn len(&self) -> usize {
+    #[cfg(test)]
+    pub(super) fn len(&self) -> usize {
         self.len
     }
 
-    pub fn is_empty(&self) -> bool {
+    pub(super) fn is_empty(&self) -> bool {
         self.len == 0
     }
 
     #[inline]
-    pub fn push(&mut self, key: Key, item: T) {
+    pub(super) fn push(&mut self, key: Key, item: T) {
         let b = match self.last_push {
             Some((k, b)) if k == key => b,
             _ => self.bucket_for(key),
@@ -113,7 +114,7 @@ impl<T> BucketQueue<T> {
     }
 
     /// Removes the oldest entry of the smallest key.
-    pub fn pop(&mut self) -> Option<(Key, T)> {
+    pub(super) fn pop(&mut self) -> Option<(Key, T)> {
         let (key, b) = match self.min {
             Some(m) => m,
             None => {
@@ -138,7 +139,8 @@ impl<T> BucketQueue<T> {
     }
 
     /// The smallest key present.
-    pub fn min_key(&self) -> Option<Key> {
+    #[cfg(test)]
+    pub(super) fn min_key(&self) -> Option<Key> {
         match self.min {
             Some((k, _)) => Some(k),
             None => self.index.keys().next().copied(),
@@ -146,7 +148,7 @@ impl<T> BucketQueue<T> {
     }
 
     /// Approximate bytes held (entries and per-bucket overhead).
-    pub fn memory_bytes(&self) -> usize {
+    pub(super) fn memory_bytes(&self) -> usize {
         let per_bucket = std::mem::size_of::<Key>() + std::mem::size_of::<VecDeque<T>>() + 24;
         self.buckets
             .iter()
@@ -191,7 +193,7 @@ struct SubQueue<T> {
 
 /// The alternation open list (see the module documentation).
 #[derive(Clone, Debug)]
-pub struct OpenList<T> {
+pub(super) struct OpenList<T> {
     subs: Vec<SubQueue<T>>,
     boost: i64,
 }
@@ -201,7 +203,12 @@ impl<T: Copy> OpenList<T> {
     /// (keyed by `kind`), followed, if `with_preferred`, by a
     /// preferred-only sub-queue per evaluator, in Fast Downward's order:
     /// `[e1, e1 preferred, e2, e2 preferred, ...]`.
-    pub fn new(kind: KeyKind, evaluators: &[usize], with_preferred: bool, boost: i64) -> Self {
+    pub(super) fn new(
+        kind: KeyKind,
+        evaluators: &[usize],
+        with_preferred: bool,
+        boost: i64,
+    ) -> Self {
         let mut subs = Vec::new();
         for &e in evaluators {
             let mut push = |preferred_only| {
@@ -225,7 +232,7 @@ impl<T: Copy> OpenList<T> {
     /// are `values` (indexed by the evaluator indices given to
     /// [`OpenList::new`]) and which was reached by a preferred operator iff
     /// `preferred`. Sub-queues whose evaluator is infinite skip it.
-    pub fn insert(&mut self, g: Cost, values: &[HValue], preferred: bool, item: T) {
+    pub(super) fn insert(&mut self, g: Cost, values: &[HValue], preferred: bool, item: T) {
         for sub in &mut self.subs {
             if sub.preferred_only && !preferred {
                 continue;
@@ -238,7 +245,7 @@ impl<T: Copy> OpenList<T> {
 
     /// Removes the next entry (see the module documentation for the
     /// alternation rule).
-    pub fn pop(&mut self) -> Option<T> {
+    pub(super) fn pop(&mut self) -> Option<T> {
         let mut best: Option<usize> = None;
         for (i, sub) in self.subs.iter().enumerate() {
             if sub.queue.is_empty() {
@@ -255,7 +262,7 @@ impl<T: Copy> OpenList<T> {
 
     /// Rewards progress: the preferred-only sub-queues get `boost` pops
     /// ahead of the others.
-    pub fn boost_preferred(&mut self) {
+    pub(super) fn boost_preferred(&mut self) {
         if self.boost == 0 {
             return;
         }
@@ -266,21 +273,18 @@ impl<T: Copy> OpenList<T> {
         }
     }
 
-    pub fn is_empty(&self) -> bool {
+    #[cfg(test)]
+    pub(super) fn is_empty(&self) -> bool {
         self.subs.iter().all(|s| s.queue.is_empty())
     }
 
     /// Total entries over all sub-queues.
-    pub fn len(&self) -> usize {
+    #[cfg(test)]
+    pub(super) fn len(&self) -> usize {
         self.subs.iter().map(|s| s.queue.len()).sum()
     }
 
-    /// The smallest key of the first sub-queue (the f-layer of A*).
-    pub fn min_key(&self) -> Option<Key> {
-        self.subs.first().and_then(|s| s.queue.min_key())
-    }
-
-    pub fn memory_bytes(&self) -> usize {
+    pub(super) fn memory_bytes(&self) -> usize {
         self.subs.iter().map(|s| s.queue.memory_bytes()).sum()
     }
 }

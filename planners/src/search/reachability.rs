@@ -20,7 +20,7 @@ use crate::state::StateRef;
 use crate::task::{FactId, Task};
 
 /// The facts relaxed-reachable from `state`, as a flag per fact.
-pub fn reachable_facts(task: &Task, state: StateRef<'_>) -> Vec<bool> {
+pub(crate) fn reachable_facts(task: &Task, state: StateRef<'_>) -> Vec<bool> {
     let n = task.facts.len();
     // Triggers: for every fact, the "units" (operators and conditional
     // effects) that have it in their condition. Unit `u < ops` is operator
@@ -131,7 +131,7 @@ pub fn reachable_facts(task: &Task, state: StateRef<'_>) -> Vec<bool> {
 
 /// The goal facts of `task` that are not relaxed-reachable from `state`,
 /// in goal order.
-pub fn unreachable_goals(task: &Task, state: StateRef<'_>) -> Vec<FactId> {
+pub(crate) fn unreachable_goals(task: &Task, state: StateRef<'_>) -> Vec<FactId> {
     let reached = reachable_facts(task, state);
     task.goal
         .iter()

@@ -142,7 +142,7 @@ enum Probe {
 }
 
 /// The set of registered states (see the module documentation).
-pub struct StateRegistry {
+pub(super) struct StateRegistry {
     words: usize,
     arena: Vec<u64>,
     len: usize,
@@ -156,7 +156,7 @@ pub struct StateRegistry {
 /// number (about four billion).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
 #[error("too many states for the state registry")]
-pub struct RegistryFull;
+pub(super) struct RegistryFull;
 
 /// Word-wise equality; states are a few words long, where a loop beats a
 /// `memcmp` call.
@@ -189,7 +189,7 @@ fn split(hash: u64, shift: u32) -> (usize, u8) {
 
 impl StateRegistry {
     /// An empty registry for states of `words` 64-bit words.
-    pub fn new(words: usize) -> StateRegistry {
+    pub(super) fn new(words: usize) -> StateRegistry {
         StateRegistry {
             words,
             arena: Vec::new(),
@@ -199,28 +199,20 @@ impl StateRegistry {
         }
     }
 
-    /// Number of words of each state.
-    pub fn words_per_state(&self) -> usize {
-        self.words
-    }
-
     /// Number of registered states.
-    pub fn len(&self) -> usize {
+    pub(super) fn len(&self) -> usize {
         self.len
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.len == 0
     }
 
     /// The state registered as `id`.
     #[inline]
-    pub fn get(&self, id: StateId) -> StateRef<'_> {
+    pub(super) fn get(&self, id: StateId) -> StateRef<'_> {
         StateRef::new(self.words_of(id.0))
     }
 
     /// The id of `state`, if it is registered.
-    pub fn lookup(&self, state: &[u64]) -> Option<StateId> {
+    #[cfg(test)]
+    pub(super) fn lookup(&self, state: &[u64]) -> Option<StateId> {
         debug_assert_eq!(state.len(), self.words);
         let (group, tag) = split(hash_words(state), self.shift);
         match self.probe(state, group, tag) {
@@ -231,7 +223,7 @@ impl StateRegistry {
 
     /// Registers `state` if it is new. Returns its id and whether it was
     /// new.
-    pub fn insert(&mut self, state: &[u64]) -> Result<(StateId, bool), RegistryFull> {
+    pub(super) fn insert(&mut self, state: &[u64]) -> Result<(StateId, bool), RegistryFull> {
         debug_assert_eq!(state.len(), self.words);
         let (group, tag) = split(hash_words(state), self.shift);
         let (group, lane) = match self.probe(state, group, tag) {
@@ -256,7 +248,7 @@ impl StateRegistry {
     }
 
     /// Bytes held by the arena and the table (capacity, not just use).
-    pub fn memory_bytes(&self) -> usize {
+    pub(super) fn memory_bytes(&self) -> usize {
         self.arena.capacity() * std::mem::size_of::<u64>()
             + self.groups.capacity() * std::mem::size_of::<Group>()
     }

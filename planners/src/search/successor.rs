@@ -79,7 +79,7 @@ struct Group {
 
 /// See the module documentation.
 #[derive(Clone, Debug)]
-pub struct SuccessorGenerator {
+pub(super) struct SuccessorGenerator {
     nodes: Vec<Node>,
     ops: Vec<OpId>,
     groups: Vec<Group>,
@@ -90,7 +90,7 @@ pub struct SuccessorGenerator {
 }
 
 impl SuccessorGenerator {
-    pub fn new(task: &Task) -> SuccessorGenerator {
+    pub(super) fn new(task: &Task) -> SuccessorGenerator {
         // The order is the numbering itself: rank and fact coincide.
         let rank: Vec<u32> = (0..task.facts.len() as u32).collect();
         // Each operator's precondition as ranks, sorted: the trie key.
@@ -192,7 +192,7 @@ impl SuccessorGenerator {
 
     /// Appends to `out` the operators applicable in `state` (see the module
     /// invariants for the order). `out` is not cleared.
-    pub fn applicable(&self, state: StateRef<'_>, out: &mut Vec<OpId>) {
+    pub(super) fn applicable(&self, state: StateRef<'_>, out: &mut Vec<OpId>) {
         let words = state.words();
         let nodes = &self.nodes[..];
         let mut i = 0;
@@ -225,12 +225,13 @@ impl SuccessorGenerator {
     }
 
     /// Number of tree nodes (for statistics and tests).
-    pub fn num_nodes(&self) -> usize {
+    #[cfg(test)]
+    pub(super) fn num_nodes(&self) -> usize {
         self.nodes.len()
     }
 
     /// Bytes held by the tree.
-    pub fn memory_bytes(&self) -> usize {
+    pub(super) fn memory_bytes(&self) -> usize {
         self.nodes.capacity() * std::mem::size_of::<Node>()
             + self.ops.capacity() * std::mem::size_of::<OpId>()
     }

@@ -5,8 +5,8 @@
 #![allow(dead_code)]
 
 use planners::config::SearchConfig;
-use planners::planner::{Limits, Outcome};
-use planners::validate::{validate, Validation};
+use planners::{validate, Validation};
+use planners::{Limits, Outcome};
 
 /// Four-operator blocksworld (one hand), the domain of the hand-checked
 /// and the limit tests.
