@@ -17,8 +17,8 @@ use std::time::Duration;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use planners::config::{HeuristicKind, SearchConfig};
 use planners::pddl::ast::{Domain, Problem};
-use planners::planner::{Limits, Planner, PlanningInput};
 use planners::state::State;
+use planners::{Limits, Planner, PlanningInput};
 
 /// The largest tasks of the shared set, by grounded size: parse and ground.
 const LARGE: [(&str, u32); 6] = [
@@ -167,7 +167,7 @@ fn searches(c: &mut Criterion) {
         .sample_size(10)
         .measurement_time(Duration::from_secs(2))
         .warm_up_time(Duration::from_millis(300));
-    let planner = planners::native::NativePlanner;
+    let planner = planners::NativePlanner;
     for (name, d, p) in search_tasks() {
         for config in &configs {
             group.bench_with_input(

@@ -18,8 +18,8 @@
 //! The executor does not own the world: the caller (CLI, GUI) does, and may
 //! draw it between steps.
 
-use planners::plan::{Plan, PlanStep};
 use planners::task::Cost;
+use planners::{Plan, PlanStep};
 
 use crate::robot_arm::{ActionKind, Operation};
 use crate::workspace::Workspace;

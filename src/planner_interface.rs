@@ -21,8 +21,8 @@
 
 use planners::config::SearchConfig;
 use planners::pddl::ast::Problem;
-use planners::plan::Plan;
-use planners::planner::{Limits, Outcome, PlanError, Planner, PlanningInput, Stats};
+use planners::Plan;
+use planners::{Limits, Outcome, PlanError, Planner, PlanningInput, Stats};
 
 use crate::goal::{Goal, GoalError};
 use crate::plan_executor::{to_plan_step, translate, ExecutionError, PlanExecutor};
@@ -135,7 +135,7 @@ pub fn plan(
 
 /// Checks `plan` with the independent validator on `problem`.
 pub fn validate_plan(problem: &Problem, plan: &Plan, backend: &str) -> Result<(), PlanningError> {
-    use planners::validate::{validate, Validation};
+    use planners::{validate, Validation};
     let reject = |reason: String| PlanningError::PlanRejected {
         backend: backend.to_string(),
         reason,
@@ -221,7 +221,7 @@ mod tests {
     use super::*;
     use crate::goal::Relation;
     use crate::scenario::Scenario;
-    use planners::plan::PlanStep;
+    use planners::PlanStep;
 
     /// A backend that returns a fixed plan and counts its calls.
     struct Canned {

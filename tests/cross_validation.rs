@@ -27,9 +27,9 @@ use std::time::Duration;
 use armplan::compare::{tasks, Task};
 use planners::config::{HeuristicKind, SearchConfig};
 use planners::fast_downward::FastDownward;
-use planners::native::NativePlanner;
 use planners::pddl::ast::Effect;
-use planners::planner::{Limits, Outcome, Planner, PlanningInput};
+use planners::NativePlanner;
+use planners::{Limits, Outcome, Planner, PlanningInput};
 
 /// The IPC tasks of the suite: domain folder and instance numbers.
 const IPC: [(&str, &[u32]); 10] = [

@@ -11,8 +11,8 @@ use armplan::scenario::{Scenario, SCENARIO_DIR};
 use armplan::scenario_gen::{generate, GenParams};
 use armplan::world::World;
 use planners::config::{HeuristicKind, SearchConfig};
-use planners::native::NativePlanner;
-use planners::planner::Limits;
+use planners::Limits;
+use planners::NativePlanner;
 use rand::rngs::StdRng;
 use rand::seq::SliceRandom;
 use rand::SeedableRng;
@@ -145,8 +145,8 @@ fn every_scenario_is_planned_executed_and_reaches_its_goal() {
         let domain = armplan::pddl_generator::domain();
         for p in [&sol.planner_plan, &sol.plan] {
             assert_eq!(
-                planners::validate::validate(domain, &planned.problem, p),
-                planners::validate::Validation::Valid {
+                planners::validate(domain, &planned.problem, p),
+                planners::Validation::Valid {
                     length: p.len(),
                     cost: sol.planner_plan.cost
                 },

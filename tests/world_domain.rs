@@ -12,9 +12,9 @@ use armplan::scenario::Scenario;
 use planners::config::{HeuristicKind, SearchConfig};
 use planners::pddl::ast::RequirementKind;
 use planners::pddl::{parse_domain, parse_task};
-use planners::plan::{Plan, PlanStep};
-use planners::planner::Limits;
-use planners::validate::{validate, FailureReason, Validation};
+use planners::Limits;
+use planners::{validate, FailureReason, Validation};
+use planners::{Plan, PlanStep};
 
 const SAMPLE_DOMAIN: &str = include_str!("data/assignment_domain.pddl");
 const SAMPLE_PROBLEM: &str = include_str!("data/assignment_problem_two_arms.pddl");
@@ -150,7 +150,7 @@ fn optimal_two_arm_plans_of_our_domain_never_stack_onto_held_blocks() {
         &s.world,
         &s.goal,
         &s.name,
-        &planners::native::NativePlanner,
+        &planners::NativePlanner,
         &SearchConfig::astar(HeuristicKind::LmCut),
         &Limits::default(),
     )

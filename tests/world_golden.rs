@@ -56,9 +56,9 @@ fn a_hand_written_problem_imports_to_its_golden_scenario() {
         &s.world,
         &s.goal,
         &s.name,
-        &planners::native::NativePlanner,
+        &planners::NativePlanner,
         &planners::config::SearchConfig::astar(planners::config::HeuristicKind::LmCut),
-        &planners::planner::Limits::default(),
+        &planners::Limits::default(),
     )
     .unwrap();
     assert!(s.goal.holds(&planned.solution.unwrap().final_world));

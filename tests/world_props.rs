@@ -135,13 +135,13 @@ proptest! {
                 .map(|o| armplan::plan_executor::to_plan_step(ws, o))
                 .collect();
             steps.push(armplan::plan_executor::to_plan_step(ws, &op));
-            let plan = planners::plan::Plan { cost: 0, steps, general_cost: true };
-            let verdict = planners::validate::validate(armplan::pddl_generator::domain(), &problem, &plan);
+            let plan = planners::Plan { cost: 0, steps, general_cost: true };
+            let verdict = planners::validate(armplan::pddl_generator::domain(), &problem, &plan);
             let refused_by_pddl = match &verdict {
-                planners::validate::Validation::StepFailed(f) => {
+                planners::Validation::StepFailed(f) => {
                     prop_assert_eq!(f.index, walk.len() + 1, "{:?}", verdict);
                     match &f.reason {
-                        planners::validate::FailureReason::PreconditionFalse { unsatisfied } => Some(unsatisfied.clone()),
+                        planners::FailureReason::PreconditionFalse { unsatisfied } => Some(unsatisfied.clone()),
                         other => panic!("{other:?}"),
                     }
                 }
@@ -369,9 +369,9 @@ proptest! {
             &s.world,
             &s.goal,
             &s.name,
-            &planners::native::NativePlanner,
+            &planners::NativePlanner,
             &planners::config::SearchConfig::lazy_greedy_ff(),
-            &planners::planner::Limits::default(),
+            &planners::Limits::default(),
         )
         .unwrap();
         let sol = planned.solution.expect("generated scenarios are solvable");

@@ -17,7 +17,7 @@ use std::time::Duration;
 use anyhow::{bail, Context};
 use indicatif::{ProgressBar, ProgressStyle};
 use planners::config::SearchConfig;
-use planners::planner::Limits;
+use planners::Limits;
 
 use crate::compare::{self, report, Backend, Status};
 
@@ -165,15 +165,15 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
 
 /// A backend by its command-line name.
 fn make_backend(name: &str, fd_path: Option<&std::path::Path>) -> anyhow::Result<Backend> {
-    let planner: Box<dyn planners::planner::Planner> = match name {
-        "native" => Box::new(planners::native::NativePlanner),
+    let planner: Box<dyn planners::Planner> = match name {
+        "native" => Box::new(planners::NativePlanner),
         "fast-downward" => Box::new(
             planners::fast_downward::FastDownward::locate(fd_path)
                 .map_err(|e| anyhow::anyhow!("{e}"))?,
         ),
-        "portfolio" => Box::new(planners::portfolio::Portfolio::new(
-            std::sync::Arc::new(planners::native::NativePlanner),
-            planners::portfolio::Portfolio::default_members(),
+        "portfolio" => Box::new(planners::Portfolio::new(
+            std::sync::Arc::new(planners::NativePlanner),
+            planners::Portfolio::default_members(),
         )),
         other => {
             bail!("unknown backend `{other}`; expected one of: native, fast-downward, portfolio")

@@ -43,7 +43,7 @@ use std::time::{Duration, Instant};
 
 use anyhow::Context;
 use planners::config::{ConfigError, SearchConfig};
-use planners::planner::{Limit, Limits, Outcome, PlanError, Progress, Stats, Unsolvability};
+use planners::{Limit, Limits, Outcome, PlanError, Progress, Stats, Unsolvability};
 
 /// Exit codes (see the module documentation).
 pub mod exit {
@@ -231,8 +231,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             planners::pddl::parse_task(&domain_text, &domain_file, &problem_text, &problem_file)
                 .map_err(PlanError::from)
                 .and_then(|(domain, problem)| {
-                    use planners::planner::Planner;
-                    let input = planners::planner::PlanningInput {
+                    use planners::Planner;
+                    let input = planners::PlanningInput {
                         domain: &domain,
                         problem: &problem,
                     };
@@ -380,7 +380,7 @@ fn write_stats(out: &mut String, s: &Stats, start: Instant) {
 
 /// A progress callback that redraws one stderr line at most ten times a
 /// second.
-fn progress_printer() -> planners::planner::ProgressFn {
+fn progress_printer() -> planners::ProgressFn {
     let last = Mutex::new(None::<Instant>);
     Arc::new(move |p: &Progress| {
         let Ok(mut last) = last.lock() else { return };

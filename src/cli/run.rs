@@ -21,8 +21,8 @@ use std::time::Duration;
 use anyhow::Context;
 use planners::config::SearchConfig;
 use planners::fast_downward::FastDownward;
-use planners::native::NativePlanner;
-use planners::planner::{Limits, Outcome, Planner};
+use planners::NativePlanner;
+use planners::{Limits, Outcome, Planner};
 
 use crate::cli::plan::Backend;
 use crate::planner_interface::{plan, Planned, PlanningError};

@@ -1,7 +1,7 @@
 //! `armplan validate`: validate a plan against a domain and problem,
 //! independently of grounding and search.
 //!
-//! Prints the verdict of [`planners::validate::validate`] on stdout. Exit
+//! Prints the verdict of [`planners::validate`] on stdout. Exit
 //! codes:
 //!
 //! | code | meaning |
@@ -14,10 +14,10 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::Context;
+use planners::parse_plan;
 use planners::pddl::diagnostic::DiagnosticKind;
 use planners::pddl::parse_task;
-use planners::plan::parse_plan;
-use planners::validate::validate;
+use planners::validate;
 
 #[derive(clap::Args, Debug, Default)]
 pub struct Args {

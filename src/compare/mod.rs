@@ -27,8 +27,8 @@ use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 use planners::config::SearchConfig;
-use planners::planner::{Limit, Limits, Outcome, Planner, PlanningInput};
 use planners::task::Cost;
+use planners::{Limit, Limits, Outcome, Planner, PlanningInput};
 
 pub use tasks::Task;
 
@@ -92,13 +92,13 @@ pub struct Backend {
 }
 
 /// Checks a plan against its task; returns why it is invalid.
-pub type PlanCheck = dyn Fn(&Task, &planners::plan::Plan) -> Result<(), String> + Sync;
+pub type PlanCheck = dyn Fn(&Task, &planners::Plan) -> Result<(), String> + Sync;
 
 /// The project's validator as a [`PlanCheck`]: the plan must apply, reach
 /// the goal, and cost what it claims.
-pub fn validate_plan(task: &Task, plan: &planners::plan::Plan) -> Result<(), String> {
-    use planners::validate::Validation;
-    match planners::validate::validate(&task.domain, &task.problem, plan) {
+pub fn validate_plan(task: &Task, plan: &planners::Plan) -> Result<(), String> {
+    use planners::Validation;
+    match planners::validate(&task.domain, &task.problem, plan) {
         Validation::Valid { cost, .. } if cost == plan.cost => Ok(()),
         Validation::Valid { cost, .. } => Err(format!(
             "the plan claims cost {} but its actions cost {cost}",
@@ -393,11 +393,11 @@ mod tests {
             input: PlanningInput<'_>,
             config: &SearchConfig,
             limits: &Limits,
-        ) -> Result<Outcome, planners::planner::PlanError> {
+        ) -> Result<Outcome, planners::PlanError> {
             let call = self.calls.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
             let ms = self.sleeps_ms[call.min(self.sleeps_ms.len() - 1)];
             std::thread::sleep(Duration::from_millis(ms));
-            let mut outcome = planners::native::NativePlanner.solve(input, config, limits)?;
+            let mut outcome = planners::NativePlanner.solve(input, config, limits)?;
             if let Outcome::Solved { stats, .. } = &mut outcome {
                 stats.expanded = call as u64;
             }

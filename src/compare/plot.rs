@@ -281,12 +281,7 @@ mod tests {
         let rows = vec![
             row("a", "native", Status::Solved, 10),
             row("a", "fd", Status::Solved, 200),
-            row(
-                "b",
-                "native",
-                Status::Limit(planners::planner::Limit::Time),
-                1000,
-            ),
+            row("b", "native", Status::Limit(planners::Limit::Time), 1000),
             row("b", "fd", Status::Solved, 300),
         ];
         let data = PlotData::from_rows(&rows);

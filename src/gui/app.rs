@@ -25,9 +25,9 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use planners::config::SearchConfig;
-use planners::plan::Plan;
-use planners::planner::{Outcome, Progress, Stats};
 use planners::task::Cost;
+use planners::Plan;
+use planners::{Outcome, Progress, Stats};
 
 use crate::block::BlockId;
 use crate::goal::Goal;

@@ -22,8 +22,8 @@ use std::time::{Duration, Instant};
 
 use planners::config::SearchConfig;
 use planners::fast_downward::FastDownward;
-use planners::native::NativePlanner;
-use planners::planner::{Limits, Planner, Progress};
+use planners::NativePlanner;
+use planners::{Limits, Planner, Progress};
 
 use crate::goal::Goal;
 use crate::pddl_generator;
@@ -312,7 +312,7 @@ mod tests {
         // Cancelled before or during the search: a blind search on the
         // large scenario cannot finish before its first cancel check.
         match result.outcome.map(|p| p.outcome) {
-            Ok(planners::planner::Outcome::Cancelled { .. }) => {}
+            Ok(planners::Outcome::Cancelled { .. }) => {}
             other => panic!("expected cancelled, got {other:?}"),
         }
         assert!(job.is_cancelled());
