@@ -10,11 +10,14 @@
 //! - [`ground`]: relaxed-reachability grounding of the AST into a STRIPS [`task::Task`];
 //! - [`heuristics`], [`search`]: the native engine, configured by [`config`] strings in
 //!   Fast Downward's syntax;
-//! - [`planner`]: the [`planner::Planner`] trait, implemented by [`native`] and
-//!   [`fast_downward`];
-//! - [`plan`], [`validate`]: plans and an independent validator that works on the AST.
+//! - [`Planner`]: the backend trait, implemented by [`NativePlanner`],
+//!   [`FastDownward`] and [`Portfolio`], with its [`PlanningInput`],
+//!   [`Limits`], [`Outcome`] and [`PlanError`];
+//! - [`Plan`], [`validate()`]: plans and an independent validator that works on the AST.
 //!
-//! The library knows nothing about robots, arms or graphics, and never prints.
+//! The API is the crate root's re-exports and the public modules; everything
+//! else is internal. The library knows nothing about robots, arms or
+//! graphics, and never prints.
 
 #![warn(missing_docs, unreachable_pub)]
 
@@ -42,11 +45,11 @@ pub use planner::{
 };
 pub use portfolio::Portfolio;
 pub use task::{Cost, Task};
-pub use validate::{validate, FailureReason, Validation};
+pub use validate::{validate, FailureReason, StepFailure, Validation};
 
 /// Plans with the native backend: grounds `problem`, checks that its goal
 /// is relaxed-reachable, searches with `config` within `limits`, and
-/// returns the validated outcome (see [`native`]). The GUI and the CLI call
+/// returns the validated outcome (see [`NativePlanner`]). The GUI and the CLI call
 /// this; nothing in it prints, progress goes through `limits.progress`.
 pub fn solve(
     domain: &pddl::ast::Domain,

@@ -8,7 +8,7 @@
 //! [`parse_plan`] reads plan files. It checks what can be checked without
 //! executing the plan (the action exists, the arity, the objects exist), so
 //! that a typo is reported with its line and column; whether the steps
-//! apply is [`crate::validate`]'s job.
+//! apply is [`crate::validate()`]'s job.
 
 use std::fmt;
 
@@ -20,11 +20,14 @@ use crate::task::Cost;
 /// parameters, all lower-case.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct PlanStep {
+    /// The action's name, lower-case.
     pub action: String,
+    /// The objects the action is applied to, in parameter order.
     pub args: Vec<String>,
 }
 
 impl PlanStep {
+    /// The step `(action args...)`.
     pub fn new(action: impl Into<String>, args: &[&str]) -> PlanStep {
         PlanStep {
             action: action.into().to_lowercase(),
@@ -47,6 +50,7 @@ impl fmt::Display for PlanStep {
 /// A sequential plan and its cost.
 #[derive(Clone, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Plan {
+    /// The steps in execution order.
     pub steps: Vec<PlanStep>,
     /// The cost under the task's cost function (the number of steps for a
     /// task without action costs).
@@ -57,10 +61,12 @@ pub struct Plan {
 }
 
 impl Plan {
+    /// The number of steps.
     pub fn len(&self) -> usize {
         self.steps.len()
     }
 
+    /// Whether the plan has no steps (the goal holds initially).
     pub fn is_empty(&self) -> bool {
         self.steps.is_empty()
     }

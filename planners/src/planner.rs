@@ -23,14 +23,19 @@ use crate::task::Cost;
 /// A snapshot of a running search, passed to the progress callback.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Progress {
+    /// States expanded so far.
     pub expanded: u64,
+    /// States evaluated so far.
     pub evaluated: u64,
+    /// Successors generated so far.
     pub generated: u64,
     /// The current f-value (A*) or best h-value (greedy searches).
     pub bound: Option<Cost>,
+    /// Time since the call started.
     pub elapsed: Duration,
 }
 
+/// The progress callback of [`Limits::progress`].
 pub type ProgressFn = Arc<dyn Fn(&Progress) + Send + Sync>;
 
 /// Resource limits and controls of one planner call.
@@ -48,6 +53,7 @@ pub struct Limits {
 }
 
 impl Limits {
+    /// Whether the cancel flag is set.
     pub fn is_cancelled(&self) -> bool {
         self.cancel
             .as_ref()
@@ -70,31 +76,43 @@ impl fmt::Debug for Limits {
 /// compared line by line.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Stats {
+    /// States expanded (see `search` for the definitions).
     pub expanded: u64,
+    /// States evaluated by the heuristics.
     pub evaluated: u64,
+    /// Successors generated.
     pub generated: u64,
+    /// Closed states reopened with a cheaper path.
     pub reopened: u64,
+    /// States found to be dead ends.
     pub dead_ends: u64,
     /// The heuristic value of the initial state, when one was computed.
     pub initial_h: Option<Cost>,
     /// Size of the ground task (native: our grounder; Fast Downward: its
     /// translator's counts when it prints them).
     pub facts: Option<usize>,
+    /// Number of ground operators, when known.
     pub operators: Option<usize>,
     /// Parsing and grounding (native) or translation (Fast Downward).
     pub grounding_time: Duration,
+    /// Time spent searching.
     pub search_time: Duration,
+    /// Wall-clock time of the whole call.
     pub total_time: Duration,
     /// Peak resident memory in KiB, when known.
     pub peak_memory_kb: Option<u64>,
+    /// Number of steps of the plan found.
     pub plan_length: Option<usize>,
+    /// Cost of the plan found.
     pub plan_cost: Option<Cost>,
 }
 
 /// Which limit stopped a call.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Limit {
+    /// The wall-clock limit of [`Limits::time`].
     Time,
+    /// The memory limit of [`Limits::memory_mb`].
     Memory,
 }
 
@@ -112,7 +130,10 @@ impl fmt::Display for Limit {
 pub enum Unsolvability {
     /// Relaxed reachability fails: these goal atoms can never become true,
     /// whatever the actions do. Found before any search.
-    GoalUnreachable { atoms: Vec<String> },
+    GoalUnreachable {
+        /// The unreachable goal atoms, as PDDL.
+        atoms: Vec<String>,
+    },
     /// A complete search explored every reachable state.
     SearchExhausted,
     /// The backend reported the task unsolvable without saying why.
@@ -138,30 +159,42 @@ impl fmt::Display for Unsolvability {
 /// The result of a planner call that ran.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Outcome {
+    /// A plan was found and validated.
     Solved {
+        /// The plan.
         plan: Plan,
+        /// The call's statistics.
         stats: Stats,
     },
     /// Proved: no plan exists.
     Unsolvable {
+        /// How it was proved.
         reason: Unsolvability,
+        /// The call's statistics.
         stats: Stats,
     },
     /// The search ended without a plan but without a proof either (Fast
     /// Downward's exit code 12 after an incomplete search).
     NoPlanFound {
+        /// The call's statistics.
         stats: Stats,
     },
+    /// A limit of [`Limits`] stopped the call.
     LimitReached {
+        /// The limit that was reached.
         which: Limit,
+        /// The statistics until then.
         stats: Stats,
     },
+    /// The cancel flag of [`Limits`] stopped the call.
     Cancelled {
+        /// The statistics until then.
         stats: Stats,
     },
 }
 
 impl Outcome {
+    /// The statistics of every outcome.
     pub fn stats(&self) -> &Stats {
         match self {
             Outcome::Solved { stats, .. }
@@ -172,6 +205,7 @@ impl Outcome {
         }
     }
 
+    /// The plan, if one was found.
     pub fn plan(&self) -> Option<&Plan> {
         match self {
             Outcome::Solved { plan, .. } => Some(plan),
@@ -200,13 +234,20 @@ pub enum PlanError {
     BackendUnavailable(String),
     /// The backend ran and failed (crash, unexpected output, invalid plan).
     #[error("{backend}: {message}")]
-    Backend { backend: String, message: String },
+    Backend {
+        /// The backend's name.
+        backend: String,
+        /// What went wrong.
+        message: String,
+    },
 }
 
 /// What a planner is asked to solve.
 #[derive(Clone, Copy, Debug)]
 pub struct PlanningInput<'a> {
+    /// The domain.
     pub domain: &'a Domain,
+    /// The problem, checked against the domain.
     pub problem: &'a Problem,
 }
 

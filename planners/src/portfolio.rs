@@ -40,6 +40,7 @@ pub struct Portfolio {
 }
 
 impl Portfolio {
+    /// A portfolio trying `members` in order with `planner`.
     pub fn new(planner: Arc<dyn Planner>, members: Vec<SearchConfig>) -> Portfolio {
         Portfolio { planner, members }
     }

@@ -23,14 +23,17 @@ pub struct StateRef<'a> {
 }
 
 impl<'a> StateRef<'a> {
+    /// The state packed in `words` (bit `i` is fact `i`).
     pub fn new(words: &'a [u64]) -> StateRef<'a> {
         StateRef { words }
     }
 
+    /// The packed words.
     pub fn words(&self) -> &'a [u64] {
         self.words
     }
 
+    /// Whether fact `f` is true.
     #[inline]
     pub fn contains(&self, f: FactId) -> bool {
         let i = f.index();
@@ -58,6 +61,7 @@ impl<'a> StateRef<'a> {
         })
     }
 
+    /// An owned copy.
     pub fn to_owned_state(&self) -> State {
         State {
             words: self.words.to_vec(),
@@ -89,26 +93,31 @@ impl State {
         State::from_facts(task.facts.len(), &task.init)
     }
 
+    /// A borrowed view.
     pub fn as_ref(&self) -> StateRef<'_> {
         StateRef::new(&self.words)
     }
 
+    /// The packed words (bit `i` is fact `i`).
     pub fn words(&self) -> &[u64] {
         &self.words
     }
 
+    /// Makes fact `f` true.
     #[inline]
     pub fn insert(&mut self, f: FactId) {
         let i = f.index();
         self.words[i >> 6] |= 1 << (i & 63);
     }
 
+    /// Makes fact `f` false.
     #[inline]
     pub fn remove(&mut self, f: FactId) {
         let i = f.index();
         self.words[i >> 6] &= !(1 << (i & 63));
     }
 
+    /// Whether fact `f` is true.
     #[inline]
     pub fn contains(&self, f: FactId) -> bool {
         self.as_ref().contains(f)

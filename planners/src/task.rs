@@ -27,6 +27,7 @@ use std::fmt;
 pub struct FactId(pub u32);
 
 impl FactId {
+    /// The id as an index into [`Task::facts`].
     pub fn index(self) -> usize {
         self.0 as usize
     }
@@ -37,6 +38,7 @@ impl FactId {
 pub struct OpId(pub u32);
 
 impl OpId {
+    /// The id as an index into [`Task::operators`].
     pub fn index(self) -> usize {
         self.0 as usize
     }
@@ -52,8 +54,11 @@ pub type Cost = u64;
 /// the grounder; those have `negated == true` and print as `(not (on a b))`.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Fact {
+    /// The predicate's name.
     pub predicate: String,
+    /// The objects, in argument order.
     pub args: Vec<String>,
+    /// Whether this is the negation of the atom (a fact the grounder adds for negative conditions).
     pub negated: bool,
 }
 
@@ -78,8 +83,11 @@ impl fmt::Display for Fact {
 /// operator is applied.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct ConditionalEffect {
+    /// Facts that must hold before the operator for the effect to happen.
     pub condition: Vec<FactId>,
+    /// Facts the effect makes true.
     pub add: Vec<FactId>,
+    /// Facts the effect makes false.
     pub del: Vec<FactId>,
 }
 
@@ -90,10 +98,15 @@ pub struct Operator {
     pub action: String,
     /// The objects the schema's parameters are bound to, in order.
     pub args: Vec<String>,
+    /// Facts that must hold for the operator to apply.
     pub pre: Vec<FactId>,
+    /// Facts the operator makes true.
     pub add: Vec<FactId>,
+    /// Facts the operator makes false (adds win over deletes).
     pub del: Vec<FactId>,
+    /// Effects that happen only when their condition holds before the operator.
     pub cond_effects: Vec<ConditionalEffect>,
+    /// The operator's cost (1 when the task has no action costs).
     pub cost: Cost,
 }
 
@@ -113,7 +126,9 @@ impl Operator {
 /// A ground STRIPS task with conditional effects and action costs.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Task {
+    /// The facts, indexed by [`FactId`].
     pub facts: Vec<Fact>,
+    /// The operators, indexed by [`OpId`].
     pub operators: Vec<Operator>,
     /// The facts true in the initial state.
     pub init: Vec<FactId>,
@@ -134,8 +149,11 @@ pub struct Task {
 /// The size of a ground task, as the CLI reports it.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct TaskSize {
+    /// Number of facts.
     pub facts: usize,
+    /// Number of operators.
     pub operators: usize,
+    /// Number of conditional effects over all operators.
     pub conditional_effects: usize,
 }
 
@@ -150,14 +168,17 @@ impl fmt::Display for TaskSize {
 }
 
 impl Task {
+    /// The fact `id`.
     pub fn fact(&self, id: FactId) -> &Fact {
         &self.facts[id.index()]
     }
 
+    /// The operator `id`.
     pub fn operator(&self, id: OpId) -> &Operator {
         &self.operators[id.index()]
     }
 
+    /// The task's size.
     pub fn size(&self) -> TaskSize {
         TaskSize {
             facts: self.facts.len(),

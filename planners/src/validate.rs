@@ -38,12 +38,19 @@ use crate::task::Cost;
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Validation {
     /// Every step applies and the goal holds at the end.
-    Valid { length: usize, cost: Cost },
+    Valid {
+        /// Number of steps.
+        length: usize,
+        /// Total cost of the steps.
+        cost: Cost,
+    },
     /// The first step that cannot be applied.
     StepFailed(StepFailure),
     /// Every step applies, but the goal does not hold at the end.
     GoalNotReached {
+        /// Number of steps.
         length: usize,
+        /// Total cost of the steps.
         cost: Cost,
         /// The goal's false literals, as in [`FailureReason::PreconditionFalse`].
         unsatisfied: Vec<String>,
@@ -51,6 +58,7 @@ pub enum Validation {
 }
 
 impl Validation {
+    /// Whether the plan is valid.
     pub fn is_valid(&self) -> bool {
         matches!(self, Validation::Valid { .. })
     }
@@ -63,21 +71,34 @@ pub struct StepFailure {
     pub index: usize,
     /// The step as written in a plan: `(stack a b)`.
     pub step: String,
+    /// Why it does not apply.
     pub reason: FailureReason,
 }
 
+/// Why a step cannot be applied.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum FailureReason {
     /// The domain has no action of that name.
     UnknownAction,
     /// The action takes `expected` parameters, the step gives `found`.
-    WrongArity { expected: usize, found: usize },
+    WrongArity {
+        /// The action's number of parameters.
+        expected: usize,
+        /// The step's number of arguments.
+        found: usize,
+    },
     /// An argument is not an object or constant of the task.
-    UnknownObject { object: String },
+    UnknownObject {
+        /// The argument.
+        object: String,
+    },
     /// An argument is not of its parameter's type.
     WrongType {
+        /// The parameter's name.
         parameter: String,
+        /// The object given for it.
         object: String,
+        /// The parameter's type.
         expected: String,
     },
     /// The precondition is false in the state before the step. Each entry
@@ -86,9 +107,15 @@ pub enum FailureReason {
     /// false equality, or for compound parts a sentence such as
     /// `every disjunct of (or (p a) (q a)) is false` or
     /// `(visited r2) (as (in lamp r2) holds)` for an implication.
-    PreconditionFalse { unsatisfied: Vec<String> },
+    PreconditionFalse {
+        /// The reasons, one per false part.
+        unsatisfied: Vec<String>,
+    },
     /// The step's cost needs a function value that `:init` does not give.
-    UndefinedCost { term: String },
+    UndefinedCost {
+        /// The function term, as PDDL.
+        term: String,
+    },
 }
 
 impl fmt::Display for FailureReason {

@@ -27,6 +27,7 @@ pub enum HeuristicKind {
 }
 
 impl HeuristicKind {
+    /// Every heuristic, in the order error messages list them.
     pub const ALL: [HeuristicKind; 6] = [
         HeuristicKind::Blind,
         HeuristicKind::GoalCount,
@@ -81,6 +82,7 @@ pub enum Engine {
 /// A parsed search configuration.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct SearchConfig {
+    /// The search loop and its open-list ordering.
     pub engine: Engine,
     /// The evaluated heuristics (one for `astar`; several alternate in the
     /// greedy and weighted searches, as Fast Downward's alternation open list).
@@ -152,9 +154,11 @@ impl fmt::Display for SearchConfig {
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 #[error("{message} at column {column} of `{input}`; {accepted}")]
 pub struct ConfigError {
+    /// The configuration string as given.
     pub input: String,
     /// 1-based column of the offending character.
     pub column: usize,
+    /// What is wrong at `column`.
     pub message: String,
     /// What is accepted at that point, e.g. "expected one of: astar, ...".
     pub accepted: String,

@@ -61,7 +61,9 @@ pub enum ExitKind {
 /// A Fast Downward exit code together with its meaning.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct FdExitCode {
+    /// The process's exit code.
     pub code: i32,
+    /// What the code means for the outcome.
     pub kind: ExitKind,
     /// The name from Fast Downward's `returncodes.py`, or `UNKNOWN`.
     pub name: &'static str,

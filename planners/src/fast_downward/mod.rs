@@ -9,10 +9,10 @@
 //!     exit code + log + TempDir/sas_plan ──plan parser + validator──► Outcome
 //! ```
 //!
-//! - [`locate`] finds the installation, [`process`] runs it in a process
+//! - [`locate()`] finds the installation, `process` runs it in a process
 //!   group of its own and enforces the wall-clock limit and cancellation,
-//!   [`exit_code`] is the documented table of Fast Downward's exit codes,
-//!   [`output`] reads its statistics into the shared [`Stats`].
+//!   `exit_code` is the documented table of Fast Downward's exit codes,
+//!   `output` reads its statistics into the shared [`Stats`].
 //! - Every call works in its own [`tempfile::TempDir`], which is also the
 //!   child's working directory, so `sas_plan` and `output.sas` never land in
 //!   the user's directory, concurrent calls never clash, and nothing is left
@@ -74,11 +74,15 @@ pub struct FastDownward {
 /// One finished run of Fast Downward on two PDDL files.
 #[derive(Clone, Debug)]
 pub struct Run {
+    /// How the process ended (exit code, signal, or a limit of ours).
     pub ending: Ending,
+    /// What was read from the driver's log.
     pub log: FdLog,
     /// The text of `sas_plan`, when the run wrote one.
     pub sas_plan: Option<String>,
+    /// Everything the driver wrote to standard output.
     pub stdout: String,
+    /// Everything the driver wrote to standard error.
     pub stderr: String,
     /// The wall-clock time of the child process.
     pub wall: Duration,
@@ -86,7 +90,7 @@ pub struct Run {
     /// every process of the run.
     pub pgid: i32,
     /// Peak resident memory of the driver, translator and search, from the
-    /// kernel (see [`process`]).
+    /// kernel (see `process`).
     pub max_rss_kb: Option<u64>,
 }
 
@@ -100,6 +104,7 @@ pub enum Verdict {
 }
 
 impl FastDownward {
+    /// The backend running `installation`.
     pub fn new(installation: Installation) -> FastDownward {
         FastDownward {
             installation,
@@ -114,11 +119,12 @@ impl FastDownward {
         self
     }
 
-    /// Finds an installation (see [`locate`]); `explicit` is `--fd-path`.
+    /// Finds an installation (see [`locate()`]); `explicit` is `--fd-path`.
     pub fn locate(explicit: Option<&Path>) -> Result<FastDownward, PlanError> {
         locate::locate(explicit).map(FastDownward::new)
     }
 
+    /// The installation this backend runs.
     pub fn installation(&self) -> &Installation {
         &self.installation
     }
@@ -297,7 +303,7 @@ pub fn run_stats(run: &Run, call_time: Duration) -> Stats {
     stats
 }
 
-/// Interprets a run's ending and exit code (see [`exit_code`]).
+/// Interprets a run's ending and exit code (see `exit_code`).
 pub fn verdict(run: &Run, config: &SearchConfig, stats: Stats) -> Result<Verdict, PlanError> {
     let backend_error = |what: String| {
         let message = output::error_message(&run.stdout, &run.stderr, MESSAGE_LINES);

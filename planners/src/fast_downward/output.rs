@@ -35,7 +35,9 @@ pub struct FdLog {
     /// The search component's own total time (`Total time:`), which covers
     /// reading the translator's output and search.
     pub search_component_time: Option<Duration>,
+    /// The translator's peak memory in KiB, when it printed it.
     pub translator_peak_kb: Option<u64>,
+    /// The search component's peak memory in KiB, when it printed it.
     pub search_peak_kb: Option<u64>,
     /// The last progress line seen, as a [`Progress`].
     pub last_progress: Option<Progress>,

@@ -88,7 +88,12 @@ use universe::{ObjId, Universe};
 pub enum GroundError {
     /// The ground task would exceed a cap of [`GroundOptions`].
     #[error("ground task too large: more than {limit} {what}")]
-    TooLarge { what: &'static str, limit: usize },
+    TooLarge {
+        /// What there are too many of (atoms, operators, ...).
+        what: &'static str,
+        /// The cap.
+        limit: usize,
+    },
     /// The cancel flag of [`GroundOptions`] was set.
     #[error("grounding cancelled")]
     Cancelled,

@@ -25,6 +25,7 @@ pub struct Blind<'t> {
 }
 
 impl<'t> Blind<'t> {
+    /// The heuristic for `task`.
     pub fn new(task: &'t Task) -> Blind<'t> {
         Blind {
             goal: &task.goal,

@@ -58,6 +58,7 @@ pub struct Ff<'t> {
 }
 
 impl<'t> Ff<'t> {
+    /// The heuristic for `task`.
     pub fn new(task: &'t Task) -> Ff<'t> {
         let rt = RelaxedTask::new(task);
         let ex = Exploration::new(&rt);

@@ -29,6 +29,7 @@ pub struct HAdd {
 }
 
 impl HAdd {
+    /// The heuristic for `task`.
     pub fn new(task: &Task) -> HAdd {
         let rt = RelaxedTask::new(task);
         let ex = Exploration::new(&rt);

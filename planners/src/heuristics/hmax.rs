@@ -41,6 +41,7 @@ pub struct HMax {
 }
 
 impl HMax {
+    /// The heuristic for `task`.
     pub fn new(task: &Task) -> HMax {
         let rt = RelaxedTask::new(task);
         let ex = Exploration::new(&rt);

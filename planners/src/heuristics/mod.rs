@@ -10,14 +10,14 @@
 //!
 //! | heuristic | file | admissible | consistent | safe | preferred operators | paper |
 //! |---|---|---|---|---|---|---|
-//! | `blind()` | [`blind`] | yes | yes | yes | no | — |
-//! | `goalcount()` | [`goalcount`] | no | no | yes | no | — |
-//! | `hmax()` | [`hmax`] | yes | yes | yes | no | Bonet & Geffner 2001 |
-//! | `add()` | [`hadd`] | no | no | yes | no | Bonet & Geffner 2001 |
-//! | `ff()` | [`ff`] | no | no | yes | yes (helpful actions) | Hoffmann & Nebel 2001 |
-//! | `lmcut()` | [`lmcut`] | yes | no | yes | no | Helmert & Domshlak 2009 |
+//! | `blind()` | `blind` | yes | yes | yes | no | — |
+//! | `goalcount()` | `goalcount` | no | no | yes | no | — |
+//! | `hmax()` | `hmax` | yes | yes | yes | no | Bonet & Geffner 2001 |
+//! | `add()` | `hadd` | no | no | yes | no | Bonet & Geffner 2001 |
+//! | `ff()` | `ff` | no | no | yes | yes (helpful actions) | Hoffmann & Nebel 2001 |
+//! | `lmcut()` | `lmcut` | yes | no | yes | no | Helmert & Domshlak 2009 |
 //!
-//! The four relaxation heuristics share [`relaxed`]: the delete relaxation
+//! The four relaxation heuristics share `relaxed`: the delete relaxation
 //! laid out in flat arrays once per task, and a Dijkstra-like exploration
 //! over a radix heap. Constructors allocate everything; `evaluate` does
 //! not allocate (its buffers keep their capacity between calls).
@@ -45,11 +45,14 @@ pub use lmcut::LmCut;
 /// no goal state is reachable from it (a dead end, h = infinity).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum HValue {
+    /// An estimate of the cost to reach a goal.
     Finite(Cost),
+    /// No goal state is reachable.
     DeadEnd,
 }
 
 impl HValue {
+    /// The estimate, or `None` for a dead end.
     pub fn finite(self) -> Option<Cost> {
         match self {
             HValue::Finite(c) => Some(c),
@@ -57,6 +60,7 @@ impl HValue {
         }
     }
 
+    /// Whether this is a dead end.
     pub fn is_dead_end(self) -> bool {
         self == HValue::DeadEnd
     }
@@ -87,7 +91,9 @@ pub enum HeuristicError {
     /// conditional effects, as in Fast Downward).
     #[error("heuristic {heuristic}() does not support {feature}")]
     Unsupported {
+        /// The heuristic's name.
         heuristic: &'static str,
+        /// The task's feature it lacks.
         feature: &'static str,
     },
 }

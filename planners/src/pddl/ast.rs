@@ -26,11 +26,14 @@ use std::hash::{Hash, Hasher};
 /// documentation), and hash to nothing.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Span {
+    /// Offset of the first byte.
     pub start: usize,
+    /// Offset one past the last byte.
     pub end: usize,
 }
 
 impl Span {
+    /// The span `start..end`.
     pub fn new(start: usize, end: usize) -> Span {
         Span { start, end }
     }
@@ -59,7 +62,9 @@ impl Hash for Span {
 /// A name as written in the source, lower-cased, with its location.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Name {
+    /// The name, lower-cased.
     pub text: String,
+    /// Where it was written.
     pub span: Span,
 }
 
@@ -73,6 +78,7 @@ impl Name {
         }
     }
 
+    /// A name found at `span` (lower-cased).
     pub fn spanned(text: impl Into<String>, span: Span) -> Name {
         Name {
             text: text.into().to_lowercase(),
@@ -80,6 +86,7 @@ impl Name {
         }
     }
 
+    /// The text.
     pub fn as_str(&self) -> &str {
         &self.text
     }
@@ -94,7 +101,9 @@ impl fmt::Display for Name {
 /// The type of a typed-list entry: a single type name or `(either t1 t2 ...)`.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub enum Type {
+    /// A single type name.
     Named(Name),
+    /// `(either t1 t2 ...)`.
     Either(Vec<Name>),
 }
 
@@ -119,11 +128,14 @@ impl Type {
 /// declarations (where `ty` is the parent type).
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct TypedName {
+    /// The declared name.
     pub name: Name,
+    /// Its type (`object` when omitted).
     pub ty: Type,
 }
 
 impl TypedName {
+    /// An entry with no source location.
     pub fn new(name: impl Into<String>, ty: impl Into<String>) -> TypedName {
         TypedName {
             name: Name::new(name),
@@ -135,17 +147,21 @@ impl TypedName {
 /// A term: a variable (stored without `?`) or a constant/object name.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub enum Term {
+    /// A variable `?x`, stored without `?`.
     Variable(Name),
+    /// An object or constant.
     Constant(Name),
 }
 
 impl Term {
+    /// The variable's or constant's name.
     pub fn name(&self) -> &Name {
         match self {
             Term::Variable(n) | Term::Constant(n) => n,
         }
     }
 
+    /// Where the term was written.
     pub fn span(&self) -> Span {
         self.name().span
     }
@@ -154,8 +170,11 @@ impl Term {
 /// A predicate applied to terms: `(on ?x b)`.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Atom {
+    /// The predicate.
     pub predicate: Name,
+    /// The arguments.
     pub args: Vec<Term>,
+    /// Where the atom was written.
     pub span: Span,
 }
 
@@ -176,15 +195,21 @@ impl Atom {
 /// form, quantifier expansion, splitting disjunctions) is the grounder's job.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub enum Condition {
+    /// An atom that must hold.
     Atom(Atom),
     /// `(= t1 t2)`, needs `:equality`.
     Equals(Term, Term, Span),
+    /// `(not c)`.
     Not(Box<Condition>, Span),
     /// `(and ...)`; the empty precondition `()` is `And(vec![])`.
     And(Vec<Condition>, Span),
+    /// `(or ...)`.
     Or(Vec<Condition>, Span),
+    /// `(imply a b)`.
     Imply(Box<Condition>, Box<Condition>, Span),
+    /// `(exists (?x - t) c)`.
     Exists(Vec<TypedName>, Box<Condition>, Span),
+    /// `(forall (?x - t) c)`.
     Forall(Vec<TypedName>, Box<Condition>, Span),
 }
 
@@ -194,6 +219,7 @@ impl Condition {
         Condition::And(Vec::new(), Span::default())
     }
 
+    /// Where the condition was written.
     pub fn span(&self) -> Span {
         match self {
             Condition::Atom(a) => a.span,
@@ -212,15 +238,20 @@ impl Condition {
 /// constant or a static function term such as `(move-cost ?b)`.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub enum NumericExpr {
+    /// An integer constant.
     Number(i64, Span),
+    /// A static function's value.
     Function(FunctionTerm),
 }
 
 /// A function applied to terms: `(move-cost ?b)`, `(total-cost)`.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct FunctionTerm {
+    /// The function.
     pub function: Name,
+    /// The arguments.
     pub args: Vec<Term>,
+    /// Where the term was written.
     pub span: Span,
 }
 
@@ -229,6 +260,7 @@ pub struct FunctionTerm {
 pub enum Effect {
     /// `(and ...)`; the empty effect `()` is `And(vec![])`.
     And(Vec<Effect>, Span),
+    /// An atom the action makes true.
     Add(Atom),
     /// `(not (p ...))`.
     Delete(Atom, Span),
@@ -246,20 +278,32 @@ pub enum Effect {
 /// Anything else is refused by the parser as an unsupported requirement.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum RequirementKind {
+    /// `:strips`.
     Strips,
+    /// `:typing`.
     Typing,
+    /// `:negative-preconditions`.
     NegativePreconditions,
+    /// `:disjunctive-preconditions`.
     DisjunctivePreconditions,
+    /// `:equality`.
     Equality,
+    /// `:existential-preconditions`.
     ExistentialPreconditions,
+    /// `:universal-preconditions`.
     UniversalPreconditions,
+    /// `:quantified-preconditions` (existential and universal).
     QuantifiedPreconditions,
+    /// `:conditional-effects`.
     ConditionalEffects,
+    /// `:adl` (all of the above but action costs).
     Adl,
+    /// `:action-costs`.
     ActionCosts,
 }
 
 impl RequirementKind {
+    /// Every requirement of the fragment.
     pub const ALL: [RequirementKind; 11] = [
         RequirementKind::Strips,
         RequirementKind::Typing,
@@ -298,59 +342,81 @@ impl RequirementKind {
     }
 }
 
+/// A requirement flag as written.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Requirement {
+    /// Which flag.
     pub kind: RequirementKind,
+    /// Where it was written.
     pub span: Span,
 }
 
 /// `(p ?x - t ...)` in `:predicates`.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct PredicateDecl {
+    /// The predicate's name.
     pub name: Name,
+    /// Its parameters and their types.
     pub params: Vec<TypedName>,
 }
 
 /// `(f ?x - t ...) - number` in `:functions`.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct FunctionDecl {
+    /// The function's name.
     pub name: Name,
+    /// Its parameters and their types.
     pub params: Vec<TypedName>,
 }
 
+/// An action schema of the domain.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Action {
+    /// The action's name.
     pub name: Name,
+    /// Its parameters (names without `?`) and their types.
     pub parameters: Vec<TypedName>,
     /// `None` when the action has no `:precondition`.
     pub precondition: Option<Condition>,
     /// `None` when the action has no `:effect`.
     pub effect: Option<Effect>,
+    /// Where the action was written.
     pub span: Span,
 }
 
+/// A parsed `(define (domain ...))`.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Domain {
+    /// The domain's name.
     pub name: Name,
+    /// The `:requirements` as written.
     pub requirements: Vec<Requirement>,
     /// Type declarations; `ty` is the parent type (`object` when omitted).
     pub types: Vec<TypedName>,
+    /// The `:constants`, usable in every problem of the domain.
     pub constants: Vec<TypedName>,
+    /// The `:predicates`.
     pub predicates: Vec<PredicateDecl>,
+    /// The `:functions` (static action costs and `total-cost`).
     pub functions: Vec<FunctionDecl>,
+    /// The action schemas.
     pub actions: Vec<Action>,
+    /// Where the domain was written.
     pub span: Span,
 }
 
 impl Domain {
+    /// Whether `:requirements` lists `kind` (implied flags are not expanded).
     pub fn has_requirement(&self, kind: RequirementKind) -> bool {
         self.requirements.iter().any(|r| r.kind == kind)
     }
 
+    /// The action named `name` (lower-case).
     pub fn action(&self, name: &str) -> Option<&Action> {
         self.actions.iter().find(|a| a.name.text == name)
     }
 
+    /// The predicate named `name` (lower-case).
     pub fn predicate(&self, name: &str) -> Option<&PredicateDecl> {
         self.predicates.iter().find(|p| p.name.text == name)
     }
@@ -363,8 +429,11 @@ pub enum InitEntry {
     Atom(Atom),
     /// `(= (f o1 ...) n)`.
     FunctionValue {
+        /// The function term.
         term: FunctionTerm,
+        /// Its value.
         value: i64,
+        /// Where the entry was written.
         span: Span,
     },
 }
@@ -372,18 +441,27 @@ pub enum InitEntry {
 /// `(:metric minimize (total-cost))`, the only metric the fragment allows.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Metric {
+    /// Where the metric was written.
     pub span: Span,
 }
 
+/// A parsed `(define (problem ...))`.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Problem {
+    /// The problem's name.
     pub name: Name,
     /// The name given in `(:domain ...)`.
     pub domain_name: Name,
+    /// The problem's own `:requirements`.
     pub requirements: Vec<Requirement>,
+    /// The `:objects`.
     pub objects: Vec<TypedName>,
+    /// The `:init` facts and function values.
     pub init: Vec<InitEntry>,
+    /// The `:goal`.
     pub goal: Condition,
+    /// The `:metric`, when given.
     pub metric: Option<Metric>,
+    /// Where the problem was written.
     pub span: Span,
 }

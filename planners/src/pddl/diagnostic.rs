@@ -47,6 +47,7 @@ pub enum DiagnosticKind {
 /// A located, one-line error about a PDDL file.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Diagnostic {
+    /// Which stage found the problem.
     pub kind: DiagnosticKind,
     /// The file name as given by the caller (a path, or a label such as
     /// `<generated>`).

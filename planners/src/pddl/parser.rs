@@ -2,8 +2,8 @@
 //!
 //! This module owns the PDDL grammar of the supported fragment (see the
 //! module documentation of [`super`]): it walks the tree that
-//! [`super::sexpr::read`] built and produces [`ast::Domain`] and
-//! [`ast::Problem`] values, or the first [`Diagnostic`] with a precise
+//! [`super::sexpr::read`] built and produces [`super::ast::Domain`] and
+//! [`super::ast::Problem`] values, or the first [`Diagnostic`] with a precise
 //! "expected X, found Y" message. It checks shape only; whether a name is
 //! declared, or an argument has the right type, is `check.rs`'s job.
 //!

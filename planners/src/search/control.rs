@@ -35,19 +35,25 @@ const MAX_INTERVAL: u64 = 1 << 16;
 /// Why a search stopped before it finished.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Stop {
+    /// A time or memory limit.
     Limit(Limit),
+    /// The cancel flag.
     Cancelled,
 }
 
 /// The limits and callbacks of one search.
 pub struct Control<'a> {
+    /// When the call started; elapsed times and progress count from here.
     pub start: Instant,
+    /// When the time limit runs out.
     pub deadline: Option<Instant>,
     /// Bytes the search may hold in total (see the module documentation).
     pub memory_limit: Option<u64>,
     /// Bytes charged before search starts (the task, the heuristics).
     pub base_memory: u64,
+    /// Set from another thread to stop the search.
     pub cancel: Option<&'a AtomicBool>,
+    /// Called with progress snapshots.
     pub progress: Option<&'a (dyn Fn(&Progress) + Send + Sync)>,
     polls: u64,
     next_read: u64,
@@ -59,6 +65,7 @@ pub struct Control<'a> {
 }
 
 impl<'a> Control<'a> {
+    /// No limits, no callbacks; `start` is when the call started.
     pub fn new(start: Instant) -> Control<'a> {
         let now = Instant::now();
         Control {
@@ -158,6 +165,7 @@ impl<'a> Control<'a> {
         }
     }
 
+    /// Time since [`Control::start`].
     pub fn elapsed(&self) -> Duration {
         self.start.elapsed()
     }

@@ -119,6 +119,7 @@ impl<'h> Evaluators<'h> {
         &self.open
     }
 
+    /// Whether some evaluator supplies preferred operators.
     pub fn uses_preferred(&self) -> bool {
         self.is_preferred.iter().any(|&p| p)
     }
@@ -193,10 +194,12 @@ impl<'h> Evaluators<'h> {
         self.heuristics.iter().map(|h| h.name()).collect()
     }
 
+    /// The number of heuristics.
     pub fn len(&self) -> usize {
         self.heuristics.len()
     }
 
+    /// Whether there are no heuristics.
     pub fn is_empty(&self) -> bool {
         self.heuristics.is_empty()
     }

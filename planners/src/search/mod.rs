@@ -3,19 +3,19 @@
 //! Downward, on a ground [`Task`].
 //!
 //! The pieces, one file each:
-//! - [`registry`]: packed states in one arena, deduplicated by a hash table
+//! - `registry`: packed states in one arena, deduplicated by a hash table
 //!   ([`StateId`]s are dense);
-//! - [`node`]: per-state g-value, parent edge and status in flat vectors;
+//! - `node`: per-state g-value, parent edge and status in flat vectors;
 //! - `narrow`: per-state costs in 1, 2 or 4 bytes, exact (a spill map);
-//! - [`successor`]: a decision tree that yields the applicable operators;
-//! - [`open_list`]: bucket queues with Fast Downward's tie-breaking, and its
+//! - `successor`: a decision tree that yields the applicable operators;
+//! - `open_list`: bucket queues with Fast Downward's tie-breaking, and its
 //!   alternation open list with preferred-operator boosting;
-//! - [`evaluator`]: the configured heuristics and their roles;
+//! - `evaluator`: the configured heuristics and their roles;
 //! - `core`: what the two loops share: registry, search space, open list,
 //!   statistics and the per-expansion check of limits and progress;
-//! - [`eager`], [`lazy`]: the two search loops;
-//! - [`reachability`]: the relaxed-reachability check run before search;
-//! - [`control`]: time and memory limits, cancellation, progress.
+//! - `eager`, `lazy`: the two search loops;
+//! - `reachability`: the relaxed-reachability check run before search;
+//! - `control`: time and memory limits, cancellation, progress.
 //!
 //! Search is pure: it reads a task, calls heuristics and the callbacks of
 //! [`Control`], and returns a [`SearchResult`]; it does no IO and never
@@ -74,10 +74,12 @@ pub const LAZY_BOOST: i64 = 1000;
 /// in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct EngineSpec {
-    pub lazy: bool,
-    pub key: KeyKind,
+    /// Lazy (deferred) evaluation rather than eager.
+    pub(crate) lazy: bool,
+    /// The open list's ordering.
+    pub(crate) key: KeyKind,
     /// Reopen closed states reached by a cheaper path (A*, weighted A*).
-    pub reopen_closed: bool,
+    pub(crate) reopen_closed: bool,
     /// Priority boost of preferred-only queues on progress.
     pub boost: i64,
 }
@@ -129,10 +131,15 @@ impl EngineSpec {
 /// Search statistics (see the module documentation for the definitions).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct SearchStats {
+    /// States expanded.
     pub expanded: u64,
+    /// States evaluated.
     pub evaluated: u64,
+    /// Successors generated.
     pub generated: u64,
+    /// Closed states reopened.
     pub reopened: u64,
+    /// Dead ends found.
     pub dead_ends: u64,
     /// The first open-list evaluator's value in the initial state (`None`
     /// when it is a dead end).
@@ -146,7 +153,12 @@ pub struct SearchStats {
 pub enum SearchOutcome {
     /// A plan: the operators from the initial state to a goal state, and
     /// their total cost.
-    Solved { plan: Vec<OpId>, cost: Cost },
+    Solved {
+        /// The operators in order.
+        plan: Vec<OpId>,
+        /// Their total cost.
+        cost: Cost,
+    },
     /// Every state reachable without passing through a dead end was
     /// expanded, and none is a goal: the task is unsolvable (all our
     /// searches are complete and our heuristics are safe).
@@ -155,9 +167,12 @@ pub enum SearchOutcome {
     Stopped(Stop),
 }
 
+/// A search's outcome and statistics.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SearchResult {
+    /// How the search ended.
     pub outcome: SearchOutcome,
+    /// The statistics, whatever the outcome.
     pub stats: SearchStats,
 }
 

@@ -159,7 +159,7 @@ impl<T> BucketQueue<T> {
 
 /// How a sub-queue turns evaluator values into a key.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum KeyKind {
+pub(crate) enum KeyKind {
     /// `tiebreaking([sum([g(), h]), h])`: A*.
     FThenH,
     /// `single(h)`: greedy search.
@@ -171,7 +171,7 @@ pub enum KeyKind {
 impl KeyKind {
     /// The key for an entry with path cost `g` and heuristic value `h`, or
     /// `None` when `h` is infinite (the sub-queue does not take dead ends).
-    pub fn key(self, g: Cost, h: HValue) -> Option<Key> {
+    pub(crate) fn key(self, g: Cost, h: HValue) -> Option<Key> {
         let h = h.finite()?;
         Some(match self {
             KeyKind::FThenH => [g.saturating_add(h), h],

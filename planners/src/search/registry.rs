@@ -42,6 +42,7 @@ use crate::state::StateRef;
 pub struct StateId(pub u32);
 
 impl StateId {
+    /// The id as an index into per-state vectors.
     pub fn index(self) -> usize {
         self.0 as usize
     }
