@@ -13,7 +13,7 @@ use crate::task::{Cost, Fact, FactId, OpId, Operator, Task};
 /// A road map: facts `(at x)`, one operator `move x y` per road, in the
 /// given order, with the given costs (action costs are used when a cost is
 /// not 1).
-pub fn roads(places: &[&str], edges: &[(&str, &str, Cost)], init: &str, goal: &str) -> Task {
+pub(crate) fn roads(places: &[&str], edges: &[(&str, &str, Cost)], init: &str, goal: &str) -> Task {
     let at = |p: &str| FactId(places.iter().position(|&x| x == p).expect("known place") as u32);
     let facts = places
         .iter()
@@ -64,7 +64,7 @@ pub fn roads(places: &[&str], edges: &[(&str, &str, Cost)], init: &str, goal: &s
 ///
 /// b1, b2 and b3 are dead ends. The operators are listed in name order, the
 /// order in which Fast Downward's translator lists them.
-pub fn dead_end_roads() -> Task {
+pub(crate) fn dead_end_roads() -> Task {
     roads(
         &["a", "b1", "b2", "b3", "c", "e", "g"],
         &[
@@ -85,7 +85,7 @@ pub fn dead_end_roads() -> Task {
 /// the fuel back. Fast Downward's PDDL: `roads` with `(fuel)` in the
 /// precondition and deleted by `move`, objects a b c, roads a-b, b-c, a-c,
 /// init `(at a) (fuel)`, goal `(and (at c) (fuel))`.
-pub fn fuel_roads() -> Task {
+pub(crate) fn fuel_roads() -> Task {
     let mut t = roads(
         &["a", "b", "c"],
         &[("a", "b", 1), ("a", "c", 1), ("b", "c", 1)],
@@ -111,7 +111,7 @@ pub fn fuel_roads() -> Task {
 
 /// A path `p0 -> p1 -> ... -> p(n-1)` with back edges, goal at the end:
 /// a task that takes many expansions with a blind heuristic.
-pub fn chain(n: usize) -> Task {
+pub(crate) fn chain(n: usize) -> Task {
     let names: Vec<String> = (0..n).map(|i| format!("p{i}")).collect();
     let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
     let mut edges = Vec::new();
@@ -123,7 +123,7 @@ pub fn chain(n: usize) -> Task {
 }
 
 /// The plan as `action args` strings.
-pub fn plan_names(t: &Task, plan: &[OpId]) -> Vec<String> {
+pub(crate) fn plan_names(t: &Task, plan: &[OpId]) -> Vec<String> {
     plan.iter()
         .map(|&o| {
             let op = t.operator(o);
@@ -137,7 +137,7 @@ pub fn plan_names(t: &Task, plan: &[OpId]) -> Vec<String> {
 
 /// Test-only heuristics.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub enum TestH {
+pub(crate) enum TestH {
     /// 0 in goal states, the cheapest operator cost elsewhere.
     Blind,
     /// Unsatisfied goal facts.
@@ -234,7 +234,11 @@ impl Heuristic for Impl<'_> {
 
 /// Evaluators for `open` (open-list heuristics) and `preferred`
 /// (preferred-operator sources); equal test heuristics are shared.
-pub fn test_evaluators<'t>(t: &'t Task, open: &[TestH], preferred: &[TestH]) -> Evaluators<'t> {
+pub(crate) fn test_evaluators<'t>(
+    t: &'t Task,
+    open: &[TestH],
+    preferred: &[TestH],
+) -> Evaluators<'t> {
     let mut kinds: Vec<TestH> = Vec::new();
     let mut index = |h: &TestH| {
         if let Some(i) = kinds.iter().position(|k| k == h) {
@@ -260,7 +264,7 @@ pub fn test_evaluators<'t>(t: &'t Task, open: &[TestH], preferred: &[TestH]) -> 
 }
 
 /// Runs `engine` with the test heuristics and weight `w`, without limits.
-pub fn run_config(
+pub(crate) fn run_config(
     t: &Task,
     engine: Engine,
     open: &[TestH],
