@@ -95,7 +95,7 @@ fn main() -> Result<()> {
         if states.len() >= limit {
             break;
         }
-        for op in &task.operators {
+        for op in task.operators() {
             if s.as_ref().contains_all(&op.pre) {
                 let t = apply(op, s.as_ref());
                 if seen.insert(t.clone()) {

@@ -44,7 +44,7 @@ pub use planner::{
     Unsolvability,
 };
 pub use portfolio::Portfolio;
-pub use task::{Cost, Task};
+pub use task::{Cost, Task, TaskError, TaskParts};
 pub use validate::{validate, FailureReason, StepFailure, Validation};
 
 /// Plans with the native backend: grounds `problem`, checks that its goal

@@ -130,8 +130,8 @@ pub(crate) fn solve_from(
         });
     }
 
-    stats.facts = Some(task.facts.len());
-    stats.operators = Some(task.operators.len());
+    stats.facts = Some(task.facts().len());
+    stats.operators = Some(task.operators().len());
     let atoms = unreachable_goal_atoms(domain, problem, &task, limits, deadline);
     if !atoms.is_empty() {
         return Ok(Outcome::Unsolvable {
@@ -238,7 +238,7 @@ fn unreachable_goal_atoms(
 ) -> Vec<String> {
     let unreachable = |t: &Task| reachability::unreachable_goals(t, State::initial(t).as_ref());
     let candidates = unreachable(task);
-    if candidates.is_empty() || candidates.len() == 1 || !task.operators.is_empty() {
+    if candidates.is_empty() || candidates.len() == 1 || !task.operators().is_empty() {
         return candidates
             .iter()
             .map(|&f| task.fact(f).to_string())
@@ -282,7 +282,7 @@ fn to_plan(task: &Task, ops: &[OpId], cost: Cost) -> Plan {
             })
             .collect(),
         cost,
-        general_cost: task.uses_action_costs,
+        general_cost: task.uses_action_costs(),
     }
 }
 
@@ -313,7 +313,7 @@ fn check_plan(
         state = apply(op, state.as_ref());
         cost += op.cost;
     }
-    if !state.as_ref().contains_all(&task.goal) {
+    if !state.as_ref().contains_all(task.goal()) {
         return Err(bug("the goal does not hold at the end".into()));
     }
     if cost != plan.cost {

@@ -90,7 +90,7 @@ impl State {
 
     /// The initial state of `task`.
     pub fn initial(task: &Task) -> State {
-        State::from_facts(task.facts.len(), &task.init)
+        State::from_facts(task.facts().len(), task.init())
     }
 
     /// A borrowed view.

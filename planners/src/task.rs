@@ -124,8 +124,23 @@ impl Operator {
 }
 
 /// A ground STRIPS task with conditional effects and action costs.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+///
+/// The grounder makes tasks; [`Task::new`] builds one by hand from its
+/// [`TaskParts`] and checks the invariants. The parts are read through the
+/// accessors of the same names.
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Task {
+    facts: Vec<Fact>,
+    operators: Vec<Operator>,
+    init: Vec<FactId>,
+    goal: Vec<FactId>,
+    uses_action_costs: bool,
+    fact_var: Vec<u32>,
+}
+
+/// The contents of a [`Task`], to build one with [`Task::new`].
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct TaskParts {
     /// The facts, indexed by [`FactId`].
     pub facts: Vec<Fact>,
     /// The operators, indexed by [`OpId`].
@@ -144,6 +159,26 @@ pub struct Task {
     /// Downward lists an operator's preconditions on the variables it
     /// changes in this order (see [`Task::fd_precondition_order`]).
     pub fact_var: Vec<u32>,
+}
+
+/// A broken invariant of a task (see the module documentation).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum TaskError {
+    /// A list names a fact that does not exist.
+    #[error("{list}: fact id out of range")]
+    FactOutOfRange {
+        /// Which list (`init`, `goal`, or an operator's list).
+        list: String,
+    },
+    /// A list is not sorted, or has duplicates.
+    #[error("{list}: not sorted and duplicate-free")]
+    NotSorted {
+        /// Which list.
+        list: String,
+    },
+    /// `fact_var` is neither empty nor one entry per fact.
+    #[error("fact_var: one entry per fact, or none")]
+    FactVarLength,
 }
 
 /// The size of a ground task, as the CLI reports it.
@@ -168,6 +203,107 @@ impl fmt::Display for TaskSize {
 }
 
 impl Task {
+    /// A task built by hand from `parts`, if they satisfy the invariants
+    /// listed in the module documentation.
+    pub fn new(parts: TaskParts) -> Result<Task, TaskError> {
+        let task = Task::from_parts(parts);
+        task.check()?;
+        Ok(task)
+    }
+
+    /// A task from `parts` the caller guarantees to satisfy the invariants
+    /// (the grounder, and test builders that check them in debug builds).
+    pub(crate) fn from_parts(parts: TaskParts) -> Task {
+        let TaskParts {
+            facts,
+            operators,
+            init,
+            goal,
+            uses_action_costs,
+            fact_var,
+        } = parts;
+        Task {
+            facts,
+            operators,
+            init,
+            goal,
+            uses_action_costs,
+            fact_var,
+        }
+    }
+
+    /// The facts, indexed by [`FactId`].
+    #[inline]
+    pub fn facts(&self) -> &[Fact] {
+        &self.facts
+    }
+
+    /// The operators, indexed by [`OpId`].
+    #[inline]
+    pub fn operators(&self) -> &[Operator] {
+        &self.operators
+    }
+
+    /// The facts true in the initial state, sorted.
+    #[inline]
+    pub fn init(&self) -> &[FactId] {
+        &self.init
+    }
+
+    /// The facts that must all hold in a goal state, sorted.
+    #[inline]
+    pub fn goal(&self) -> &[FactId] {
+        &self.goal
+    }
+
+    /// Whether the problem declares `(:metric minimize (total-cost))`. When
+    /// it does not, every operator costs 1, as in Fast Downward.
+    #[inline]
+    pub fn uses_action_costs(&self) -> bool {
+        self.uses_action_costs
+    }
+
+    /// Per fact: the finite-domain variable (mutex group) it belongs to, as
+    /// Fast Downward's translator first numbers its variables (before it
+    /// orders them along the causal graph), `u32::MAX` for none; empty if
+    /// unknown (a task built by hand). Only tie-breaking reads it: Fast
+    /// Downward lists an operator's preconditions on the variables it
+    /// changes in this order (see [`Task::fd_precondition_order`]).
+    #[inline]
+    pub fn fact_var(&self) -> &[u32] {
+        &self.fact_var
+    }
+
+    /// The facts, to edit in tests (which check the invariants after).
+    #[cfg(test)]
+    pub(crate) fn facts_mut(&mut self) -> &mut Vec<Fact> {
+        &mut self.facts
+    }
+
+    /// The operators, to edit in tests.
+    #[cfg(test)]
+    pub(crate) fn operators_mut(&mut self) -> &mut Vec<Operator> {
+        &mut self.operators
+    }
+
+    /// The initial state, to edit in tests.
+    #[cfg(test)]
+    pub(crate) fn init_mut(&mut self) -> &mut Vec<FactId> {
+        &mut self.init
+    }
+
+    /// The goal, to edit in tests.
+    #[cfg(test)]
+    pub(crate) fn goal_mut(&mut self) -> &mut Vec<FactId> {
+        &mut self.goal
+    }
+
+    /// The fact variables, to edit in tests.
+    #[cfg(test)]
+    pub(crate) fn fact_var_mut(&mut self) -> &mut Vec<u32> {
+        &mut self.fact_var
+    }
+
     /// The fact `id`.
     pub fn fact(&self, id: FactId) -> &Fact {
         &self.facts[id.index()]
@@ -223,19 +359,19 @@ impl Task {
     }
 
     /// Checks the invariants listed in the module documentation.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), TaskError> {
         let n = self.facts.len();
-        let list_ok = |what: &str, l: &[FactId]| -> Result<(), String> {
+        let list_ok = |what: &str, l: &[FactId]| -> Result<(), TaskError> {
             if l.iter().any(|f| f.index() >= n) {
-                return Err(format!("{what}: fact id out of range"));
+                return Err(TaskError::FactOutOfRange { list: what.into() });
             }
             if l.windows(2).any(|w| w[0] >= w[1]) {
-                return Err(format!("{what}: not sorted and duplicate-free"));
+                return Err(TaskError::NotSorted { list: what.into() });
             }
             Ok(())
         };
         if !self.fact_var.is_empty() && self.fact_var.len() != n {
-            return Err("fact_var: one entry per fact, or none".into());
+            return Err(TaskError::FactVarLength);
         }
         list_ok("init", &self.init)?;
         list_ok("goal", &self.goal)?;

@@ -166,12 +166,12 @@ fn ground_file(domain: &Path, problem: &Path) -> Result<Task, String> {
     )
     .map_err(|e| e.to_string())?;
     let task = ground(&d, &p).map_err(|e| e.to_string())?;
-    task.check()?;
+    task.check().map_err(|e| e.to_string())?;
     Ok(task)
 }
 
 fn count(task: &Task, actions: &[&str], same: (usize, usize)) -> usize {
-    task.operators
+    task.operators()
         .iter()
         .filter(|o| actions.contains(&o.action.as_str()) && o.args[same.0] == o.args[same.1])
         .count()
@@ -180,7 +180,7 @@ fn count(task: &Task, actions: &[&str], same: (usize, usize)) -> usize {
 /// The count Fast Downward's translator would report for our task, given
 /// the differences explained in the module documentation.
 fn comparable(domain: &str, instance: usize, task: &Task) -> usize {
-    let ours = task.operators.len();
+    let ours = task.operators().len();
     match domain {
         "blocksworld" => ours - count(task, &["stack", "unstack"], (0, 1)),
         "depots" => ours - count(task, &["lift", "drop"], (1, 2)),
@@ -233,7 +233,7 @@ fn every_ipc_task_grounds_with_fast_downward_operator_counts() {
                     if ours != fd {
                         failures.push(format!(
                             "{name} {i}: {} operators ({ours} comparable), Fast Downward {fd}",
-                            task.operators.len()
+                            task.operators().len()
                         ));
                     }
                 }

@@ -39,20 +39,20 @@ fn walks(domain: &Path, problem: &Path, count: usize, length: usize) -> Result<u
         ..GroundOptions::default()
     };
     let task: Task = ground_with(&d, &p, &options).map_err(|e| e.to_string())?;
-    let mut rng = Lcg(0x5eed ^ task.operators.len() as u64);
+    let mut rng = Lcg(0x5eed ^ task.operators().len() as u64);
     let mut steps_checked = 0;
     for walk in 0..count {
         let mut state = State::initial(&task);
         let mut plan = Plan::default();
         let mut cost = 0;
         for _ in 0..length {
-            let applicable: Vec<usize> = (0..task.operators.len())
-                .filter(|&i| state.as_ref().contains_all(&task.operators[i].pre))
+            let applicable: Vec<usize> = (0..task.operators().len())
+                .filter(|&i| state.as_ref().contains_all(&task.operators()[i].pre))
                 .collect();
             if applicable.is_empty() {
                 break;
             }
-            let op = &task.operators[applicable[rng.below(applicable.len())]];
+            let op = &task.operators()[applicable[rng.below(applicable.len())]];
             state = apply(op, state.as_ref());
             cost += op.cost;
             plan.steps.push(PlanStep {
@@ -60,7 +60,7 @@ fn walks(domain: &Path, problem: &Path, count: usize, length: usize) -> Result<u
                 args: op.args.clone(),
             });
         }
-        let goal = state.as_ref().contains_all(&task.goal);
+        let goal = state.as_ref().contains_all(task.goal());
         let verdict = validate(&d, &p, &plan);
         let agrees = match &verdict {
             Validation::Valid { length, cost: c } => goal && *length == plan.len() && *c == cost,

@@ -15,7 +15,7 @@ use std::collections::{BinaryHeap, HashMap};
 
 use planners::heuristics::{Ff, HAdd, HMax, HValue, Heuristic, LmCut};
 use planners::state::{apply, State};
-use planners::task::{ConditionalEffect, Cost, Fact, FactId, OpId, Operator, Task};
+use planners::task::{ConditionalEffect, Cost, Fact, FactId, OpId, Operator, Task, TaskParts};
 use proptest::prelude::*;
 
 const INF: Cost = Cost::MAX;
@@ -47,7 +47,7 @@ fn build(n: u32, raw_ops: &[RawOp], init: u8, goal: u8) -> Task {
             cost,
         })
         .collect();
-    Task {
+    Task::new(TaskParts {
         facts: (0..n)
             .map(|i| Fact {
                 predicate: format!("f{i}"),
@@ -60,7 +60,8 @@ fn build(n: u32, raw_ops: &[RawOp], init: u8, goal: u8) -> Task {
         goal: facts_of(goal, n),
         uses_action_costs: true,
         fact_var: Vec::new(),
-    }
+    })
+    .expect("facts_of gives sorted, in-range fact lists")
 }
 
 /// Random tasks over at most 5 facts and 6 operators; conditional effects
@@ -83,7 +84,7 @@ fn tasks(conditional: bool) -> impl Strategy<Value = Task> {
 /// The relaxed operators of `task`: (pre, add, cost, origin).
 fn relaxed_ops(task: &Task) -> Vec<(Vec<FactId>, Vec<FactId>, Cost, usize)> {
     let mut out = Vec::new();
-    for (i, o) in task.operators.iter().enumerate() {
+    for (i, o) in task.operators().iter().enumerate() {
         out.push((o.pre.clone(), o.add.clone(), o.cost, i));
         for ce in &o.cond_effects {
             let mut pre = o.pre.clone();
@@ -98,7 +99,7 @@ fn relaxed_ops(task: &Task) -> Vec<(Vec<FactId>, Vec<FactId>, Cost, usize)> {
 
 /// Bonet & Geffner's h-max (`sum == false`) or h-add by fixpoint iteration.
 fn fixpoint(task: &Task, state: &State, sum: bool) -> Cost {
-    let n = task.facts.len();
+    let n = task.facts().len();
     let mut cost: Vec<Cost> = (0..n)
         .map(|f| {
             if state.contains(FactId(f as u32)) {
@@ -135,7 +136,7 @@ fn fixpoint(task: &Task, state: &State, sum: bool) -> Cost {
             }
         }
         if !changed {
-            return agg(&cost, &task.goal);
+            return agg(&cost, task.goal());
         }
     }
 }
@@ -157,19 +158,19 @@ fn relaxed_reaches(task: &Task, state: &State, ops: &[usize]) -> bool {
             }
         }
         if !changed {
-            return task.goal.iter().all(|&g| s.contains(g));
+            return task.goal().iter().all(|&g| s.contains(g));
         }
     }
 }
 
 /// h+: the cheapest operator set whose relaxation reaches the goal.
 fn h_plus(task: &Task, state: &State) -> Cost {
-    let k = task.operators.len();
+    let k = task.operators().len();
     (0u32..1 << k)
         .filter_map(|subset| {
             let ops: Vec<usize> = (0..k).filter(|i| subset >> i & 1 == 1).collect();
             relaxed_reaches(task, state, &ops)
-                .then(|| ops.iter().map(|&i| task.operators[i].cost).sum())
+                .then(|| ops.iter().map(|&i| task.operators()[i].cost).sum())
         })
         .min()
         .unwrap_or(INF)
@@ -182,9 +183,9 @@ fn h_star(task: &Task, start: &State) -> Cost {
     best.insert(start.clone(), 0);
     queue.push(std::cmp::Reverse((0, start.words().to_vec())));
     while let Some(std::cmp::Reverse((g, words))) = queue.pop() {
-        let s = State::from_facts(task.facts.len(), &[]);
+        let s = State::from_facts(task.facts().len(), &[]);
         let mut s = s;
-        for f in 0..task.facts.len() {
+        for f in 0..task.facts().len() {
             if words[f / 64] >> (f % 64) & 1 == 1 {
                 s.insert(FactId(f as u32));
             }
@@ -192,10 +193,10 @@ fn h_star(task: &Task, start: &State) -> Cost {
         if best.get(&s).is_some_and(|&b| b < g) {
             continue;
         }
-        if s.as_ref().contains_all(&task.goal) {
+        if s.as_ref().contains_all(task.goal()) {
             return g;
         }
-        for o in &task.operators {
+        for o in task.operators() {
             if s.as_ref().contains_all(&o.pre) {
                 let t = apply(o, s.as_ref());
                 let c = g + o.cost;
@@ -215,7 +216,7 @@ fn value(h: HValue) -> Cost {
 
 /// Every state of `task` (at most 32).
 fn states(task: &Task) -> Vec<State> {
-    let n = task.facts.len() as u32;
+    let n = task.facts().len() as u32;
     (0u8..(1u16 << n) as u8)
         .map(|m| State::from_facts(n as usize, &facts_of(m, n)))
         .chain(std::iter::once(State::initial(task)))
@@ -250,19 +251,21 @@ fn check_ff(
     sorted.dedup();
     prop_assert_eq!(sorted.len(), plan.len(), "an operator was counted twice");
     prop_assert_eq!(
-        plan.iter().map(|&i| task.operators[i].cost).sum::<Cost>(),
+        plan.iter().map(|&i| task.operators()[i].cost).sum::<Cost>(),
         h
     );
     let pref = ff.preferred_operators();
     prop_assert!(pref.windows(2).all(|w| w[0] < w[1]));
     for &OpId(o) in pref {
         prop_assert!(plan.contains(&(o as usize)));
-        prop_assert!(state.as_ref().contains_all(&task.operators[o as usize].pre));
+        prop_assert!(state
+            .as_ref()
+            .contains_all(&task.operators()[o as usize].pre));
     }
     // Without zero-cost operators and conditional effects, the helpful
     // actions are exactly the applicable operators of the relaxed plan.
     if task
-        .operators
+        .operators()
         .iter()
         .all(|o| o.cost > 0 && o.cond_effects.is_empty())
     {

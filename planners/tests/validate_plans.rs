@@ -71,7 +71,7 @@ fn replay(task: &Task, plan: &Plan) -> Replay {
     for (i, step) in plan.steps.iter().enumerate() {
         let name = step.to_string();
         let Some(op) = task
-            .operators
+            .operators()
             .iter()
             .find(|o| o.plan_name() == name && state.as_ref().contains_all(&o.pre))
         else {
@@ -82,7 +82,7 @@ fn replay(task: &Task, plan: &Plan) -> Replay {
     }
     Replay::Done {
         cost,
-        goal: state.as_ref().contains_all(&task.goal),
+        goal: state.as_ref().contains_all(task.goal()),
     }
 }
 

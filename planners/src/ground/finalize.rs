@@ -40,7 +40,7 @@ use super::normalize::Predicates;
 use super::sas_order;
 use super::universe::{ObjId, Universe};
 use super::GroundError;
-use crate::task::{ConditionalEffect, Cost, Fact, FactId, Operator, Task};
+use crate::task::{ConditionalEffect, Cost, Fact, FactId, Operator, Task, TaskParts};
 
 /// An operator over provisional fact numbers.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -625,14 +625,14 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
     let init_facts: Vec<u32> = (0..num_facts as u32)
         .filter(|&f| init[f as usize] && used[f as usize])
         .collect();
-    let task = Task {
+    let task = Task::from_parts(TaskParts {
         fact_var: kept.iter().map(|&(_, f)| first_var[f]).collect(),
         facts: kept.into_iter().map(|(f, _)| f).collect(),
         operators,
         init: map(&init_facts),
         goal: map(&goal),
         uses_action_costs: inputs.uses_action_costs,
-    };
+    });
     debug_assert_eq!(task.check(), Ok(()));
     Ok(task)
 }

@@ -462,20 +462,20 @@ operators: 2
           (:goal (at y)))";
         let (d, p) = parse_task(MOVE, "d", problem, "p").unwrap();
         let pruned = ground(&d, &p).unwrap();
-        let names: Vec<String> = pruned.operators.iter().map(|o| o.plan_name()).collect();
+        let names: Vec<String> = pruned.operators().iter().map(|o| o.plan_name()).collect();
         assert_eq!(names, ["(go x y)"]);
         // `(visited y)` is added but never needed: gone from the facts.
-        let facts: Vec<String> = pruned.facts.iter().map(|f| f.to_string()).collect();
+        let facts: Vec<String> = pruned.facts().iter().map(|f| f.to_string()).collect();
         assert_eq!(facts, ["(at x)", "(at y)"]);
         let options = GroundOptions {
             prune_irrelevant: false,
             ..GroundOptions::default()
         };
         let full = ground_with(&d, &p, &options).unwrap();
-        let names: Vec<String> = full.operators.iter().map(|o| o.plan_name()).collect();
+        let names: Vec<String> = full.operators().iter().map(|o| o.plan_name()).collect();
         assert_eq!(names, ["(go x q)", "(go x y)"]);
         // Sorted by name: the task's own order is Fast Downward's.
-        let mut facts: Vec<String> = full.facts.iter().map(|f| f.to_string()).collect();
+        let mut facts: Vec<String> = full.facts().iter().map(|f| f.to_string()).collect();
         facts.sort();
         assert_eq!(
             facts,
@@ -568,7 +568,7 @@ operators: 3
         let problem = "(define (problem x) (:domain d) (:init (r)) (:goal (done)))";
         let task = ground_text(domain, problem).unwrap();
         let go: Vec<String> = task
-            .operators
+            .operators()
             .iter()
             .filter(|o| o.action == "go")
             .map(|o| {
@@ -600,7 +600,11 @@ operators: 3
         let problem =
             "(define (problem x) (:domain d) (:objects i1 i2 - item) (:init) (:goal (shipped)))";
         let task = ground_text(domain, problem).unwrap();
-        let ship = task.operators.iter().find(|o| o.action == "ship").unwrap();
+        let ship = task
+            .operators()
+            .iter()
+            .find(|o| o.action == "ship")
+            .unwrap();
         let mut pre: Vec<String> = ship.pre.iter().map(|&f| task.fact(f).to_string()).collect();
         pre.sort();
         assert_eq!(pre, ["(ready i1)", "(ready i2)"]);
@@ -660,7 +664,7 @@ operators: 3
           (:goal (and (done a) (done c))) (:metric minimize (total-cost)))";
         let task = ground_text(domain, with_metric).unwrap();
         let costs: Vec<(String, Cost)> = task
-            .operators
+            .operators()
             .iter()
             .map(|o| (o.plan_name(), o.cost))
             .collect();
@@ -673,11 +677,11 @@ operators: 3
                 ("(light c)".to_string(), 0)
             ]
         );
-        assert!(task.uses_action_costs);
+        assert!(task.uses_action_costs());
         let without = with_metric.replace("(:metric minimize (total-cost))", "");
         let task = ground_text(domain, &without).unwrap();
-        assert!(task.operators.iter().all(|o| o.cost == 1));
-        assert!(!task.uses_action_costs);
+        assert!(task.operators().iter().all(|o| o.cost == 1));
+        assert!(!task.uses_action_costs());
     }
 
     #[test]
@@ -705,15 +709,15 @@ operators: 3
           (:init (at x) (road x y))
           (:goal (and (visited y) (not (road x y)))))";
         let task = ground_text(MOVE, problem).unwrap();
-        assert!(task.operators.is_empty());
+        assert!(task.operators().is_empty());
         let mut goal: Vec<String> = task
-            .goal
+            .goal()
             .iter()
             .map(|&f| task.fact(f).to_string())
             .collect();
         goal.sort();
         assert_eq!(goal, ["(not (road x y))", "(visited y)"]);
-        assert!(!task.init.iter().any(|f| task.goal.contains(f)));
+        assert!(!task.init().iter().any(|f| task.goal().contains(f)));
     }
 
     #[test]
@@ -756,6 +760,6 @@ operators: 3
             ground_with(&d, &p, &cancelled),
             Err(GroundError::Cancelled)
         ));
-        assert_eq!(ground(&d, &p).unwrap().operators.len(), 3);
+        assert_eq!(ground(&d, &p).unwrap().operators().len(), 3);
     }
 }

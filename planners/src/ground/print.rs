@@ -23,14 +23,14 @@ fn facts(task: &Task, ids: &[FactId]) -> String {
 pub fn print_task(task: &Task) -> String {
     let mut s = String::new();
     // Writing to a String cannot fail.
-    let _ = writeln!(s, "facts: {}", task.facts.len());
-    for (i, f) in task.facts.iter().enumerate() {
+    let _ = writeln!(s, "facts: {}", task.facts().len());
+    for (i, f) in task.facts().iter().enumerate() {
         let _ = writeln!(s, "  {i} {f}");
     }
-    let _ = writeln!(s, "init:{}", facts(task, &task.init));
-    let _ = writeln!(s, "goal:{}", facts(task, &task.goal));
-    let _ = writeln!(s, "operators: {}", task.operators.len());
-    for o in &task.operators {
+    let _ = writeln!(s, "init:{}", facts(task, task.init()));
+    let _ = writeln!(s, "goal:{}", facts(task, task.goal()));
+    let _ = writeln!(s, "operators: {}", task.operators().len());
+    for o in task.operators() {
         let _ = writeln!(s, "  {} cost {}", o.plan_name(), o.cost);
         for (label, list) in [("pre", &o.pre), ("add", &o.add), ("del", &o.del)] {
             if !list.is_empty() {

@@ -28,8 +28,8 @@ impl<'t> Blind<'t> {
     /// The heuristic for `task`.
     pub fn new(task: &'t Task) -> Blind<'t> {
         Blind {
-            goal: &task.goal,
-            min_cost: task.operators.iter().map(|o| o.cost).min(),
+            goal: task.goal(),
+            min_cost: task.operators().iter().map(|o| o.cost).min(),
         }
     }
 }

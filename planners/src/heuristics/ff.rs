@@ -62,7 +62,7 @@ impl<'t> Ff<'t> {
     pub fn new(task: &'t Task) -> Ff<'t> {
         let rt = RelaxedTask::new(task);
         let ex = Exploration::new(&rt);
-        let (nf, no) = (rt.num_facts(), task.operators.len());
+        let (nf, no) = (rt.num_facts(), task.operators().len());
         Ff {
             task,
             ex,

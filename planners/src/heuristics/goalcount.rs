@@ -24,7 +24,7 @@ pub struct GoalCount<'t> {
 impl<'t> GoalCount<'t> {
     /// The heuristic for `task`.
     pub fn new(task: &'t Task) -> GoalCount<'t> {
-        GoalCount { goal: &task.goal }
+        GoalCount { goal: task.goal() }
     }
 }
 

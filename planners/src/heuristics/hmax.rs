@@ -432,7 +432,7 @@ mod tests {
             let max_cost = if round % 2 == 0 { 1 } else { 4 };
             let mut t = random_task(&mut rng, n, max_cost);
             if max_cost == 1 {
-                t.operators.iter_mut().for_each(|o| o.cost = 1);
+                t.operators_mut().iter_mut().for_each(|o| o.cost = 1);
             }
             let rt = RelaxedTask::new(&t);
             let mut ex = Exploration::new(&rt);

@@ -992,7 +992,7 @@ mod tests {
             let mut radix = LmCut::new(&t).expect("STRIPS");
             radix.w.queue = Queue::Radix(RadixHeap::new(radix.rt.num_facts()));
             let mut hmax = crate::heuristics::HMax::new(&t);
-            let total: Cost = t.operators.iter().map(|o| o.cost).sum();
+            let total: Cost = t.operators().iter().map(|o| o.cost).sum();
             for m in 0u8..32 {
                 let s = State::from_facts(5, &bits(m).into_iter().map(FactId).collect::<Vec<_>>());
                 let (l, h) = (lm.evaluate(s.as_ref(), false), hmax.evaluate(s.as_ref(), false));

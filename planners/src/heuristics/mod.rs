@@ -119,7 +119,7 @@ pub fn create<'t>(
 /// Builders of tiny hand-made tasks for the unit tests.
 #[cfg(test)]
 pub(crate) mod testing {
-    use crate::task::{Cost, Fact, FactId, Operator, Task};
+    use crate::task::{Cost, Fact, FactId, Operator, Task, TaskParts};
 
     fn facts(l: &[u32]) -> Vec<FactId> {
         let mut v: Vec<FactId> = l.iter().map(|&f| FactId(f)).collect();
@@ -148,7 +148,7 @@ pub(crate) mod testing {
         init: &[u32],
         goal: &[u32],
     ) -> Task {
-        let t = Task {
+        let t = Task::from_parts(TaskParts {
             facts: (0..num_facts)
                 .map(|i| Fact {
                     predicate: format!("f{i}"),
@@ -161,7 +161,7 @@ pub(crate) mod testing {
             goal: facts(goal),
             uses_action_costs: true,
             fact_var: Vec::new(),
-        };
+        });
         debug_assert_eq!(t.check(), Ok(()));
         t
     }

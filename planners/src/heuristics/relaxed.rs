@@ -94,7 +94,7 @@ impl RelaxedTask {
     }
 
     fn build(task: &Task, artificial: bool) -> RelaxedTask {
-        let n = task.facts.len();
+        let n = task.facts().len();
         let num_facts = if artificial { n + 2 } else { n };
         let (always, goal_fact) = (n as u32, n as u32 + 1);
         let mut rt = RelaxedTask {
@@ -110,12 +110,12 @@ impl RelaxedTask {
             eff_of_start: Vec::new(),
             eff_of: Vec::new(),
             no_pre: Vec::new(),
-            goal: task.goal.iter().map(|f| f.0).collect(),
+            goal: task.goal().iter().map(|f| f.0).collect(),
             artificial: artificial.then_some((always, goal_fact)),
         };
         // Candidates: (pre, eff, cost, origin).
         let mut cands: Vec<(Vec<u32>, Vec<u32>, Cost, u32)> = Vec::new();
-        for (oi, op) in task.operators.iter().enumerate() {
+        for (oi, op) in task.operators().iter().enumerate() {
             let groups = std::iter::once((&[][..], &op.add[..])).chain(
                 op.cond_effects
                     .iter()
@@ -143,7 +143,7 @@ impl RelaxedTask {
             if eff.is_empty() {
                 continue;
             }
-            if artificial && task.operators[origin as usize].cond_effects.is_empty() {
+            if artificial && task.operators()[origin as usize].cond_effects.is_empty() {
                 // LM-cut breaks supporter ties in Fast Downward's order.
                 pre = task
                     .fd_precondition_order(OpId(origin))

@@ -42,7 +42,7 @@ impl<'t, E: Copy> Core<'t, E> {
     /// An empty search of `task` with the open list `spec` and `evals`
     /// describe.
     pub(crate) fn new(task: &'t Task, spec: &EngineSpec, evals: &Evaluators<'_>) -> Self {
-        let words = words_for(task.facts.len());
+        let words = words_for(task.facts().len());
         let successors = SuccessorGenerator::new(task);
         let open_evals: Vec<usize> = evals.open().to_vec();
         let open = OpenList::new(spec.key, &open_evals, evals.uses_preferred(), spec.boost);

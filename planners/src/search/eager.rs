@@ -161,7 +161,7 @@ impl Eager {
                 }
             }
 
-            if state.contains_all(&task.goal) {
+            if state.contains_all(task.goal()) {
                 return Ok(SearchOutcome::Solved {
                     plan: core.space.path_to(id),
                     cost: g,

@@ -109,7 +109,7 @@ impl<'h> Evaluators<'h> {
             heuristics,
             &open,
             &preferred,
-            task.operators.len(),
+            task.operators().len(),
         ))
     }
 

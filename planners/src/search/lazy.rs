@@ -151,7 +151,7 @@ impl Lazy {
             }
         }
         core.space.set_status(current, Status::Closed);
-        if state.contains_all(&task.goal) {
+        if state.contains_all(task.goal()) {
             return Some(SearchOutcome::Solved {
                 plan: core.space.path_to(current),
                 cost: self.g,

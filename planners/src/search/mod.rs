@@ -192,7 +192,7 @@ pub fn search(
 pub fn task_memory_bytes(task: &Task) -> u64 {
     let ids = |n: usize| (n * std::mem::size_of::<crate::task::FactId>()) as u64;
     let ops: u64 = task
-        .operators
+        .operators()
         .iter()
         .map(|o| {
             std::mem::size_of::<crate::task::Operator>() as u64
@@ -205,7 +205,7 @@ pub fn task_memory_bytes(task: &Task) -> u64 {
         })
         .sum();
     let facts: u64 = task
-        .facts
+        .facts()
         .iter()
         .map(|f| {
             64 + (f.predicate.len() + f.args.iter().map(|a| a.len() + 24).sum::<usize>()) as u64

@@ -21,14 +21,14 @@ use crate::task::{FactId, Task};
 
 /// The facts relaxed-reachable from `state`, as a flag per fact.
 pub(crate) fn reachable_facts(task: &Task, state: StateRef<'_>) -> Vec<bool> {
-    let n = task.facts.len();
+    let n = task.facts().len();
     // Triggers: for every fact, the "units" (operators and conditional
     // effects) that have it in their condition. Unit `u < ops` is operator
     // `u`; the others are conditional effects in operator order.
-    let num_ops = task.operators.len();
+    let num_ops = task.operators().len();
     let mut unit_op = Vec::new(); // operator of each conditional-effect unit
     let mut unit_ce = Vec::new(); // its index in the operator's list
-    for (oi, op) in task.operators.iter().enumerate() {
+    for (oi, op) in task.operators().iter().enumerate() {
         for ci in 0..op.cond_effects.len() {
             unit_op.push(oi);
             unit_ce.push(ci);
@@ -39,7 +39,7 @@ pub(crate) fn reachable_facts(task: &Task, state: StateRef<'_>) -> Vec<bool> {
     let mut triggers_start = vec![0u32; n + 1];
     let each_condition = |f: &mut dyn FnMut(usize, FactId)| {
         let mut u = num_ops;
-        for (oi, op) in task.operators.iter().enumerate() {
+        for (oi, op) in task.operators().iter().enumerate() {
             for &p in &op.pre {
                 f(oi, p);
             }
@@ -86,7 +86,7 @@ pub(crate) fn reachable_facts(task: &Task, state: StateRef<'_>) -> Vec<bool> {
     let mut ce_base = vec![0usize; num_ops];
     {
         let mut u = num_ops;
-        for (oi, op) in task.operators.iter().enumerate() {
+        for (oi, op) in task.operators().iter().enumerate() {
             ce_base[oi] = u;
             u += op.cond_effects.len();
         }
@@ -94,7 +94,7 @@ pub(crate) fn reachable_facts(task: &Task, state: StateRef<'_>) -> Vec<bool> {
     loop {
         while let Some(u) = fired.pop() {
             if u < num_ops {
-                let op = &task.operators[u];
+                let op = &task.operators()[u];
                 for &f in &op.add {
                     reach(f, &mut reached, &mut queue);
                 }
@@ -107,7 +107,7 @@ pub(crate) fn reachable_facts(task: &Task, state: StateRef<'_>) -> Vec<bool> {
                 }
             } else {
                 let k = u - num_ops;
-                let ce = &task.operators[unit_op[k]].cond_effects[unit_ce[k]];
+                let ce = &task.operators()[unit_op[k]].cond_effects[unit_ce[k]];
                 for &f in &ce.add {
                     reach(f, &mut reached, &mut queue);
                 }
@@ -133,7 +133,7 @@ pub(crate) fn reachable_facts(task: &Task, state: StateRef<'_>) -> Vec<bool> {
 /// in goal order.
 pub(crate) fn unreachable_goals(task: &Task, state: StateRef<'_>) -> Vec<FactId> {
     let reached = reachable_facts(task, state);
-    task.goal
+    task.goal()
         .iter()
         .copied()
         .filter(|g| !reached[g.index()])
@@ -144,7 +144,7 @@ pub(crate) fn unreachable_goals(task: &Task, state: StateRef<'_>) -> Vec<FactId>
 mod tests {
     use super::*;
     use crate::state::State;
-    use crate::task::{ConditionalEffect, Fact, Operator};
+    use crate::task::{ConditionalEffect, Fact, Operator, TaskParts};
 
     fn fact(name: &str) -> Fact {
         Fact {
@@ -175,7 +175,7 @@ mod tests {
             add: vec![FactId(3)],
             del: vec![],
         };
-        let t = Task {
+        let t = Task::from_parts(TaskParts {
             facts: ["a", "b", "c", "d", "e", "f"].map(fact).to_vec(),
             operators: vec![
                 op(&[0], &[1], vec![]),
@@ -187,7 +187,7 @@ mod tests {
             goal: vec![FactId(3), FactId(4)],
             uses_action_costs: false,
             fact_var: Vec::new(),
-        };
+        });
         let s = State::initial(&t);
         assert_eq!(
             reachable_facts(&t, s.as_ref()),
@@ -198,14 +198,14 @@ mod tests {
 
     #[test]
     fn operators_without_preconditions_fire_from_the_start() {
-        let t = Task {
+        let t = Task::from_parts(TaskParts {
             facts: ["a", "b"].map(fact).to_vec(),
             operators: vec![op(&[], &[1], vec![])],
             init: vec![],
             goal: vec![FactId(1)],
             uses_action_costs: false,
             fact_var: Vec::new(),
-        };
+        });
         assert!(unreachable_goals(&t, State::initial(&t).as_ref()).is_empty());
     }
 }

@@ -92,10 +92,10 @@ pub(super) struct SuccessorGenerator {
 impl SuccessorGenerator {
     pub(super) fn new(task: &Task) -> SuccessorGenerator {
         // The order is the numbering itself: rank and fact coincide.
-        let rank: Vec<u32> = (0..task.facts.len() as u32).collect();
+        let rank: Vec<u32> = (0..task.facts().len() as u32).collect();
         // Each operator's precondition as ranks, sorted: the trie key.
         let mut keyed: Vec<(Vec<u32>, OpId)> = task
-            .operators
+            .operators()
             .iter()
             .enumerate()
             .map(|(i, op)| {
@@ -264,25 +264,25 @@ fn first_set(words: &[u64], lo: u32, len: u32) -> Option<u32> {
 /// siblings may be grouped (at least two facts, numbered contiguously, no
 /// complement fact among them), else `(0, 0)`.
 fn variable_ranges(task: &Task) -> Vec<(u32, u32)> {
-    let n = task.facts.len();
+    let n = task.facts().len();
     let mut out = vec![(0, 0); n];
-    if task.fact_var.len() != n {
+    if task.fact_var().len() != n {
         return out;
     }
     // Facts per variable, to tell a contiguous run from a piece of one.
     let mut count: rustc_hash::FxHashMap<u32, usize> = Default::default();
-    for &v in &task.fact_var {
+    for &v in task.fact_var() {
         *count.entry(v).or_insert(0) += 1;
     }
     let mut start = 0;
     while start < n {
-        let v = task.fact_var[start];
+        let v = task.fact_var()[start];
         let mut end = start + 1;
-        while end < n && task.fact_var[end] == v {
+        while end < n && task.fact_var()[end] == v {
             end += 1;
         }
         let contiguous = count[&v] == end - start;
-        let plain = task.facts[start..end].iter().all(|f| !f.negated);
+        let plain = task.facts()[start..end].iter().all(|f| !f.negated);
         if v != u32::MAX && end - start > 1 && contiguous && plain {
             for r in &mut out[start..end] {
                 *r = (start as u32, (end - start) as u32);
@@ -297,7 +297,7 @@ fn variable_ranges(task: &Task) -> Vec<(u32, u32)> {
 mod tests {
     use super::*;
     use crate::state::State;
-    use crate::task::{Fact, FactId, Operator};
+    use crate::task::{Fact, FactId, Operator, TaskParts};
 
     fn op(name: &str, pre: &[u32]) -> Operator {
         Operator {
@@ -312,7 +312,7 @@ mod tests {
     }
 
     fn task(num_facts: usize, ops: Vec<Operator>) -> Task {
-        Task {
+        Task::from_parts(TaskParts {
             facts: (0..num_facts)
                 .map(|i| Fact {
                     predicate: format!("p{i}"),
@@ -325,12 +325,12 @@ mod tests {
             goal: vec![],
             uses_action_costs: false,
             fact_var: Vec::new(),
-        }
+        })
     }
 
     fn brute_force(t: &Task, s: &State) -> Vec<OpId> {
-        (0..t.operators.len())
-            .filter(|&i| s.as_ref().contains_all(&t.operators[i].pre))
+        (0..t.operators().len())
+            .filter(|&i| s.as_ref().contains_all(&t.operators()[i].pre))
             .map(|i| OpId(i as u32))
             .collect()
     }
@@ -402,12 +402,12 @@ mod tests {
             }
         }
         let mut t = task(8, ops);
-        t.fact_var = vec![0, 0, 0, 0, 1, 1, 2, 3];
+        *t.fact_var_mut() = vec![0, 0, 0, 0, 1, 1, 2, 3];
         let g = SuccessorGenerator::new(&t);
         // Grouping changes nothing but the tests: the same operators in
         // the same order as without variables.
         let mut plain = t.clone();
-        plain.fact_var.clear();
+        plain.fact_var_mut().clear();
         let p = SuccessorGenerator::new(&plain);
         assert!(g.groups.len() >= 2, "{:?}", g.groups);
         for a in [None, Some(0), Some(1), Some(2), Some(3)] {

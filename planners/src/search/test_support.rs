@@ -8,7 +8,7 @@ use super::{EngineSpec, SearchResult};
 use crate::config::{Engine, HeuristicKind, SearchConfig};
 use crate::heuristics::{HValue, Heuristic};
 use crate::state::StateRef;
-use crate::task::{Cost, Fact, FactId, OpId, Operator, Task};
+use crate::task::{Cost, Fact, FactId, OpId, Operator, Task, TaskParts};
 
 /// A road map: facts `(at x)`, one operator `move x y` per road, in the
 /// given order, with the given costs (action costs are used when a cost is
@@ -35,14 +35,14 @@ pub(crate) fn roads(places: &[&str], edges: &[(&str, &str, Cost)], init: &str, g
             cost,
         })
         .collect();
-    let t = Task {
+    let t = Task::from_parts(TaskParts {
         facts,
         operators,
         init: vec![at(init)],
         goal: vec![at(goal)],
         uses_action_costs: edges.iter().any(|e| e.2 != 1),
         fact_var: Vec::new(),
-    };
+    });
     debug_assert_eq!(t.check(), Ok(()));
     t
 }
@@ -92,19 +92,19 @@ pub(crate) fn fuel_roads() -> Task {
         "a",
         "c",
     );
-    let fuel = FactId(t.facts.len() as u32);
-    t.facts.push(Fact {
+    let fuel = FactId(t.facts().len() as u32);
+    t.facts_mut().push(Fact {
         predicate: "fuel".into(),
         args: vec![],
         negated: false,
     });
-    for op in &mut t.operators {
+    for op in t.operators_mut() {
         op.pre.push(fuel);
         op.del.push(fuel);
         op.del.sort();
     }
-    t.init.push(fuel);
-    t.goal.push(fuel);
+    t.init_mut().push(fuel);
+    t.goal_mut().push(fuel);
     debug_assert_eq!(t.check(), Ok(()));
     t
 }
@@ -163,20 +163,20 @@ impl Heuristic for Impl<'_> {
 
     fn evaluate(&mut self, state: StateRef<'_>, want_preferred: bool) -> HValue {
         let t = self.task;
-        let is_goal = state.contains_all(&t.goal);
+        let is_goal = state.contains_all(t.goal());
         self.preferred.clear();
         match &self.kind {
             TestH::Blind => HValue::Finite(if is_goal { 0 } else { t.min_operator_cost() }),
             TestH::GoalCount => {
-                HValue::Finite(t.goal.iter().filter(|&&g| !state.contains(g)).count() as Cost)
+                HValue::Finite(t.goal().iter().filter(|&&g| !state.contains(g)).count() as Cost)
             }
             TestH::HMax => {
-                let mut cost: Vec<Option<Cost>> = (0..t.facts.len())
+                let mut cost: Vec<Option<Cost>> = (0..t.facts().len())
                     .map(|i| state.contains(FactId(i as u32)).then_some(0))
                     .collect();
                 loop {
                     let mut changed = false;
-                    for op in &t.operators {
+                    for op in t.operators() {
                         let pre = op
                             .pre
                             .iter()
@@ -195,7 +195,7 @@ impl Heuristic for Impl<'_> {
                         break;
                     }
                 }
-                t.goal
+                t.goal()
                     .iter()
                     .map(|g| cost[g.index()])
                     .try_fold(0, |m, c| c.map(|c| m.max(c)))
@@ -205,7 +205,7 @@ impl Heuristic for Impl<'_> {
                 let v = values
                     .iter()
                     .find(|(p, _)| {
-                        t.facts
+                        t.facts()
                             .iter()
                             .position(|f| f.args.first().is_some_and(|a| a == p))
                             .is_some_and(|i| state.contains(FactId(i as u32)))
@@ -215,7 +215,7 @@ impl Heuristic for Impl<'_> {
             }
             TestH::PreferOps(names) => {
                 if want_preferred {
-                    for (i, op) in t.operators.iter().enumerate() {
+                    for (i, op) in t.operators().iter().enumerate() {
                         let name = plan_names(t, &[OpId(i as u32)]).remove(0);
                         if names.contains(&name.as_str()) && state.contains_all(&op.pre) {
                             self.preferred.push(OpId(i as u32));
@@ -260,7 +260,7 @@ pub(crate) fn test_evaluators<'t>(
             }) as Box<dyn Heuristic + 't>
         })
         .collect();
-    Evaluators::new(hs, &open_idx, &pref_idx, t.operators.len())
+    Evaluators::new(hs, &open_idx, &pref_idx, t.operators().len())
 }
 
 /// Runs `engine` with the test heuristics and weight `w`, without limits.
