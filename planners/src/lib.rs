@@ -60,22 +60,26 @@ pub fn solve(
     native::solve_from(domain, problem, config, limits, std::time::Instant::now())
 }
 
-/// [`solve`] on PDDL texts (file names are for diagnostics); parsing counts
-/// towards the time limit and the reported grounding time.
+/// A domain and a problem as PDDL text, with the file names diagnostics
+/// cite.
+#[derive(Clone, Copy, Debug)]
+pub struct PddlText<'a> {
+    /// The domain's text.
+    pub domain: &'a str,
+    /// The domain's file name, for diagnostics.
+    pub domain_file: &'a str,
+    /// The problem's text.
+    pub problem: &'a str,
+    /// The problem's file name, for diagnostics.
+    pub problem_file: &'a str,
+}
+
+/// [`solve`] on PDDL texts; parsing counts towards the time limit and the
+/// reported grounding time.
 pub fn solve_text(
-    domain_text: &str,
-    domain_file: &str,
-    problem_text: &str,
-    problem_file: &str,
+    text: PddlText<'_>,
     config: &config::SearchConfig,
     limits: &planner::Limits,
 ) -> Result<planner::Outcome, planner::PlanError> {
-    native::solve_text(
-        domain_text,
-        domain_file,
-        problem_text,
-        problem_file,
-        config,
-        limits,
-    )
+    native::solve_text(text, config, limits)
 }

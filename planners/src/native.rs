@@ -60,16 +60,17 @@ impl Planner for NativePlanner {
 /// Parses the domain and problem texts, then solves as [`solve_from`];
 /// parsing counts towards the grounding time and the time limit.
 pub(crate) fn solve_text(
-    domain_text: &str,
-    domain_file: &str,
-    problem_text: &str,
-    problem_file: &str,
+    text: crate::PddlText<'_>,
     config: &SearchConfig,
     limits: &Limits,
 ) -> Result<Outcome, PlanError> {
     let start = Instant::now();
-    let (domain, problem) =
-        crate::pddl::parse_task(domain_text, domain_file, problem_text, problem_file)?;
+    let (domain, problem) = crate::pddl::parse_task(
+        text.domain,
+        text.domain_file,
+        text.problem,
+        text.problem_file,
+    )?;
     solve_from(&domain, &problem, config, limits, start)
 }
 

@@ -173,10 +173,12 @@ fn gripper_with_two_balls() {
 fn conditional_effects_and_negative_preconditions() {
     every_config_solves(LIGHTS, LIGHTS_PROBLEM, 1, true);
     let err = planners::solve_text(
-        LIGHTS,
-        "d",
-        LIGHTS_PROBLEM,
-        "p",
+        planners::PddlText {
+            domain: LIGHTS,
+            domain_file: "d",
+            problem: LIGHTS_PROBLEM,
+            problem_file: "p",
+        },
         &config("astar(lmcut())"),
         &Limits::default(),
     )
@@ -265,7 +267,17 @@ fn solve_the_planner_trait_and_solve_text_agree() {
             &limits,
         )
         .unwrap();
-    let t = planners::solve_text(BLOCKS, "d", SUSSMAN, "p", &c, &limits).unwrap();
+    let t = planners::solve_text(
+        planners::PddlText {
+            domain: BLOCKS,
+            domain_file: "d",
+            problem: SUSSMAN,
+            problem_file: "p",
+        },
+        &c,
+        &limits,
+    )
+    .unwrap();
     assert_eq!(NativePlanner.name(), "native");
     for o in [&a, &b, &t] {
         assert_eq!(o.plan(), a.plan());
@@ -277,14 +289,7 @@ fn solve_the_planner_trait_and_solve_text_agree() {
 
 #[test]
 fn pddl_errors_are_errors_with_a_location() {
-    let err = planners::solve_text(
-        BLOCKS,
-        "domain.pddl",
-        "(define (problem p) (:domain blocks) (:objects a) (:init (ontable a) (clear a) (handempty)) (:goal (on a)))",
-        "problem.pddl",
-        &config("astar(blind())"),
-        &Limits::default(),
-    )
+    let err = planners::solve_text(planners::PddlText { domain: BLOCKS, domain_file: "domain.pddl", problem: "(define (problem p) (:domain blocks) (:objects a) (:init (ontable a) (clear a) (handempty)) (:goal (on a)))", problem_file: "problem.pddl" }, &config("astar(blind())"), &Limits::default())
     .expect_err("arity error");
     let PlanError::Pddl(d) = err else {
         panic!("{err:?}")
@@ -296,7 +301,16 @@ fn pddl_errors_are_errors_with_a_location() {
 fn a_configuration_without_heuristics_is_an_error() {
     let mut c = config("eager_greedy([ff()])");
     c.heuristics.clear();
-    let err = planners::solve_text(BLOCKS, "d", SUSSMAN, "p", &c, &Limits::default())
-        .expect_err("no heuristic");
+    let err = planners::solve_text(
+        planners::PddlText {
+            domain: BLOCKS,
+            domain_file: "d",
+            problem: SUSSMAN,
+            problem_file: "p",
+        },
+        &c,
+        &Limits::default(),
+    )
+    .expect_err("no heuristic");
     assert!(matches!(err, PlanError::Config(_)), "{err:?}");
 }

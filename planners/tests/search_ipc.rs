@@ -152,10 +152,12 @@ fn lmcut_is_refused_on_conditional_effects() {
     let Some(dir) = ipc_dir() else { return };
     let (d, p) = read(&dir, "elevator-adl-simple", 1);
     let err = planners::solve_text(
-        &d,
-        "d",
-        &p,
-        "p",
+        planners::PddlText {
+            domain: &d,
+            domain_file: "d",
+            problem: &p,
+            problem_file: "p",
+        },
         &config("astar(lmcut())"),
         &Limits::default(),
     )

@@ -58,8 +58,17 @@ pub fn config(s: &str) -> SearchConfig {
 /// cost, and the statistics are filled in.
 pub fn solve(domain: &str, problem: &str, config_text: &str, limits: &Limits) -> Outcome {
     let c = config(config_text);
-    let outcome = planners::solve_text(domain, "domain.pddl", problem, "problem.pddl", &c, limits)
-        .unwrap_or_else(|e| panic!("{config_text}: {e}"));
+    let outcome = planners::solve_text(
+        planners::PddlText {
+            domain: domain,
+            domain_file: "domain.pddl",
+            problem: problem,
+            problem_file: "problem.pddl",
+        },
+        &c,
+        limits,
+    )
+    .unwrap_or_else(|e| panic!("{config_text}: {e}"));
     if let Outcome::Solved { plan, stats } = &outcome {
         let (d, p) = planners::pddl::parse_task(domain, "domain.pddl", problem, "problem.pddl")
             .expect("parses");
