@@ -218,10 +218,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     };
     let result = match &fast_downward {
         None => planners::solve_text(
-            &domain_text,
-            &domain_file,
-            &problem_text,
-            &problem_file,
+            planners::PddlText {
+                domain: &domain_text,
+                domain_file: &domain_file,
+                problem: &problem_text,
+                problem_file: &problem_file,
+            },
             &config,
             &limits,
         ),
