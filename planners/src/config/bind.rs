@@ -6,10 +6,10 @@ use super::options::ParamKind::{
 };
 use super::options::{Param, ENGINES};
 use super::parser::{Arg, Expr};
-use super::{error, ConfigError, HeuristicKind, SearchConfig, ALIASES};
+use super::{alias_names, error, Alias, ConfigError, HeuristicKind, SearchConfig};
 
-fn accepted_searches() -> String {
-    let aliases = ALIASES.map(|(a, _)| a).join(", ");
+fn accepted_searches(extra: &[Alias]) -> String {
+    let aliases = alias_names(extra);
     format!(
         "expected one of: astar(H), eager_greedy([H, ...]), lazy_greedy([H, ...]), eager_wastar([H, ...], w=N), lazy_wastar([H, ...], w=N), let(NAME, H, SEARCH), or an alias: {aliases}"
     )
@@ -32,6 +32,7 @@ fn accepted_heuristics(env: &[(String, HeuristicKind)]) -> String {
 /// by enclosing `let`s.
 pub(super) fn search_config(
     input: &str,
+    extra: &[Alias],
     expr: &Expr,
     env: &mut Vec<(String, HeuristicKind)>,
 ) -> Result<SearchConfig, ConfigError> {
@@ -40,11 +41,11 @@ pub(super) fn search_config(
             input,
             expr.col(),
             "expected a search engine call",
-            &accepted_searches(),
+            &accepted_searches(extra),
         ));
     };
     if name == "let" {
-        return let_binding(input, *col, args, env);
+        return let_binding(input, extra, *col, args, env);
     }
     let Some(&(engine_name, engine, params)) = ENGINES.iter().find(|(n, _, _)| n == name) else {
         let message = if HeuristicKind::ALL.iter().any(|h| h.name() == name) {
@@ -52,7 +53,7 @@ pub(super) fn search_config(
         } else {
             format!("unknown search engine `{name}`")
         };
-        return Err(error(input, *col, message, &accepted_searches()));
+        return Err(error(input, *col, message, &accepted_searches(extra)));
     };
     let bound = bind_args(input, engine_name, *col, params, args)?;
     let mut config = SearchConfig {
@@ -175,6 +176,7 @@ fn apply_arg(
 /// `let(name, heuristic, search)`.
 fn let_binding(
     input: &str,
+    extra: &[Alias],
     col: usize,
     args: &[Arg],
     env: &mut Vec<(String, HeuristicKind)>,
@@ -206,7 +208,7 @@ fn let_binding(
     };
     let kind = heuristic(input, &args[1].value, env)?;
     env.push((name.clone(), kind));
-    let result = search_config(input, &args[2].value, env);
+    let result = search_config(input, extra, &args[2].value, env);
     env.pop();
     result
 }

@@ -182,24 +182,23 @@ mod tests;
 // accepted only with Fast Downward's default value, and anything else is a
 // [`ConfigError`] that says what is accepted there.
 
-/// The aliases the native planner accepts (also in `--search`, for
-/// convenience), with the configuration each stands for.
-///
-/// - `seq-opt-lmcut` is Fast Downward's alias of the same name.
-/// - `armplan-sat` is our satisficing default, modelled on Fast Downward's
-///   `lama-first` but honestly different: lazy greedy search alternating
-///   between FF and goal count (LAMA alternates FF and the landmark-count
-///   heuristic, which the native planner does not have; goal facts are the
-///   simplest landmarks), with FF's helpful actions as preferred operators
-///   and Fast Downward's boost of 1000. LAMA also plans with unit costs in
-///   this first iteration; we keep the real costs.
-pub const ALIASES: [(&str, &str); 2] = [
-    ("seq-opt-lmcut", "astar(lmcut())"),
-    (
-        "armplan-sat",
-        "lazy_greedy([ff(), goalcount()], preferred=[ff()])",
-    ),
-];
+/// A named configuration: `name` (written in `--search` or `--alias`)
+/// stands for the configuration string `expansion`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Alias {
+    /// The alias, lower-case, with at least one `-`.
+    pub name: &'static str,
+    /// The configuration it stands for, in Fast Downward's syntax.
+    pub expansion: &'static str,
+}
+
+/// The aliases every parse accepts: Fast Downward's own aliases that the
+/// native planner can run (`seq-opt-lmcut`). Applications add theirs with
+/// [`SearchConfig::parse_with`].
+pub const ALIASES: [Alias; 1] = [Alias {
+    name: "seq-opt-lmcut",
+    expansion: "astar(lmcut())",
+}];
 
 /// Fast Downward aliases that need components the native planner lacks.
 const FAST_DOWNWARD_ONLY_ALIASES: [&str; 6] = [
@@ -212,10 +211,16 @@ const FAST_DOWNWARD_ONLY_ALIASES: [&str; 6] = [
 ];
 
 impl SearchConfig {
-    /// The configuration of an alias (see [`ALIASES`]).
+    /// The configuration of an alias of [`ALIASES`].
     pub fn alias(name: &str) -> Option<SearchConfig> {
-        let (_, expansion) = ALIASES.iter().find(|(a, _)| *a == name)?;
-        let mut c = SearchConfig::parse(expansion).ok()?;
+        SearchConfig::alias_with(name, &[])
+    }
+
+    /// The configuration of an alias of [`ALIASES`] or of `extra` (which
+    /// wins on equal names).
+    pub fn alias_with(name: &str, extra: &[Alias]) -> Option<SearchConfig> {
+        let alias = extra.iter().chain(&ALIASES).find(|a| a.name == name)?;
+        let mut c = SearchConfig::parse(alias.expansion).ok()?;
         c.alias = Some(name.to_string());
         Some(c)
     }
@@ -229,8 +234,14 @@ impl SearchConfig {
     /// with `H` one of `blind()`, `goalcount()`, `hmax()`, `add()`, `ff()`,
     /// `lmcut()` or a name bound by `let`; arguments by position (in Fast
     /// Downward's order) or by keyword; names case-insensitive; whitespace
-    /// anywhere between tokens.
+    /// anywhere between tokens. The aliases are those of [`ALIASES`].
     pub fn parse(input: &str) -> Result<SearchConfig, ConfigError> {
+        SearchConfig::parse_with(input, &[])
+    }
+
+    /// [`SearchConfig::parse`], accepting the aliases of `extra` too (an
+    /// application's own named configurations).
+    pub fn parse_with(input: &str, extra: &[Alias]) -> Result<SearchConfig, ConfigError> {
         let trimmed = input.trim();
         if !trimmed.is_empty()
             && trimmed
@@ -238,20 +249,26 @@ impl SearchConfig {
                 .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
             && trimmed.contains('-')
         {
-            return parse_alias(input, trimmed);
+            return parse_alias(input, trimmed, extra);
         }
         let expr = parser::parse(input)?;
-        bind::search_config(input, &expr, &mut Vec::new())
+        bind::search_config(input, extra, &expr, &mut Vec::new())
     }
 }
 
-fn parse_alias(input: &str, name: &str) -> Result<SearchConfig, ConfigError> {
+/// The names of the aliases of `extra` and [`ALIASES`], comma-separated.
+fn alias_names(extra: &[Alias]) -> String {
+    let names: Vec<&str> = ALIASES.iter().chain(extra).map(|a| a.name).collect();
+    names.join(", ")
+}
+
+fn parse_alias(input: &str, name: &str, extra: &[Alias]) -> Result<SearchConfig, ConfigError> {
     let lower = name.to_ascii_lowercase();
-    if let Some(c) = SearchConfig::alias(&lower) {
+    if let Some(c) = SearchConfig::alias_with(&lower, extra) {
         return Ok(c);
     }
     let column = input.chars().take_while(|c| c.is_whitespace()).count() + 1;
-    let aliases = ALIASES.map(|(a, _)| a).join(", ");
+    let aliases = alias_names(extra);
     let message = if FAST_DOWNWARD_ONLY_ALIASES.contains(&lower.as_str()) {
         format!(
             "alias `{name}` needs heuristics the native planner does not have (use it with the Fast Downward backend)"

@@ -109,11 +109,19 @@ fn aliases_expand_and_remember_their_name() {
     assert_eq!(c.engine, Engine::AStar);
     assert_eq!(c.heuristics, [LmCut]);
     assert_eq!(c.alias.as_deref(), Some("seq-opt-lmcut"));
-    let c = ok(" armplan-sat ");
+    let app = [Alias {
+        name: "app-sat",
+        expansion: "lazy_greedy([ff(), goalcount()], preferred=[ff()])",
+    }];
+    let c = SearchConfig::parse_with(" App-Sat ", &app).unwrap();
     assert_eq!(
         (c.engine, c.heuristics.as_slice(), c.preferred.as_slice()),
         (Engine::LazyGreedy, &[Ff, GoalCount][..], &[Ff][..])
     );
+    assert_eq!(c.alias.as_deref(), Some("app-sat"));
+    assert_eq!(err("app-sat").message, "unknown alias `app-sat`");
+    let e = SearchConfig::parse_with("astar", &app).unwrap_err();
+    assert!(e.accepted.contains("seq-opt-lmcut, app-sat"), "{e}");
     let e = err("lama-first");
     assert!(e.message.contains("Fast Downward backend"), "{e}");
     let e = err("seq-opt-foo");

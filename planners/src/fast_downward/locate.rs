@@ -5,9 +5,9 @@
 //!    variable): a `fast-downward.py` driver script or a `fast-downward`
 //!    executable. An explicit path that does not exist is an error, not a
 //!    reason to look elsewhere: the user asked for that one;
-//! 2. the project's virtual environment `planners/.venv`, as made by
-//!    `planners/install-fast-downward.sh`, found relative to this crate's
-//!    source directory and relative to the current directory;
+//! 2. the virtual environments the caller names, in order (an application
+//!    passes where `planners/install-fast-downward.sh` made `planners/.venv`
+//!    for it, e.g. found from its executable or the current directory);
 //! 3. `fast-downward` or `fast-downward.py` on `PATH`.
 //!
 //! A driver script is run with the Python of the virtual environment that
@@ -70,30 +70,23 @@ pub(super) struct Search {
 }
 
 impl Search {
-    pub(super) fn from_environment(explicit: Option<&Path>) -> Search {
+    pub(super) fn from_environment(explicit: Option<&Path>, venvs: &[PathBuf]) -> Search {
         let env = std::env::var_os(ENV_VAR)
             .filter(|v| !v.is_empty())
             .map(PathBuf::from);
-        let mut venvs = vec![Path::new(env!("CARGO_MANIFEST_DIR")).join(".venv")];
-        if let Ok(cwd) = std::env::current_dir() {
-            for candidate in [cwd.join("planners").join(".venv"), cwd.join(".venv")] {
-                if !venvs.contains(&candidate) {
-                    venvs.push(candidate);
-                }
-            }
-        }
         Search {
             explicit: explicit.map(Path::to_path_buf),
             env,
-            venvs,
+            venvs: venvs.to_vec(),
             path: std::env::var_os("PATH"),
         }
     }
 }
 
-/// Finds Fast Downward as the module documentation describes.
-pub fn locate(explicit: Option<&Path>) -> Result<Installation, PlanError> {
-    locate_in(&Search::from_environment(explicit))
+/// Finds Fast Downward as the module documentation describes: `explicit`
+/// (`--fd-path`), `FAST_DOWNWARD`, the virtual environments `venvs`, `PATH`.
+pub fn locate(explicit: Option<&Path>, venvs: &[PathBuf]) -> Result<Installation, PlanError> {
+    locate_in(&Search::from_environment(explicit, venvs))
 }
 
 /// [`locate`] over an explicit [`Search`].

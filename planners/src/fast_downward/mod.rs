@@ -69,7 +69,12 @@ pub struct FastDownward {
     /// Where the per-call working directories are made; `None` for the
     /// system's temporary directory.
     temp_root: Option<PathBuf>,
+    /// The name prefix of those directories.
+    temp_prefix: String,
 }
+
+/// The default name prefix of the per-call working directories.
+pub const DEFAULT_TEMP_PREFIX: &str = "fast-downward-";
 
 /// One finished run of Fast Downward on two PDDL files.
 #[derive(Clone, Debug)]
@@ -109,7 +114,16 @@ impl FastDownward {
         FastDownward {
             installation,
             temp_root: None,
+            temp_prefix: DEFAULT_TEMP_PREFIX.to_string(),
         }
+    }
+
+    /// Names the per-call working directories `prefix...` instead of
+    /// [`DEFAULT_TEMP_PREFIX`]`...`, so an application's leftovers are
+    /// recognisable.
+    pub fn with_temp_prefix(mut self, prefix: impl Into<String>) -> FastDownward {
+        self.temp_prefix = prefix.into();
+        self
     }
 
     /// Makes the per-call working directories inside `root` instead of the
@@ -119,9 +133,10 @@ impl FastDownward {
         self
     }
 
-    /// Finds an installation (see [`locate()`]); `explicit` is `--fd-path`.
-    pub fn locate(explicit: Option<&Path>) -> Result<FastDownward, PlanError> {
-        locate::locate(explicit).map(FastDownward::new)
+    /// Finds an installation (see [`locate()`]); `explicit` is `--fd-path`,
+    /// `venvs` the virtual environments to look in.
+    pub fn locate(explicit: Option<&Path>, venvs: &[PathBuf]) -> Result<FastDownward, PlanError> {
+        locate::locate(explicit, venvs).map(FastDownward::new)
     }
 
     /// The installation this backend runs.
@@ -218,7 +233,7 @@ impl FastDownward {
                 stats: Stats::default(),
             });
         }
-        let dir = work_dir(self.temp_root.as_deref())?;
+        let dir = work_dir(self.temp_root.as_deref(), &self.temp_prefix)?;
         let (domain_path, problem_path) = input_paths(dir.path());
         let write = |path: &Path, text: String| {
             std::fs::write(path, text).map_err(|e| PlanError::Backend {
@@ -354,9 +369,9 @@ pub fn verdict(run: &Run, config: &SearchConfig, stats: Stats) -> Result<Verdict
 }
 
 /// A fresh working directory for one call.
-fn work_dir(root: Option<&Path>) -> Result<tempfile::TempDir, PlanError> {
+fn work_dir(root: Option<&Path>, prefix: &str) -> Result<tempfile::TempDir, PlanError> {
     let mut builder = tempfile::Builder::new();
-    builder.prefix("armplan-fd-");
+    builder.prefix(prefix);
     match root {
         Some(root) => builder.tempdir_in(root),
         None => builder.tempdir(),

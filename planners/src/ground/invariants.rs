@@ -1201,7 +1201,10 @@ mod tests {
             eprintln!("SKIPPED: ARMPLAN_IPC_DIR is not set");
             return;
         };
-        let fd = match crate::fast_downward::locate(None) {
+        let fd = match crate::fast_downward::locate(
+            None,
+            &[std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(".venv")],
+        ) {
             Ok(fd) => fd,
             Err(e) => {
                 if std::env::var("ARMPLAN_REQUIRE_FD").is_ok_and(|v| v == "1") {

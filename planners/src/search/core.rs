@@ -62,6 +62,7 @@ impl<'t, E: Copy> Core<'t, E> {
 
     /// Registers the packed state `words` and makes room for its node; a
     /// full registry stops the search.
+    #[inline]
     pub(crate) fn register(&mut self, words: &[u64]) -> Result<StateId, Stop> {
         let Ok((id, _)) = self.registry.insert(words) else {
             return Err(REGISTRY_FULL);
@@ -112,6 +113,7 @@ impl<'t, E: Copy> Core<'t, E> {
     /// Records new best values of the open-list evaluators after an
     /// evaluation; true if one improved (Fast Downward's "New best
     /// heuristic value", which triggers boosting).
+    #[inline]
     pub(crate) fn note_progress(&mut self, evals: &Evaluators<'_>) -> bool {
         let mut improved = false;
         for (best, &i) in self.best_h.iter_mut().zip(&self.open_evals) {

@@ -9,7 +9,10 @@ use planners::fast_downward::FastDownward;
 /// The installed Fast Downward, or `None` after printing a visible
 /// `SKIPPED:` line. Panics when `ARMPLAN_REQUIRE_FD=1`, so CI cannot skip.
 pub fn fast_downward(test: &str) -> Option<FastDownward> {
-    match FastDownward::locate(None) {
+    match FastDownward::locate(
+        None,
+        &[std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(".venv")],
+    ) {
         Ok(fd) => Some(fd),
         Err(e) => {
             if std::env::var("ARMPLAN_REQUIRE_FD").is_ok_and(|v| v == "1") {

@@ -46,7 +46,7 @@ pub const CONFIGS: &[&str] = &[
     "eager_wastar([lmcut()], w=1)",
     "lazy_wastar([add()], w=2, preferred=[ff()])",
     "seq-opt-lmcut",
-    "armplan-sat",
+    "lazy_greedy([ff(), goalcount()], preferred=[ff()])",
 ];
 
 pub fn config(s: &str) -> SearchConfig {
@@ -60,9 +60,9 @@ pub fn solve(domain: &str, problem: &str, config_text: &str, limits: &Limits) ->
     let c = config(config_text);
     let outcome = planners::solve_text(
         planners::PddlText {
-            domain: domain,
+            domain,
             domain_file: "domain.pddl",
-            problem: problem,
+            problem,
             problem_file: "problem.pddl",
         },
         &c,
