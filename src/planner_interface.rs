@@ -96,6 +96,61 @@ impl Planned {
     }
 }
 
+/// The application's configuration aliases, accepted besides the library's
+/// (`seq-opt-lmcut`) wherever a search configuration is read.
+///
+/// `armplan-sat` is our satisficing default, modelled on Fast Downward's
+/// `lama-first` but honestly different: lazy greedy search alternating
+/// between FF and goal count (LAMA alternates FF and the landmark-count
+/// heuristic, which the native planner does not have; goal facts are the
+/// simplest landmarks), with FF's helpful actions as preferred operators
+/// and Fast Downward's boost of 1000. LAMA also plans with unit costs in
+/// this first iteration; we keep the real costs.
+pub const ALIASES: [planners::config::Alias; 1] = [planners::config::Alias {
+    name: "armplan-sat",
+    expansion: "lazy_greedy([ff(), goalcount()], preferred=[ff()])",
+}];
+
+/// Name prefix of Fast Downward's per-call working directories.
+pub const FD_TEMP_PREFIX: &str = "armplan-fd-";
+
+/// The virtual environments where `planners/install-fast-downward.sh` may
+/// have put Fast Downward: `planners/.venv` in each ancestor of the
+/// executable's directory (a build inside the repository), then in the
+/// current directory, then `.venv` of the current directory.
+pub fn fd_venvs() -> Vec<std::path::PathBuf> {
+    let mut venvs = Vec::new();
+    let mut push = |p: std::path::PathBuf| {
+        if !venvs.contains(&p) {
+            venvs.push(p);
+        }
+    };
+    if let Ok(exe) = std::env::current_exe() {
+        for dir in exe.ancestors().skip(1) {
+            push(dir.join("planners").join(".venv"));
+        }
+    }
+    if let Ok(cwd) = std::env::current_dir() {
+        push(cwd.join("planners").join(".venv"));
+        push(cwd.join(".venv"));
+    }
+    venvs
+}
+
+/// Finds Fast Downward for the application (`explicit` is `--fd-path`),
+/// looking in [`fd_venvs`], with the application's temp prefix.
+pub fn locate_fast_downward(
+    explicit: Option<&std::path::Path>,
+) -> Result<planners::FastDownward, PlanError> {
+    planners::FastDownward::locate(explicit, &fd_venvs())
+        .map(|fd| fd.with_temp_prefix(FD_TEMP_PREFIX))
+}
+
+/// Parses a search configuration or an alias, the application's included.
+pub fn parse_config(text: &str) -> Result<SearchConfig, planners::ConfigError> {
+    SearchConfig::parse_with(text, &ALIASES)
+}
+
 /// Plans `goal` from `world` with `planner` (see the module documentation).
 /// `name` names the generated problem.
 pub fn plan(

@@ -66,7 +66,7 @@ const OPTIMAL_OUT_OF_REACH: [&str; 1] = ["large-warehouse"];
 const TIME_LIMIT: Duration = Duration::from_secs(60);
 
 fn fast_downward(test: &str) -> Option<FastDownward> {
-    match FastDownward::locate(None) {
+    match armplan::planner_interface::locate_fast_downward(None) {
         Ok(fd) => Some(fd),
         Err(e) => {
             if std::env::var("ARMPLAN_REQUIRE_FD").is_ok_and(|v| v == "1") {

@@ -24,7 +24,7 @@ const PROBLEM: &str = "(define (problem stack-ab) (:domain stack)
   (:goal (on a b)))";
 
 fn fd_available(test: &str) -> bool {
-    match planners::fast_downward::FastDownward::locate(None) {
+    match armplan::planner_interface::locate_fast_downward(None) {
         Ok(_) => true,
         Err(e) => {
             if std::env::var("ARMPLAN_REQUIRE_FD").is_ok_and(|v| v == "1") {

@@ -292,7 +292,7 @@ fn generated_scenarios_are_solved() {
 
 #[test]
 fn fast_downward_agrees_with_the_known_optimal_costs() {
-    let fd = match planners::fast_downward::FastDownward::locate(None) {
+    let fd = match armplan::planner_interface::locate_fast_downward(None) {
         Ok(fd) => fd,
         Err(e) => {
             if std::env::var("ARMPLAN_REQUIRE_FD").is_ok_and(|v| v == "1") {

@@ -16,7 +16,6 @@ use std::time::Duration;
 
 use anyhow::{bail, Context};
 use indicatif::{ProgressBar, ProgressStyle};
-use planners::config::SearchConfig;
 use planners::Limits;
 
 use crate::compare::{self, report, Backend, Status};
@@ -77,7 +76,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let configs = args
         .searches
         .iter()
-        .map(|s| SearchConfig::parse(s).map_err(|e| anyhow::anyhow!("--search: {e}")))
+        .map(|s| {
+            crate::planner_interface::parse_config(s).map_err(|e| anyhow::anyhow!("--search: {e}"))
+        })
         .collect::<anyhow::Result<Vec<_>>>()?;
     let backends = args
         .backends
@@ -89,7 +90,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             let (backend, config) = b
                 .split_once(':')
                 .context("--baseline must be BACKEND:CONFIG, e.g. fast-downward:astar(lmcut())")?;
-            let config = SearchConfig::parse(config)
+            let config = crate::planner_interface::parse_config(config)
                 .map_err(|e| anyhow::anyhow!("--baseline: {e}"))?
                 .to_string();
             if !backends.iter().any(|x| x.name == backend) {
@@ -168,7 +169,7 @@ fn make_backend(name: &str, fd_path: Option<&std::path::Path>) -> anyhow::Result
     let planner: Box<dyn planners::Planner> = match name {
         "native" => Box::new(planners::NativePlanner),
         "fast-downward" => Box::new(
-            planners::fast_downward::FastDownward::locate(fd_path)
+            crate::planner_interface::locate_fast_downward(fd_path)
                 .map_err(|e| anyhow::anyhow!("{e}"))?,
         ),
         "portfolio" => Box::new(planners::Portfolio::new(

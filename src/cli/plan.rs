@@ -169,7 +169,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             return Ok(ExitCode::from(exit::SEARCH_INPUT_ERROR));
         }
     };
-    let config = match SearchConfig::parse(&config_text) {
+    let config = match crate::planner_interface::parse_config(&config_text) {
         Ok(c) => c,
         Err(e) => {
             eprintln!("armplan plan: {}", describe_config_error(&e));
@@ -207,7 +207,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let fast_downward = match args.backend {
         Backend::Native => None,
         Backend::FastDownward => {
-            match planners::fast_downward::FastDownward::locate(args.fd_path.as_deref()) {
+            match crate::planner_interface::locate_fast_downward(args.fd_path.as_deref()) {
                 Ok(fd) => Some(fd),
                 Err(e) => {
                     eprintln!("armplan plan: {e}; planning with the native backend instead");
@@ -486,7 +486,7 @@ mod tests {
             "let(h, ff(), let(g, goalcount(), lazy_greedy([h], preferred=[h])))"
         );
         assert_eq!(
-            SearchConfig::parse(&s).unwrap(),
+            crate::planner_interface::parse_config(&s).unwrap(),
             SearchConfig::lazy_greedy_ff()
         );
         let args = Args {

@@ -20,7 +20,6 @@ use std::time::Duration;
 
 use anyhow::Context;
 use planners::config::SearchConfig;
-use planners::fast_downward::FastDownward;
 use planners::NativePlanner;
 use planners::{Limits, Outcome, Planner};
 
@@ -69,7 +68,7 @@ impl Default for Args {
 pub fn planner_for(backend: Backend, fd_path: Option<&std::path::Path>) -> Box<dyn Planner> {
     match backend {
         Backend::Native => Box::new(NativePlanner),
-        Backend::FastDownward => match FastDownward::locate(fd_path) {
+        Backend::FastDownward => match crate::planner_interface::locate_fast_downward(fd_path) {
             Ok(fd) => Box::new(fd),
             Err(e) => {
                 eprintln!("armplan run: {e}; planning with the native backend instead");
@@ -81,7 +80,7 @@ pub fn planner_for(backend: Backend, fd_path: Option<&std::path::Path>) -> Box<d
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let s = Scenario::load(&args.scenario).context("cannot load the scenario")?;
-    let config = SearchConfig::parse(&args.search)
+    let config = crate::planner_interface::parse_config(&args.search)
         .map_err(|e| anyhow::anyhow!("invalid search configuration: {e}"))?;
     let time = Duration::try_from_secs_f64(args.time_limit)
         .map_err(|_| anyhow::anyhow!("--time-limit must be a non-negative number of seconds"))?;

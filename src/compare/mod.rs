@@ -449,7 +449,7 @@ mod tests {
     #[test]
     fn repeated_cells_keep_the_fastest_run() {
         let task = one_step_task();
-        let config = SearchConfig::parse("astar(blind())").expect("config");
+        let config = crate::planner_interface::parse_config("astar(blind())").expect("config");
         let (backend, calls) = scheduled(&[60, 1, 40], true);
         let limits = Limits::default();
         let row = run_cell_repeated(&task, &backend, &config, &limits, &validate_plan, 3);
@@ -467,8 +467,8 @@ mod tests {
         // slow and one fast run.
         let task = one_step_task();
         let configs = [
-            SearchConfig::parse("astar(blind())").expect("config"),
-            SearchConfig::parse("astar(hmax())").expect("config"),
+            crate::planner_interface::parse_config("astar(blind())").expect("config"),
+            crate::planner_interface::parse_config("astar(hmax())").expect("config"),
         ];
         let (backend, calls) = scheduled(&[60, 60, 1, 1], true);
         let rows = run_grid(
@@ -492,7 +492,7 @@ mod tests {
     #[test]
     fn unsolved_cells_run_once_in_a_repeated_grid() {
         let task = one_step_task();
-        let config = SearchConfig::parse("astar(blind())").expect("config");
+        let config = crate::planner_interface::parse_config("astar(blind())").expect("config");
         let (backend, calls) = scheduled(&[0], false);
         let rows = run_grid(
             std::slice::from_ref(&task),

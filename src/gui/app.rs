@@ -24,7 +24,6 @@
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use planners::config::SearchConfig;
 use planners::task::Cost;
 use planners::Plan;
 use planners::{Outcome, Progress, Stats};
@@ -247,8 +246,12 @@ impl App {
     /// Selects a configuration by its text (the CLI's `--search`); it need
     /// not be one of [`CONFIGS`]'s strings, only parse.
     pub fn choose_config(&mut self, text: &str) -> Result<(), String> {
-        SearchConfig::parse(text).map_err(|e| e.to_string())?;
-        let canonical = |s: &str| SearchConfig::parse(s).map(|c| c.to_string()).ok();
+        crate::planner_interface::parse_config(text).map_err(|e| e.to_string())?;
+        let canonical = |s: &str| {
+            crate::planner_interface::parse_config(s)
+                .map(|c| c.to_string())
+                .ok()
+        };
         match CONFIGS.iter().position(|c| canonical(c) == canonical(text)) {
             Some(i) => {
                 self.config = i;
@@ -513,7 +516,7 @@ impl App {
             }
         };
         let config_text = self.config_text();
-        let config = match SearchConfig::parse(config_text) {
+        let config = match crate::planner_interface::parse_config(config_text) {
             Ok(c) => c,
             Err(e) => {
                 self.error(format!("bad configuration: {e}"));

@@ -21,7 +21,6 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use planners::config::SearchConfig;
-use planners::fast_downward::FastDownward;
 use planners::NativePlanner;
 use planners::{Limits, Planner, Progress};
 
@@ -80,7 +79,7 @@ impl Backends {
     pub fn detect() -> Backends {
         Backends {
             native: Arc::new(NativePlanner),
-            fast_downward: FastDownward::locate(None)
+            fast_downward: crate::planner_interface::locate_fast_downward(None)
                 // Its own `Planner` impl reads `sas_plan` with the project's
                 // plan parser and validates it before accepting it.
                 .map(|fd| Arc::new(fd) as Arc<dyn Planner>)
@@ -255,7 +254,7 @@ mod tests {
             goal: sc.goal.clone(),
             name: sc.name.clone(),
             backend: Backend::Native,
-            config: SearchConfig::parse(config).unwrap(),
+            config: crate::planner_interface::parse_config(config).unwrap(),
             config_text: config.to_string(),
             time_limit: Some(Duration::from_secs(60)),
         }
@@ -264,7 +263,7 @@ mod tests {
     #[test]
     fn every_offered_configuration_parses() {
         for c in CONFIGS {
-            assert!(SearchConfig::parse(c).is_ok(), "{c}");
+            assert!(crate::planner_interface::parse_config(c).is_ok(), "{c}");
         }
         assert_eq!(Backend::parse("fd"), Some(Backend::FastDownward));
         assert_eq!(
