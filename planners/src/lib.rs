@@ -45,7 +45,9 @@ pub use planner::{
 };
 pub use portfolio::Portfolio;
 pub use task::{Cost, Task, TaskError, TaskParts};
-pub use validate::{validate, FailureReason, StepFailure, Validation};
+pub use validate::{
+    validate, validate_and_check_cost, FailureReason, PlanRejection, StepFailure, Validation,
+};
 
 /// Plans with the native backend: grounds `problem`, checks that its goal
 /// is relaxed-reachable, searches with `config` within `limits`, and

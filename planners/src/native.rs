@@ -36,7 +36,6 @@ use crate::search::{self, reachability, EngineSpec, Evaluators, SearchOutcome, S
 use crate::search::{peak_memory_kb, Control};
 use crate::state::{apply, State};
 use crate::task::{Cost, OpId, Task};
-use crate::validate::Validation;
 
 /// The native backend (see the module documentation).
 #[derive(Clone, Copy, Debug, Default)]
@@ -323,18 +322,5 @@ fn check_plan(
             plan.cost
         )));
     }
-    validate_on_ast(domain, problem, plan).map_err(bug)
-}
-
-/// The independent validator's verdict on `plan`, which must also agree
-/// on its cost.
-fn validate_on_ast(domain: &Domain, problem: &Problem, plan: &Plan) -> Result<(), String> {
-    match crate::validate::validate(domain, problem, plan) {
-        Validation::Valid { cost, .. } if cost == plan.cost => Ok(()),
-        Validation::Valid { cost, .. } => Err(format!(
-            "the validator computes cost {cost}, the search reported {}",
-            plan.cost
-        )),
-        verdict => Err(verdict.to_string()),
-    }
+    crate::validate::validate_and_check_cost(domain, problem, plan).map_err(|e| bug(e.to_string()))
 }

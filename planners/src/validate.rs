@@ -64,6 +64,39 @@ impl Validation {
     }
 }
 
+/// Why [`validate_and_check_cost`] refuses a plan.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum PlanRejection {
+    /// A step does not apply, or the goal is not reached.
+    #[error("{0}")]
+    Invalid(Validation),
+    /// The plan is valid but does not cost what it claims.
+    #[error("the plan claims cost {claimed} but its actions cost {actual}")]
+    WrongCost {
+        /// The cost the plan states ([`Plan::cost`]).
+        claimed: Cost,
+        /// The cost of its steps.
+        actual: Cost,
+    },
+}
+
+/// The check every plan a backend returns must pass: it is valid (see
+/// [`validate`]) and costs what it claims.
+pub fn validate_and_check_cost(
+    domain: &Domain,
+    problem: &Problem,
+    plan: &Plan,
+) -> Result<(), PlanRejection> {
+    match validate(domain, problem, plan) {
+        Validation::Valid { cost, .. } if cost == plan.cost => Ok(()),
+        Validation::Valid { cost, .. } => Err(PlanRejection::WrongCost {
+            claimed: plan.cost,
+            actual: cost,
+        }),
+        invalid => Err(PlanRejection::Invalid(invalid)),
+    }
+}
+
 /// Where and why a plan stops applying.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct StepFailure {

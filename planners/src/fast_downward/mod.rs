@@ -49,7 +49,6 @@ use crate::plan::Plan;
 use crate::planner::{
     Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Stats, Unsolvability,
 };
-use crate::validate::Validation;
 
 pub use exit_code::{ExitKind, FdExitCode};
 pub use locate::{locate, Installation};
@@ -295,14 +294,9 @@ pub fn accept_plan(text: &str, domain: &Domain, problem: &Problem) -> Result<Pla
     };
     let plan = crate::plan::parse_plan(text, "sas_plan", domain, problem)
         .map_err(|d| refuse(d.to_string()))?;
-    match crate::validate::validate(domain, problem, &plan) {
-        Validation::Valid { cost, .. } if cost == plan.cost => Ok(plan),
-        Validation::Valid { cost, .. } => Err(refuse(format!(
-            "it claims cost {} but its actions cost {cost}",
-            plan.cost
-        ))),
-        invalid => Err(refuse(invalid.to_string())),
-    }
+    crate::validate::validate_and_check_cost(domain, problem, &plan)
+        .map_err(|e| refuse(e.to_string()))?;
+    Ok(plan)
 }
 
 /// Builds the [`Stats`] of a run: the log's counters, and times measured
