@@ -188,22 +188,26 @@ pub fn plan(
     })
 }
 
-/// Checks `plan` with the independent validator on `problem`.
+/// Checks `plan` with the independent validator on `problem`, cost
+/// included.
 pub fn validate_plan(problem: &Problem, plan: &Plan, backend: &str) -> Result<(), PlanningError> {
-    use planners::{validate, Validation};
+    use planners::{PlanRejection, Validation};
     let reject = |reason: String| PlanningError::PlanRejected {
         backend: backend.to_string(),
         reason,
     };
-    match validate(crate::pddl_generator::domain(), problem, plan) {
-        Validation::Valid { .. } => Ok(()),
-        Validation::StepFailed(f) => {
+    match planners::validate_and_check_cost(crate::pddl_generator::domain(), problem, plan) {
+        Ok(()) => Ok(()),
+        Err(PlanRejection::Invalid(Validation::StepFailed(f))) => {
             Err(reject(format!("step {} {}: {}", f.index, f.step, f.reason)))
         }
-        Validation::GoalNotReached { unsatisfied, .. } => Err(reject(format!(
-            "the goal is not reached: {} stay false",
-            unsatisfied.join(", ")
-        ))),
+        Err(PlanRejection::Invalid(Validation::GoalNotReached { unsatisfied, .. })) => {
+            Err(reject(format!(
+                "the goal is not reached: {} stay false",
+                unsatisfied.join(", ")
+            )))
+        }
+        Err(other) => Err(reject(other.to_string())),
     }
 }
 

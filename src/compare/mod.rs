@@ -97,15 +97,7 @@ pub type PlanCheck = dyn Fn(&Task, &planners::Plan) -> Result<(), String> + Sync
 /// The project's validator as a [`PlanCheck`]: the plan must apply, reach
 /// the goal, and cost what it claims.
 pub fn validate_plan(task: &Task, plan: &planners::Plan) -> Result<(), String> {
-    use planners::Validation;
-    match planners::validate(&task.domain, &task.problem, plan) {
-        Validation::Valid { cost, .. } if cost == plan.cost => Ok(()),
-        Validation::Valid { cost, .. } => Err(format!(
-            "the plan claims cost {} but its actions cost {cost}",
-            plan.cost
-        )),
-        invalid => Err(invalid.to_string()),
-    }
+    planners::validate_and_check_cost(&task.domain, &task.problem, plan).map_err(|e| e.to_string())
 }
 
 /// Runs one cell.
