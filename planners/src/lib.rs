@@ -41,7 +41,7 @@ pub use native::NativePlanner;
 pub use plan::{parse_plan, Plan, PlanStep};
 pub use planner::{
     Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Progress, ProgressFn, Stats,
-    Unsolvability,
+    Unsolvability, UnsupportedConfig,
 };
 pub use portfolio::Portfolio;
 pub use task::{Cost, Task, TaskError, TaskParts};

@@ -31,6 +31,7 @@ use crate::pddl::ast::{Atom, Condition, Domain, Problem, Span};
 use crate::plan::{Plan, PlanStep};
 use crate::planner::{
     Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Stats, Unsolvability,
+    UnsupportedConfig,
 };
 use crate::search::{self, reachability, EngineSpec, Evaluators, SearchOutcome, Stop};
 use crate::search::{peak_memory_kb, Control};
@@ -85,9 +86,7 @@ pub(crate) fn solve_from(
     if config.heuristics.is_empty() {
         // Only a configuration built in code can be like this; the parser
         // requires a heuristic.
-        return Err(PlanError::Config(format!(
-            "the configuration {config} names no heuristic for the open list"
-        )));
+        return Err(UnsupportedConfig::NoHeuristic(config.to_string()).into());
     }
     let deadline = limits.time.map(|t| start + t);
     let mut stats = Stats::default();
@@ -117,7 +116,7 @@ pub(crate) fn solve_from(
                 }
             });
         }
-        Err(e) => return Err(PlanError::Grounding(e.to_string())),
+        Err(e) => return Err(e.into()),
     };
     let task_bytes = search::task_memory_bytes(&task);
     if limits
@@ -140,8 +139,7 @@ pub(crate) fn solve_from(
         });
     }
 
-    let mut evals =
-        Evaluators::for_config(&task, config).map_err(|e| PlanError::Config(e.to_string()))?;
+    let mut evals = Evaluators::for_config(&task, config).map_err(UnsupportedConfig::from)?;
     let spec = EngineSpec::for_config(config);
     let mut control = Control::new(start);
     control.deadline = deadline;

@@ -214,6 +214,28 @@ impl Outcome {
     }
 }
 
+/// Why a configuration cannot be used on a task.
+#[derive(Debug, thiserror::Error)]
+pub enum UnsupportedConfig {
+    /// A heuristic does not support a feature of the task.
+    #[error(transparent)]
+    Heuristic(#[from] crate::heuristics::HeuristicError),
+    /// The configuration, built in code, names no open-list heuristic (the
+    /// parser requires one).
+    #[error("the configuration {0} names no heuristic for the open list")]
+    NoHeuristic(String),
+    /// Fast Downward exited with its "unsupported" code.
+    #[error("fast downward cannot run `{config}` on this task ({code}): {message}")]
+    FastDownward {
+        /// The configuration, in Fast Downward's syntax.
+        config: String,
+        /// The exit code and its name.
+        code: String,
+        /// The last lines of Fast Downward's output.
+        message: String,
+    },
+}
+
 /// Why a planner call could not run.
 #[derive(Debug, thiserror::Error)]
 pub enum PlanError {
@@ -222,12 +244,12 @@ pub enum PlanError {
     Pddl(#[from] Box<Diagnostic>),
     /// The task is valid PDDL but cannot be grounded (too large, or a
     /// construct the grounder does not handle).
-    #[error("grounding failed: {0}")]
-    Grounding(String),
+    #[error(transparent)]
+    Grounding(#[from] crate::ground::GroundError),
     /// The configuration cannot be used on this task (e.g. `lmcut()` on a
     /// task with conditional effects).
-    #[error("{0}")]
-    Config(String),
+    #[error(transparent)]
+    Config(#[from] UnsupportedConfig),
     /// The backend is not installed or not usable; the message says how to
     /// install it.
     #[error("{0}")]

@@ -240,7 +240,10 @@ mod tests {
                     which: Limit::Time,
                     stats,
                 }),
-                Act::Fail => Err(PlanError::Config("mock failure".into())),
+                Act::Fail => Err(crate::planner::UnsupportedConfig::NoHeuristic(
+                    "mock failure".into(),
+                )
+                .into()),
             };
             self.finished.fetch_add(1, Ordering::SeqCst);
             result

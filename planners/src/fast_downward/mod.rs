@@ -48,6 +48,7 @@ use crate::pddl::ast::{Domain, Problem};
 use crate::plan::Plan;
 use crate::planner::{
     Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Stats, Unsolvability,
+    UnsupportedConfig,
 };
 
 pub use exit_code::{ExitKind, FdExitCode};
@@ -352,9 +353,12 @@ pub fn verdict(run: &Run, config: &SearchConfig, stats: Stats) -> Result<Verdict
         ExitKind::LimitReached(which) => Outcome::LimitReached { which, stats },
         ExitKind::Unsupported => {
             let message = output::error_message(&run.stdout, &run.stderr, MESSAGE_LINES);
-            return Err(PlanError::Config(format!(
-                "fast downward cannot run `{config}` on this task ({code}): {message}"
-            )));
+            return Err(UnsupportedConfig::FastDownward {
+                config: config.to_string(),
+                code: code.to_string(),
+                message,
+            }
+            .into());
         }
         ExitKind::InputError | ExitKind::CriticalError | ExitKind::Unknown => {
             return Err(backend_error(code.to_string()))
