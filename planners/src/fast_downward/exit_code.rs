@@ -1,31 +1,9 @@
 //! Fast Downward's exit codes, as a documented table.
 //!
-//! The table follows Fast Downward's own `driver/returncodes.py` and its
-//! "Exit Codes" documentation page. The codes come in four blocks:
-//!
-//! | code | name | meaning | maps to |
-//! |---|---|---|---|
-//! | 0 | SUCCESS | a plan was found | solved |
-//! | 1 | SEARCH_PLAN_FOUND_AND_OUT_OF_MEMORY | portfolios only: plan found, another component ran out of memory | solved |
-//! | 2 | SEARCH_PLAN_FOUND_AND_OUT_OF_TIME | portfolios only: plan found, another component ran out of time | solved |
-//! | 3 | SEARCH_PLAN_FOUND_AND_OUT_OF_MEMORY_AND_TIME | portfolios only: both of the above | solved |
-//! | 10 | TRANSLATE_UNSOLVABLE | the translator proved the task unsolvable (documented as unused) | unsolvable |
-//! | 11 | SEARCH_UNSOLVABLE | the task is provably unsolvable (also what A* returns after exhausting the space in current releases) | unsolvable |
-//! | 12 | SEARCH_UNSOLVED_INCOMPLETE | the search ended without a plan | no plan found |
-//! | 13 | SEARCH_UNSOLVABLE_WITHIN_BOUND | no plan within the cost bound | no plan found |
-//! | 20 | TRANSLATE_OUT_OF_MEMORY | translator ran out of memory | memory limit |
-//! | 21 | TRANSLATE_OUT_OF_TIME | translator ran out of time | time limit |
-//! | 22 | SEARCH_OUT_OF_MEMORY | search ran out of memory | memory limit |
-//! | 23 | SEARCH_OUT_OF_TIME | search ran out of time | time limit |
-//! | 24 | SEARCH_OUT_OF_MEMORY_AND_TIME | portfolios only: one component each | time limit |
-//! | 30 | TRANSLATE_CRITICAL_ERROR | translator crashed, or malformed PDDL | error |
-//! | 31 | TRANSLATE_INPUT_ERROR | the PDDL is outside what the translator reads | input error |
-//! | 32 | SEARCH_CRITICAL_ERROR | the search component crashed | error |
-//! | 33 | SEARCH_INPUT_ERROR | bad search options or input | input error |
-//! | 34 | SEARCH_UNSUPPORTED | the configuration does not support the task (e.g. axioms) | unsupported |
-//! | 35 | DRIVER_CRITICAL_ERROR | the driver failed (e.g. setting resource limits) | error |
-//! | 36 | DRIVER_INPUT_ERROR | wrong driver options or missing files | input error |
-//! | 37 | DRIVER_UNSUPPORTED | an unsupported driver feature was requested | unsupported |
+//! [`TABLE`] follows Fast Downward's own `driver/returncodes.py` and its
+//! "Exit Codes" documentation page: for each code its name, its meaning and
+//! what the adapter makes of it. The codes come in four blocks: plans found
+//! (0–3), no plan (10–13), resource limits (20–24) and errors (30–37).
 //!
 //! Exit code 12 is deliberately *not* a proof: Fast Downward also returns it
 //! when an incomplete search (greedy, with pruning) gives up, so the adapter
@@ -36,6 +14,34 @@
 use std::fmt;
 
 use crate::planner::Limit;
+
+/// Fast Downward's exit codes: code, name, meaning, and what it means for
+/// the adapter. Any other code is [`ExitKind::Unknown`].
+pub const TABLE: [(i32, &str, ExitKind, &str); 21] = [
+    (0, "SUCCESS", ExitKind::Solved, "a plan was found"),
+    (1, "SEARCH_PLAN_FOUND_AND_OUT_OF_MEMORY", ExitKind::Solved, "portfolios only: plan found, another component ran out of memory"),
+    (2, "SEARCH_PLAN_FOUND_AND_OUT_OF_TIME", ExitKind::Solved, "portfolios only: plan found, another component ran out of time"),
+    (3, "SEARCH_PLAN_FOUND_AND_OUT_OF_MEMORY_AND_TIME", ExitKind::Solved, "portfolios only: both of the above"),
+    (10, "TRANSLATE_UNSOLVABLE", ExitKind::Unsolvable, "the translator proved the task unsolvable (documented as unused)"),
+    (11, "SEARCH_UNSOLVABLE", ExitKind::Unsolvable, "the task is provably unsolvable (also what A* returns after exhausting the space in current releases)"),
+    (12, "SEARCH_UNSOLVED_INCOMPLETE", ExitKind::NoPlanFound, "the search ended without a plan"),
+    (13, "SEARCH_UNSOLVABLE_WITHIN_BOUND", ExitKind::NoPlanFound, "no plan within the cost bound"),
+    (20, "TRANSLATE_OUT_OF_MEMORY", ExitKind::LimitReached(Limit::Memory), "translator ran out of memory"),
+    (21, "TRANSLATE_OUT_OF_TIME", ExitKind::LimitReached(Limit::Time), "translator ran out of time"),
+    (22, "SEARCH_OUT_OF_MEMORY", ExitKind::LimitReached(Limit::Memory), "search ran out of memory"),
+    (23, "SEARCH_OUT_OF_TIME", ExitKind::LimitReached(Limit::Time), "search ran out of time"),
+    // Only portfolios return 24; time is what a user can raise to get
+    // further, so it is the limit reported.
+    (24, "SEARCH_OUT_OF_MEMORY_AND_TIME", ExitKind::LimitReached(Limit::Time), "portfolios only: one component each"),
+    (30, "TRANSLATE_CRITICAL_ERROR", ExitKind::CriticalError, "translator crashed, or malformed PDDL"),
+    (31, "TRANSLATE_INPUT_ERROR", ExitKind::InputError, "the PDDL is outside what the translator reads"),
+    (32, "SEARCH_CRITICAL_ERROR", ExitKind::CriticalError, "the search component crashed"),
+    (33, "SEARCH_INPUT_ERROR", ExitKind::InputError, "bad search options or input"),
+    (34, "SEARCH_UNSUPPORTED", ExitKind::Unsupported, "the configuration does not support the task (e.g. axioms)"),
+    (35, "DRIVER_CRITICAL_ERROR", ExitKind::CriticalError, "the driver failed (e.g. setting resource limits)"),
+    (36, "DRIVER_INPUT_ERROR", ExitKind::InputError, "wrong driver options or missing files"),
+    (37, "DRIVER_UNSUPPORTED", ExitKind::Unsupported, "an unsupported driver feature was requested"),
+];
 
 /// What an exit code of a Fast Downward run means for the adapter.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -70,46 +76,14 @@ pub struct FdExitCode {
 }
 
 impl FdExitCode {
-    /// Looks a code up in the table of the module documentation.
+    /// Looks a code up in [`TABLE`].
     pub fn from_code(code: i32) -> FdExitCode {
-        let (kind, name) = match code {
-            0 => (ExitKind::Solved, "SUCCESS"),
-            1 => (ExitKind::Solved, "SEARCH_PLAN_FOUND_AND_OUT_OF_MEMORY"),
-            2 => (ExitKind::Solved, "SEARCH_PLAN_FOUND_AND_OUT_OF_TIME"),
-            3 => (
-                ExitKind::Solved,
-                "SEARCH_PLAN_FOUND_AND_OUT_OF_MEMORY_AND_TIME",
-            ),
-            10 => (ExitKind::Unsolvable, "TRANSLATE_UNSOLVABLE"),
-            11 => (ExitKind::Unsolvable, "SEARCH_UNSOLVABLE"),
-            12 => (ExitKind::NoPlanFound, "SEARCH_UNSOLVED_INCOMPLETE"),
-            13 => (ExitKind::NoPlanFound, "SEARCH_UNSOLVABLE_WITHIN_BOUND"),
-            20 => (
-                ExitKind::LimitReached(Limit::Memory),
-                "TRANSLATE_OUT_OF_MEMORY",
-            ),
-            21 => (ExitKind::LimitReached(Limit::Time), "TRANSLATE_OUT_OF_TIME"),
-            22 => (
-                ExitKind::LimitReached(Limit::Memory),
-                "SEARCH_OUT_OF_MEMORY",
-            ),
-            23 => (ExitKind::LimitReached(Limit::Time), "SEARCH_OUT_OF_TIME"),
-            // Only portfolios return 24; time is what a user can raise to
-            // get further, so it is the limit reported.
-            24 => (
-                ExitKind::LimitReached(Limit::Time),
-                "SEARCH_OUT_OF_MEMORY_AND_TIME",
-            ),
-            30 => (ExitKind::CriticalError, "TRANSLATE_CRITICAL_ERROR"),
-            31 => (ExitKind::InputError, "TRANSLATE_INPUT_ERROR"),
-            32 => (ExitKind::CriticalError, "SEARCH_CRITICAL_ERROR"),
-            33 => (ExitKind::InputError, "SEARCH_INPUT_ERROR"),
-            34 => (ExitKind::Unsupported, "SEARCH_UNSUPPORTED"),
-            35 => (ExitKind::CriticalError, "DRIVER_CRITICAL_ERROR"),
-            36 => (ExitKind::InputError, "DRIVER_INPUT_ERROR"),
-            37 => (ExitKind::Unsupported, "DRIVER_UNSUPPORTED"),
-            _ => (ExitKind::Unknown, "UNKNOWN"),
-        };
+        let (kind, name) = TABLE
+            .iter()
+            .find(|(c, ..)| *c == code)
+            .map_or((ExitKind::Unknown, "UNKNOWN"), |&(_, name, kind, _)| {
+                (kind, name)
+            });
         FdExitCode { code, kind, name }
     }
 }

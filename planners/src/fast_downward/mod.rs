@@ -51,7 +51,7 @@ use crate::planner::{
     UnsupportedConfig,
 };
 
-pub use exit_code::{ExitKind, FdExitCode};
+pub use exit_code::{ExitKind, FdExitCode, TABLE as EXIT_CODES};
 pub use locate::{locate, Installation};
 pub use output::FdLog;
 pub use process::{live_group_members, Ending};
