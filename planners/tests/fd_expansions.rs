@@ -14,22 +14,11 @@
 //! `ARMPLAN_REQUIRE_FD=1`).
 
 mod fd_support;
-
-use std::path::PathBuf;
+mod skip;
 
 use fd_support::fast_downward;
 use planners::config::SearchConfig;
 use planners::{Limits, Outcome, Planner, PlanningInput};
-
-fn ipc_dir() -> Option<PathBuf> {
-    match std::env::var_os("ARMPLAN_IPC_DIR") {
-        Some(d) => Some(PathBuf::from(d)),
-        None => {
-            eprintln!("SKIPPED: fd_expansions: ARMPLAN_IPC_DIR is not set");
-            None
-        }
-    }
-}
 
 fn expanded(outcome: &Outcome, who: &str, task: &str, config: &str) -> u64 {
     match outcome {
@@ -40,7 +29,7 @@ fn expanded(outcome: &Outcome, who: &str, task: &str, config: &str) -> u64 {
 
 #[test]
 fn expansion_counts_equal_fast_downwards() {
-    let Some(root) = ipc_dir() else {
+    let Some(root) = skip::ipc_dir("fd_expansions") else {
         return;
     };
     let Some(fd) = fast_downward("expansion_counts_equal_fast_downwards") else {

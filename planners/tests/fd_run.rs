@@ -3,6 +3,7 @@
 //! and that no process outlives a call.
 
 mod fd_support;
+mod skip;
 
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};

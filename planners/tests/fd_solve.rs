@@ -3,6 +3,7 @@
 //! concurrent calls.
 
 mod fd_support;
+mod skip;
 
 use std::time::Duration;
 

@@ -34,6 +34,8 @@
 //! Every task grounds; none is too large for CI (the largest, mystery 14
 //! with 45 872 operators, takes well under a second in the test profile).
 
+mod skip;
+
 use std::path::{Path, PathBuf};
 
 use planners::ground::ground;
@@ -125,16 +127,6 @@ const FD_OPERATORS: &[(&str, &[usize])] = &[
 const FD_ELEVATOR_FULL_DISTINCT: &[usize] =
     &[4, 4, 4, 4, 4, 15, 15, 15, 15, 15, 34, 34, 34, 34, 34];
 
-fn ipc_dir() -> Option<PathBuf> {
-    match std::env::var_os("ARMPLAN_IPC_DIR").filter(|d| !d.is_empty()) {
-        Some(d) if !d.is_empty() => Some(PathBuf::from(d)),
-        _ => {
-            eprintln!("SKIPPED: ARMPLAN_IPC_DIR is not set");
-            None
-        }
-    }
-}
-
 fn instances(dir: &Path) -> Vec<(usize, PathBuf)> {
     let mut out: Vec<(usize, PathBuf)> = std::fs::read_dir(dir.join("instances"))
         .unwrap_or_else(|e| panic!("cannot read {}: {e}", dir.display()))
@@ -191,7 +183,7 @@ fn comparable(domain: &str, instance: usize, task: &Task) -> usize {
 
 #[test]
 fn every_ipc_task_grounds_with_fast_downward_operator_counts() {
-    let Some(root) = ipc_dir() else {
+    let Some(root) = skip::ipc_dir("ground_ipc") else {
         return;
     };
     let mut domains: Vec<PathBuf> = std::fs::read_dir(&root)
@@ -252,7 +244,7 @@ fn every_ipc_task_grounds_with_fast_downward_operator_counts() {
 
 #[test]
 fn the_table_covers_every_shared_instance() {
-    let Some(root) = ipc_dir() else {
+    let Some(root) = skip::ipc_dir("ground_ipc") else {
         return;
     };
     for (domain, counts) in FD_OPERATORS {

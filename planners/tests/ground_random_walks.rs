@@ -9,6 +9,8 @@
 //! operator can be drawn. The walks are deterministic (a fixed linear
 //! congruential generator), so a failure reproduces.
 
+mod skip;
+
 use std::path::{Path, PathBuf};
 
 use planners::ground::{ground_with, GroundOptions};
@@ -93,11 +95,9 @@ fn random_walks_on_hand_written_tasks_agree_with_the_validator() {
 
 #[test]
 fn random_walks_on_ipc_tasks_agree_with_the_validator() {
-    let Some(ipc) = std::env::var_os("ARMPLAN_IPC_DIR").filter(|d| !d.is_empty()) else {
-        eprintln!("SKIPPED: ARMPLAN_IPC_DIR is not set");
+    let Some(ipc) = skip::ipc_dir("random_walks_on_ipc_tasks_agree_with_the_validator") else {
         return;
     };
-    let ipc = PathBuf::from(ipc);
     let mut failures = Vec::new();
     let mut domains: Vec<PathBuf> = std::fs::read_dir(&ipc)
         .expect("ARMPLAN_IPC_DIR is readable")

@@ -37,7 +37,9 @@
 //!
 //! Skipped (with a message) when `ARMPLAN_IPC_DIR` is not set.
 
-use std::path::{Path, PathBuf};
+mod skip;
+
+use std::path::Path;
 
 use planners::config::HeuristicKind;
 use planners::heuristics::{create, HValue, Heuristic, HeuristicError};
@@ -187,16 +189,6 @@ const DIFFERENT: &[(&str, u32, HeuristicKind, Ours, &str)] = &[
     ),
 ];
 
-fn ipc_dir() -> Option<PathBuf> {
-    match std::env::var_os("ARMPLAN_IPC_DIR").filter(|d| !d.is_empty()) {
-        Some(d) if !d.is_empty() => Some(PathBuf::from(d)),
-        _ => {
-            eprintln!("SKIPPED: ARMPLAN_IPC_DIR is not set");
-            None
-        }
-    }
-}
-
 fn read(path: &Path) -> String {
     std::fs::read_to_string(path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()))
 }
@@ -231,7 +223,7 @@ fn ours(task: &Task, kind: HeuristicKind) -> Ours {
 
 #[test]
 fn initial_values_agree_with_fast_downward() {
-    let Some(root) = ipc_dir() else {
+    let Some(root) = skip::ipc_dir("heuristics_ipc") else {
         return;
     };
     let mut failures = Vec::new();
@@ -291,7 +283,7 @@ fn initial_values_agree_with_fast_downward() {
 
 #[test]
 fn ff_prefers_applicable_operators_of_its_relaxed_plan() {
-    let Some(root) = ipc_dir() else {
+    let Some(root) = skip::ipc_dir("heuristics_ipc") else {
         return;
     };
     for (domain, instance) in [

@@ -1,22 +1,14 @@
 //! Every IPC task under `ARMPLAN_IPC_DIR` parses, passes the semantic checks,
 //! and survives a print/parse round trip unchanged.
 
+mod skip;
+
 use std::fs;
 use std::path::{Path, PathBuf};
 
 use planners::pddl::{
     check_problem, parse_domain, parse_problem, parse_task, print_domain, print_problem,
 };
-
-fn ipc_dir() -> Option<PathBuf> {
-    match std::env::var_os("ARMPLAN_IPC_DIR").filter(|d| !d.is_empty()) {
-        Some(d) => Some(PathBuf::from(d)),
-        None => {
-            eprintln!("SKIPPED: ARMPLAN_IPC_DIR is not set");
-            None
-        }
-    }
-}
 
 fn sorted_dir(dir: &Path) -> Vec<PathBuf> {
     let mut v: Vec<PathBuf> = fs::read_dir(dir)
@@ -44,7 +36,9 @@ fn tasks(root: &Path) -> Vec<(PathBuf, Vec<PathBuf>)> {
 
 #[test]
 fn every_ipc_task_parses_checks_and_round_trips() {
-    let Some(root) = ipc_dir() else { return };
+    let Some(root) = skip::ipc_dir("pddl_ipc") else {
+        return;
+    };
     let all = tasks(&root);
     assert!(
         !all.is_empty(),

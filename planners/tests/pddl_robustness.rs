@@ -2,6 +2,8 @@
 //! panics or overflows the stack; and on every `.pddl` file of the
 //! repository, `parse(print(ast)) == ast`.
 
+mod skip;
+
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
@@ -264,8 +266,8 @@ fn seeds() -> &'static [(String, String)] {
 
 fn read_seeds() -> Vec<(String, String)> {
     let mut v = good_tasks();
-    match std::env::var_os("ARMPLAN_IPC_DIR").filter(|d| !d.is_empty()) {
-        None => eprintln!("SKIPPED (IPC seeds): ARMPLAN_IPC_DIR is not set"),
+    match skip::ipc_dir("pddl_robustness (IPC seeds)") {
+        None => {}
         Some(root) => {
             let mut dirs: Vec<PathBuf> = fs::read_dir(root)
                 .expect("IPC folder")

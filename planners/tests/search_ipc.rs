@@ -10,6 +10,8 @@
 
 mod search_support;
 
+mod skip;
+
 use std::path::{Path, PathBuf};
 
 use planners::{Limits, Outcome, Unsolvability};
@@ -41,16 +43,6 @@ const OPTIMA: &[(&str, u32, u64)] = &[
     ("movie-adl", 1, 7),
 ];
 
-fn ipc_dir() -> Option<PathBuf> {
-    match std::env::var_os("ARMPLAN_IPC_DIR").filter(|d| !d.is_empty()) {
-        Some(d) => Some(PathBuf::from(d)),
-        None => {
-            eprintln!("SKIPPED: ARMPLAN_IPC_DIR is not set");
-            None
-        }
-    }
-}
-
 fn read(dir: &Path, domain: &str, instance: u32) -> (String, String) {
     let d = dir.join(domain);
     let text =
@@ -63,7 +55,9 @@ fn read(dir: &Path, domain: &str, instance: u32) -> (String, String) {
 
 /// Runs every configuration on the listed instances of `domain`.
 fn check_domain(domain: &str) {
-    let Some(dir) = ipc_dir() else { return };
+    let Some(dir) = skip::ipc_dir("search_ipc") else {
+        return;
+    };
     let adl = domain.ends_with("-adl") || domain.contains("-adl-");
     for &(_, instance, optimum) in OPTIMA.iter().filter(|(d, _, _)| *d == domain) {
         let (d, p) = read(&dir, domain, instance);
@@ -131,7 +125,9 @@ fn adl_domains() {
 #[test]
 fn mystery_7_is_proved_unsolvable_naming_the_unreachable_goal() {
     // Fast Downward's translator also proves it unsolvable (exit code 11).
-    let Some(dir) = ipc_dir() else { return };
+    let Some(dir) = skip::ipc_dir("search_ipc") else {
+        return;
+    };
     let (d, p) = read(&dir, "mystery", 7);
     for c in ["astar(lmcut())", "lazy_greedy([ff()], preferred=[ff()])"] {
         let outcome = solve(&d, &p, c, &Limits::default());
@@ -149,7 +145,9 @@ fn mystery_7_is_proved_unsolvable_naming_the_unreachable_goal() {
 
 #[test]
 fn lmcut_is_refused_on_conditional_effects() {
-    let Some(dir) = ipc_dir() else { return };
+    let Some(dir) = skip::ipc_dir("search_ipc") else {
+        return;
+    };
     let (d, p) = read(&dir, "elevator-adl-simple", 1);
     let err = planners::solve_text(
         planners::PddlText {

@@ -18,6 +18,8 @@
 //! plan must fail the same way on the ground task: no applicable operator
 //! at the step the validator rejects, or a final state outside the goal.
 
+mod skip;
+
 use std::path::{Path, PathBuf};
 
 use planners::ground::{ground_with, GroundOptions};
@@ -190,11 +192,10 @@ fn bad_plans_report_the_exact_failure() {
 
 #[test]
 fn plans_of_ipc_tasks_are_valid_and_replay_on_the_ground_task() {
-    let Some(ipc) = std::env::var_os("ARMPLAN_IPC_DIR").filter(|d| !d.is_empty()) else {
-        eprintln!("SKIPPED: ARMPLAN_IPC_DIR is not set");
+    let Some(ipc) = skip::ipc_dir("plans_of_ipc_tasks_are_valid_and_replay_on_the_ground_task")
+    else {
         return;
     };
-    let ipc = PathBuf::from(ipc);
     let plans = files(&data().join("plans/ipc"), "plan");
     assert!(plans.len() >= 30);
     let mut failures = Vec::new();

@@ -1,28 +1,9 @@
-//! Shared by the `fd_*` integration tests: finding Fast Downward, or
-//! skipping visibly when it is missing (failing when `ARMPLAN_REQUIRE_FD=1`),
-//! and small hand-written tasks.
+//! Shared by the `fd_*` integration tests: finding Fast Downward or
+//! skipping visibly (see `skip`), and small hand-written tasks.
 
 #![allow(dead_code)]
 
-use planners::fast_downward::FastDownward;
-
-/// The installed Fast Downward, or `None` after printing a visible
-/// `SKIPPED:` line. Panics when `ARMPLAN_REQUIRE_FD=1`, so CI cannot skip.
-pub fn fast_downward(test: &str) -> Option<FastDownward> {
-    match FastDownward::locate(
-        None,
-        &[std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(".venv")],
-    ) {
-        Ok(fd) => Some(fd),
-        Err(e) => {
-            if std::env::var("ARMPLAN_REQUIRE_FD").is_ok_and(|v| v == "1") {
-                panic!("ARMPLAN_REQUIRE_FD=1 but fast downward is unavailable: {e}");
-            }
-            eprintln!("SKIPPED: {test}: fast downward is not installed ({e})");
-            None
-        }
-    }
-}
+pub use crate::skip::fast_downward;
 
 /// One hand-made task with a known answer.
 pub struct TinyTask {

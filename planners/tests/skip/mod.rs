@@ -1,0 +1,39 @@
+//! Visible skips, shared by the integration tests that need the IPC tasks
+//! (`ARMPLAN_IPC_DIR`) or an installed Fast Downward: each prints a
+//! `SKIPPED:` line naming the test, and a missing Fast Downward fails the
+//! test when `ARMPLAN_REQUIRE_FD=1`, so CI cannot skip it.
+
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+
+use planners::fast_downward::FastDownward;
+
+/// The IPC task folder named by `ARMPLAN_IPC_DIR`, or `None` after printing
+/// a `SKIPPED:` line for `test`.
+pub fn ipc_dir(test: &str) -> Option<PathBuf> {
+    match std::env::var_os("ARMPLAN_IPC_DIR").filter(|d| !d.is_empty()) {
+        Some(d) => Some(PathBuf::from(d)),
+        None => {
+            eprintln!("SKIPPED: {test}: ARMPLAN_IPC_DIR is not set");
+            None
+        }
+    }
+}
+
+/// The installed Fast Downward (looked for also in this crate's `.venv`),
+/// or `None` after printing a `SKIPPED:` line for `test`. Panics when
+/// `ARMPLAN_REQUIRE_FD=1`.
+pub fn fast_downward(test: &str) -> Option<FastDownward> {
+    let venv = Path::new(env!("CARGO_MANIFEST_DIR")).join(".venv");
+    match FastDownward::locate(None, &[venv]) {
+        Ok(fd) => Some(fd),
+        Err(e) => {
+            if std::env::var("ARMPLAN_REQUIRE_FD").is_ok_and(|v| v == "1") {
+                panic!("ARMPLAN_REQUIRE_FD=1 but fast downward is unavailable: {e}");
+            }
+            eprintln!("SKIPPED: {test}: fast downward is not installed ({e})");
+            None
+        }
+    }
+}
