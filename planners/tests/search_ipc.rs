@@ -17,8 +17,8 @@ use std::path::{Path, PathBuf};
 use planners::{Limits, Outcome, Unsolvability};
 use search_support::{config, cost, solve, CONFIGS};
 
-/// Optimal plan costs, as Fast Downward's `astar(lmcut())` found them on
-/// this machine (`fast-downward.py domain.pddl instance-N.pddl --search
+/// Optimal plan costs, as Fast Downward's `astar(lmcut())` finds them
+/// (`fast-downward.py domain.pddl instance-N.pddl --search
 /// 'astar(lmcut())'`); for the ADL domains, whose conditional effects
 /// LM-cut does not support, Fast Downward's `astar(hmax())`.
 const OPTIMA: &[(&str, u32, u64)] = &[

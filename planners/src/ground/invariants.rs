@@ -1192,7 +1192,7 @@ mod tests {
         out
     }
 
-    /// The comparison the lead's `fd_order` relies on: on the STRIPS
+    /// What the Fast Downward variable order relies on: on the STRIPS
     /// targets (and one task of each ADL domain), the groups (with their
     /// multiplicity) equal the translator's.
     #[test]

@@ -51,11 +51,9 @@
 //!
 //! The operator counts are comparable with the translator's ("Translator
 //! operators"), and equal on most IPC domains (see `tests/ground_ipc.rs`).
-//! They differ where the translator knows more or splits differently: it
-//! finds mutually exclusive preconditions by invariant synthesis (we do not
-//! compute mutexes), compiles universally quantified preconditions into
-//! axioms, and judges relevance per finite-domain variable rather than per
-//! fact. Our fact count is STRIPS atoms (plus complements); the
+//! They differ where the translator splits or prunes differently: it
+//! compiles universally quantified preconditions into axioms, and judges
+//! relevance per finite-domain variable rather than per fact. Our fact count is STRIPS atoms (plus complements); the
 //! translator's is values of finite-domain variables.
 //!
 //! Grounding never panics on a task the parser accepted, and fails cleanly

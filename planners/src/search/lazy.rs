@@ -23,12 +23,11 @@
 //! grounder makes Fast Downward's (`ground::sas_order`): its variables in
 //! its order, its operators sorted by name, and the successor generator
 //! yields operators sorted by their preconditions in that numbering, as
-//! Fast Downward's does. `lazy_greedy([ff()], preferred=[ff()])` then
-//! expands the same states as Fast Downward's on all but one of the 30
-//! tasks of the comparison run (the large warehouse: 184, as Fast Downward;
-//! with our earlier, name-sorted numbering it was 784). Greedy search is
-//! very sensitive to these ties: on the large warehouse, random orders gave
-//! between 144 and 2432 expansions.
+//! Fast Downward's does, so `lazy_greedy([ff()], preferred=[ff()])`
+//! expands the same states as Fast Downward's on the comparison tasks
+//! (`tests/fd_expansions.rs` checks it). Greedy search is very sensitive to
+//! these ties: another operator order can change its expansions by an
+//! order of magnitude.
 //!
 //! Invariants: every state is New until its first evaluation and then
 //! Closed or DeadEnd (lazy search has no Open states); a closed state's g is
