@@ -26,9 +26,9 @@ use std::time::Duration;
 
 use planners::config::{HeuristicKind, SearchConfig};
 use planners::fast_downward::FastDownward;
-use planners::native::NativePlanner;
 use planners::pddl::ast::{Domain, Effect, Problem};
-use planners::planner::{Limits, Outcome, Planner, PlanningInput};
+use planners::NativePlanner;
+use planners::{Limits, Outcome, Planner, PlanningInput};
 
 /// The IPC tasks of the suite: domain folder and instance numbers.
 const IPC: [(&str, &[u32]); 10] = [
@@ -65,7 +65,7 @@ const OPTIMAL_OUT_OF_REACH: [&str; 1] = ["large-warehouse"];
 const TIME_LIMIT: Duration = Duration::from_secs(60);
 
 fn fast_downward(test: &str) -> Option<FastDownward> {
-    match FastDownward::locate(None) {
+    match workshop::planning::locate_fast_downward(None) {
         Ok(fd) => Some(fd),
         Err(e) => {
             if std::env::var("ARMPLAN_REQUIRE_FD").is_ok_and(|v| v == "1") {
@@ -127,16 +127,8 @@ fn load_scenario(path: &Path) -> Task {
 
 /// The independent validator's verdict: the plan must apply, reach the
 /// goal, and cost what it claims.
-fn validate_plan(task: &Task, plan: &planners::plan::Plan) -> Result<(), String> {
-    use planners::validate::Validation;
-    match planners::validate::validate(&task.domain, &task.problem, plan) {
-        Validation::Valid { cost, .. } if cost == plan.cost => Ok(()),
-        Validation::Valid { cost, .. } => Err(format!(
-            "the plan claims cost {} but its actions cost {cost}",
-            plan.cost
-        )),
-        invalid => Err(invalid.to_string()),
-    }
+fn validate_plan(task: &Task, plan: &planners::Plan) -> Result<(), String> {
+    planners::validate_and_check_cost(&task.domain, &task.problem, plan).map_err(|e| e.to_string())
 }
 
 fn has_conditional_effects(task: &Task) -> bool {

@@ -12,8 +12,8 @@ use workshop::scenario::Scenario;
 /// The repository's scenarios folder.
 const SCENARIO_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios");
 use planners::config::{HeuristicKind, SearchConfig};
-use planners::native::NativePlanner;
-use planners::planner::Limits;
+use planners::Limits;
+use planners::NativePlanner;
 use rand::rngs::StdRng;
 use rand::seq::SliceRandom;
 use rand::SeedableRng;
@@ -148,8 +148,8 @@ fn every_scenario_is_planned_executed_and_reaches_its_goal() {
         let domain = workshop::pddl::export::domain();
         for p in [&sol.planner_plan, &sol.plan] {
             assert_eq!(
-                planners::validate::validate(domain, &planned.problem, p),
-                planners::validate::Validation::Valid {
+                planners::validate(domain, &planned.problem, p),
+                planners::Validation::Valid {
                     length: p.len(),
                     cost: sol.planner_plan.cost
                 },
@@ -295,7 +295,7 @@ fn generated_scenarios_are_solved() {
 
 #[test]
 fn fast_downward_agrees_with_the_known_optimal_costs() {
-    let fd = match planners::fast_downward::FastDownward::locate(None) {
+    let fd = match workshop::planning::locate_fast_downward(None) {
         Ok(fd) => fd,
         Err(e) => {
             if std::env::var("ARMPLAN_REQUIRE_FD").is_ok_and(|v| v == "1") {

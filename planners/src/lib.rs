@@ -10,29 +10,48 @@
 //! - [`ground`]: relaxed-reachability grounding of the AST into a STRIPS [`task::Task`];
 //! - [`heuristics`], [`search`]: the native engine, configured by [`config`] strings in
 //!   Fast Downward's syntax;
-//! - [`planner`]: the [`planner::Planner`] trait, implemented by [`native`] and
-//!   [`fast_downward`];
-//! - [`plan`], [`validate`]: plans and an independent validator that works on the AST.
+//! - [`Planner`]: the backend trait, implemented by [`NativePlanner`],
+//!   [`FastDownward`] and [`Portfolio`], with its [`PlanningInput`],
+//!   [`Limits`], [`Outcome`] and [`PlanError`];
+//! - [`Plan`], [`validate()`]: plans and an independent validator that works on the AST.
 //!
-//! The library knows nothing about robots, arms or graphics, and never prints.
+//! The API is the crate root's re-exports and the public modules; everything
+//! else is internal. The library knows nothing about robots, arms or
+//! graphics, and never prints.
+
+#![warn(missing_docs, unreachable_pub)]
 
 pub mod config;
 pub mod fast_downward;
 pub mod ground;
 pub mod heuristics;
-pub mod native;
+mod native;
 pub mod pddl;
-pub mod plan;
-pub mod planner;
-pub mod portfolio;
+mod plan;
+mod planner;
+mod portfolio;
 pub mod search;
 pub mod state;
 pub mod task;
-pub mod validate;
+mod validate;
+
+pub use config::{ConfigError, SearchConfig};
+pub use fast_downward::FastDownward;
+pub use native::NativePlanner;
+pub use plan::{parse_plan, Plan, PlanStep};
+pub use planner::{
+    Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Progress, ProgressFn, Stats,
+    Unsolvability, UnsupportedConfig,
+};
+pub use portfolio::Portfolio;
+pub use task::{Cost, Task, TaskError, TaskParts};
+pub use validate::{
+    validate, validate_and_check_cost, FailureReason, PlanRejection, StepFailure, Validation,
+};
 
 /// Plans with the native backend: grounds `problem`, checks that its goal
 /// is relaxed-reachable, searches with `config` within `limits`, and
-/// returns the validated outcome (see [`native`]). The GUI and the CLI call
+/// returns the validated outcome (see [`NativePlanner`]). The GUI and the CLI call
 /// this; nothing in it prints, progress goes through `limits.progress`.
 pub fn solve(
     domain: &pddl::ast::Domain,
@@ -43,22 +62,26 @@ pub fn solve(
     native::solve_from(domain, problem, config, limits, std::time::Instant::now())
 }
 
-/// [`solve`] on PDDL texts (file names are for diagnostics); parsing counts
-/// towards the time limit and the reported grounding time.
+/// A domain and a problem as PDDL text, with the file names diagnostics
+/// cite.
+#[derive(Clone, Copy, Debug)]
+pub struct PddlText<'a> {
+    /// The domain's text.
+    pub domain: &'a str,
+    /// The domain's file name, for diagnostics.
+    pub domain_file: &'a str,
+    /// The problem's text.
+    pub problem: &'a str,
+    /// The problem's file name, for diagnostics.
+    pub problem_file: &'a str,
+}
+
+/// [`solve`] on PDDL texts; parsing counts towards the time limit and the
+/// reported grounding time.
 pub fn solve_text(
-    domain_text: &str,
-    domain_file: &str,
-    problem_text: &str,
-    problem_file: &str,
+    text: PddlText<'_>,
     config: &config::SearchConfig,
     limits: &planner::Limits,
 ) -> Result<planner::Outcome, planner::PlanError> {
-    native::solve_text(
-        domain_text,
-        domain_file,
-        problem_text,
-        problem_file,
-        config,
-        limits,
-    )
+    native::solve_text(text, config, limits)
 }

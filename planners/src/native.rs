@@ -31,12 +31,12 @@ use crate::pddl::ast::{Atom, Condition, Domain, Problem, Span};
 use crate::plan::{Plan, PlanStep};
 use crate::planner::{
     Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Stats, Unsolvability,
+    UnsupportedConfig,
 };
-use crate::search::control::{peak_memory_kb, Control};
 use crate::search::{self, reachability, EngineSpec, Evaluators, SearchOutcome, Stop};
+use crate::search::{peak_memory_kb, Control};
 use crate::state::{apply, State};
 use crate::task::{Cost, OpId, Task};
-use crate::validate::Validation;
 
 /// The native backend (see the module documentation).
 #[derive(Clone, Copy, Debug, Default)]
@@ -59,23 +59,24 @@ impl Planner for NativePlanner {
 
 /// Parses the domain and problem texts, then solves as [`solve_from`];
 /// parsing counts towards the grounding time and the time limit.
-pub fn solve_text(
-    domain_text: &str,
-    domain_file: &str,
-    problem_text: &str,
-    problem_file: &str,
+pub(crate) fn solve_text(
+    text: crate::PddlText<'_>,
     config: &SearchConfig,
     limits: &Limits,
 ) -> Result<Outcome, PlanError> {
     let start = Instant::now();
-    let (domain, problem) =
-        crate::pddl::parse_task(domain_text, domain_file, problem_text, problem_file)?;
+    let (domain, problem) = crate::pddl::parse_task(
+        text.domain,
+        text.domain_file,
+        text.problem,
+        text.problem_file,
+    )?;
     solve_from(&domain, &problem, config, limits, start)
 }
 
 /// Solves a parsed task. `start` is when the call began: the time limit
 /// and the reported grounding time (parsing included) count from it.
-pub fn solve_from(
+pub(crate) fn solve_from(
     domain: &Domain,
     problem: &Problem,
     config: &SearchConfig,
@@ -85,9 +86,7 @@ pub fn solve_from(
     if config.heuristics.is_empty() {
         // Only a configuration built in code can be like this; the parser
         // requires a heuristic.
-        return Err(PlanError::Config(format!(
-            "the configuration {config} names no heuristic for the open list"
-        )));
+        return Err(UnsupportedConfig::NoHeuristic(config.to_string()).into());
     }
     let deadline = limits.time.map(|t| start + t);
     let mut stats = Stats::default();
@@ -117,7 +116,7 @@ pub fn solve_from(
                 }
             });
         }
-        Err(e) => return Err(PlanError::Grounding(e.to_string())),
+        Err(e) => return Err(e.into()),
     };
     let task_bytes = search::task_memory_bytes(&task);
     if limits
@@ -130,8 +129,8 @@ pub fn solve_from(
         });
     }
 
-    stats.facts = Some(task.facts.len());
-    stats.operators = Some(task.operators.len());
+    stats.facts = Some(task.facts().len());
+    stats.operators = Some(task.operators().len());
     let atoms = unreachable_goal_atoms(domain, problem, &task, limits, deadline);
     if !atoms.is_empty() {
         return Ok(Outcome::Unsolvable {
@@ -140,8 +139,7 @@ pub fn solve_from(
         });
     }
 
-    let mut evals =
-        Evaluators::for_config(&task, config).map_err(|e| PlanError::Config(e.to_string()))?;
+    let mut evals = Evaluators::for_config(&task, config).map_err(UnsupportedConfig::from)?;
     let spec = EngineSpec::for_config(config);
     let mut control = Control::new(start);
     control.deadline = deadline;
@@ -238,7 +236,7 @@ fn unreachable_goal_atoms(
 ) -> Vec<String> {
     let unreachable = |t: &Task| reachability::unreachable_goals(t, State::initial(t).as_ref());
     let candidates = unreachable(task);
-    if candidates.is_empty() || candidates.len() == 1 || !task.operators.is_empty() {
+    if candidates.is_empty() || candidates.len() == 1 || !task.operators().is_empty() {
         return candidates
             .iter()
             .map(|&f| task.fact(f).to_string())
@@ -282,7 +280,7 @@ fn to_plan(task: &Task, ops: &[OpId], cost: Cost) -> Plan {
             })
             .collect(),
         cost,
-        general_cost: task.uses_action_costs,
+        general_cost: task.uses_action_costs(),
     }
 }
 
@@ -313,7 +311,7 @@ fn check_plan(
         state = apply(op, state.as_ref());
         cost += op.cost;
     }
-    if !state.as_ref().contains_all(&task.goal) {
+    if !state.as_ref().contains_all(task.goal()) {
         return Err(bug("the goal does not hold at the end".into()));
     }
     if cost != plan.cost {
@@ -322,18 +320,5 @@ fn check_plan(
             plan.cost
         )));
     }
-    validate_on_ast(domain, problem, plan).map_err(bug)
-}
-
-/// The independent validator's verdict on `plan`, which must also agree
-/// on its cost.
-fn validate_on_ast(domain: &Domain, problem: &Problem, plan: &Plan) -> Result<(), String> {
-    match crate::validate::validate(domain, problem, plan) {
-        Validation::Valid { cost, .. } if cost == plan.cost => Ok(()),
-        Validation::Valid { cost, .. } => Err(format!(
-            "the validator computes cost {cost}, the search reported {}",
-            plan.cost
-        )),
-        verdict => Err(verdict.to_string()),
-    }
+    crate::validate::validate_and_check_cost(domain, problem, plan).map_err(|e| bug(e.to_string()))
 }

@@ -28,7 +28,7 @@ use crate::config::{HeuristicKind, SearchConfig};
 use crate::planner::{Limits, Outcome, PlanError, Planner, PlanningInput};
 
 /// The backend's name, as the CLI and GUI spell it.
-pub const NAME: &str = "portfolio";
+pub(crate) const NAME: &str = "portfolio";
 
 /// How often the coordinator looks at the caller's cancel flag.
 const POLL: Duration = Duration::from_millis(10);
@@ -40,6 +40,7 @@ pub struct Portfolio {
 }
 
 impl Portfolio {
+    /// A portfolio trying `members` in order with `planner`.
     pub fn new(planner: Arc<dyn Planner>, members: Vec<SearchConfig>) -> Portfolio {
         Portfolio { planner, members }
     }
@@ -239,7 +240,10 @@ mod tests {
                     which: Limit::Time,
                     stats,
                 }),
-                Act::Fail => Err(PlanError::Config("mock failure".into())),
+                Act::Fail => Err(crate::planner::UnsupportedConfig::NoHeuristic(
+                    "mock failure".into(),
+                )
+                .into()),
             };
             self.finished.fetch_add(1, Ordering::SeqCst);
             result

@@ -3,6 +3,7 @@
 //! and that no process outlives a call.
 
 mod fd_support;
+mod skip;
 
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -11,9 +12,9 @@ use std::time::{Duration, Instant};
 
 use fd_support::{fast_downward, TinyTask, ONCE, STACK, SWITCHES};
 use planners::config::{HeuristicKind, SearchConfig};
-use planners::fast_downward::process::live_group_members;
+use planners::fast_downward::live_group_members;
 use planners::fast_downward::{Ending, Run};
-use planners::planner::Limits;
+use planners::Limits;
 
 fn write_task(dir: &std::path::Path, task: &TinyTask) -> (PathBuf, PathBuf) {
     let d = dir.join("domain.pddl");

@@ -34,6 +34,8 @@
 //! Every task grounds; none is too large for CI (the largest, mystery 14
 //! with 45 872 operators, takes well under a second in the test profile).
 
+mod skip;
+
 use std::path::{Path, PathBuf};
 
 use planners::ground::ground;
@@ -125,16 +127,6 @@ const FD_OPERATORS: &[(&str, &[usize])] = &[
 const FD_ELEVATOR_FULL_DISTINCT: &[usize] =
     &[4, 4, 4, 4, 4, 15, 15, 15, 15, 15, 34, 34, 34, 34, 34];
 
-fn ipc_dir() -> Option<PathBuf> {
-    match std::env::var_os("ARMPLAN_IPC_DIR").filter(|d| !d.is_empty()) {
-        Some(d) if !d.is_empty() => Some(PathBuf::from(d)),
-        _ => {
-            eprintln!("SKIPPED: ARMPLAN_IPC_DIR is not set");
-            None
-        }
-    }
-}
-
 fn instances(dir: &Path) -> Vec<(usize, PathBuf)> {
     let mut out: Vec<(usize, PathBuf)> = std::fs::read_dir(dir.join("instances"))
         .unwrap_or_else(|e| panic!("cannot read {}: {e}", dir.display()))
@@ -166,12 +158,12 @@ fn ground_file(domain: &Path, problem: &Path) -> Result<Task, String> {
     )
     .map_err(|e| e.to_string())?;
     let task = ground(&d, &p).map_err(|e| e.to_string())?;
-    task.check()?;
+    task.check().map_err(|e| e.to_string())?;
     Ok(task)
 }
 
 fn count(task: &Task, actions: &[&str], same: (usize, usize)) -> usize {
-    task.operators
+    task.operators()
         .iter()
         .filter(|o| actions.contains(&o.action.as_str()) && o.args[same.0] == o.args[same.1])
         .count()
@@ -180,7 +172,7 @@ fn count(task: &Task, actions: &[&str], same: (usize, usize)) -> usize {
 /// The count Fast Downward's translator would report for our task, given
 /// the differences explained in the module documentation.
 fn comparable(domain: &str, instance: usize, task: &Task) -> usize {
-    let ours = task.operators.len();
+    let ours = task.operators().len();
     match domain {
         "blocksworld" => ours - count(task, &["stack", "unstack"], (0, 1)),
         "depots" => ours - count(task, &["lift", "drop"], (1, 2)),
@@ -191,7 +183,7 @@ fn comparable(domain: &str, instance: usize, task: &Task) -> usize {
 
 #[test]
 fn every_ipc_task_grounds_with_fast_downward_operator_counts() {
-    let Some(root) = ipc_dir() else {
+    let Some(root) = skip::ipc_dir("ground_ipc") else {
         return;
     };
     let mut domains: Vec<PathBuf> = std::fs::read_dir(&root)
@@ -233,7 +225,7 @@ fn every_ipc_task_grounds_with_fast_downward_operator_counts() {
                     if ours != fd {
                         failures.push(format!(
                             "{name} {i}: {} operators ({ours} comparable), Fast Downward {fd}",
-                            task.operators.len()
+                            task.operators().len()
                         ));
                     }
                 }
@@ -252,7 +244,7 @@ fn every_ipc_task_grounds_with_fast_downward_operator_counts() {
 
 #[test]
 fn the_table_covers_every_shared_instance() {
-    let Some(root) = ipc_dir() else {
+    let Some(root) = skip::ipc_dir("ground_ipc") else {
         return;
     };
     for (domain, counts) in FD_OPERATORS {

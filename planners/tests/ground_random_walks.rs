@@ -9,14 +9,16 @@
 //! operator can be drawn. The walks are deterministic (a fixed linear
 //! congruential generator), so a failure reproduces.
 
+mod skip;
+
 use std::path::{Path, PathBuf};
 
 use planners::ground::{ground_with, GroundOptions};
 use planners::pddl::parse_task;
-use planners::plan::{Plan, PlanStep};
 use planners::state::{apply, State};
 use planners::task::Task;
-use planners::validate::{validate, Validation};
+use planners::{validate, Validation};
+use planners::{Plan, PlanStep};
 
 struct Lcg(u64);
 
@@ -39,20 +41,20 @@ fn walks(domain: &Path, problem: &Path, count: usize, length: usize) -> Result<u
         ..GroundOptions::default()
     };
     let task: Task = ground_with(&d, &p, &options).map_err(|e| e.to_string())?;
-    let mut rng = Lcg(0x5eed ^ task.operators.len() as u64);
+    let mut rng = Lcg(0x5eed ^ task.operators().len() as u64);
     let mut steps_checked = 0;
     for walk in 0..count {
         let mut state = State::initial(&task);
         let mut plan = Plan::default();
         let mut cost = 0;
         for _ in 0..length {
-            let applicable: Vec<usize> = (0..task.operators.len())
-                .filter(|&i| state.as_ref().contains_all(&task.operators[i].pre))
+            let applicable: Vec<usize> = (0..task.operators().len())
+                .filter(|&i| state.as_ref().contains_all(&task.operators()[i].pre))
                 .collect();
             if applicable.is_empty() {
                 break;
             }
-            let op = &task.operators[applicable[rng.below(applicable.len())]];
+            let op = &task.operators()[applicable[rng.below(applicable.len())]];
             state = apply(op, state.as_ref());
             cost += op.cost;
             plan.steps.push(PlanStep {
@@ -60,7 +62,7 @@ fn walks(domain: &Path, problem: &Path, count: usize, length: usize) -> Result<u
                 args: op.args.clone(),
             });
         }
-        let goal = state.as_ref().contains_all(&task.goal);
+        let goal = state.as_ref().contains_all(task.goal());
         let verdict = validate(&d, &p, &plan);
         let agrees = match &verdict {
             Validation::Valid { length, cost: c } => goal && *length == plan.len() && *c == cost,
@@ -93,11 +95,9 @@ fn random_walks_on_hand_written_tasks_agree_with_the_validator() {
 
 #[test]
 fn random_walks_on_ipc_tasks_agree_with_the_validator() {
-    let Some(ipc) = std::env::var_os("ARMPLAN_IPC_DIR").filter(|d| !d.is_empty()) else {
-        eprintln!("SKIPPED: ARMPLAN_IPC_DIR is not set");
+    let Some(ipc) = skip::ipc_dir("random_walks_on_ipc_tasks_agree_with_the_validator") else {
         return;
     };
-    let ipc = PathBuf::from(ipc);
     let mut failures = Vec::new();
     let mut domains: Vec<PathBuf> = std::fs::read_dir(&ipc)
         .expect("ARMPLAN_IPC_DIR is readable")

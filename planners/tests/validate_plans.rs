@@ -18,16 +18,18 @@
 //! plan must fail the same way on the ground task: no applicable operator
 //! at the step the validator rejects, or a final state outside the goal.
 
+mod skip;
+
 use std::path::{Path, PathBuf};
 
 use planners::ground::{ground_with, GroundOptions};
 use planners::pddl::ast::{Domain, Problem};
 use planners::pddl::diagnostic::DiagnosticKind;
 use planners::pddl::parse_task;
-use planners::plan::{parse_plan, Plan};
 use planners::state::{apply, State};
 use planners::task::{Cost, Task};
-use planners::validate::{validate, Validation};
+use planners::{parse_plan, Plan};
+use planners::{validate, Validation};
 
 fn data() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data")
@@ -71,7 +73,7 @@ fn replay(task: &Task, plan: &Plan) -> Replay {
     for (i, step) in plan.steps.iter().enumerate() {
         let name = step.to_string();
         let Some(op) = task
-            .operators
+            .operators()
             .iter()
             .find(|o| o.plan_name() == name && state.as_ref().contains_all(&o.pre))
         else {
@@ -82,7 +84,7 @@ fn replay(task: &Task, plan: &Plan) -> Replay {
     }
     Replay::Done {
         cost,
-        goal: state.as_ref().contains_all(&task.goal),
+        goal: state.as_ref().contains_all(task.goal()),
     }
 }
 
@@ -190,11 +192,10 @@ fn bad_plans_report_the_exact_failure() {
 
 #[test]
 fn plans_of_ipc_tasks_are_valid_and_replay_on_the_ground_task() {
-    let Some(ipc) = std::env::var_os("ARMPLAN_IPC_DIR").filter(|d| !d.is_empty()) else {
-        eprintln!("SKIPPED: ARMPLAN_IPC_DIR is not set");
+    let Some(ipc) = skip::ipc_dir("plans_of_ipc_tasks_are_valid_and_replay_on_the_ground_task")
+    else {
         return;
     };
-    let ipc = PathBuf::from(ipc);
     let plans = files(&data().join("plans/ipc"), "plan");
     assert!(plans.len() >= 30);
     let mut failures = Vec::new();

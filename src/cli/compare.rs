@@ -16,8 +16,7 @@ use std::time::Duration;
 
 use anyhow::{bail, Context};
 use indicatif::{ProgressBar, ProgressStyle};
-use planners::config::SearchConfig;
-use planners::planner::Limits;
+use planners::Limits;
 
 use crate::compare::{self, report, Backend, Status};
 
@@ -77,7 +76,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let configs = args
         .searches
         .iter()
-        .map(|s| SearchConfig::parse(s).map_err(|e| anyhow::anyhow!("--search: {e}")))
+        .map(|s| workshop::planning::parse_config(s).map_err(|e| anyhow::anyhow!("--search: {e}")))
         .collect::<anyhow::Result<Vec<_>>>()?;
     let backends = args
         .backends
@@ -89,7 +88,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             let (backend, config) = b
                 .split_once(':')
                 .context("--baseline must be BACKEND:CONFIG, e.g. fast-downward:astar(lmcut())")?;
-            let config = SearchConfig::parse(config)
+            let config = workshop::planning::parse_config(config)
                 .map_err(|e| anyhow::anyhow!("--baseline: {e}"))?
                 .to_string();
             if !backends.iter().any(|x| x.name == backend) {
@@ -165,15 +164,15 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
 
 /// A backend by its command-line name.
 fn make_backend(name: &str, fd_path: Option<&std::path::Path>) -> anyhow::Result<Backend> {
-    let planner: Box<dyn planners::planner::Planner> = match name {
-        "native" => Box::new(planners::native::NativePlanner),
+    let planner: Box<dyn planners::Planner> = match name {
+        "native" => Box::new(planners::NativePlanner),
         "fast-downward" => Box::new(
-            planners::fast_downward::FastDownward::locate(fd_path)
+            workshop::planning::locate_fast_downward(fd_path)
                 .map_err(|e| anyhow::anyhow!("{e}"))?,
         ),
-        "portfolio" => Box::new(planners::portfolio::Portfolio::new(
-            std::sync::Arc::new(planners::native::NativePlanner),
-            planners::portfolio::Portfolio::default_members(),
+        "portfolio" => Box::new(planners::Portfolio::new(
+            std::sync::Arc::new(planners::NativePlanner),
+            planners::Portfolio::default_members(),
         )),
         other => {
             bail!("unknown backend `{other}`; expected one of: native, fast-downward, portfolio")

@@ -43,7 +43,7 @@ use std::time::{Duration, Instant};
 
 use anyhow::Context;
 use planners::config::{ConfigError, SearchConfig};
-use planners::planner::{Limit, Limits, Outcome, PlanError, Progress, Stats, Unsolvability};
+use planners::{Limit, Limits, Outcome, PlanError, Progress, Stats, Unsolvability};
 
 /// Exit codes (see the module documentation).
 pub mod exit {
@@ -169,7 +169,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             return Ok(ExitCode::from(exit::SEARCH_INPUT_ERROR));
         }
     };
-    let config = match SearchConfig::parse(&config_text) {
+    let config = match workshop::planning::parse_config(&config_text) {
         Ok(c) => c,
         Err(e) => {
             eprintln!("armplan plan: {}", describe_config_error(&e));
@@ -207,7 +207,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let fast_downward = match args.backend {
         Backend::Native => None,
         Backend::FastDownward => {
-            match planners::fast_downward::FastDownward::locate(args.fd_path.as_deref()) {
+            match workshop::planning::locate_fast_downward(args.fd_path.as_deref()) {
                 Ok(fd) => Some(fd),
                 Err(e) => {
                     eprintln!("armplan plan: {e}; planning with the native backend instead");
@@ -218,10 +218,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     };
     let result = match &fast_downward {
         None => planners::solve_text(
-            &domain_text,
-            &domain_file,
-            &problem_text,
-            &problem_file,
+            planners::PddlText {
+                domain: &domain_text,
+                domain_file: &domain_file,
+                problem: &problem_text,
+                problem_file: &problem_file,
+            },
             &config,
             &limits,
         ),
@@ -231,8 +233,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             planners::pddl::parse_task(&domain_text, &domain_file, &problem_text, &problem_file)
                 .map_err(PlanError::from)
                 .and_then(|(domain, problem)| {
-                    use planners::planner::Planner;
-                    let input = planners::planner::PlanningInput {
+                    use planners::Planner;
+                    let input = planners::PlanningInput {
                         domain: &domain,
                         problem: &problem,
                     };
@@ -380,7 +382,7 @@ fn write_stats(out: &mut String, s: &Stats, start: Instant) {
 
 /// A progress callback that redraws one stderr line at most ten times a
 /// second.
-fn progress_printer() -> planners::planner::ProgressFn {
+fn progress_printer() -> planners::ProgressFn {
     let last = Mutex::new(None::<Instant>);
     Arc::new(move |p: &Progress| {
         let Ok(mut last) = last.lock() else { return };
@@ -484,7 +486,7 @@ mod tests {
             "let(h, ff(), let(g, goalcount(), lazy_greedy([h], preferred=[h])))"
         );
         assert_eq!(
-            SearchConfig::parse(&s).unwrap(),
+            workshop::planning::parse_config(&s).unwrap(),
             SearchConfig::lazy_greedy_ff()
         );
         let args = Args {

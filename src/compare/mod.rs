@@ -27,8 +27,8 @@ use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 use planners::config::SearchConfig;
-use planners::planner::{Limit, Limits, Outcome, Planner, PlanningInput};
 use planners::task::Cost;
+use planners::{Limit, Limits, Outcome, Planner, PlanningInput};
 
 pub use tasks::Task;
 
@@ -92,20 +92,12 @@ pub struct Backend {
 }
 
 /// Checks a plan against its task; returns why it is invalid.
-pub type PlanCheck = dyn Fn(&Task, &planners::plan::Plan) -> Result<(), String> + Sync;
+pub type PlanCheck = dyn Fn(&Task, &planners::Plan) -> Result<(), String> + Sync;
 
 /// The project's validator as a [`PlanCheck`]: the plan must apply, reach
 /// the goal, and cost what it claims.
-pub fn validate_plan(task: &Task, plan: &planners::plan::Plan) -> Result<(), String> {
-    use planners::validate::Validation;
-    match planners::validate::validate(&task.domain, &task.problem, plan) {
-        Validation::Valid { cost, .. } if cost == plan.cost => Ok(()),
-        Validation::Valid { cost, .. } => Err(format!(
-            "the plan claims cost {} but its actions cost {cost}",
-            plan.cost
-        )),
-        invalid => Err(invalid.to_string()),
-    }
+pub fn validate_plan(task: &Task, plan: &planners::Plan) -> Result<(), String> {
+    planners::validate_and_check_cost(&task.domain, &task.problem, plan).map_err(|e| e.to_string())
 }
 
 /// Runs one cell.
@@ -393,11 +385,11 @@ mod tests {
             input: PlanningInput<'_>,
             config: &SearchConfig,
             limits: &Limits,
-        ) -> Result<Outcome, planners::planner::PlanError> {
+        ) -> Result<Outcome, planners::PlanError> {
             let call = self.calls.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
             let ms = self.sleeps_ms[call.min(self.sleeps_ms.len() - 1)];
             std::thread::sleep(Duration::from_millis(ms));
-            let mut outcome = planners::native::NativePlanner.solve(input, config, limits)?;
+            let mut outcome = planners::NativePlanner.solve(input, config, limits)?;
             if let Outcome::Solved { stats, .. } = &mut outcome {
                 stats.expanded = call as u64;
             }
@@ -449,7 +441,7 @@ mod tests {
     #[test]
     fn repeated_cells_keep_the_fastest_run() {
         let task = one_step_task();
-        let config = SearchConfig::parse("astar(blind())").expect("config");
+        let config = workshop::planning::parse_config("astar(blind())").expect("config");
         let (backend, calls) = scheduled(&[60, 1, 40], true);
         let limits = Limits::default();
         let row = run_cell_repeated(&task, &backend, &config, &limits, &validate_plan, 3);
@@ -467,8 +459,8 @@ mod tests {
         // slow and one fast run.
         let task = one_step_task();
         let configs = [
-            SearchConfig::parse("astar(blind())").expect("config"),
-            SearchConfig::parse("astar(hmax())").expect("config"),
+            workshop::planning::parse_config("astar(blind())").expect("config"),
+            workshop::planning::parse_config("astar(hmax())").expect("config"),
         ];
         let (backend, calls) = scheduled(&[60, 60, 1, 1], true);
         let rows = run_grid(
@@ -492,7 +484,7 @@ mod tests {
     #[test]
     fn unsolved_cells_run_once_in_a_repeated_grid() {
         let task = one_step_task();
-        let config = SearchConfig::parse("astar(blind())").expect("config");
+        let config = workshop::planning::parse_config("astar(blind())").expect("config");
         let (backend, calls) = scheduled(&[0], false);
         let rows = run_grid(
             std::slice::from_ref(&task),

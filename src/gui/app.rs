@@ -24,10 +24,9 @@
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use planners::config::SearchConfig;
-use planners::plan::Plan;
-use planners::planner::{Outcome, Progress, Stats};
 use planners::task::Cost;
+use planners::Plan;
+use planners::{Outcome, Progress, Stats};
 
 use workshop::execution::executor::PlanExecutor;
 use workshop::execution::schedule::Schedule;
@@ -248,8 +247,12 @@ impl App {
     /// Selects a configuration by its text (the CLI's `--search`); it need
     /// not be one of [`CONFIGS`]'s strings, only parse.
     pub fn choose_config(&mut self, text: &str) -> Result<(), String> {
-        SearchConfig::parse(text).map_err(|e| e.to_string())?;
-        let canonical = |s: &str| SearchConfig::parse(s).map(|c| c.to_string()).ok();
+        workshop::planning::parse_config(text).map_err(|e| e.to_string())?;
+        let canonical = |s: &str| {
+            workshop::planning::parse_config(s)
+                .map(|c| c.to_string())
+                .ok()
+        };
         match CONFIGS.iter().position(|c| canonical(c) == canonical(text)) {
             Some(i) => {
                 self.config = i;
@@ -515,7 +518,7 @@ impl App {
             }
         };
         let config_text = self.config_text();
-        let config = match SearchConfig::parse(config_text) {
+        let config = match workshop::planning::parse_config(config_text) {
             Ok(c) => c,
             Err(e) => {
                 self.error(format!("bad configuration: {e}"));

@@ -21,9 +21,8 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use planners::config::SearchConfig;
-use planners::fast_downward::FastDownward;
-use planners::native::NativePlanner;
-use planners::planner::{Limits, Planner, Progress};
+use planners::NativePlanner;
+use planners::{Limits, Planner, Progress};
 
 use workshop::goal::Goal;
 use workshop::pddl::export;
@@ -80,7 +79,7 @@ impl Backends {
     pub fn detect() -> Backends {
         Backends {
             native: Arc::new(NativePlanner),
-            fast_downward: FastDownward::locate(None)
+            fast_downward: workshop::planning::locate_fast_downward(None)
                 // Its own `Planner` impl reads `sas_plan` with the project's
                 // plan parser and validates it before accepting it.
                 .map(|fd| Arc::new(fd) as Arc<dyn Planner>)
@@ -246,7 +245,7 @@ mod tests {
             goal: sc.goal.clone(),
             name: sc.name.clone(),
             backend: Backend::Native,
-            config: SearchConfig::parse(config).unwrap(),
+            config: workshop::planning::parse_config(config).unwrap(),
             config_text: config.to_string(),
             time_limit: Some(Duration::from_secs(60)),
         }
@@ -255,7 +254,7 @@ mod tests {
     #[test]
     fn every_offered_configuration_parses() {
         for c in CONFIGS {
-            assert!(SearchConfig::parse(c).is_ok(), "{c}");
+            assert!(workshop::planning::parse_config(c).is_ok(), "{c}");
         }
         assert_eq!(Backend::parse("fd"), Some(Backend::FastDownward));
         assert_eq!(
@@ -303,7 +302,7 @@ mod tests {
         // Cancelled before or during the search: a blind search on the
         // large scenario cannot finish before its first cancel check.
         match result.outcome.map(|p| p.outcome) {
-            Ok(planners::planner::Outcome::Cancelled { .. }) => {}
+            Ok(planners::Outcome::Cancelled { .. }) => {}
             other => panic!("expected cancelled, got {other:?}"),
         }
         assert!(job.is_cancelled());

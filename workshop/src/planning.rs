@@ -23,10 +23,8 @@
 
 use planners::config::SearchConfig;
 use planners::pddl::ast::Problem;
-use planners::plan::Plan;
-use planners::planner::{
-    Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Stats, Unsolvability,
-};
+use planners::Plan;
+use planners::{Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Stats, Unsolvability};
 
 use crate::execution::executor::{to_plan_step, translate, ExecutionError, PlanExecutor};
 use std::time::{Duration, Instant};
@@ -110,6 +108,61 @@ impl Planned {
     pub fn stats(&self) -> &Stats {
         self.outcome.stats()
     }
+}
+
+/// The application's configuration aliases, accepted besides the library's
+/// (`seq-opt-lmcut`) wherever a search configuration is read.
+///
+/// `armplan-sat` is our satisficing default, modelled on Fast Downward's
+/// `lama-first` but honestly different: lazy greedy search alternating
+/// between FF and goal count (LAMA alternates FF and the landmark-count
+/// heuristic, which the native planner does not have; goal facts are the
+/// simplest landmarks), with FF's helpful actions as preferred operators
+/// and Fast Downward's boost of 1000. LAMA also plans with unit costs in
+/// this first iteration; we keep the real costs.
+pub const ALIASES: [planners::config::Alias; 1] = [planners::config::Alias {
+    name: "armplan-sat",
+    expansion: "lazy_greedy([ff(), goalcount()], preferred=[ff()])",
+}];
+
+/// Name prefix of Fast Downward's per-call working directories.
+pub const FD_TEMP_PREFIX: &str = "armplan-fd-";
+
+/// The virtual environments where `planners/install-fast-downward.sh` may
+/// have put Fast Downward: `planners/.venv` in each ancestor of the
+/// executable's directory (a build inside the repository), then in the
+/// current directory, then `.venv` of the current directory.
+pub fn fd_venvs() -> Vec<std::path::PathBuf> {
+    let mut venvs = Vec::new();
+    let mut push = |p: std::path::PathBuf| {
+        if !venvs.contains(&p) {
+            venvs.push(p);
+        }
+    };
+    if let Ok(exe) = std::env::current_exe() {
+        for dir in exe.ancestors().skip(1) {
+            push(dir.join("planners").join(".venv"));
+        }
+    }
+    if let Ok(cwd) = std::env::current_dir() {
+        push(cwd.join("planners").join(".venv"));
+        push(cwd.join(".venv"));
+    }
+    venvs
+}
+
+/// Finds Fast Downward for the application (`explicit` is `--fd-path`),
+/// looking in [`fd_venvs`], with the application's temp prefix.
+pub fn locate_fast_downward(
+    explicit: Option<&std::path::Path>,
+) -> Result<planners::FastDownward, PlanError> {
+    planners::FastDownward::locate(explicit, &fd_venvs())
+        .map(|fd| fd.with_temp_prefix(FD_TEMP_PREFIX))
+}
+
+/// Parses a search configuration or an alias, the application's included.
+pub fn parse_config(text: &str) -> Result<SearchConfig, planners::ConfigError> {
+    SearchConfig::parse_with(text, &ALIASES)
 }
 
 /// Plans `goal` from `world` with `planner` (see the module documentation).
@@ -271,22 +324,26 @@ pub struct MakespanSearch {
     pub optimal: bool,
 }
 
-/// Checks `plan` with the independent validator on `problem`.
+/// Checks `plan` with the independent validator on `problem`, cost
+/// included.
 pub fn validate_plan(problem: &Problem, plan: &Plan, backend: &str) -> Result<(), PlanningError> {
-    use planners::validate::{validate, Validation};
+    use planners::{PlanRejection, Validation};
     let reject = |reason: String| PlanningError::PlanRejected {
         backend: backend.to_string(),
         reason,
     };
-    match validate(crate::pddl::export::domain(), problem, plan) {
-        Validation::Valid { .. } => Ok(()),
-        Validation::StepFailed(f) => {
+    match planners::validate_and_check_cost(crate::pddl::export::domain(), problem, plan) {
+        Ok(()) => Ok(()),
+        Err(PlanRejection::Invalid(Validation::StepFailed(f))) => {
             Err(reject(format!("step {} {}: {}", f.index, f.step, f.reason)))
         }
-        Validation::GoalNotReached { unsatisfied, .. } => Err(reject(format!(
-            "the goal is not reached: {} stay false",
-            unsatisfied.join(", ")
-        ))),
+        Err(PlanRejection::Invalid(Validation::GoalNotReached { unsatisfied, .. })) => {
+            Err(reject(format!(
+                "the goal is not reached: {} stay false",
+                unsatisfied.join(", ")
+            )))
+        }
+        Err(other) => Err(reject(other.to_string())),
     }
 }
 
@@ -367,7 +424,7 @@ mod tests {
     use super::*;
     use crate::goal::Relation;
     use crate::scenario::Scenario;
-    use planners::plan::PlanStep;
+    use planners::PlanStep;
 
     /// A backend that returns a fixed plan and counts its calls.
     struct Canned {
@@ -444,7 +501,7 @@ mod tests {
             &s.world,
             &s.goal,
             "default",
-            &planners::native::NativePlanner,
+            &planners::NativePlanner,
             &config,
             &Limits::default(),
         )

@@ -9,10 +9,10 @@
 //!     exit code + log + TempDir/sas_plan ──plan parser + validator──► Outcome
 //! ```
 //!
-//! - [`locate`] finds the installation, [`process`] runs it in a process
+//! - [`locate()`] finds the installation, `process` runs it in a process
 //!   group of its own and enforces the wall-clock limit and cancellation,
-//!   [`exit_code`] is the documented table of Fast Downward's exit codes,
-//!   [`output`] reads its statistics into the shared [`Stats`].
+//!   `exit_code` is the documented table of Fast Downward's exit codes,
+//!   `output` reads its statistics into the shared [`Stats`].
 //! - Every call works in its own [`tempfile::TempDir`], which is also the
 //!   child's working directory, so `sas_plan` and `output.sas` never land in
 //!   the user's directory, concurrent calls never clash, and nothing is left
@@ -34,10 +34,10 @@
 //! component (Python start-up and the translator), i.e. the wall time minus
 //! the search component's own total time.
 
-pub mod exit_code;
-pub mod locate;
-pub mod output;
-pub mod process;
+mod exit_code;
+mod locate;
+mod output;
+mod process;
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -48,13 +48,13 @@ use crate::pddl::ast::{Domain, Problem};
 use crate::plan::Plan;
 use crate::planner::{
     Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Stats, Unsolvability,
+    UnsupportedConfig,
 };
-use crate::validate::Validation;
 
-pub use exit_code::{ExitKind, FdExitCode};
+pub use exit_code::{ExitKind, FdExitCode, TABLE as EXIT_CODES};
 pub use locate::{locate, Installation};
 pub use output::FdLog;
-pub use process::Ending;
+pub use process::{live_group_members, Ending};
 
 /// The backend's name, as the CLI and GUI spell it.
 pub const NAME: &str = "fast-downward";
@@ -69,16 +69,25 @@ pub struct FastDownward {
     /// Where the per-call working directories are made; `None` for the
     /// system's temporary directory.
     temp_root: Option<PathBuf>,
+    /// The name prefix of those directories.
+    temp_prefix: String,
 }
+
+/// The default name prefix of the per-call working directories.
+pub const DEFAULT_TEMP_PREFIX: &str = "fast-downward-";
 
 /// One finished run of Fast Downward on two PDDL files.
 #[derive(Clone, Debug)]
 pub struct Run {
+    /// How the process ended (exit code, signal, or a limit of ours).
     pub ending: Ending,
+    /// What was read from the driver's log.
     pub log: FdLog,
     /// The text of `sas_plan`, when the run wrote one.
     pub sas_plan: Option<String>,
+    /// Everything the driver wrote to standard output.
     pub stdout: String,
+    /// Everything the driver wrote to standard error.
     pub stderr: String,
     /// The wall-clock time of the child process.
     pub wall: Duration,
@@ -86,7 +95,7 @@ pub struct Run {
     /// every process of the run.
     pub pgid: i32,
     /// Peak resident memory of the driver, translator and search, from the
-    /// kernel (see [`process`]).
+    /// kernel (see `process`).
     pub max_rss_kb: Option<u64>,
 }
 
@@ -100,11 +109,21 @@ pub enum Verdict {
 }
 
 impl FastDownward {
+    /// The backend running `installation`.
     pub fn new(installation: Installation) -> FastDownward {
         FastDownward {
             installation,
             temp_root: None,
+            temp_prefix: DEFAULT_TEMP_PREFIX.to_string(),
         }
+    }
+
+    /// Names the per-call working directories `prefix...` instead of
+    /// [`DEFAULT_TEMP_PREFIX`]`...`, so an application's leftovers are
+    /// recognisable.
+    pub fn with_temp_prefix(mut self, prefix: impl Into<String>) -> FastDownward {
+        self.temp_prefix = prefix.into();
+        self
     }
 
     /// Makes the per-call working directories inside `root` instead of the
@@ -114,11 +133,13 @@ impl FastDownward {
         self
     }
 
-    /// Finds an installation (see [`locate`]); `explicit` is `--fd-path`.
-    pub fn locate(explicit: Option<&Path>) -> Result<FastDownward, PlanError> {
-        locate::locate(explicit).map(FastDownward::new)
+    /// Finds an installation (see [`locate()`]); `explicit` is `--fd-path`,
+    /// `venvs` the virtual environments to look in.
+    pub fn locate(explicit: Option<&Path>, venvs: &[PathBuf]) -> Result<FastDownward, PlanError> {
+        locate::locate(explicit, venvs).map(FastDownward::new)
     }
 
+    /// The installation this backend runs.
     pub fn installation(&self) -> &Installation {
         &self.installation
     }
@@ -212,7 +233,7 @@ impl FastDownward {
                 stats: Stats::default(),
             });
         }
-        let dir = work_dir(self.temp_root.as_deref())?;
+        let dir = work_dir(self.temp_root.as_deref(), &self.temp_prefix)?;
         let (domain_path, problem_path) = input_paths(dir.path());
         let write = |path: &Path, text: String| {
             std::fs::write(path, text).map_err(|e| PlanError::Backend {
@@ -274,14 +295,9 @@ pub fn accept_plan(text: &str, domain: &Domain, problem: &Problem) -> Result<Pla
     };
     let plan = crate::plan::parse_plan(text, "sas_plan", domain, problem)
         .map_err(|d| refuse(d.to_string()))?;
-    match crate::validate::validate(domain, problem, &plan) {
-        Validation::Valid { cost, .. } if cost == plan.cost => Ok(plan),
-        Validation::Valid { cost, .. } => Err(refuse(format!(
-            "it claims cost {} but its actions cost {cost}",
-            plan.cost
-        ))),
-        invalid => Err(refuse(invalid.to_string())),
-    }
+    crate::validate::validate_and_check_cost(domain, problem, &plan)
+        .map_err(|e| refuse(e.to_string()))?;
+    Ok(plan)
 }
 
 /// Builds the [`Stats`] of a run: the log's counters, and times measured
@@ -297,7 +313,7 @@ pub fn run_stats(run: &Run, call_time: Duration) -> Stats {
     stats
 }
 
-/// Interprets a run's ending and exit code (see [`exit_code`]).
+/// Interprets a run's ending and exit code (see `exit_code`).
 pub fn verdict(run: &Run, config: &SearchConfig, stats: Stats) -> Result<Verdict, PlanError> {
     let backend_error = |what: String| {
         let message = output::error_message(&run.stdout, &run.stderr, MESSAGE_LINES);
@@ -337,9 +353,12 @@ pub fn verdict(run: &Run, config: &SearchConfig, stats: Stats) -> Result<Verdict
         ExitKind::LimitReached(which) => Outcome::LimitReached { which, stats },
         ExitKind::Unsupported => {
             let message = output::error_message(&run.stdout, &run.stderr, MESSAGE_LINES);
-            return Err(PlanError::Config(format!(
-                "fast downward cannot run `{config}` on this task ({code}): {message}"
-            )));
+            return Err(UnsupportedConfig::FastDownward {
+                config: config.to_string(),
+                code: code.to_string(),
+                message,
+            }
+            .into());
         }
         ExitKind::InputError | ExitKind::CriticalError | ExitKind::Unknown => {
             return Err(backend_error(code.to_string()))
@@ -348,9 +367,9 @@ pub fn verdict(run: &Run, config: &SearchConfig, stats: Stats) -> Result<Verdict
 }
 
 /// A fresh working directory for one call.
-fn work_dir(root: Option<&Path>) -> Result<tempfile::TempDir, PlanError> {
+fn work_dir(root: Option<&Path>, prefix: &str) -> Result<tempfile::TempDir, PlanError> {
     let mut builder = tempfile::Builder::new();
-    builder.prefix("armplan-fd-");
+    builder.prefix(prefix);
     match root {
         Some(root) => builder.tempdir_in(root),
         None => builder.tempdir(),

@@ -1192,7 +1192,7 @@ mod tests {
         out
     }
 
-    /// The comparison the lead's `fd_order` relies on: on the STRIPS
+    /// What the Fast Downward variable order relies on: on the STRIPS
     /// targets (and one task of each ADL domain), the groups (with their
     /// multiplicity) equal the translator's.
     #[test]
@@ -1201,7 +1201,10 @@ mod tests {
             eprintln!("SKIPPED: ARMPLAN_IPC_DIR is not set");
             return;
         };
-        let fd = match crate::fast_downward::locate(None) {
+        let fd = match crate::fast_downward::locate(
+            None,
+            &[std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(".venv")],
+        ) {
             Ok(fd) => fd,
             Err(e) => {
                 if std::env::var("ARMPLAN_REQUIRE_FD").is_ok_and(|v| v == "1") {

@@ -58,10 +58,11 @@ pub struct Ff<'t> {
 }
 
 impl<'t> Ff<'t> {
+    /// The heuristic for `task`.
     pub fn new(task: &'t Task) -> Ff<'t> {
         let rt = RelaxedTask::new(task);
         let ex = Exploration::new(&rt);
-        let (nf, no) = (rt.num_facts(), task.operators.len());
+        let (nf, no) = (rt.num_facts(), task.operators().len());
         Ff {
             task,
             ex,

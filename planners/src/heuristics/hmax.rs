@@ -41,6 +41,7 @@ pub struct HMax {
 }
 
 impl HMax {
+    /// The heuristic for `task`.
     pub fn new(task: &Task) -> HMax {
         let rt = RelaxedTask::new(task);
         let ex = Exploration::new(&rt);
@@ -431,7 +432,7 @@ mod tests {
             let max_cost = if round % 2 == 0 { 1 } else { 4 };
             let mut t = random_task(&mut rng, n, max_cost);
             if max_cost == 1 {
-                t.operators.iter_mut().for_each(|o| o.cost = 1);
+                t.operators_mut().iter_mut().for_each(|o| o.cost = 1);
             }
             let rt = RelaxedTask::new(&t);
             let mut ex = Exploration::new(&rt);

@@ -10,24 +10,24 @@
 //!
 //! | heuristic | file | admissible | consistent | safe | preferred operators | paper |
 //! |---|---|---|---|---|---|---|
-//! | `blind()` | [`blind`] | yes | yes | yes | no | — |
-//! | `goalcount()` | [`goalcount`] | no | no | yes | no | — |
-//! | `hmax()` | [`hmax`] | yes | yes | yes | no | Bonet & Geffner 2001 |
-//! | `add()` | [`hadd`] | no | no | yes | no | Bonet & Geffner 2001 |
-//! | `ff()` | [`ff`] | no | no | yes | yes (helpful actions) | Hoffmann & Nebel 2001 |
-//! | `lmcut()` | [`lmcut`] | yes | no | yes | no | Helmert & Domshlak 2009 |
+//! | `blind()` | `blind` | yes | yes | yes | no | — |
+//! | `goalcount()` | `goalcount` | no | no | yes | no | — |
+//! | `hmax()` | `hmax` | yes | yes | yes | no | Bonet & Geffner 2001 |
+//! | `add()` | `hadd` | no | no | yes | no | Bonet & Geffner 2001 |
+//! | `ff()` | `ff` | no | no | yes | yes (helpful actions) | Hoffmann & Nebel 2001 |
+//! | `lmcut()` | `lmcut` | yes | no | yes | no | Helmert & Domshlak 2009 |
 //!
-//! The four relaxation heuristics share [`relaxed`]: the delete relaxation
+//! The four relaxation heuristics share `relaxed`: the delete relaxation
 //! laid out in flat arrays once per task, and a Dijkstra-like exploration
 //! over a radix heap. Constructors allocate everything; `evaluate` does
 //! not allocate (its buffers keep their capacity between calls).
 
-pub mod blind;
-pub mod ff;
-pub mod goalcount;
-pub mod hadd;
-pub mod hmax;
-pub mod lmcut;
+mod blind;
+mod ff;
+mod goalcount;
+mod hadd;
+mod hmax;
+mod lmcut;
 mod relaxed;
 
 use crate::config::HeuristicKind;
@@ -45,11 +45,14 @@ pub use lmcut::LmCut;
 /// no goal state is reachable from it (a dead end, h = infinity).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum HValue {
+    /// An estimate of the cost to reach a goal.
     Finite(Cost),
+    /// No goal state is reachable.
     DeadEnd,
 }
 
 impl HValue {
+    /// The estimate, or `None` for a dead end.
     pub fn finite(self) -> Option<Cost> {
         match self {
             HValue::Finite(c) => Some(c),
@@ -57,6 +60,7 @@ impl HValue {
         }
     }
 
+    /// Whether this is a dead end.
     pub fn is_dead_end(self) -> bool {
         self == HValue::DeadEnd
     }
@@ -87,7 +91,9 @@ pub enum HeuristicError {
     /// conditional effects, as in Fast Downward).
     #[error("heuristic {heuristic}() does not support {feature}")]
     Unsupported {
+        /// The heuristic's name.
         heuristic: &'static str,
+        /// The task's feature it lacks.
         feature: &'static str,
     },
 }
@@ -113,7 +119,7 @@ pub fn create<'t>(
 /// Builders of tiny hand-made tasks for the unit tests.
 #[cfg(test)]
 pub(crate) mod testing {
-    use crate::task::{Cost, Fact, FactId, Operator, Task};
+    use crate::task::{Cost, Fact, FactId, Operator, Task, TaskParts};
 
     fn facts(l: &[u32]) -> Vec<FactId> {
         let mut v: Vec<FactId> = l.iter().map(|&f| FactId(f)).collect();
@@ -142,7 +148,7 @@ pub(crate) mod testing {
         init: &[u32],
         goal: &[u32],
     ) -> Task {
-        let t = Task {
+        let t = Task::from_parts(TaskParts {
             facts: (0..num_facts)
                 .map(|i| Fact {
                     predicate: format!("f{i}"),
@@ -155,7 +161,7 @@ pub(crate) mod testing {
             goal: facts(goal),
             uses_action_costs: true,
             fact_var: Vec::new(),
-        };
+        });
         debug_assert_eq!(t.check(), Ok(()));
         t
     }

@@ -26,28 +26,34 @@ use std::time::{Duration, Instant};
 use crate::planner::{Limit, Progress};
 
 /// Expansions between two memory checks and progress reports (at most).
-pub const REPORT_EVERY: u64 = 4096;
+pub(super) const REPORT_EVERY: u64 = 4096;
 /// Time between two memory checks and progress reports (at most).
-pub const REPORT_INTERVAL: Duration = Duration::from_millis(200);
+pub(super) const REPORT_INTERVAL: Duration = Duration::from_millis(200);
 /// Largest number of polls between two reads of the clock.
 const MAX_INTERVAL: u64 = 1 << 16;
 
 /// Why a search stopped before it finished.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Stop {
+    /// A time or memory limit.
     Limit(Limit),
+    /// The cancel flag.
     Cancelled,
 }
 
 /// The limits and callbacks of one search.
 pub struct Control<'a> {
+    /// When the call started; elapsed times and progress count from here.
     pub start: Instant,
+    /// When the time limit runs out.
     pub deadline: Option<Instant>,
     /// Bytes the search may hold in total (see the module documentation).
     pub memory_limit: Option<u64>,
     /// Bytes charged before search starts (the task, the heuristics).
     pub base_memory: u64,
+    /// Set from another thread to stop the search.
     pub cancel: Option<&'a AtomicBool>,
+    /// Called with progress snapshots.
     pub progress: Option<&'a (dyn Fn(&Progress) + Send + Sync)>,
     polls: u64,
     next_read: u64,
@@ -59,6 +65,7 @@ pub struct Control<'a> {
 }
 
 impl<'a> Control<'a> {
+    /// No limits, no callbacks; `start` is when the call started.
     pub fn new(start: Instant) -> Control<'a> {
         let now = Instant::now();
         Control {
@@ -158,6 +165,7 @@ impl<'a> Control<'a> {
         }
     }
 
+    /// Time since [`Control::start`].
     pub fn elapsed(&self) -> Duration {
         self.start.elapsed()
     }
@@ -165,12 +173,13 @@ impl<'a> Control<'a> {
 
 /// The process's peak resident set size in KiB (`VmHWM` of
 /// `/proc/self/status`), where the platform provides it.
-pub fn peak_memory_kb() -> Option<u64> {
+pub(crate) fn peak_memory_kb() -> Option<u64> {
     proc_status_kb("VmHWM:")
 }
 
 /// The process's current resident set size in KiB (`VmRSS`).
-pub fn current_memory_kb() -> Option<u64> {
+#[cfg(test)]
+pub(super) fn current_memory_kb() -> Option<u64> {
     proc_status_kb("VmRSS:")
 }
 

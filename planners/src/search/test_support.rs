@@ -8,12 +8,12 @@ use super::{EngineSpec, SearchResult};
 use crate::config::{Engine, HeuristicKind, SearchConfig};
 use crate::heuristics::{HValue, Heuristic};
 use crate::state::StateRef;
-use crate::task::{Cost, Fact, FactId, OpId, Operator, Task};
+use crate::task::{Cost, Fact, FactId, OpId, Operator, Task, TaskParts};
 
 /// A road map: facts `(at x)`, one operator `move x y` per road, in the
 /// given order, with the given costs (action costs are used when a cost is
 /// not 1).
-pub fn roads(places: &[&str], edges: &[(&str, &str, Cost)], init: &str, goal: &str) -> Task {
+pub(crate) fn roads(places: &[&str], edges: &[(&str, &str, Cost)], init: &str, goal: &str) -> Task {
     let at = |p: &str| FactId(places.iter().position(|&x| x == p).expect("known place") as u32);
     let facts = places
         .iter()
@@ -35,14 +35,14 @@ pub fn roads(places: &[&str], edges: &[(&str, &str, Cost)], init: &str, goal: &s
             cost,
         })
         .collect();
-    let t = Task {
+    let t = Task::from_parts(TaskParts {
         facts,
         operators,
         init: vec![at(init)],
         goal: vec![at(goal)],
         uses_action_costs: edges.iter().any(|e| e.2 != 1),
         fact_var: Vec::new(),
-    };
+    });
     debug_assert_eq!(t.check(), Ok(()));
     t
 }
@@ -64,7 +64,7 @@ pub fn roads(places: &[&str], edges: &[(&str, &str, Cost)], init: &str, goal: &s
 ///
 /// b1, b2 and b3 are dead ends. The operators are listed in name order, the
 /// order in which Fast Downward's translator lists them.
-pub fn dead_end_roads() -> Task {
+pub(crate) fn dead_end_roads() -> Task {
     roads(
         &["a", "b1", "b2", "b3", "c", "e", "g"],
         &[
@@ -85,33 +85,33 @@ pub fn dead_end_roads() -> Task {
 /// the fuel back. Fast Downward's PDDL: `roads` with `(fuel)` in the
 /// precondition and deleted by `move`, objects a b c, roads a-b, b-c, a-c,
 /// init `(at a) (fuel)`, goal `(and (at c) (fuel))`.
-pub fn fuel_roads() -> Task {
+pub(crate) fn fuel_roads() -> Task {
     let mut t = roads(
         &["a", "b", "c"],
         &[("a", "b", 1), ("a", "c", 1), ("b", "c", 1)],
         "a",
         "c",
     );
-    let fuel = FactId(t.facts.len() as u32);
-    t.facts.push(Fact {
+    let fuel = FactId(t.facts().len() as u32);
+    t.facts_mut().push(Fact {
         predicate: "fuel".into(),
         args: vec![],
         negated: false,
     });
-    for op in &mut t.operators {
+    for op in t.operators_mut() {
         op.pre.push(fuel);
         op.del.push(fuel);
         op.del.sort();
     }
-    t.init.push(fuel);
-    t.goal.push(fuel);
+    t.init_mut().push(fuel);
+    t.goal_mut().push(fuel);
     debug_assert_eq!(t.check(), Ok(()));
     t
 }
 
 /// A path `p0 -> p1 -> ... -> p(n-1)` with back edges, goal at the end:
 /// a task that takes many expansions with a blind heuristic.
-pub fn chain(n: usize) -> Task {
+pub(crate) fn chain(n: usize) -> Task {
     let names: Vec<String> = (0..n).map(|i| format!("p{i}")).collect();
     let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
     let mut edges = Vec::new();
@@ -123,7 +123,7 @@ pub fn chain(n: usize) -> Task {
 }
 
 /// The plan as `action args` strings.
-pub fn plan_names(t: &Task, plan: &[OpId]) -> Vec<String> {
+pub(crate) fn plan_names(t: &Task, plan: &[OpId]) -> Vec<String> {
     plan.iter()
         .map(|&o| {
             let op = t.operator(o);
@@ -137,7 +137,7 @@ pub fn plan_names(t: &Task, plan: &[OpId]) -> Vec<String> {
 
 /// Test-only heuristics.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub enum TestH {
+pub(crate) enum TestH {
     /// 0 in goal states, the cheapest operator cost elsewhere.
     Blind,
     /// Unsatisfied goal facts.
@@ -163,20 +163,20 @@ impl Heuristic for Impl<'_> {
 
     fn evaluate(&mut self, state: StateRef<'_>, want_preferred: bool) -> HValue {
         let t = self.task;
-        let is_goal = state.contains_all(&t.goal);
+        let is_goal = state.contains_all(t.goal());
         self.preferred.clear();
         match &self.kind {
             TestH::Blind => HValue::Finite(if is_goal { 0 } else { t.min_operator_cost() }),
             TestH::GoalCount => {
-                HValue::Finite(t.goal.iter().filter(|&&g| !state.contains(g)).count() as Cost)
+                HValue::Finite(t.goal().iter().filter(|&&g| !state.contains(g)).count() as Cost)
             }
             TestH::HMax => {
-                let mut cost: Vec<Option<Cost>> = (0..t.facts.len())
+                let mut cost: Vec<Option<Cost>> = (0..t.facts().len())
                     .map(|i| state.contains(FactId(i as u32)).then_some(0))
                     .collect();
                 loop {
                     let mut changed = false;
-                    for op in &t.operators {
+                    for op in t.operators() {
                         let pre = op
                             .pre
                             .iter()
@@ -195,7 +195,7 @@ impl Heuristic for Impl<'_> {
                         break;
                     }
                 }
-                t.goal
+                t.goal()
                     .iter()
                     .map(|g| cost[g.index()])
                     .try_fold(0, |m, c| c.map(|c| m.max(c)))
@@ -205,7 +205,7 @@ impl Heuristic for Impl<'_> {
                 let v = values
                     .iter()
                     .find(|(p, _)| {
-                        t.facts
+                        t.facts()
                             .iter()
                             .position(|f| f.args.first().is_some_and(|a| a == p))
                             .is_some_and(|i| state.contains(FactId(i as u32)))
@@ -215,7 +215,7 @@ impl Heuristic for Impl<'_> {
             }
             TestH::PreferOps(names) => {
                 if want_preferred {
-                    for (i, op) in t.operators.iter().enumerate() {
+                    for (i, op) in t.operators().iter().enumerate() {
                         let name = plan_names(t, &[OpId(i as u32)]).remove(0);
                         if names.contains(&name.as_str()) && state.contains_all(&op.pre) {
                             self.preferred.push(OpId(i as u32));
@@ -234,7 +234,11 @@ impl Heuristic for Impl<'_> {
 
 /// Evaluators for `open` (open-list heuristics) and `preferred`
 /// (preferred-operator sources); equal test heuristics are shared.
-pub fn test_evaluators<'t>(t: &'t Task, open: &[TestH], preferred: &[TestH]) -> Evaluators<'t> {
+pub(crate) fn test_evaluators<'t>(
+    t: &'t Task,
+    open: &[TestH],
+    preferred: &[TestH],
+) -> Evaluators<'t> {
     let mut kinds: Vec<TestH> = Vec::new();
     let mut index = |h: &TestH| {
         if let Some(i) = kinds.iter().position(|k| k == h) {
@@ -256,11 +260,11 @@ pub fn test_evaluators<'t>(t: &'t Task, open: &[TestH], preferred: &[TestH]) -> 
             }) as Box<dyn Heuristic + 't>
         })
         .collect();
-    Evaluators::new(hs, &open_idx, &pref_idx, t.operators.len())
+    Evaluators::new(hs, &open_idx, &pref_idx, t.operators().len())
 }
 
 /// Runs `engine` with the test heuristics and weight `w`, without limits.
-pub fn run_config(
+pub(crate) fn run_config(
     t: &Task,
     engine: Engine,
     open: &[TestH],

@@ -5,8 +5,8 @@
 #![allow(dead_code)]
 
 use planners::config::SearchConfig;
-use planners::planner::{Limits, Outcome};
-use planners::validate::{validate, Validation};
+use planners::{validate, Validation};
+use planners::{Limits, Outcome};
 
 /// Four-operator blocksworld (one hand), the domain of the hand-checked
 /// and the limit tests.
@@ -46,7 +46,7 @@ pub const CONFIGS: &[&str] = &[
     "eager_wastar([lmcut()], w=1)",
     "lazy_wastar([add()], w=2, preferred=[ff()])",
     "seq-opt-lmcut",
-    "armplan-sat",
+    "lazy_greedy([ff(), goalcount()], preferred=[ff()])",
 ];
 
 pub fn config(s: &str) -> SearchConfig {
@@ -58,8 +58,17 @@ pub fn config(s: &str) -> SearchConfig {
 /// cost, and the statistics are filled in.
 pub fn solve(domain: &str, problem: &str, config_text: &str, limits: &Limits) -> Outcome {
     let c = config(config_text);
-    let outcome = planners::solve_text(domain, "domain.pddl", problem, "problem.pddl", &c, limits)
-        .unwrap_or_else(|e| panic!("{config_text}: {e}"));
+    let outcome = planners::solve_text(
+        planners::PddlText {
+            domain,
+            domain_file: "domain.pddl",
+            problem,
+            problem_file: "problem.pddl",
+        },
+        &c,
+        limits,
+    )
+    .unwrap_or_else(|e| panic!("{config_text}: {e}"));
     if let Outcome::Solved { plan, stats } = &outcome {
         let (d, p) = planners::pddl::parse_task(domain, "domain.pddl", problem, "problem.pddl")
             .expect("parses");
