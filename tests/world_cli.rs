@@ -264,3 +264,44 @@ fn generate_writes_reproducible_solvable_scenarios() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("--zones must be between 1 and 8, not 9"));
 }
+
+/// No line of an error message appears twice: an error that includes its
+/// cause's message in its own does not also report the cause as its
+/// source (the CLI prints the whole chain).
+#[test]
+fn each_error_line_is_printed_once() {
+    let dir = scratch("once");
+    let bad_pddl = dir.join("bad.pddl");
+    std::fs::write(
+        &bad_pddl,
+        "(define (problem p) (:domain robot-arm-workshop)\n  (:objects arm1 - arm a - thing))\n",
+    )
+    .unwrap();
+    let bad_toml = dir.join("bad.toml");
+    std::fs::write(&bad_toml, "name = \"x\"\n[[zones]]\nname = 3\n").unwrap();
+    let runs: [&[&str]; 4] = [
+        &["import", path(&bad_pddl)],
+        &["run", "-s", path(&bad_toml)],
+        &["extract", "-s", path(&bad_toml)],
+        &[
+            "plan",
+            concat!(env!("CARGO_MANIFEST_DIR"), "/domain.pddl"),
+            path(&bad_pddl),
+            "--search",
+            "astar(lmcut())",
+        ],
+    ];
+    for args in runs {
+        let o = armplan(args);
+        let err = stderr(&o);
+        assert_ne!(o.status.code(), Some(0), "{args:?}: {err}");
+        let lines: Vec<&str> = err.lines().filter(|l| !l.trim().is_empty()).collect();
+        assert!(!lines.is_empty(), "{args:?}: no error printed");
+        for (i, l) in lines.iter().enumerate() {
+            assert!(
+                !lines[..i].contains(l),
+                "{args:?}: `{l}` is printed more than once:\n{err}"
+            );
+        }
+    }
+}

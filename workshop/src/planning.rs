@@ -34,10 +34,13 @@ use crate::world::World;
 #[derive(Debug, thiserror::Error)]
 pub enum PlanningError {
     /// The goal was refused before planning.
+    ///
+    /// The message includes the goal error's, so the goal error is not also
+    /// the `source` (a CLI printing the chain would print it twice).
     #[error("the goal cannot be reached: {0}")]
-    Goal(#[from] GoalError),
+    Goal(GoalError),
     /// The backend could not run.
-    #[error("{0}")]
+    #[error(transparent)]
     Planner(#[from] PlanError),
     /// The backend returned a plan the simulation refuses.
     #[error("the {backend} plan does not execute in the simulation: {error}")]
@@ -51,6 +54,12 @@ pub enum PlanningError {
     /// The backend's plan executes but leaves the goal unsatisfied.
     #[error("the {backend} plan executes but misses the goal: {missing}")]
     GoalMissed { backend: String, missing: String },
+}
+
+impl From<GoalError> for PlanningError {
+    fn from(e: GoalError) -> PlanningError {
+        PlanningError::Goal(e)
+    }
 }
 
 /// A plan that executes in the simulation, with its parallel schedule.

@@ -43,7 +43,7 @@ pub enum StepError {
 /// Why a step could not be executed.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum StepFailure {
-    #[error("{0}")]
+    #[error(transparent)]
     Translate(#[from] StepError),
     /// The simulation refused the operation: `precondition` is the PDDL
     /// atom that is false.

@@ -42,9 +42,10 @@ use crate::world::{Zone, ZoneId};
 #[derive(Debug, thiserror::Error)]
 pub enum ImportError {
     /// The text is not a valid problem of the domain.
-    #[error("{0}")]
+    #[error(transparent)]
     Pddl(#[from] Box<Diagnostic>),
-    #[error("{0}")]
+    /// The objects do not form a workspace (duplicate names and the like).
+    #[error(transparent)]
     Workspace(#[from] WorkspaceError),
     /// Valid PDDL that is not a state of the simulation; the message names
     /// the atom at fault.

@@ -79,12 +79,12 @@ pub enum ScenarioError {
     /// line and column.
     #[error("{0}")]
     Toml(String),
-    #[error("{0}")]
+    #[error(transparent)]
     Workspace(#[from] WorkspaceError),
     /// A name that does not resolve, or a conflicting field.
     #[error("{0}")]
     Invalid(String),
-    #[error("{0}")]
+    #[error(transparent)]
     Goal(#[from] GoalError),
 }
 
