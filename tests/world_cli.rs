@@ -305,3 +305,179 @@ fn each_error_line_is_printed_once() {
         }
     }
 }
+
+/// The test data folder.
+fn data(name: &str) -> String {
+    format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+#[test]
+fn import_reads_the_assignment_problem_with_a_notice() {
+    let dir = scratch("assignment-import");
+    let toml = dir.join("a.toml");
+    let o = armplan(&[
+        "import",
+        &data("assignment_problem.pddl"),
+        "-o",
+        path(&toml),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(
+        err.starts_with(
+            "armplan import: note: the problem is for the assignment's domain `blocks-world`"
+        ),
+        "{err}"
+    );
+    assert!(err.contains("every arm reaches every zone"), "{err}");
+    assert!(err.contains("no arm can stack onto a held block"), "{err}");
+    let s = Scenario::load(&toml).unwrap();
+    assert_eq!(
+        s.world.to_string(),
+        "table1: [block_b block_a] [block_c]\ntable2: [block_e block_d]\ntable3: -\narm1: empty\n"
+    );
+    let goal: Vec<String> = s
+        .goal
+        .relations
+        .iter()
+        .map(|r| r.describe(s.workspace()))
+        .collect();
+    assert_eq!(
+        goal,
+        [
+            "block_e on table3",
+            "block_d on block_e",
+            "block_c on block_d",
+            "block_b on block_c",
+            "block_a on block_b"
+        ]
+    );
+    // The imported scenario plans like any other: 14 moves is optimal
+    // (Fast Downward's astar(lmcut()) on the assignment's domain agrees).
+    let o = armplan(&["run", "-s", path(&toml)]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains("plan: 14 steps, cost 14 (optimal)"),
+        "{}",
+        stdout(&o)
+    );
+}
+
+#[test]
+fn run_executes_fast_downwards_plan_for_the_assignment_domain() {
+    // The problem file is imported on the fly; the plan's 3-argument
+    // stack/unstack steps get their zones from the state.
+    let o = armplan(&[
+        "run",
+        "-s",
+        &data("assignment_problem.pddl"),
+        "--plan",
+        &data("assignment_problem.plan"),
+    ]);
+    let out = stdout(&o);
+    assert_eq!(o.status.code(), Some(0), "{out}{}", stderr(&o));
+    assert!(
+        out.contains("(14 steps)\nplan: 14 steps, cost 14, makespan 14 time steps\n"),
+        "{out}"
+    );
+    assert!(
+        out.contains("  t2  step   2  (stack arm1 block_d block_a table1)"),
+        "{out}"
+    );
+    assert!(
+        out.contains(" t14  step  14  (stack arm1 block_a block_b table3)"),
+        "{out}"
+    );
+    assert!(
+        out.ends_with(
+            "  table3: [block_e block_d block_c block_b block_a]\n  arm1: empty\ngoal reached\n"
+        ),
+        "{out}"
+    );
+}
+
+#[test]
+fn the_plan_that_exploits_the_sample_domains_clear_bug_is_refused() {
+    let o = armplan(&[
+        "run",
+        "-s",
+        &data("assignment_problem_two_arms.pddl"),
+        "--plan",
+        &data("assignment_two_arms.plan"),
+    ]);
+    let out = stdout(&o);
+    assert_eq!(o.status.code(), Some(1), "{out}{}", stderr(&o));
+    assert!(
+        out.contains("plan refused: step 3 (stack arm1 block_d block_e): precondition (clear block_e) is false: block_e is held by arm2\n"),
+        "{out}"
+    );
+    // Nothing moved.
+    assert!(
+        out.contains(
+            "  table1: [block_b block_a] [block_c]\n  table2: [block_e block_d]\n  table3: -\n"
+        ),
+        "{out}"
+    );
+    assert!(
+        out.ends_with("goal not reached: the plan was refused\n"),
+        "{out}"
+    );
+}
+
+#[test]
+fn run_executes_plan_files_in_our_form_and_reports_bad_ones() {
+    let dir = scratch("plan-files");
+    let good = dir.join("sas_plan");
+    std::fs::write(
+        &good,
+        "(pick-up arm1 block_b table1)\n(stack arm1 block_b block_c table1)\n\
+         (pick-up arm1 block_a table1)\n(stack arm1 block_a block_b table1)\n; cost = 4 (general cost)\n",
+    )
+    .unwrap();
+    let o = armplan(&[
+        "run",
+        "-s",
+        &scenario("simple-stack"),
+        "--plan",
+        path(&good),
+    ]);
+    let out = stdout(&o);
+    assert_eq!(o.status.code(), Some(0), "{out}{}", stderr(&o));
+    assert!(
+        out.contains("plan: 4 steps, cost 4, makespan 4 time steps\n"),
+        "{out}"
+    );
+    assert!(out.ends_with("final arrangement:\n  table1: [block_c block_b block_a]\n  table2: -\n  table3: -\n  arm1: empty\ngoal reached\n"), "{out}");
+    // A step that does not apply: the first one, with the false atom.
+    let bad = dir.join("bad.plan");
+    std::fs::write(
+        &bad,
+        "(pick-up arm1 block_b table1)\n(pick-up arm1 block_a table1)\n",
+    )
+    .unwrap();
+    let o = armplan(&["run", "-s", &scenario("simple-stack"), "--plan", path(&bad)]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains("plan refused: step 2 (pick-up arm1 block_a table1): precondition (arm-empty arm1) is false: arm1 is already holding block_b\n"),
+        "{}",
+        stdout(&o)
+    );
+    // A plan that executes but stops short of the goal: an outcome.
+    std::fs::write(&bad, "(pick-up arm1 block_b table1)\n").unwrap();
+    let o = armplan(&["run", "-s", &scenario("simple-stack"), "--plan", path(&bad)]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stdout(&o).contains("goal not reached: "), "{}", stdout(&o));
+    // An unreadable plan: an error naming file, line and column.
+    std::fs::write(
+        &bad,
+        "(pick-up arm1 block_b table1)\n(pick-up arm1 block_z table1)\n",
+    )
+    .unwrap();
+    let o = armplan(&["run", "-s", &scenario("simple-stack"), "--plan", path(&bad)]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("bad.plan:2:15: unknown object `block_z`"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -1,5 +1,7 @@
-//! `armplan import`: load a problem.pddl of the robot-arm domain as a
-//! scenario file.
+//! `armplan import`: load a problem.pddl of the robot-arm domain, or of the
+//! assignment's `blocks-world` domain, as a scenario file. For the latter,
+//! what the model adds is printed as a note on stderr and written as a
+//! comment into the scenario.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -7,11 +9,11 @@ use std::process::ExitCode;
 use anyhow::Context;
 
 use workshop::pddl::export::write_atomically;
-use workshop::pddl::import::import_text;
+use workshop::pddl::import::import;
 
 #[derive(clap::Args, Debug, Default)]
 pub struct Args {
-    /// The problem file (PDDL, domain robot-arm-workshop)
+    /// The problem file (PDDL, domain robot-arm-workshop or blocks-world)
     pub problem: PathBuf,
     /// Where to write the scenario; `-` or omitted prints it
     #[arg(long, short)]
@@ -22,11 +24,16 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let file = args.problem.display().to_string();
     let text =
         std::fs::read_to_string(&args.problem).with_context(|| format!("cannot read {file}"))?;
-    let s = import_text(&text, &file).with_context(|| format!("cannot import {file}"))?;
-    let toml = format!(
-        "# Imported by armplan from {file}. Shapes and colours are defaults (PDDL does not\n# describe them); sizes are the ranks of the problem's fits-on order.\n{}",
-        s.to_toml()
+    let imported = import(&text, &file).with_context(|| format!("cannot import {file}"))?;
+    let s = &imported.scenario;
+    let mut toml = format!(
+        "# Imported by armplan from {file}. Shapes and colours are defaults (PDDL does not\n# describe them); sizes are the ranks of the problem's fits-on order.\n"
     );
+    if let Some(notice) = imported.notice {
+        eprintln!("armplan import: note: {notice}");
+        toml.push_str(&format!("# Note: {notice}.\n"));
+    }
+    toml.push_str(&s.to_toml());
     match args.output {
         Some(path) if path.as_os_str() != "-" => {
             write_atomically(&path, &toml)

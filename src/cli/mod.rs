@@ -15,6 +15,7 @@ pub mod ground;
 pub mod gui;
 pub mod import;
 pub mod plan;
+pub mod plan_file;
 pub mod run;
 pub mod validate;
 

@@ -25,11 +25,11 @@ use planners::native::NativePlanner;
 use planners::planner::{Limits, Outcome, Planner};
 
 use crate::cli::plan::Backend;
-use workshop::planning::{plan, Planned, PlanningError};
+use workshop::planning::{plan, Planned, PlanningError, Solution};
 use workshop::scenario::Scenario;
 
 /// Not reaching the goal is an outcome with its own exit code.
-const GOAL_NOT_REACHED: u8 = 1;
+pub(crate) const GOAL_NOT_REACHED: u8 = 1;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -49,6 +49,10 @@ pub struct Args {
     /// Wall-clock limit for planning, in seconds
     #[arg(long, value_name = "SECONDS", default_value_t = 60.0)]
     pub time_limit: f64,
+    /// Execute this plan file (ours, Fast Downward's sas_plan, or the
+    /// assignment's 3-argument form) instead of planning
+    #[arg(long, value_name = "PLANFILE")]
+    pub plan: Option<PathBuf>,
 }
 
 impl Default for Args {
@@ -59,6 +63,7 @@ impl Default for Args {
             backend: Backend::Native,
             fd_path: None,
             time_limit: 60.0,
+            plan: None,
         }
     }
 }
@@ -80,7 +85,8 @@ pub fn planner_for(backend: Backend, fd_path: Option<&std::path::Path>) -> Box<d
 }
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
-    let s = Scenario::load(&args.scenario).context("cannot load the scenario")?;
+    let s =
+        crate::cli::plan_file::load_scenario(&args.scenario).context("cannot load the scenario")?;
     let config = SearchConfig::parse(&args.search)
         .map_err(|e| anyhow::anyhow!("invalid search configuration: {e}"))?;
     let time = Duration::try_from_secs_f64(args.time_limit)
@@ -102,6 +108,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     );
     let goal: Vec<String> = s.goal.relations.iter().map(|r| r.describe(ws)).collect();
     println!("goal: {}", goal.join(", "));
+    if let Some(plan) = &args.plan {
+        return crate::cli::plan_file::run(&s, plan);
+    }
     println!("planning with {} and {config}", planner.name());
     let planned = match plan(
         &s.world,
@@ -127,7 +136,6 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
 
 /// The text `run` prints after planning.
 pub fn report(s: &Scenario, planned: &Planned, config: &SearchConfig) -> String {
-    let ws = s.world.workspace();
     let stats = planned.stats();
     let mut out = String::new();
     let Some(sol) = &planned.solution else {
@@ -152,19 +160,33 @@ pub fn report(s: &Scenario, planned: &Planned, config: &SearchConfig) -> String 
     } else {
         ""
     };
-    let _ = writeln!(
-        out,
-        "plan: {} steps, cost {}{optimal}, makespan {} time steps",
-        sol.plan.len(),
-        sol.plan.cost,
-        sol.schedule.makespan()
-    );
-    let _ = writeln!(
-        out,
-        "search: {} states expanded in {:.3}s",
+    let search = format!(
+        "search: {} states expanded in {:.3}s\n",
         stats.expanded,
         stats.total_time.as_secs_f64()
     );
+    out.push_str(&plan_summary(sol, optimal));
+    out.push_str(&search);
+    out.push_str(&execution_log(s, sol));
+    out
+}
+
+/// `plan: N steps, cost C, makespan M time steps`; `optimal` follows the
+/// cost (` (optimal)` or nothing).
+pub fn plan_summary(sol: &Solution, optimal: &str) -> String {
+    format!(
+        "plan: {} steps, cost {}{optimal}, makespan {} time steps\n",
+        sol.plan.len(),
+        sol.plan.cost,
+        sol.schedule.makespan()
+    )
+}
+
+/// The step log of an executable plan by time step, the final arrangement
+/// and whether the goal holds.
+pub fn execution_log(s: &Scenario, sol: &Solution) -> String {
+    let ws = s.world.workspace();
+    let mut out = String::new();
     let width = sol
         .plan
         .steps

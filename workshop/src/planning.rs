@@ -24,7 +24,7 @@ use planners::pddl::ast::Problem;
 use planners::plan::Plan;
 use planners::planner::{Limits, Outcome, PlanError, Planner, PlanningInput, Stats};
 
-use crate::execution::executor::{to_plan_step, translate, ExecutionError, PlanExecutor};
+use crate::execution::executor::{resolve, to_plan_step, translate, ExecutionError, PlanExecutor};
 use crate::execution::schedule::{PartialOrder, Schedule};
 use crate::goal::{Goal, GoalError};
 use crate::world::Operation;
@@ -188,6 +188,65 @@ pub fn check_plan(
                 .join(", "),
         });
     }
+    Ok(scheduled(world, plan, operations_as_planned, final_world))
+}
+
+/// A plan given by the user (a plan file: [`crate::execution::plan_file`])
+/// as a [`Solution`]: each step is checked by the simulation's rules on a
+/// copy of `world`, the 3-argument steps of the assignment's domain get
+/// their zones ([`resolve`]), the result is checked again by the
+/// independent validator on the world's problem, then scheduled. Missing
+/// the goal is not an error here: the caller reports it, as for any plan.
+/// A refused step is [`PlanningError::InvalidPlan`] with `source` as the
+/// backend name.
+pub fn given_plan(
+    world: &World,
+    goal: &Goal,
+    name: &str,
+    plan: &Plan,
+    source: &str,
+) -> Result<Solution, PlanningError> {
+    let operations = resolve(world, plan).map_err(|error| PlanningError::InvalidPlan {
+        backend: source.to_string(),
+        error,
+    })?;
+    let mut final_world = world.clone();
+    let mut executor = PlanExecutor::from_operations(world.workspace(), operations.clone());
+    let events = executor
+        .run(&mut final_world)
+        .map_err(|error| PlanningError::InvalidPlan {
+            backend: source.to_string(),
+            error,
+        })?;
+    let resolved = Plan {
+        steps: operations
+            .iter()
+            .map(|op| to_plan_step(world.workspace(), op))
+            .collect(),
+        cost: events.iter().map(|e| e.cost).sum(),
+        general_cost: true,
+    };
+    let problem = crate::pddl::export::problem(world, goal, name);
+    use planners::validate::{validate, Validation};
+    if let Validation::StepFailed(f) = validate(crate::pddl::export::domain(), &problem, &resolved)
+    {
+        return Err(PlanningError::PlanRejected {
+            backend: source.to_string(),
+            reason: format!("step {} {}: {}", f.index, f.step, f.reason),
+        });
+    }
+    Ok(scheduled(world, &resolved, operations, final_world))
+}
+
+/// The solution of a plan whose operations replay on `world` to
+/// `final_world`: lifted to a partial order and scheduled, with moves
+/// handed to idle arms when that shortens the makespan.
+fn scheduled(
+    world: &World,
+    plan: &Plan,
+    operations_as_planned: Vec<Operation>,
+    mut final_world: World,
+) -> Solution {
     let (mut operations, mut order, mut schedule) =
         Schedule::best_of(world.workspace(), &operations_as_planned);
     if operations != operations_as_planned {
@@ -213,14 +272,14 @@ pub fn check_plan(
         cost: plan.cost,
         general_cost: plan.general_cost,
     };
-    Ok(Solution {
+    Solution {
         plan: executed,
         planner_plan: plan.clone(),
         operations,
         order,
         schedule,
         final_world,
-    })
+    }
 }
 
 #[cfg(test)]

@@ -15,15 +15,22 @@
 //! Translating every step happens before the first one runs, so a plan with
 //! a misspelled name leaves the world untouched.
 //!
+//! Plans of the assignment's domain `blocks-world` name no zone in `stack`
+//! and `unstack`. [`resolve`] translates them against the state at each
+//! step (on a copy of the world), checking each step with the simulation's
+//! rules as it goes, so a step that the sample domain allows and the
+//! simulation does not (stacking onto a block another arm holds) is refused
+//! with its reason before anything moves.
+//!
 //! The executor does not own the world: the caller (CLI, GUI) does, and may
 //! draw it between steps.
 
 use planners::plan::{Plan, PlanStep};
 use planners::task::Cost;
 
-use crate::world::Workspace;
 use crate::world::{ActionError, Event, World};
 use crate::world::{ActionKind, Operation};
+use crate::world::{ArmId, BlockId, Workspace, ZoneId};
 
 /// Why a plan step does not name an operation of this workspace.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -67,11 +74,29 @@ pub struct ExecutionError {
 
 /// Maps a plan step onto an operation of `ws`.
 pub fn to_operation(ws: &Workspace, step: &PlanStep) -> Result<Operation, StepError> {
+    operation(ws, step, None)
+}
+
+/// Maps a plan step onto an operation in the state `world`: the forms of
+/// `domain.pddl` as [`to_operation`] does, and also the 3-argument `stack`
+/// and `unstack` of the assignment's domain, whose zone is the one the
+/// tower stands in at this step ([`tower_zone`]).
+pub fn to_operation_in(world: &World, step: &PlanStep) -> Result<Operation, StepError> {
+    operation(world.workspace(), step, Some(world))
+}
+
+fn operation(
+    ws: &Workspace,
+    step: &PlanStep,
+    world: Option<&World>,
+) -> Result<Operation, StepError> {
     let kind =
         ActionKind::from_pddl_name(&step.action).ok_or_else(|| StepError::UnknownAction {
             action: step.action.clone(),
         })?;
-    if step.args.len() != kind.arity() {
+    let towers = matches!(kind, ActionKind::Stack | ActionKind::Unstack);
+    let zoneless = towers && world.is_some() && step.args.len() == 3;
+    if step.args.len() != kind.arity() && !zoneless {
         return Err(StepError::Arity {
             action: step.action.clone(),
             expected: kind.arity(),
@@ -85,15 +110,30 @@ pub fn to_operation(ws: &Workspace, step: &PlanStep) -> Result<Operation, StepEr
     let a = &step.args;
     let arm = ws.arm_id(&a[0]).ok_or_else(|| unknown("arm", &a[0]))?;
     let block = ws.block_id(&a[1]).ok_or_else(|| unknown("block", &a[1]))?;
-    let zone_arg = a.last().map_or("", String::as_str);
-    let zone = ws
-        .zone_id(zone_arg)
-        .ok_or_else(|| unknown("location", zone_arg))?;
+    let named_zone = || {
+        let zone_arg = a.last().map_or("", String::as_str);
+        ws.zone_id(zone_arg)
+            .ok_or_else(|| unknown("location", zone_arg))
+    };
     Ok(match kind {
-        ActionKind::PickUp => Operation::PickUp { arm, block, zone },
-        ActionKind::PutDown => Operation::PutDown { arm, block, zone },
+        ActionKind::PickUp => Operation::PickUp {
+            arm,
+            block,
+            zone: named_zone()?,
+        },
+        ActionKind::PutDown => Operation::PutDown {
+            arm,
+            block,
+            zone: named_zone()?,
+        },
         ActionKind::Stack | ActionKind::Unstack => {
             let bottom = ws.block_id(&a[2]).ok_or_else(|| unknown("block", &a[2]))?;
+            let zone = match world {
+                // stack: the tower of the bottom block; unstack: of the top.
+                Some(w) if zoneless && kind == ActionKind::Stack => tower_zone(w, arm, bottom),
+                Some(w) if zoneless => tower_zone(w, arm, block),
+                _ => named_zone()?,
+            };
             if kind == ActionKind::Stack {
                 Operation::Stack {
                     arm,
@@ -111,6 +151,49 @@ pub fn to_operation(ws: &Workspace, step: &PlanStep) -> Result<Operation, StepEr
             }
         }
     })
+}
+
+/// The zone a 3-argument `stack` or `unstack` works in: the zone of
+/// `block`'s tower. A held block is in no zone; then the first zone `arm`
+/// reaches stands in. The simulation checks the arm's reach before it looks
+/// for the block, so with that zone the refusal is about the block (held by
+/// another arm), not about the zone.
+fn tower_zone(world: &World, arm: ArmId, block: BlockId) -> ZoneId {
+    let ws = world.workspace();
+    world.zone_of(block).unwrap_or_else(|| {
+        (0..ws.zones().len() as u32)
+            .map(ZoneId)
+            .find(|&z| ws.can_reach(arm, z))
+            .unwrap_or(ZoneId(0))
+    })
+}
+
+/// Translates and checks `plan` step by step on a copy of `world`, so that
+/// each 3-argument `stack`/`unstack` of the assignment's domain gets its
+/// zone from the state at that step. Every step goes through the
+/// simulation's rules ([`World::apply`]); the first step that is not an
+/// operation or is refused is the error, and `world` is untouched either way.
+pub fn resolve(world: &World, plan: &Plan) -> Result<Vec<Operation>, Box<ExecutionError>> {
+    let mut w = world.clone();
+    let mut ops = Vec::with_capacity(plan.len());
+    for (i, s) in plan.steps.iter().enumerate() {
+        let fail = |reason| {
+            Box::new(ExecutionError {
+                step: i + 1,
+                action: s.to_string(),
+                reason,
+            })
+        };
+        let op = to_operation_in(&w, s).map_err(|e| fail(e.into()))?;
+        w.apply(&op).map_err(|error| {
+            fail(StepFailure::Refused {
+                precondition: error.precondition(op.kind()),
+                error,
+            })
+        })?;
+        ops.push(op);
+    }
+    Ok(ops)
 }
 
 /// The plan step of an operation: `(unstack arm1 block_a block_b table1)`.
@@ -414,5 +497,57 @@ mod tests {
             let op = to_operation(ws, step).unwrap();
             assert_eq!(&to_plan_step(ws, &op), step);
         }
+    }
+
+    #[test]
+    fn resolve_gives_three_argument_steps_the_zone_of_the_tower() {
+        let s = Scenario::default_scenario();
+        let ws = s.workspace();
+        // Default scenario: table1 [block_b block_a] [block_c], table2
+        // [block_e block_d], two arms reaching every zone.
+        let ops = resolve(
+            &s.world,
+            &steps(&[
+                "unstack arm1 block_d block_e",
+                "stack arm1 block_d block_c",
+                "unstack arm1 block_d block_c table1",
+            ]),
+        )
+        .unwrap();
+        let text: Vec<String> = ops
+            .iter()
+            .map(|op| to_plan_step(ws, op).to_string())
+            .collect();
+        assert_eq!(
+            text,
+            [
+                "(unstack arm1 block_d block_e table2)",
+                "(stack arm1 block_d block_c table1)",
+                "(unstack arm1 block_d block_c table1)"
+            ]
+        );
+        // Stacking onto a block the other arm holds: the sample domain's
+        // bug, refused by the simulation at that step.
+        let err = resolve(
+            &s.world,
+            &steps(&[
+                "unstack arm1 block_d block_e",
+                "pick-up arm2 block_e table2",
+                "stack arm1 block_d block_e",
+            ]),
+        )
+        .unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "step 3 (stack arm1 block_d block_e): precondition (clear block_e) is false: block_e is held by arm2"
+        );
+        // Arity is still checked: 3 arguments for stack, never 2.
+        let err = resolve(&s.world, &steps(&["stack arm1 block_d"])).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "step 1 (stack arm1 block_d): `stack` takes 4 arguments, not 2"
+        );
+        // Without a state (translate), the zone must be named.
+        assert!(translate(ws, &steps(&["unstack arm1 block_d block_e"])).is_err());
     }
 }

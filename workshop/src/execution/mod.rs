@@ -1,7 +1,9 @@
 //! From a plan to moving arms: [`executor`] turns plan steps into checked
 //! operations on the world, one whole step at a time; [`schedule`] lifts a
 //! sequential plan to a partial order and spreads it over time steps in
-//! which several arms act at once.
+//! which several arms act at once; [`plan_file`] reads plan files in our
+//! form and the assignment's.
 
 pub mod executor;
+pub mod plan_file;
 pub mod schedule;

@@ -21,6 +21,13 @@
 //! - shape: cube; colour: the palette by block index ([`Colour::for_index`]);
 //! - the scenario description.
 //!
+//! Problems of the assignment's sample domain `blocks-world`
+//! ([`crate::pddl::assignment`]) are imported too ([`Dialect::Assignment`]):
+//! that domain has no reach, zones restrictions, sizes or costs, so every
+//! arm reaches every zone, every block fits anywhere and costs 1, and only
+//! the bottom block of a tower needs `(at b z)`. [`Imported::notice`] says
+//! so to the user.
+//!
 //! So scenario → PDDL → scenario is lossless for everything the domain
 //! expresses, and PDDL → scenario → PDDL gives the same problem.
 
@@ -57,13 +64,53 @@ fn invalid<T>(message: String) -> Result<T, ImportError> {
     Err(ImportError::Invalid(message))
 }
 
+/// Which domain a problem is written for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Dialect {
+    /// `domain.pddl` (robot-arm-workshop): every fact of the model is given.
+    Workshop,
+    /// The assignment's sample domain `blocks-world`
+    /// ([`crate::pddl::assignment`]): no reach, no forbidden zones, no sizes,
+    /// no costs, `at` only on the bottom block of a tower, and a `clear` that
+    /// pick-up does not delete.
+    Assignment,
+}
+
+/// An imported problem: the scenario and, for the assignment's domain, what
+/// the robot-arm model adds to it.
+#[derive(Clone, Debug)]
+pub struct Imported {
+    pub scenario: Scenario,
+    pub dialect: Dialect,
+    /// What the model assumes that the problem does not say; `None` for a
+    /// problem of `domain.pddl`, which says everything.
+    pub notice: Option<&'static str>,
+}
+
 /// Parses `text` as a problem of `domain.pddl`, checks it against the
 /// domain and imports it.
 pub fn import_text(text: &str, file: &str) -> Result<Scenario, ImportError> {
-    let domain = crate::pddl::export::domain();
+    import(text, file).map(|i| i.scenario)
+}
+
+/// Parses `text` as a problem of `domain.pddl` or of the assignment's
+/// `blocks-world` domain (chosen by its `(:domain ...)`), checks it against
+/// that domain and imports it.
+pub fn import(text: &str, file: &str) -> Result<Imported, ImportError> {
     let problem = planners::pddl::parse_problem(text, file)?;
+    let (domain, dialect) = if problem.domain_name.as_str() == crate::pddl::assignment::DOMAIN_NAME
+    {
+        (crate::pddl::assignment::domain(), Dialect::Assignment)
+    } else {
+        (crate::pddl::export::domain(), Dialect::Workshop)
+    };
     planners::pddl::check_problem(domain, &problem, text, file)?;
-    import_problem(domain, &problem)
+    let scenario = import_problem_as(&problem, dialect)?;
+    Ok(Imported {
+        scenario,
+        dialect,
+        notice: (dialect == Dialect::Assignment).then_some(crate::pddl::assignment::NOTICE),
+    })
 }
 
 fn args(terms: &[Term]) -> Vec<&str> {
@@ -90,423 +137,568 @@ pub fn import_problem(domain: &Domain, problem: &Problem) -> Result<Scenario, Im
             crate::pddl::export::DOMAIN_NAME
         ));
     }
-    // Objects by type, in declaration order.
-    let mut zones = Vec::new();
-    let mut arm_names = Vec::new();
-    let mut block_names = Vec::new();
-    for o in &problem.objects {
-        let ty = o.ty.names().first().map_or("object", |n| n.as_str());
-        match ty {
-            "arm" => arm_names.push(o.name.text.clone()),
-            "block" => block_names.push(o.name.text.clone()),
-            "location" => zones.push(Zone {
-                id: ZoneId(zones.len() as u32),
-                name: o.name.text.clone(),
-            }),
-            other => {
-                return invalid(format!(
-                    "object `{}` has type `{other}`; objects must be arms, blocks or locations",
-                    o.name
-                ))
+    import_problem_as(problem, Dialect::Workshop)
+}
+
+fn import_problem_as(problem: &Problem, dialect: Dialect) -> Result<Scenario, ImportError> {
+    let objects = Objects::of(problem)?;
+    let init = InitFacts::read(&objects, problem, dialect)?;
+    init.check_grippers(&objects)?;
+    init.check_places(&objects, dialect)?;
+    let stacks = init.towers(&objects, dialect)?;
+    init.check_clear(&objects, dialect)?;
+    let ws = Arc::new(workspace(&objects, &init)?);
+    let world = World::new(ws, stacks, init.holding.clone())
+        .map_err(|e| ImportError::Invalid(format!("the initial state is not possible: {e}")))?;
+    let goal = read_goal(&objects, &problem.goal)?;
+    Ok(Scenario {
+        name: problem.name.text.clone(),
+        description: match dialect {
+            Dialect::Workshop => format!("imported from the PDDL problem {}", problem.name),
+            Dialect::Assignment => format!(
+                "imported from the PDDL problem {} of the assignment's blocks-world domain",
+                problem.name
+            ),
+        },
+        world,
+        goal,
+    })
+}
+
+/// The problem's objects by type, in declaration order.
+struct Objects {
+    zones: Vec<Zone>,
+    arm_names: Vec<String>,
+    block_names: Vec<String>,
+    zone_ix: HashMap<String, ZoneId>,
+    arm_ix: HashMap<String, ArmId>,
+    block_ix: HashMap<String, BlockId>,
+}
+
+impl Objects {
+    fn of(problem: &Problem) -> Result<Objects, ImportError> {
+        let mut zones = Vec::new();
+        let mut arm_names = Vec::new();
+        let mut block_names = Vec::new();
+        for o in &problem.objects {
+            let ty = o.ty.names().first().map_or("object", |n| n.as_str());
+            match ty {
+                "arm" => arm_names.push(o.name.text.clone()),
+                "block" => block_names.push(o.name.text.clone()),
+                "location" => zones.push(Zone {
+                    id: ZoneId(zones.len() as u32),
+                    name: o.name.text.clone(),
+                }),
+                other => {
+                    return invalid(format!(
+                        "object `{}` has type `{other}`; objects must be arms, blocks or locations",
+                        o.name
+                    ))
+                }
             }
         }
+        Ok(Objects {
+            zone_ix: zones.iter().map(|z| (z.name.clone(), z.id)).collect(),
+            arm_ix: (0..arm_names.len())
+                .map(|i| (arm_names[i].clone(), ArmId(i as u32)))
+                .collect(),
+            block_ix: (0..block_names.len())
+                .map(|i| (block_names[i].clone(), BlockId(i as u32)))
+                .collect(),
+            zones,
+            arm_names,
+            block_names,
+        })
     }
-    let zone_ix: HashMap<&str, ZoneId> = zones.iter().map(|z| (z.name.as_str(), z.id)).collect();
-    let arm_ix: HashMap<&str, ArmId> = arm_names
-        .iter()
-        .enumerate()
-        .map(|(i, n)| (n.as_str(), ArmId(i as u32)))
-        .collect();
-    let block_ix: HashMap<&str, BlockId> = block_names
-        .iter()
-        .enumerate()
-        .map(|(i, n)| (n.as_str(), BlockId(i as u32)))
-        .collect();
+
     // check_problem has verified types and arities, so these lookups only
     // fail on problems built in code without checking.
-    let zone = |n: &str| {
-        zone_ix
+    fn zone(&self, n: &str) -> Result<ZoneId, ImportError> {
+        self.zone_ix
             .get(n)
             .copied()
             .ok_or_else(|| ImportError::Invalid(format!("`{n}` is not a location")))
-    };
-    let arm = |n: &str| {
-        arm_ix
+    }
+
+    fn arm(&self, n: &str) -> Result<ArmId, ImportError> {
+        self.arm_ix
             .get(n)
             .copied()
             .ok_or_else(|| ImportError::Invalid(format!("`{n}` is not an arm")))
-    };
-    let block = |n: &str| {
-        block_ix
+    }
+
+    fn block(&self, n: &str) -> Result<BlockId, ImportError> {
+        self.block_ix
             .get(n)
             .copied()
             .ok_or_else(|| ImportError::Invalid(format!("`{n}` is not a block")))
-    };
-    let nb = block_names.len();
+    }
 
-    let mut arm_empty = vec![false; arm_names.len()];
-    let mut holding: Vec<Option<BlockId>> = vec![None; arm_names.len()];
-    let mut held_by: Vec<Option<ArmId>> = vec![None; nb];
-    let mut on_table = Vec::new();
-    let mut below: Vec<Option<BlockId>> = vec![None; nb];
-    let mut above: Vec<Option<BlockId>> = vec![None; nb];
-    let mut clear = vec![false; nb];
-    let mut at: Vec<Option<ZoneId>> = vec![None; nb];
-    let mut reach: Vec<Vec<ZoneId>> = vec![Vec::new(); arm_names.len()];
-    let mut can_place = vec![vec![false; zones.len()]; nb];
-    let mut fits = BTreeSet::new();
-    let mut fragile = vec![false; nb];
-    let mut cost: Vec<Option<u64>> = vec![None; nb];
+    fn block_name(&self, b: BlockId) -> &str {
+        &self.block_names[b.index()]
+    }
+}
 
-    for entry in &problem.init {
-        match entry {
-            InitEntry::Atom(a) => {
-                let xs = args(&a.args);
-                let text = atom_text(a.predicate.as_str(), &xs);
-                let want = |n: usize| -> Result<(), ImportError> {
-                    if xs.len() == n {
-                        Ok(())
-                    } else {
-                        invalid(format!("{text} has {} arguments, not {n}", xs.len()))
-                    }
-                };
-                match a.predicate.as_str() {
-                    "arm-empty" => {
-                        want(1)?;
-                        arm_empty[arm(xs[0])?.index()] = true;
-                    }
-                    "holding" => {
-                        want(2)?;
-                        let (r, b) = (arm(xs[0])?, block(xs[1])?);
-                        if let Some(prev) = holding[r.index()] {
-                            if prev != b {
-                                return invalid(format!(
-                                    "{text}: {} already holds {}",
-                                    xs[0],
-                                    block_names[prev.index()]
-                                ));
-                            }
-                        }
-                        if let Some(other) = held_by[b.index()] {
-                            if other != r {
-                                return invalid(format!(
-                                    "{text}: {} is already held by {}",
-                                    xs[1],
-                                    arm_names[other.index()]
-                                ));
-                            }
-                        }
-                        holding[r.index()] = Some(b);
-                        held_by[b.index()] = Some(r);
-                    }
-                    "on-table" => {
-                        want(1)?;
-                        let b = block(xs[0])?;
-                        if !on_table.contains(&b) {
-                            on_table.push(b);
-                        }
-                    }
-                    "on" => {
-                        want(2)?;
-                        let (x, y) = (block(xs[0])?, block(xs[1])?);
-                        if x == y {
-                            return invalid(format!("{text}: a block cannot be on itself"));
-                        }
-                        if let Some(prev) = below[x.index()].filter(|&p| p != y) {
-                            return invalid(format!(
-                                "{text}: {} is already on {}",
-                                xs[0],
-                                block_names[prev.index()]
-                            ));
-                        }
-                        if let Some(prev) = above[y.index()].filter(|&p| p != x) {
-                            return invalid(format!(
-                                "{text}: {} is already on {}",
-                                block_names[prev.index()],
-                                xs[1]
-                            ));
-                        }
-                        below[x.index()] = Some(y);
-                        above[y.index()] = Some(x);
-                    }
-                    "clear" => {
-                        want(1)?;
-                        clear[block(xs[0])?.index()] = true;
-                    }
-                    "at" => {
-                        want(2)?;
-                        let (b, z) = (block(xs[0])?, zone(xs[1])?);
-                        if let Some(prev) = at[b.index()].filter(|&p| p != z) {
-                            return invalid(format!(
-                                "{text}: {} is already at {}",
-                                xs[0],
-                                zones[prev.index()].name
-                            ));
-                        }
-                        at[b.index()] = Some(z);
-                    }
-                    "can-reach" => {
-                        want(2)?;
-                        reach[arm(xs[0])?.index()].push(zone(xs[1])?);
-                    }
-                    "can-place" => {
-                        want(2)?;
-                        can_place[block(xs[0])?.index()][zone(xs[1])?.index()] = true;
-                    }
-                    "fits-on" => {
-                        want(2)?;
-                        let (x, y) = (block(xs[0])?, block(xs[1])?);
-                        if x != y {
-                            fits.insert((x, y));
-                        }
-                    }
-                    "fragile" => {
-                        want(1)?;
-                        fragile[block(xs[0])?.index()] = true;
-                    }
-                    other => return invalid(format!("unknown predicate `{other}` in {text}")),
+/// The `:init` section, fact by fact.
+struct InitFacts {
+    arm_empty: Vec<bool>,
+    holding: Vec<Option<BlockId>>,
+    held_by: Vec<Option<ArmId>>,
+    /// Bottom blocks, in `:init` order.
+    on_table: Vec<BlockId>,
+    below: Vec<Option<BlockId>>,
+    above: Vec<Option<BlockId>>,
+    clear: Vec<bool>,
+    at: Vec<Option<ZoneId>>,
+    reach: Vec<Vec<ZoneId>>,
+    can_place: Vec<Vec<bool>>,
+    fits: BTreeSet<(BlockId, BlockId)>,
+    fragile: Vec<bool>,
+    cost: Vec<Option<u64>>,
+}
+
+impl InitFacts {
+    fn read(
+        objects: &Objects,
+        problem: &Problem,
+        dialect: Dialect,
+    ) -> Result<InitFacts, ImportError> {
+        let (na, nb, nz) = (
+            objects.arm_names.len(),
+            objects.block_names.len(),
+            objects.zones.len(),
+        );
+        let mut init = InitFacts {
+            arm_empty: vec![false; na],
+            holding: vec![None; na],
+            held_by: vec![None; nb],
+            on_table: Vec::new(),
+            below: vec![None; nb],
+            above: vec![None; nb],
+            clear: vec![false; nb],
+            at: vec![None; nb],
+            reach: vec![Vec::new(); na],
+            can_place: vec![vec![false; nz]; nb],
+            fits: BTreeSet::new(),
+            fragile: vec![false; nb],
+            cost: vec![None; nb],
+        };
+        if dialect == Dialect::Assignment {
+            init.assume_assignment_statics(nz);
+        }
+        for entry in &problem.init {
+            match entry {
+                InitEntry::Atom(a) => {
+                    let xs = args(&a.args);
+                    init.atom(objects, a.predicate.as_str(), &xs)?;
+                }
+                InitEntry::FunctionValue { term, value, .. } => {
+                    init.function_value(objects, term.function.as_str(), &args(&term.args), *value)?
                 }
             }
-            InitEntry::FunctionValue { term, value, .. } => match term.function.as_str() {
-                "total-cost" => {
-                    if *value != 0 {
-                        return invalid(format!(
-                            "(= (total-cost) {value}): the total cost must start at 0"
-                        ));
-                    }
+        }
+        Ok(init)
+    }
+
+    /// What `domain.pddl` states and `blocks-world` does not: every arm
+    /// reaches every zone, every block may go anywhere and on any other
+    /// (equal sizes), nothing is fragile, every move costs 1.
+    fn assume_assignment_statics(&mut self, zones: usize) {
+        let nb = self.at.len();
+        for r in &mut self.reach {
+            *r = (0..zones).map(|z| ZoneId(z as u32)).collect();
+        }
+        for c in &mut self.can_place {
+            c.iter_mut().for_each(|p| *p = true);
+        }
+        for x in 0..nb {
+            for y in (0..nb).filter(|&y| y != x) {
+                self.fits.insert((BlockId(x as u32), BlockId(y as u32)));
+            }
+        }
+        self.cost.iter_mut().for_each(|c| *c = Some(1));
+    }
+
+    fn atom(&mut self, o: &Objects, predicate: &str, xs: &[&str]) -> Result<(), ImportError> {
+        let text = atom_text(predicate, xs);
+        let want = |n: usize| -> Result<(), ImportError> {
+            if xs.len() == n {
+                Ok(())
+            } else {
+                invalid(format!("{text} has {} arguments, not {n}", xs.len()))
+            }
+        };
+        match predicate {
+            "arm-empty" => {
+                want(1)?;
+                self.arm_empty[o.arm(xs[0])?.index()] = true;
+            }
+            "holding" => {
+                want(2)?;
+                let (r, b) = (o.arm(xs[0])?, o.block(xs[1])?);
+                if let Some(prev) = self.holding[r.index()].filter(|&p| p != b) {
+                    return invalid(format!(
+                        "{text}: {} already holds {}",
+                        xs[0],
+                        o.block_name(prev)
+                    ));
                 }
-                "move-cost" => {
-                    let xs = args(&term.args);
-                    let name = xs.first().copied().unwrap_or("");
-                    let b = block(name)?;
-                    let v = u64::try_from(*value).map_err(|_| {
-                        ImportError::Invalid(format!(
-                            "(= (move-cost {name}) {value}): costs cannot be negative"
-                        ))
-                    })?;
-                    cost[b.index()] = Some(v);
+                if let Some(other) = self.held_by[b.index()].filter(|&p| p != r) {
+                    return invalid(format!(
+                        "{text}: {} is already held by {}",
+                        xs[1],
+                        o.arm_names[other.index()]
+                    ));
                 }
-                other => return invalid(format!("unknown function `{other}`")),
-            },
+                self.holding[r.index()] = Some(b);
+                self.held_by[b.index()] = Some(r);
+            }
+            "on-table" => {
+                want(1)?;
+                let b = o.block(xs[0])?;
+                if !self.on_table.contains(&b) {
+                    self.on_table.push(b);
+                }
+            }
+            "on" => {
+                want(2)?;
+                let (x, y) = (o.block(xs[0])?, o.block(xs[1])?);
+                if x == y {
+                    return invalid(format!("{text}: a block cannot be on itself"));
+                }
+                if let Some(prev) = self.below[x.index()].filter(|&p| p != y) {
+                    return invalid(format!(
+                        "{text}: {} is already on {}",
+                        xs[0],
+                        o.block_name(prev)
+                    ));
+                }
+                if let Some(prev) = self.above[y.index()].filter(|&p| p != x) {
+                    return invalid(format!(
+                        "{text}: {} is already on {}",
+                        o.block_name(prev),
+                        xs[1]
+                    ));
+                }
+                self.below[x.index()] = Some(y);
+                self.above[y.index()] = Some(x);
+            }
+            "clear" => {
+                want(1)?;
+                self.clear[o.block(xs[0])?.index()] = true;
+            }
+            "at" => {
+                want(2)?;
+                let (b, z) = (o.block(xs[0])?, o.zone(xs[1])?);
+                if let Some(prev) = self.at[b.index()].filter(|&p| p != z) {
+                    return invalid(format!(
+                        "{text}: {} is already at {}",
+                        xs[0],
+                        o.zones[prev.index()].name
+                    ));
+                }
+                self.at[b.index()] = Some(z);
+            }
+            "can-reach" => {
+                want(2)?;
+                self.reach[o.arm(xs[0])?.index()].push(o.zone(xs[1])?);
+            }
+            "can-place" => {
+                want(2)?;
+                self.can_place[o.block(xs[0])?.index()][o.zone(xs[1])?.index()] = true;
+            }
+            "fits-on" => {
+                want(2)?;
+                let (x, y) = (o.block(xs[0])?, o.block(xs[1])?);
+                if x != y {
+                    self.fits.insert((x, y));
+                }
+            }
+            "fragile" => {
+                want(1)?;
+                self.fragile[o.block(xs[0])?.index()] = true;
+            }
+            other => return invalid(format!("unknown predicate `{other}` in {text}")),
+        }
+        Ok(())
+    }
+
+    fn function_value(
+        &mut self,
+        o: &Objects,
+        function: &str,
+        xs: &[&str],
+        value: i64,
+    ) -> Result<(), ImportError> {
+        match function {
+            "total-cost" if value != 0 => invalid(format!(
+                "(= (total-cost) {value}): the total cost must start at 0"
+            )),
+            "total-cost" => Ok(()),
+            "move-cost" => {
+                let name = xs.first().copied().unwrap_or("");
+                let b = o.block(name)?;
+                let v = u64::try_from(value).map_err(|_| {
+                    ImportError::Invalid(format!(
+                        "(= (move-cost {name}) {value}): costs cannot be negative"
+                    ))
+                })?;
+                self.cost[b.index()] = Some(v);
+                Ok(())
+            }
+            other => invalid(format!("unknown function `{other}`")),
         }
     }
 
-    // Grippers.
-    for (i, name) in arm_names.iter().enumerate() {
-        match (arm_empty[i], holding[i]) {
-            (true, Some(b)) => {
-                return invalid(format!(
-                    "{name} is both empty and holding {}",
-                    block_names[b.index()]
-                ))
-            }
-            (false, None) => {
-                return invalid(format!(
+    /// Each arm is empty or holds exactly one block.
+    fn check_grippers(&self, o: &Objects) -> Result<(), ImportError> {
+        for (i, name) in o.arm_names.iter().enumerate() {
+            match (self.arm_empty[i], self.holding[i]) {
+                (true, Some(b)) => {
+                    return invalid(format!(
+                        "{name} is both empty and holding {}",
+                        o.block_name(b)
+                    ))
+                }
+                (false, None) => {
+                    return invalid(format!(
                     "{name} is neither empty ((arm-empty {name}) is missing) nor holding a block"
                 ))
+                }
+                _ => {}
             }
-            _ => {}
         }
-    }
-    // Each block in exactly one place.
-    for (i, name) in block_names.iter().enumerate() {
-        let b = BlockId(i as u32);
-        let places = usize::from(on_table.contains(&b))
-            + usize::from(below[i].is_some())
-            + usize::from(held_by[i].is_some());
-        if places != 1 {
-            return invalid(format!(
-                "{name} must be exactly one of on the table, on a block or held, but is {}",
-                if places == 0 {
-                    "none of them".to_string()
-                } else {
-                    format!("{places} of them")
-                }
-            ));
-        }
-        if held_by[i].is_some() && at[i].is_some() {
-            return invalid(format!(
-                "{name} is held, so (at {name} ...) must not be given"
-            ));
-        }
-        if held_by[i].is_some() && clear[i] {
-            return invalid(format!(
-                "{name} is held, so (clear {name}) must not be given"
-            ));
-        }
-    }
-    // Towers, bottom up, in `on-table` order.
-    let mut stacks: Vec<Vec<Vec<BlockId>>> = vec![Vec::new(); zones.len()];
-    let mut placed = vec![false; nb];
-    for &bottom in &on_table {
-        let name = &block_names[bottom.index()];
-        let Some(z) = at[bottom.index()] else {
-            return invalid(format!(
-                "{name} is on the table but (at {name} ...) is missing"
-            ));
-        };
-        let mut tower = vec![bottom];
-        placed[bottom.index()] = true;
-        let mut cur = bottom;
-        while let Some(t) = above[cur.index()] {
-            let tn = &block_names[t.index()];
-            match at[t.index()] {
-                Some(tz) if tz == z => {}
-                Some(tz) => {
-                    return invalid(format!(
-                        "(at {tn} {}): {tn} is in the tower of {name}, which is at {}",
-                        zones[tz.index()].name,
-                        zones[z.index()].name
-                    ))
-                }
-                None => {
-                    return invalid(format!(
-                        "{tn} is in a tower at {} but (at {tn} {}) is missing; every block of a tower carries its zone",
-                        zones[z.index()].name,
-                        zones[z.index()].name
-                    ))
-                }
-            }
-            placed[t.index()] = true;
-            tower.push(t);
-            cur = t;
-        }
-        stacks[z.index()].push(tower);
-    }
-    if let Some(i) = (0..nb).find(|&i| !placed[i] && held_by[i].is_none()) {
-        return invalid(format!(
-            "{} is on a tower that never reaches the table (the `on` facts form a cycle)",
-            block_names[i]
-        ));
-    }
-    // `clear` exactly on the tops.
-    for (i, name) in block_names.iter().enumerate() {
-        let should = held_by[i].is_none() && above[i].is_none();
-        if should && !clear[i] {
-            return invalid(format!(
-                "(clear {name}) is missing although nothing is on {name}"
-            ));
-        }
-        if !should && clear[i] {
-            let on = above[i].map_or("it is held".to_string(), |t| {
-                format!("{} is on it", block_names[t.index()])
-            });
-            return invalid(format!("(clear {name}) is given but {on}"));
-        }
+        Ok(())
     }
 
-    let sizes = sizes_from_fits(&block_names, &fits)?;
+    /// Each block is in exactly one place. The assignment's pick-up leaves
+    /// `(clear b)` on the block it takes, so there a held block may be clear.
+    fn check_places(&self, o: &Objects, dialect: Dialect) -> Result<(), ImportError> {
+        for (i, name) in o.block_names.iter().enumerate() {
+            let b = BlockId(i as u32);
+            let places = usize::from(self.on_table.contains(&b))
+                + usize::from(self.below[i].is_some())
+                + usize::from(self.held_by[i].is_some());
+            if places != 1 {
+                return invalid(format!(
+                    "{name} must be exactly one of on the table, on a block or held, but is {}",
+                    if places == 0 {
+                        "none of them".to_string()
+                    } else {
+                        format!("{places} of them")
+                    }
+                ));
+            }
+            if self.held_by[i].is_some() && self.at[i].is_some() {
+                return invalid(format!(
+                    "{name} is held, so (at {name} ...) must not be given"
+                ));
+            }
+            if self.held_by[i].is_some() && self.clear[i] && dialect == Dialect::Workshop {
+                return invalid(format!(
+                    "{name} is held, so (clear {name}) must not be given"
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The towers of each zone, bottom up, in `on-table` order. In the
+    /// assignment's domain only the bottom block carries `(at b z)`.
+    fn towers(&self, o: &Objects, dialect: Dialect) -> Result<Vec<Vec<Vec<BlockId>>>, ImportError> {
+        let nb = o.block_names.len();
+        let zone_name = |z: ZoneId| o.zones[z.index()].name.as_str();
+        let mut stacks: Vec<Vec<Vec<BlockId>>> = vec![Vec::new(); o.zones.len()];
+        let mut placed = vec![false; nb];
+        for &bottom in &self.on_table {
+            let name = o.block_name(bottom);
+            let Some(z) = self.at[bottom.index()] else {
+                return invalid(format!(
+                    "{name} is on the table but (at {name} ...) is missing"
+                ));
+            };
+            let mut tower = vec![bottom];
+            placed[bottom.index()] = true;
+            let mut cur = bottom;
+            while let Some(t) = self.above[cur.index()] {
+                let tn = o.block_name(t);
+                match self.at[t.index()] {
+                    Some(tz) if tz == z => {}
+                    None if dialect == Dialect::Assignment => {}
+                    Some(tz) => {
+                        return invalid(format!(
+                            "(at {tn} {}): {tn} is in the tower of {name}, which is at {}",
+                            zone_name(tz),
+                            zone_name(z)
+                        ))
+                    }
+                    None => {
+                        return invalid(format!(
+                            "{tn} is in a tower at {} but (at {tn} {}) is missing; every block of a tower carries its zone",
+                            zone_name(z),
+                            zone_name(z)
+                        ))
+                    }
+                }
+                placed[t.index()] = true;
+                tower.push(t);
+                cur = t;
+            }
+            stacks[z.index()].push(tower);
+        }
+        if let Some(i) = (0..nb).find(|&i| !placed[i] && self.held_by[i].is_none()) {
+            return invalid(format!(
+                "{} is on a tower that never reaches the table (the `on` facts form a cycle)",
+                o.block_names[i]
+            ));
+        }
+        Ok(stacks)
+    }
+
+    /// `clear` exactly on the tops of towers (and, in the assignment's
+    /// domain, possibly on held blocks: see [`InitFacts::check_places`]).
+    fn check_clear(&self, o: &Objects, dialect: Dialect) -> Result<(), ImportError> {
+        for (i, name) in o.block_names.iter().enumerate() {
+            let held = self.held_by[i].is_some();
+            let should = !held && self.above[i].is_none();
+            if should && !self.clear[i] {
+                return invalid(format!(
+                    "(clear {name}) is missing although nothing is on {name}"
+                ));
+            }
+            let tolerated = held && dialect == Dialect::Assignment;
+            if !should && self.clear[i] && !tolerated {
+                let on = self.above[i].map_or("it is held".to_string(), |t| {
+                    format!("{} is on it", o.block_name(t))
+                });
+                return invalid(format!("(clear {name}) is given but {on}"));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The workspace: zones, arms with their reach, blocks with the properties
+/// the static facts give.
+fn workspace(o: &Objects, init: &InitFacts) -> Result<Workspace, ImportError> {
+    let sizes = sizes_from_fits(&o.block_names, &init.fits)?;
+    let nz = o.zones.len();
     let mut blocks = Vec::new();
-    for (i, name) in block_names.iter().enumerate() {
+    for (i, name) in o.block_names.iter().enumerate() {
         let mut b = Block::new(BlockId(i as u32), name.clone());
         b.size = sizes[i];
         b.colour = Colour::for_index(i);
-        b.fragile = fragile[i];
-        b.move_cost = cost[i].ok_or_else(|| {
+        b.fragile = init.fragile[i];
+        b.move_cost = init.cost[i].ok_or_else(|| {
             ImportError::Invalid(format!(
                 "(= (move-cost {name}) N) is missing; every block needs a move cost"
             ))
         })?;
-        b.forbidden = (0..zones.len())
-            .filter(|&z| !can_place[i][z])
+        b.forbidden = (0..nz)
+            .filter(|&z| !init.can_place[i][z])
             .map(|z| ZoneId(z as u32))
             .collect();
         blocks.push(b);
     }
-    let arms = arm_names
+    let arms = o
+        .arm_names
         .iter()
         .enumerate()
         .map(|(i, n)| RobotArm {
             id: ArmId(i as u32),
             name: n.clone(),
-            reach: reach[i].clone(),
+            reach: init.reach[i].clone(),
         })
         .collect();
-    let ws = Arc::new(Workspace::new(zones.clone(), arms, blocks)?);
-    let world = World::new(ws, stacks, holding)
-        .map_err(|e| ImportError::Invalid(format!("the initial state is not possible: {e}")))?;
+    Ok(Workspace::new(o.zones.clone(), arms, blocks)?)
+}
 
-    // The goal: a conjunction of fluent atoms.
+/// The goal: a conjunction of fluent atoms, as relations
+/// (`(on-table b)` with `(at b z)` is "b on z").
+fn read_goal(o: &Objects, goal: &Condition) -> Result<Goal, ImportError> {
     let mut atoms = Vec::new();
-    collect_goal(&problem.goal, &mut atoms)?;
+    collect_goal(goal, &mut atoms)?;
     let at_goal: BTreeMap<BlockId, ZoneId> = atoms
         .iter()
-        .filter(|(p, _)| p == "at")
-        .map(|(_, xs)| Ok((block(&xs[0])?, zone(&xs[1])?)))
+        .filter(|(p, xs)| p == "at" && xs.len() == 2)
+        .map(|(_, xs)| Ok((o.block(&xs[0])?, o.zone(&xs[1])?)))
         .collect::<Result<_, ImportError>>()?;
     let table_goal: BTreeSet<BlockId> = atoms
         .iter()
-        .filter(|(p, _)| p == "on-table")
-        .map(|(_, xs)| block(&xs[0]))
+        .filter(|(p, xs)| p == "on-table" && xs.len() == 1)
+        .map(|(_, xs)| o.block(&xs[0]))
         .collect::<Result<_, _>>()?;
     let mut relations = Vec::new();
     for (p, xs) in &atoms {
-        let text = atom_text(p, &xs.iter().map(String::as_str).collect::<Vec<_>>());
-        let want = |n: usize| -> Result<(), ImportError> {
-            if xs.len() == n {
-                Ok(())
-            } else {
-                invalid(format!(
-                    "goal atom {text} has {} arguments, not {n}",
-                    xs.len()
-                ))
-            }
-        };
-        relations.push(match p.as_str() {
-            "on" => {
-                want(2)?;
-                Relation::On {
-                    top: block(&xs[0])?,
-                    bottom: block(&xs[1])?,
-                }
-            }
-            "on-table" => {
-                want(1)?;
-                let b = block(&xs[0])?;
-                Relation::OnTable {
-                    block: b,
-                    zone: at_goal.get(&b).copied(),
-                }
-            }
-            "at" => {
-                want(2)?;
-                let b = block(&xs[0])?;
-                if table_goal.contains(&b) {
-                    continue; // part of "b on zone"
-                }
-                Relation::At {
-                    block: b,
-                    zone: zone(&xs[1])?,
-                }
-            }
-            "clear" => {
-                want(1)?;
-                Relation::Clear(block(&xs[0])?)
-            }
-            "arm-empty" => {
-                want(1)?;
-                Relation::ArmEmpty(arm(&xs[0])?)
-            }
-            "holding" => {
-                want(2)?;
-                Relation::Holding {
-                    arm: arm(&xs[0])?,
-                    block: block(&xs[1])?,
-                }
-            }
-            "can-reach" | "can-place" | "fits-on" | "fragile" => {
-                return invalid(format!(
-                    "goal atom {text} is about a static predicate; the simulation's goals are about where blocks are"
-                ))
-            }
-            other => return invalid(format!("unknown predicate `{other}` in goal atom {text}")),
-        });
+        if p == "at" && xs.len() == 2 && table_goal.contains(&o.block(&xs[0])?) {
+            continue; // part of "b on zone"
+        }
+        relations.push(goal_relation(o, p, xs, &at_goal)?);
     }
-    Ok(Scenario {
-        name: problem.name.text.clone(),
-        description: format!("imported from the PDDL problem {}", problem.name),
-        world,
-        goal: Goal::new(relations),
+    Ok(Goal::new(relations))
+}
+
+fn goal_relation(
+    o: &Objects,
+    p: &str,
+    xs: &[String],
+    at_goal: &BTreeMap<BlockId, ZoneId>,
+) -> Result<Relation, ImportError> {
+    let text = atom_text(p, &xs.iter().map(String::as_str).collect::<Vec<_>>());
+    let want = |n: usize| -> Result<(), ImportError> {
+        if xs.len() == n {
+            Ok(())
+        } else {
+            invalid(format!(
+                "goal atom {text} has {} arguments, not {n}",
+                xs.len()
+            ))
+        }
+    };
+    Ok(match p {
+        "on" => {
+            want(2)?;
+            Relation::On {
+                top: o.block(&xs[0])?,
+                bottom: o.block(&xs[1])?,
+            }
+        }
+        "on-table" => {
+            want(1)?;
+            let b = o.block(&xs[0])?;
+            Relation::OnTable {
+                block: b,
+                zone: at_goal.get(&b).copied(),
+            }
+        }
+        "at" => {
+            want(2)?;
+            Relation::At {
+                block: o.block(&xs[0])?,
+                zone: o.zone(&xs[1])?,
+            }
+        }
+        "clear" => {
+            want(1)?;
+            Relation::Clear(o.block(&xs[0])?)
+        }
+        "arm-empty" => {
+            want(1)?;
+            Relation::ArmEmpty(o.arm(&xs[0])?)
+        }
+        "holding" => {
+            want(2)?;
+            Relation::Holding {
+                arm: o.arm(&xs[0])?,
+                block: o.block(&xs[1])?,
+            }
+        }
+        "can-reach" | "can-place" | "fits-on" | "fragile" => {
+            return invalid(format!(
+                "goal atom {text} is about a static predicate; the simulation's goals are about where blocks are"
+            ))
+        }
+        other => return invalid(format!("unknown predicate `{other}` in goal atom {text}")),
     })
 }
 
@@ -707,5 +899,46 @@ mod tests {
         cyclic.insert((BlockId(1), BlockId(2)));
         cyclic.insert((BlockId(2), BlockId(0)));
         assert!(sizes_from_fits(&names[..3], &cyclic).is_err());
+    }
+
+    const ASSIGNMENT: &str = "(define (problem q) (:domain blocks-world)
+  (:objects arm1 arm2 - arm a b c - block t1 t2 - location)
+  (:init (arm-empty arm1) (holding arm2 c) (clear c)
+    (on-table a) (at a t1) (on b a) (clear b))
+  (:goal (and (on a b) (on-table b) (at b t2))))";
+
+    #[test]
+    fn assignment_problems_get_the_models_defaults() {
+        let i = super::import(ASSIGNMENT, "q.pddl").unwrap();
+        assert_eq!(i.dialect, Dialect::Assignment);
+        assert!(i
+            .notice
+            .is_some_and(|n| n.contains("every arm reaches every zone")));
+        let s = i.scenario;
+        let ws = s.workspace();
+        // `at` on the bottom block only; the held block's stale `clear`
+        // (the sample pick-up does not delete it) is accepted.
+        assert_eq!(
+            s.world.to_string(),
+            "t1: [a b]\nt2: -\narm1: empty\narm2: holding c\n"
+        );
+        assert!(ws.arms().iter().all(|a| a.reach.len() == 2));
+        assert!(ws
+            .blocks()
+            .iter()
+            .all(|b| b.size == 1 && b.move_cost == 1 && !b.fragile && b.forbidden.is_empty()));
+        let goal: Vec<String> = s.goal.relations.iter().map(|r| r.describe(ws)).collect();
+        assert_eq!(goal, ["a on b", "b on t2"]);
+        // Our domain's problems keep their strict rules and no notice.
+        let ours =
+            super::import(&format!("{HEAD}\n    {GOOD})\n  (:goal (and)))"), "h.pddl").unwrap();
+        assert_eq!((ours.dialect, ours.notice), (Dialect::Workshop, None));
+        // The sample domain's own checks apply: it has no can-reach.
+        let err = super::import(
+            &ASSIGNMENT.replace("(clear b))", "(clear b) (can-reach arm1 t1))"),
+            "q.pddl",
+        )
+        .unwrap_err();
+        assert!(err.to_string().starts_with("q.pddl:4:"), "{err}");
     }
 }
