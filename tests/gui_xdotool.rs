@@ -13,6 +13,10 @@ use std::time::{Duration, Instant};
 
 use gui_support::{armplan, gui_tools_present, scenario, Xvfb};
 
+/// One window test at a time: two `Xvfb::start` at once may pick the same
+/// display number.
+static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 struct App {
     child: Child,
     lines: Receiver<String>,
@@ -40,11 +44,13 @@ impl App {
         }
     }
 
-    /// The centre of button `name` from the `button NAME x y w h` lines.
+    /// The centre of button `name` from the `button NAME x y w h` lines
+    /// (the latest, for menu entries printed each time a menu opens).
     fn button_centre(&self, name: &str) -> (i32, i32) {
         let line = self
             .seen
             .iter()
+            .rev()
             .find(|l| l.starts_with(&format!("button {name} ")))
             .unwrap_or_else(|| panic!("no button {name} in {:?}", self.seen));
         let n: Vec<f32> = line
@@ -98,11 +104,31 @@ fn clicking_plan_then_execute_reaches_the_goal() {
     if !gui_tools_present(&["Xvfb", "xdotool"]) {
         return;
     }
+    let _serial = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     let x = Xvfb::start(1280, 800);
+    let (mut app, window) = start(&x, &scenario("simple-stack"));
+
+    click(&x.display, &window, app.button_centre("Plan"));
+    app.wait_for("event: Press(Plan)", 20);
+    app.wait_for("notice: info: plan found", 120);
+
+    click(&x.display, &window, app.button_centre("Execute"));
+    app.wait_for("event: Press(Execute)", 20);
+    let done = app.wait_for("notice: info: goal reached", 120);
+    assert_eq!(done, "notice: info: goal reached");
+    assert!(
+        !app.seen.iter().any(|l| l.starts_with("notice: error")),
+        "errors: {:?}",
+        app.seen
+    );
+}
+
+/// Starts the window on `scenario` and waits until it is ready.
+fn start(x: &Xvfb, scenario: &std::path::Path) -> (App, String) {
     let mut child = Command::new(armplan())
         .env("DISPLAY", &x.display)
         .args(["gui", "--test-events", "--size", "1280x800", "--scenario"])
-        .arg(scenario("simple-stack"))
+        .arg(scenario)
         .stdout(Stdio::piped())
         .stderr(Stdio::null())
         .spawn()
@@ -124,15 +150,42 @@ fn clicking_plan_then_execute_reaches_the_goal() {
     app.wait_for("ready", 60);
     let window = xdotool(&x.display, &["search", "--sync", "--name", "armplan"]);
     let window = window.lines().next().expect("a window id").to_string();
+    (app, window)
+}
 
-    click(&x.display, &window, app.button_centre("Plan"));
-    app.wait_for("event: Press(Plan)", 20);
-    app.wait_for("notice: info: plan found", 120);
+/// Load Plan lists the plan files next to the scenario; choosing one
+/// checks it and makes it the plan that Execute Plan runs.
+#[test]
+fn loading_a_plan_file_then_execute_reaches_the_goal() {
+    if !gui_tools_present(&["Xvfb", "xdotool"]) {
+        return;
+    }
+    let _serial = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = gui_support::Scratch::new("load-plan");
+    let sc = dir.0.join("simple-stack.toml");
+    std::fs::copy(scenario("simple-stack"), &sc).unwrap();
+    std::fs::write(
+        dir.0.join("tower.plan"),
+        "(pick-up arm1 block_b table1)\n(stack arm1 block_b block_c)\n\
+         (pick-up arm1 block_a table1)\n(stack arm1 block_a block_b)\n; cost = 4 (unit cost)\n",
+    )
+    .unwrap();
+    let x = Xvfb::start(1280, 800);
+    let (mut app, window) = start(&x, &sc);
+
+    click(&x.display, &window, app.button_centre("LoadPlan"));
+    app.wait_for("event: Press(LoadPlan)", 20);
+    app.wait_for("button PlanFile(0) ", 20);
+    click(&x.display, &window, app.button_centre("PlanFile(0)"));
+    let loaded = app.wait_for("notice: info: plan loaded from ", 20);
+    assert!(
+        loaded.ends_with("tower.plan: 4 steps, cost 4, makespan 4"),
+        "{loaded}"
+    );
 
     click(&x.display, &window, app.button_centre("Execute"));
     app.wait_for("event: Press(Execute)", 20);
-    let done = app.wait_for("notice: info: goal reached", 120);
-    assert_eq!(done, "notice: info: goal reached");
+    app.wait_for("notice: info: goal reached", 120);
     assert!(
         !app.seen.iter().any(|l| l.starts_with("notice: error")),
         "errors: {:?}",

@@ -40,7 +40,8 @@ use super::animation::Animation;
 use super::goal_edit::{self, DropTarget};
 use super::layout;
 use super::planning::{self, Backend, Backends, PlanRequest, PlanResult, PlanningJob, CONFIGS};
-use workshop::planning::PlanningError;
+use workshop::execution::plan_file::read_plan;
+use workshop::planning::{given_plan, PlanningError};
 
 /// How long one time step lasts at speed 1, in seconds.
 pub const STEP_SECONDS: f32 = 1.6;
@@ -72,6 +73,10 @@ pub enum ButtonId {
     Config(usize),
     /// Selects a scenario of [`App::scenarios`].
     Scenario(usize),
+    /// Opens the plan file menu.
+    LoadPlan,
+    /// Loads a plan file of [`App::plan_files`].
+    PlanFile(usize),
     SpeedDown,
     SpeedUp,
     /// Closes an open menu.
@@ -135,6 +140,42 @@ pub fn list_scenarios(dir: &Path) -> Vec<ScenarioEntry> {
 pub enum Menu {
     Scenarios,
     Configs,
+    Plans,
+}
+
+/// The plan files in `dirs`: names ending in `.plan` or starting with
+/// `sas_plan` (Fast Downward writes `sas_plan`, `sas_plan.1`, ...), sorted by
+/// name within each folder, each file once.
+pub fn list_plans(dirs: &[PathBuf]) -> Vec<ScenarioEntry> {
+    let mut out: Vec<ScenarioEntry> = Vec::new();
+    for dir in dirs {
+        let mut here: Vec<ScenarioEntry> = std::fs::read_dir(dir)
+            .into_iter()
+            .flatten()
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| {
+                let name = p
+                    .file_name()
+                    .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+                p.is_file() && (name.ends_with(".plan") || name.starts_with("sas_plan"))
+            })
+            .map(|p| ScenarioEntry {
+                name: p
+                    .file_name()
+                    .map_or_else(String::new, |s| s.to_string_lossy().into_owned()),
+                path: p,
+            })
+            .collect();
+        here.sort_by(|a, b| a.name.cmp(&b.name));
+        for e in here {
+            let canon = e.path.canonicalize().ok();
+            if !out.iter().any(|o| o.path.canonicalize().ok() == canon) {
+                out.push(e);
+            }
+        }
+    }
+    out
 }
 
 /// A plan ready to execute.
@@ -168,6 +209,9 @@ pub struct Execution {
 /// The whole GUI state.
 pub struct App {
     pub scenarios: Vec<ScenarioEntry>,
+    /// The Load Plan menu: plan files next to the scenario and in the
+    /// current folder, listed when the menu opens.
+    pub plan_files: Vec<ScenarioEntry>,
     /// The scenario as loaded: its world is what Reset returns to.
     pub scenario: Scenario,
     /// Where the scenario came from (a path, or "built-in").
@@ -203,6 +247,7 @@ impl App {
     ) -> App {
         let mut app = App {
             scenarios,
+            plan_files: Vec::new(),
             world: scenario.world.clone(),
             goal: scenario.goal.clone(),
             scenario,
@@ -369,7 +414,10 @@ impl App {
     }
 
     fn press(&mut self, b: ButtonId) {
-        if !matches!(b, ButtonId::Scenario(_) | ButtonId::Config(_)) {
+        if !matches!(
+            b,
+            ButtonId::Scenario(_) | ButtonId::Config(_) | ButtonId::PlanFile(_)
+        ) {
             self.menu = None;
         }
         match b {
@@ -381,6 +429,16 @@ impl App {
             ButtonId::Step => self.step(),
             ButtonId::Reset => self.reset(),
             ButtonId::Load => self.menu = Some(Menu::Scenarios),
+            ButtonId::LoadPlan => {
+                self.plan_files = list_plans(&self.plan_dirs());
+                self.menu = Some(Menu::Plans);
+            }
+            ButtonId::PlanFile(i) => {
+                self.menu = None;
+                if let Some(e) = self.plan_files.get(i).cloned() {
+                    self.load_plan_path(&e.path);
+                }
+            }
             ButtonId::Cancel => self.cancel_planning(),
             ButtonId::ClearGoal => self.set_goal(Goal::default(), "goal cleared"),
             ButtonId::GoalFromState => {
@@ -420,11 +478,87 @@ impl App {
 
     /// Loads the scenario at `path`; on failure the current one stays.
     pub fn load_path(&mut self, path: &Path) {
+        if path.extension().is_some_and(|e| e == "pddl") {
+            return self.load_problem(path);
+        }
         match Scenario::load(path) {
             Ok(sc) => {
                 self.replace_scenario(sc, path.display().to_string());
             }
             Err(e) => self.error(format!("cannot load scenario: {e}")),
+        }
+    }
+
+    /// Where the Load Plan menu looks: the scenario's folder, then the
+    /// current one.
+    fn plan_dirs(&self) -> Vec<PathBuf> {
+        let mut dirs = Vec::new();
+        if let Some(parent) = Path::new(&self.source).parent() {
+            if !parent.as_os_str().is_empty() && parent.is_dir() {
+                dirs.push(parent.to_path_buf());
+            }
+        }
+        dirs.push(PathBuf::from("."));
+        dirs
+    }
+
+    /// Loads the plan file at `path` for the current world: read in any
+    /// accepted form, every step checked by the simulation's rules, then
+    /// scheduled, ready for Execute Plan. A refused plan names the first
+    /// failing step and its false precondition; nothing moves.
+    pub fn load_plan_path(&mut self, path: &Path) {
+        let file = path.display().to_string();
+        let text = match std::fs::read_to_string(path) {
+            Ok(t) => t,
+            Err(e) => return self.error(format!("cannot read plan {file}: {e}")),
+        };
+        let plan = match read_plan(&text, &file, &self.world) {
+            Ok(p) => p,
+            Err(d) => return self.error(format!("cannot read plan: {d}")),
+        };
+        match given_plan(&self.world, &self.goal, &self.scenario.name, &plan, &file) {
+            Ok(sol) => {
+                let executor = sol.executor(&self.world);
+                let cost = sol.plan.cost;
+                self.info(format!(
+                    "plan loaded from {file}: {} steps, cost {cost}, makespan {}",
+                    sol.plan.len(),
+                    sol.schedule.makespan()
+                ));
+                self.plan = Some(PlanInfo {
+                    plan: sol.plan,
+                    executor,
+                    schedule: sol.schedule,
+                    stats: Stats::default(),
+                    backend: self.backend,
+                    config: format!("plan file {file}"),
+                    from: self.world.clone(),
+                    cost,
+                });
+                self.exec = None;
+            }
+            Err(PlanningError::InvalidPlan { error, .. }) => {
+                self.error(format!("plan refused: {error}; nothing was executed"))
+            }
+            Err(e) => self.error(e.to_string()),
+        }
+    }
+
+    /// Imports a problem.pddl (of `domain.pddl` or the assignment's
+    /// `blocks-world`) as the scenario; the import's notice is shown.
+    fn load_problem(&mut self, path: &Path) {
+        let file = path.display().to_string();
+        let imported = std::fs::read_to_string(path)
+            .map_err(|e| e.to_string())
+            .and_then(|t| workshop::pddl::import::import(&t, &file).map_err(|e| e.to_string()));
+        match imported {
+            Ok(i) => {
+                self.replace_scenario(i.scenario, file);
+                if let Some(n) = i.notice {
+                    self.info(format!("note: {n}"));
+                }
+            }
+            Err(e) => self.error(format!("cannot load {file}: {e}")),
         }
     }
 
@@ -1137,5 +1271,46 @@ relations = ["arm1 holds a"]
         // user chose one.
         let big = app_for("large-warehouse");
         assert_eq!(big.config, 1);
+    }
+
+    #[test]
+    fn load_plan_checks_the_file_against_the_current_world() {
+        let dir = std::env::temp_dir().join(format!("armplan-app-plans-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut app = app_for("five-blocks-two-arms");
+        // Two arms and the assignment's clear bug.
+        let bad = dir.join("bug.plan");
+        std::fs::write(
+            &bad,
+            "(unstack arm1 block_d block_e)\n(pick-up arm2 block_e table2)\n(stack arm1 block_d block_e)\n",
+        )
+        .unwrap();
+        let before = app.world.clone();
+        app.load_plan_path(&bad);
+        assert_eq!(last(&app).level, Level::Error);
+        assert!(
+            last(&app).text.starts_with("plan refused: step 3 (stack arm1 block_d block_e): precondition (clear block_e) is false: block_e is held by arm2"),
+            "{:?}",
+            last(&app)
+        );
+        assert!(app.plan.is_none());
+        assert_eq!(app.world, before);
+        let good = dir.join("sas_plan");
+        std::fs::write(
+            &good,
+            "(unstack arm1 block_d block_e)\n; cost = 1 (unit cost)\n",
+        )
+        .unwrap();
+        app.load_plan_path(&good);
+        assert_eq!(last(&app).level, Level::Info, "{:?}", last(&app));
+        assert_eq!(app.plan.as_ref().map(|p| p.plan.len()), Some(1));
+        // The menu lists both files of the folder.
+        let listed: Vec<String> = list_plans(&[dir.clone()])
+            .into_iter()
+            .map(|e| e.name)
+            .collect();
+        assert_eq!(listed, ["bug.plan", "sas_plan"]);
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }

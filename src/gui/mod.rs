@@ -212,6 +212,7 @@ async fn frame_loop(mut app: App, opts: GuiOptions, report: Rc<RefCell<GuiReport
     let mut slider_drag = false;
     let mut printed = 0;
     let mut announced = false;
+    let mut announced_menu = None;
     let mut last = Instant::now();
     let mut bench_start = Instant::now();
     let mut bench_count = 0u32;
@@ -235,6 +236,21 @@ async fn frame_loop(mut app: App, opts: GuiOptions, report: Rc<RefCell<GuiReport
             }
             say(&format!("ready {} {}", layout.window.w, layout.window.h));
             announced = true;
+        }
+        // A menu's entries, once each time it opens.
+        if opts.test_events && app.menu != announced_menu {
+            for w in ui.menu.iter().flat_map(|m| &m.entries) {
+                let r = w.rect;
+                say(&format!(
+                    "button {:?} {} {} {} {}",
+                    w.id,
+                    r.x.round(),
+                    r.y.round(),
+                    r.w.round(),
+                    r.h.round()
+                ));
+            }
+            announced_menu = app.menu;
         }
 
         // Input.

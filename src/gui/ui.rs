@@ -100,7 +100,7 @@ impl Ui {
         let executing = app.is_executing();
         let has_plan = app.plan.is_some();
         let pause_label = if app.is_paused() { "Resume" } else { "Pause" };
-        let tools: [(ButtonId, &str, &'static str, bool, bool); 8] = [
+        let tools: [(ButtonId, &str, &'static str, bool, bool); 9] = [
             (ButtonId::Extract, "Extract Initial State", "E", true, false),
             (
                 ButtonId::DefineGoal,
@@ -132,6 +132,13 @@ impl Ui {
                 "L",
                 true,
                 app.menu == Some(Menu::Scenarios),
+            ),
+            (
+                ButtonId::LoadPlan,
+                "Load Plan",
+                "O",
+                true,
+                app.menu == Some(Menu::Plans),
             ),
         ];
         let slider_w = (l.toolbar.w * 0.16).clamp(90.0, 220.0);
@@ -302,6 +309,15 @@ impl Ui {
                     CONFIGS.iter().map(|c| c.to_string()).collect(),
                     widget_rect(&widgets, ButtonId::Configs),
                 ),
+                Menu::Plans => (
+                    if app.plan_files.is_empty() {
+                        "Load plan: no *.plan or sas_plan files next to the scenario or here"
+                    } else {
+                        "Load plan"
+                    },
+                    app.plan_files.iter().map(|s| s.name.clone()).collect(),
+                    widget_rect(&widgets, ButtonId::LoadPlan),
+                ),
             };
             let eh = (font * 1.7).round();
             let w = labels
@@ -320,11 +336,13 @@ impl Ui {
                     id: match m {
                         Menu::Scenarios => ButtonId::Scenario(i),
                         Menu::Configs => ButtonId::Config(i),
+                        Menu::Plans => ButtonId::PlanFile(i),
                     },
                     rect: Rect::new(x + gap, y + gap + eh * (i as f32 + 1.0), w - 2.0 * gap, eh),
                     active: match m {
                         Menu::Scenarios => app.scenarios[i].name == app.scenario.name,
                         Menu::Configs => i == app.config,
+                        Menu::Plans => false,
                     },
                     label,
                     key: None,
@@ -575,6 +593,7 @@ pub fn shortcut(app: &App, key: Key) -> Option<UiEvent> {
         return match m {
             Menu::Scenarios => press(ButtonId::Scenario(i)),
             Menu::Configs => press(ButtonId::Config(i)),
+            Menu::Plans => press(ButtonId::PlanFile(i)),
         };
     }
     match key {
@@ -595,6 +614,7 @@ pub fn shortcut(app: &App, key: Key) -> Option<UiEvent> {
             's' => press(ButtonId::Step),
             'r' => press(ButtonId::Reset),
             'l' => press(ButtonId::Load),
+            'o' => press(ButtonId::LoadPlan),
             'c' => press(ButtonId::Cancel),
             'k' => press(ButtonId::Configs),
             'b' => press(ButtonId::Backend(match app.backend {
@@ -635,7 +655,7 @@ mod tests {
                 .iter()
                 .filter(|w| ui.layout.toolbar.contains(w.rect.centre()))
                 .collect();
-            assert_eq!(tools.len(), 10, "8 buttons and the two speed buttons");
+            assert_eq!(tools.len(), 11, "9 buttons and the two speed buttons");
             for a in &tools {
                 assert!(a.rect.right() <= w + 0.5, "{} at {w}", a.label);
                 for b in &tools {
