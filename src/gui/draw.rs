@@ -138,9 +138,10 @@ impl Fonts {
         );
     }
 
-    /// The longest prefix of `s` (with an ellipsis) that fits in `w`.
-    pub fn fit(&self, s: &str, size: f32, w: f32) -> String {
-        if self.width(s, size, false) <= w {
+    /// The longest prefix of `s` (with an ellipsis) that fits in `w`,
+    /// measured in the face that will draw it (bold is wider).
+    pub fn fit(&self, s: &str, size: f32, w: f32, bold: bool) -> String {
+        if self.width(s, size, bold) <= w {
             return s.to_string();
         }
         let chars: Vec<char> = s.chars().collect();
@@ -148,7 +149,7 @@ impl Fonts {
         while lo < hi {
             let mid = (lo + hi).div_ceil(2);
             let t: String = chars[..mid].iter().collect::<String>() + "…";
-            if self.width(&t, size, false) <= w {
+            if self.width(&t, size, bold) <= w {
                 lo = mid;
             } else {
                 hi = mid - 1;
@@ -157,8 +158,10 @@ impl Fonts {
         chars[..lo].iter().collect::<String>() + "…"
     }
 
-    /// Greedy word wrap to width `w`.
-    pub fn wrap(&self, s: &str, size: f32, w: f32) -> Vec<String> {
+    /// Greedy word wrap to width `w`, measured in the face that will draw
+    /// the lines: wrapping bold text by the regular face's widths lets the
+    /// lines run past `w`.
+    pub fn wrap(&self, s: &str, size: f32, w: f32, bold: bool) -> Vec<String> {
         let mut lines = Vec::new();
         let mut cur = String::new();
         for word in s.split(' ') {
@@ -167,7 +170,7 @@ impl Fonts {
             } else {
                 format!("{cur} {word}")
             };
-            if self.width(&cand, size, false) <= w || cur.is_empty() {
+            if self.width(&cand, size, bold) <= w || cur.is_empty() {
                 cur = cand;
             } else {
                 lines.push(std::mem::take(&mut cur));
@@ -177,7 +180,10 @@ impl Fonts {
         if !cur.is_empty() {
             lines.push(cur);
         }
-        lines.into_iter().map(|l| self.fit(&l, size, w)).collect()
+        lines
+            .into_iter()
+            .map(|l| self.fit(&l, size, w, bold))
+            .collect()
     }
 }
 
@@ -744,7 +750,7 @@ fn draw_widget(fonts: &Fonts, w: &Widget, hover: bool) {
         .map_or(0.0, |k| fonts.width(k, size * 0.75, false) + size * 0.7);
     match w.kind {
         WidgetKind::Dropdown => {
-            let label = fonts.fit(&w.label, size, r.w - size * 3.8);
+            let label = fonts.fit(&w.label, size, r.w - size * 3.8, false);
             fonts.text(
                 &label,
                 r.x + size * 0.7,
@@ -968,7 +974,7 @@ pub fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
     let blh = bl * 1.32;
     let last_text = app.last_action.as_deref().unwrap_or("none yet");
     let last_lines: Vec<String> = fonts
-        .wrap(last_text, small, w)
+        .wrap(last_text, small, w, false)
         .into_iter()
         .take(3)
         .collect();
@@ -995,13 +1001,14 @@ pub fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
         } else {
             MUTED
         };
-        let mut lines = fonts.wrap(&n.text, small, w);
+        let bold = n.level == Level::Error;
+        let mut lines = fonts.wrap(&n.text, small, w, bold);
         lines.truncate(3);
         if msg_lines.len() + lines.len() > max_msg_lines {
             if msg_lines.is_empty() {
                 lines.truncate(max_msg_lines);
                 if let Some(last) = lines.last_mut() {
-                    *last = fonts.fit(&format!("{last} …"), small, w);
+                    *last = fonts.fit(&format!("{last} …"), small, w, bold);
                 }
             } else {
                 break;
@@ -1034,7 +1041,7 @@ pub fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
         let reach = reach_range(&arm.reach, &names).unwrap_or_else(|| names.join(", "));
         let text = format!("{}: {state}   (reaches {reach})", arm.name);
         let room = w - small * 1.2;
-        let t = fonts.fit(&text, small, room);
+        let t = fonts.fit(&text, small, room, false);
         fonts.text(&t, x + small * 1.1, y + small, small, INK, false);
         y += lh;
     }
@@ -1066,6 +1073,7 @@ pub fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
             &format!("{} {where_}{clear}{frag}", b.name),
             bl,
             cw - sw - bl * 0.8,
+            false,
         );
         fonts.text(&t, bx + sw + bl * 0.4, by + bl * 0.95, bl, INK, false);
     }
@@ -1077,7 +1085,7 @@ pub fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
         y += lh;
     }
     if let Some(p) = &app.last_extract {
-        let t = fonts.fit(&format!("problem.pddl: {}", p.display()), small, w);
+        let t = fonts.fit(&format!("problem.pddl: {}", p.display()), small, w, false);
         fonts.text(&t, x, y + small, small, MUTED, false);
         y += lh;
     }
@@ -1112,7 +1120,7 @@ pub fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
         ),
     ];
     for s in &stats {
-        let t = fonts.fit(s, small, w);
+        let t = fonts.fit(s, small, w, false);
         fonts.text(&t, x, y + small, small, MUTED, false);
         y += lh;
     }
@@ -1150,6 +1158,7 @@ pub fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
             &format!("{:>2}. t{:<2} {step}", i + 1, schedule.time_of[i] + 1),
             small,
             w,
+            is_cur,
         );
         fonts.text(&t, x, y + small, small, col, is_cur);
         y += lh;
@@ -1199,7 +1208,7 @@ pub fn draw_tooltip(fonts: &Fonts, app: &App, ui: &Ui, mouse: Pt) {
                 if let Some(why) = app.backends().unavailable(be) {
                     let tf = l.font * 0.8;
                     let width = (l.panel.w - tf * 2.0).max(100.0);
-                    let lines = fonts.wrap(why, tf, width - tf * 1.4);
+                    let lines = fonts.wrap(why, tf, width - tf * 1.4, false);
                     let h = lines.len() as f32 * tf * 1.35 + tf;
                     let x = (l.window.w - width - 6.0).max(0.0);
                     let r = Rect::new(x, w.rect.bottom() + 4.0, width, h);
