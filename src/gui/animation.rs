@@ -15,8 +15,13 @@
 //! different zones, so they play at the same time without meeting. Blocks
 //! that do not move but whose slot shifts (a tower removed or added beside
 //! them) slide smoothly from their old slot to their new one.
+//!
+//! What the panel and the badges say follows the picture, not the model:
+//! [`Animation::shown_world`] is the world with exactly the events applied
+//! whose change the picture already shows ([`moment`]: a grasp when the
+//! jaws have closed, a release when the gripper starts to open).
 
-use workshop::world::BlockId;
+use workshop::world::{ActionKind, BlockId};
 use workshop::world::{Event, World};
 
 use super::geom::{smoothstep, Pt, Rect};
@@ -25,6 +30,19 @@ use super::layout::SceneGeometry;
 /// The ends of the phases, as fractions of a step: travel, descend, grip,
 /// rise, return.
 pub const PHASES: [f32; 5] = [0.28, 0.46, 0.58, 0.76, 1.0];
+
+/// The fraction of a step from which the picture shows an event's change:
+/// a grasp (pick-up, unstack) holds the block once the jaws have closed
+/// (the end of the grip phase); a release (put-down, stack) lets go when
+/// the jaws start to open (the end of the descent). [`Animation::pose`]
+/// switches [`ArmPose::holding`] at the same fractions.
+pub fn moment(kind: ActionKind) -> f32 {
+    if kind.grasps() {
+        PHASES[2]
+    } else {
+        PHASES[1]
+    }
+}
 
 /// Where an arm's gripper is and how far its jaws are apart.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -104,6 +122,24 @@ impl Animation {
     /// Advances by `dt` of a step (a step lasts 1).
     pub fn advance(&mut self, dt: f32) {
         self.t = (self.t + dt.max(0.0)).min(1.0);
+    }
+
+    /// The world as the picture shows it now: `before` with the events
+    /// whose [`moment`] has come applied, `after` once the step is over.
+    /// The events of one time step use different arms in different zones,
+    /// so any subset of them applies in plan order.
+    pub fn shown_world(&self) -> World {
+        if self.is_done() {
+            return self.after.clone();
+        }
+        let mut w = self.before.clone();
+        for ev in self.events.iter().filter(|ev| self.t >= moment(ev.kind())) {
+            if w.apply(&ev.op).is_err() {
+                // Not a time step of a schedule; show the model's state.
+                return self.after.clone();
+            }
+        }
+        w
     }
 
     /// The scene at the current progress.

@@ -203,6 +203,9 @@ pub struct Execution {
     pub anim: Option<Animation>,
     /// The plan steps of the time step applied last (for highlighting).
     pub current: Vec<usize>,
+    /// What the step being animated does; it becomes
+    /// [`App::last_action`] when its animation ends.
+    pub pending_action: Option<String>,
     pub done: bool,
 }
 
@@ -782,6 +785,7 @@ impl App {
             stop_after_step: false,
             anim: None,
             current: Vec::new(),
+            pending_action: None,
             done: false,
         });
         true
@@ -806,6 +810,9 @@ impl App {
             // Finish the step being shown (the world already is after it).
             e.paused = true;
             e.stop_after_step = false;
+            if let Some(text) = e.pending_action.take() {
+                self.last_action = Some(text);
+            }
         } else {
             e.paused = false;
             e.stop_after_step = true;
@@ -824,6 +831,14 @@ impl App {
         self.info("reset to the initial state".into());
     }
 
+    /// The world as the window shows it: during an animation, the state
+    /// of the picture at that instant ([`Animation::shown_world`]); else
+    /// the world. The panel, the badges and the goal's progress use it.
+    pub fn shown_world(&self) -> World {
+        self.animation()
+            .map_or_else(|| self.world.clone(), Animation::shown_world)
+    }
+
     /// Advances time by `dt` seconds: collects a finished plan, plays the
     /// animation, applies the next time step when the previous one has
     /// been shown.
@@ -836,19 +851,25 @@ impl App {
         }
         let speed = self.speed;
         let Some(e) = &mut self.exec else { return };
+        let mut shown = None;
         if let Some(anim) = &mut e.anim {
             if !e.paused {
                 anim.advance(dt * speed / STEP_SECONDS);
             }
             if anim.is_done() {
                 e.anim = None;
+                shown = e.pending_action.take();
                 if e.stop_after_step {
                     e.paused = true;
                     e.stop_after_step = false;
                 }
             }
         }
-        if e.anim.is_none() && !e.paused && !e.done {
+        let next = e.anim.is_none() && !e.paused && !e.done;
+        if shown.is_some() {
+            self.last_action = shown;
+        }
+        if next {
             self.apply_next_time_step(true);
         }
     }
@@ -904,7 +925,11 @@ impl App {
         e.current = steps.clone();
         e.next += 1;
         e.anim = animate.then(|| Animation::new(before, world.clone(), events));
-        self.last_action = Some(text.join("; "));
+        if animate {
+            e.pending_action = Some(text.join("; "));
+        } else {
+            self.last_action = Some(text.join("; "));
+        }
         self.world = world;
         self.grow_capacity();
     }
@@ -1312,5 +1337,135 @@ relations = ["arm1 holds a"]
             .collect();
         assert_eq!(listed, ["bug.plan", "sas_plan"]);
         let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    /// Plays `ops` (a valid sequence) in the window's app frame by frame
+    /// (`dts` cycled as frame times) and checks at every frame that the
+    /// panel's arm and block lines and "Last action" say what the picture
+    /// shows at that instant.
+    fn check_frames(ops: Vec<workshop::world::Operation>, dts: &[f32]) -> Result<(), String> {
+        use crate::gui::draw::{arm_state, block_line};
+        use crate::gui::layout::{Layout, SceneGeometry};
+        let mut app = app_for("five-blocks-two-arms");
+        let ws = app.world.workspace_arc().clone();
+        let (_order, schedule) = Schedule::of(&ops);
+        let executor = PlanExecutor::from_operations(&ws, ops.clone());
+        // The text of each time step, as "Last action" should show it once
+        // that step's animation is over.
+        let mut w = app.world.clone();
+        let texts: Vec<String> = schedule
+            .time_steps
+            .iter()
+            .map(|steps| {
+                let t: Vec<String> = steps
+                    .iter()
+                    .map(|&i| executor.apply_index(&mut w, i).unwrap().describe(&ws))
+                    .collect();
+                t.join("; ")
+            })
+            .collect();
+        app.plan = Some(PlanInfo {
+            plan: Plan {
+                steps: ops
+                    .iter()
+                    .map(|op| workshop::execution::executor::to_plan_step(&ws, op))
+                    .collect(),
+                cost: 0,
+                general_cost: true,
+            },
+            executor,
+            schedule,
+            stats: Stats::default(),
+            backend: Backend::Native,
+            config: "test".into(),
+            from: app.world.clone(),
+            cost: 0,
+        });
+        app.handle(UiEvent::Press(ButtonId::Execute));
+        let l = Layout::new(1280.0, 800.0);
+        let geo = SceneGeometry::new(
+            l.workspace,
+            ws.zones().len(),
+            app.capacity(),
+            &ws,
+            true,
+            l.font,
+        );
+        let mut frame = 0;
+        while app.is_executing() && frame < 20_000 {
+            app.update(dts[frame % dts.len()]);
+            frame += 1;
+            let shown = app.shown_world();
+            let Some(anim) = app.animation() else {
+                if shown != app.world {
+                    return Err(format!(
+                        "frame {frame}: no animation, yet the shown world differs"
+                    ));
+                }
+                continue;
+            };
+            let pose = anim.pose(&geo);
+            for arm in ws.arms() {
+                let drawn = pose.arms[arm.id.index()].holding;
+                let want = drawn.map_or("free".to_string(), |b| {
+                    format!("holding {}", ws.block_name(b))
+                });
+                let said = arm_state(&shown, arm.id);
+                if said != want {
+                    return Err(format!(
+                        "frame {frame} t={:.3}: panel says {} {said}, the picture {want}",
+                        anim.t, arm.name
+                    ));
+                }
+            }
+            for b in ws.blocks() {
+                let holder = pose.arms.iter().position(|a| a.holding == Some(b.id));
+                let said = block_line(&shown, b.id);
+                let in_arm = holder.map(|a| format!("{} in {}", b.name, ws.arms()[a].name));
+                if in_arm.as_deref().is_some_and(|t| !said.starts_with(t))
+                    || (in_arm.is_none() && said.contains(" in arm"))
+                {
+                    return Err(format!("frame {frame} t={:.3}: panel line `{said}`, the picture holds it in {holder:?}", anim.t));
+                }
+            }
+            // During time step k, "Last action" is still step k-1.
+            let k = app.exec.as_ref().map_or(0, |e| e.next) - 1;
+            let want = k.checked_sub(1).map(|j| texts[j].clone());
+            if app.last_action != want {
+                return Err(format!(
+                    "frame {frame}: last action {:?} during step {k}, want {want:?}",
+                    app.last_action
+                ));
+            }
+        }
+        if app.last_action.as_ref() != texts.last() {
+            return Err(format!("at the end: last action {:?}", app.last_action));
+        }
+        Ok(())
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(24))]
+        #[test]
+        fn the_panel_matches_the_picture_at_every_frame(
+            choices in proptest::collection::vec(0usize..1000, 1..10),
+            dts in proptest::collection::vec(0.005f32..0.2, 1..8),
+        ) {
+            let sc = Scenario::load(format!("{SCENARIO_DIR}/five-blocks-two-arms.toml")).unwrap();
+            let mut w = sc.world.clone();
+            let mut ops = Vec::new();
+            for c in choices {
+                let options = w.applicable();
+                if options.is_empty() {
+                    break;
+                }
+                let op = options[c % options.len()];
+                w.apply(&op).unwrap();
+                ops.push(op);
+            }
+            if let Err(e) = check_frames(ops, &dts) {
+                return Err(proptest::test_runner::TestCaseError::fail(e));
+            }
+        }
     }
 }

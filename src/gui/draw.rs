@@ -17,7 +17,7 @@ use super::canvas::{
 };
 
 use workshop::world::Position;
-use workshop::world::{Block, BlockId, Shape};
+use workshop::world::{ArmId, Block, BlockId, Shape, World};
 
 use super::animation::{still, ArmPose, ScenePose};
 use super::app::{App, Level};
@@ -497,8 +497,9 @@ pub fn draw_workspace_live(
     for p in &pose.arms {
         draw_fingers(geo, p);
     }
+    let shown = app.shown_world();
     for i in 0..geo.arms.len() {
-        draw_badge(fonts, app, geo, i);
+        draw_badge(fonts, &shown, geo, i);
     }
 }
 
@@ -575,13 +576,40 @@ fn draw_fingers(geo: &SceneGeometry, p: &ArmPose) {
     }
 }
 
+/// An arm's state in the panel: `holding block_a` or `free`.
+pub fn arm_state(world: &World, arm: ArmId) -> String {
+    match world.held(arm) {
+        Some(b) => format!("holding {}", world.workspace().block_name(b)),
+        None => "free".to_string(),
+    }
+}
+
+/// A block's line in the panel: `block_b on block_a · clear · fragile`.
+pub fn block_line(world: &World, b: BlockId) -> String {
+    let ws = world.workspace();
+    let where_ = match world.position(b) {
+        Some(Position::OnTable(z)) => format!("on {}", ws.zone_name(z)),
+        Some(Position::On(u)) => format!("on {}", ws.block_name(u)),
+        Some(Position::Held(a)) => format!("in {}", ws.arm_name(a)),
+        None => "?".into(),
+    };
+    let clear = if world.is_clear(b) { " · clear" } else { "" };
+    let frag = if ws.block(b).is_some_and(|b| b.fragile) {
+        " · fragile"
+    } else {
+        ""
+    };
+    format!("{} {where_}{clear}{frag}", ws.block_name(b))
+}
+
 /// The state badge of arm `i`, in a row above the rail.
-fn draw_badge(fonts: &Fonts, app: &App, geo: &SceneGeometry, i: usize) {
-    let ws = app.world.workspace();
+/// `shown` is the world as the picture shows it ([`App::shown_world`]).
+fn draw_badge(fonts: &Fonts, shown: &World, geo: &SceneGeometry, i: usize) {
+    let ws = shown.workspace();
     let (Some(arm), Some(g)) = (ws.arms().get(i), geo.arms.get(i)) else {
         return;
     };
-    let (text, state) = match app.world.held(arm.id) {
+    let (text, state) = match shown.held(arm.id) {
         Some(b) => (
             format!("{} · holding {}", arm.name, ws.block_name(b)),
             Rgba::rgb8(239, 108, 0),
@@ -620,7 +648,8 @@ pub fn draw_goal(fonts: &Fonts, app: &App, ui: &Ui) {
         LINE,
     );
     let f = l.font;
-    let satisfied = app.goal.holds(&app.world);
+    let shown = app.shown_world();
+    let satisfied = app.goal.holds(&shown);
     let title = if app.define_goal {
         "Goal — drag blocks to define it"
     } else {
@@ -639,7 +668,7 @@ pub fn draw_goal(fonts: &Fonts, app: &App, ui: &Ui) {
     } else if satisfied {
         ("reached".to_string(), OK)
     } else {
-        let n = app.goal.unsatisfied(&app.world).len();
+        let n = app.goal.unsatisfied(&shown).len();
         (
             format!("{n} of {} relations to go", app.goal.relations.len()),
             MUTED,
@@ -914,6 +943,9 @@ pub fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
     );
     let f = l.font;
     let small = f * 0.82;
+    // What the picture shows at this instant, not the model's state after
+    // the step being animated.
+    let shown = app.shown_world();
     let pa = ui.planner_area;
     fonts.text("Planner", pa.x, pa.y + f * 1.1, f, INK, true);
     // Status row (above the info area, beside the Cancel button).
@@ -1032,10 +1064,7 @@ pub fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
             small * 0.35,
             c(arm_colour(i)),
         );
-        let state = match app.world.held(arm.id) {
-            Some(b) => format!("holding {}", ws.block_name(b)),
-            None => "free".to_string(),
-        };
+        let state = arm_state(&shown, arm.id);
         let names: Vec<String> = arm.reach.iter().map(|z| ws.zone_name(*z)).collect();
         // Zones in a row as a range, so every arm's row fits the panel.
         let reach = reach_range(&arm.reach, &names).unwrap_or_else(|| names.join(", "));
@@ -1052,29 +1081,12 @@ pub fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
         let (r, col) = (i % rows, i / rows);
         let bx = x + col as f32 * cw;
         let by = y + r as f32 * blh;
-        let where_ = match app.world.position(b.id) {
-            Some(Position::OnTable(z)) => format!("on {}", ws.zone_name(z)),
-            Some(Position::On(u)) => format!("on {}", ws.block_name(u)),
-            Some(Position::Held(a)) => format!("in {}", ws.arm_name(a)),
-            None => "?".into(),
-        };
         let sw = bl * 0.8;
         fill(
             Rect::new(bx, by + bl * 0.15, sw, sw),
             Rgba::from_model(b.colour),
         );
-        let clear = if app.world.is_clear(b.id) {
-            " · clear"
-        } else {
-            ""
-        };
-        let frag = if b.fragile { " · fragile" } else { "" };
-        let t = fonts.fit(
-            &format!("{} {where_}{clear}{frag}", b.name),
-            bl,
-            cw - sw - bl * 0.8,
-            false,
-        );
+        let t = fonts.fit(&block_line(&shown, b.id), bl, cw - sw - bl * 0.8, false);
         fonts.text(&t, bx + sw + bl * 0.4, by + bl * 0.95, bl, INK, false);
     }
     y += rows as f32 * blh;
