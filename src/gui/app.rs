@@ -73,6 +73,9 @@ pub enum ButtonId {
     Config(usize),
     /// Selects a scenario of [`App::scenarios`].
     Scenario(usize),
+    /// Starts typing a configuration string (the last entry of the
+    /// configuration menu).
+    TypeConfig,
     /// Opens the plan file menu.
     LoadPlan,
     /// Loads a plan file of [`App::plan_files`].
@@ -87,6 +90,14 @@ pub enum ButtonId {
 #[derive(Clone, Debug, PartialEq)]
 pub enum UiEvent {
     Press(ButtonId),
+    /// Scrolls the open menu by this many entries (wheel, Up/Down).
+    ScrollMenu(i32),
+    /// A character typed into the configuration string.
+    TypeChar(char),
+    /// Deletes the last typed character.
+    Backspace,
+    /// Submits the typed configuration string.
+    SubmitTyped,
     SetSpeed(f32),
     /// Loads a scenario file that is not in the list.
     #[cfg(test)]
@@ -109,6 +120,10 @@ pub struct Notice {
     pub level: Level,
     pub text: String,
 }
+
+/// The most entries a menu shows at once; longer menus scroll (wheel,
+/// Up/Down) and keys 1-9 choose among the entries shown.
+pub const MENU_ROWS: usize = 9;
 
 /// An entry of the Load Scenario menu.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -233,6 +248,15 @@ pub struct App {
     pub notices: Vec<Notice>,
     pub last_action: Option<String>,
     pub menu: Option<Menu>,
+    /// The first entry shown of the open menu (menus show at most
+    /// [`MENU_ROWS`] entries at a time).
+    pub menu_scroll: usize,
+    /// A configuration string being typed, while the configuration menu
+    /// is open.
+    pub typing: Option<String>,
+    /// A configuration typed by the user, when it is not one of
+    /// [`CONFIGS`]; it wins over `config`.
+    pub custom_config: Option<String>,
     pub drag: Option<BlockId>,
     /// Where Extract Initial State writes.
     pub extract_path: PathBuf,
@@ -267,6 +291,9 @@ impl App {
             notices: Vec::new(),
             last_action: None,
             menu: None,
+            menu_scroll: 0,
+            typing: None,
+            custom_config: None,
             drag: None,
             extract_path: PathBuf::from("problem.pddl"),
             last_extract: None,
@@ -301,13 +328,15 @@ impl App {
         match CONFIGS.iter().position(|c| canonical(c) == canonical(text)) {
             Some(i) => {
                 self.config = i;
+                self.custom_config = None;
                 self.config_chosen = true;
                 Ok(())
             }
-            None => Err(format!(
-                "`{text}` is not one of the GUI's configurations: {}",
-                CONFIGS.join(", ")
-            )),
+            None => {
+                self.custom_config = Some(text.to_string());
+                self.config_chosen = true;
+                Ok(())
+            }
         }
     }
 
@@ -389,13 +418,80 @@ impl App {
         }
     }
 
-    pub fn config_text(&self) -> &'static str {
-        CONFIGS[self.config.min(CONFIGS.len() - 1)]
+    pub fn config_text(&self) -> &str {
+        match &self.custom_config {
+            Some(c) => c,
+            None => CONFIGS[self.config.min(CONFIGS.len() - 1)],
+        }
+    }
+
+    /// The number of entries of menu `m`.
+    pub fn menu_len(&self, m: Menu) -> usize {
+        match m {
+            Menu::Scenarios => self.scenarios.len(),
+            // The last entry is "type a configuration".
+            Menu::Configs => CONFIGS.len() + 1,
+            Menu::Plans => self.plan_files.len(),
+        }
+    }
+
+    fn open_menu(&mut self, m: Menu) {
+        self.menu = Some(m);
+        self.menu_scroll = 0;
+        self.typing = None;
+    }
+
+    /// Takes a typed configuration string: checked as `--search` is, with
+    /// the same message when it does not parse.
+    fn submit_typed(&mut self) {
+        let Some(text) = self.typing.take() else {
+            return;
+        };
+        let text = text.trim().to_string();
+        match SearchConfig::parse(&text) {
+            Ok(c) => {
+                self.menu = None;
+                let canonical = c.to_string();
+                match CONFIGS.iter().position(|k| {
+                    SearchConfig::parse(k).map(|x| x.to_string()).ok() == Some(canonical.clone())
+                }) {
+                    Some(i) => {
+                        self.config = i;
+                        self.custom_config = None;
+                    }
+                    None => self.custom_config = Some(text.clone()),
+                }
+                self.config_chosen = true;
+                self.info(format!("configuration: {text}"));
+            }
+            Err(e) => {
+                self.error(format!("invalid search configuration: {e}"));
+                self.typing = Some(text);
+            }
+        }
     }
 
     /// Applies one user event.
     pub fn handle(&mut self, event: UiEvent) {
         match event {
+            UiEvent::ScrollMenu(d) => {
+                if let Some(m) = self.menu {
+                    let max = self.menu_len(m).saturating_sub(MENU_ROWS);
+                    self.menu_scroll =
+                        (self.menu_scroll as i64 + i64::from(d)).clamp(0, max as i64) as usize;
+                }
+            }
+            UiEvent::TypeChar(c) => {
+                if let Some(t) = &mut self.typing {
+                    t.push(c);
+                }
+            }
+            UiEvent::Backspace => {
+                if let Some(t) = &mut self.typing {
+                    t.pop();
+                }
+            }
+            UiEvent::SubmitTyped => self.submit_typed(),
             UiEvent::Press(b) => self.press(b),
             UiEvent::SetSpeed(s) => self.speed = s.clamp(MIN_SPEED, MAX_SPEED),
             #[cfg(test)]
@@ -419,9 +515,13 @@ impl App {
     fn press(&mut self, b: ButtonId) {
         if !matches!(
             b,
-            ButtonId::Scenario(_) | ButtonId::Config(_) | ButtonId::PlanFile(_)
+            ButtonId::Scenario(_)
+                | ButtonId::Config(_)
+                | ButtonId::PlanFile(_)
+                | ButtonId::TypeConfig
         ) {
             self.menu = None;
+            self.typing = None;
         }
         match b {
             ButtonId::Extract => self.extract(),
@@ -431,10 +531,13 @@ impl App {
             ButtonId::Pause => self.pause(),
             ButtonId::Step => self.step(),
             ButtonId::Reset => self.reset(),
-            ButtonId::Load => self.menu = Some(Menu::Scenarios),
+            ButtonId::Load => self.open_menu(Menu::Scenarios),
             ButtonId::LoadPlan => {
                 self.plan_files = list_plans(&self.plan_dirs());
-                self.menu = Some(Menu::Plans);
+                self.open_menu(Menu::Plans);
+            }
+            ButtonId::TypeConfig => {
+                self.typing = Some(self.config_text().to_string());
             }
             ButtonId::PlanFile(i) => {
                 self.menu = None;
@@ -458,11 +561,13 @@ impl App {
                     self.info(format!("backend: {}", be.name()));
                 }
             },
-            ButtonId::Configs => self.menu = Some(Menu::Configs),
+            ButtonId::Configs => self.open_menu(Menu::Configs),
             ButtonId::Config(i) => {
                 self.menu = None;
+                self.typing = None;
                 if i < CONFIGS.len() {
                     self.config = i;
+                    self.custom_config = None;
                     self.config_chosen = true;
                     self.info(format!("configuration: {}", CONFIGS[i]));
                 }
@@ -651,8 +756,8 @@ impl App {
                 return;
             }
         };
-        let config_text = self.config_text();
-        let config = match SearchConfig::parse(config_text) {
+        let config_text = self.config_text().to_string();
+        let config = match SearchConfig::parse(&config_text) {
             Ok(c) => c,
             Err(e) => {
                 self.error(format!("bad configuration: {e}"));

@@ -37,8 +37,8 @@ use std::time::{Duration, Instant};
 
 use macroquad::prelude::{
     get_char_pressed, is_key_pressed, is_mouse_button_down, is_mouse_button_pressed,
-    is_mouse_button_released, load_ttf_font_from_bytes, mouse_position, next_frame, screen_height,
-    screen_width, KeyCode, MouseButton,
+    is_mouse_button_released, load_ttf_font_from_bytes, mouse_position, mouse_wheel, next_frame,
+    screen_height, screen_width, KeyCode, MouseButton,
 };
 
 use crate::repo::SCENARIO_DIR;
@@ -174,6 +174,15 @@ fn keys_pressed() -> Vec<Key> {
     if is_key_pressed(KeyCode::Escape) {
         keys.push(Key::Escape);
     }
+    for (code, key) in [
+        (KeyCode::Backspace, Key::Backspace),
+        (KeyCode::Up, Key::Up),
+        (KeyCode::Down, Key::Down),
+    ] {
+        if is_key_pressed(code) {
+            keys.push(key);
+        }
+    }
     keys
 }
 
@@ -272,6 +281,10 @@ async fn frame_loop(mut app: App, opts: GuiOptions, report: Rc<RefCell<GuiReport
             }
             for k in keys_pressed() {
                 events.extend(ui::shortcut(&app, k));
+            }
+            let (_, wheel) = mouse_wheel();
+            if app.menu.is_some() && wheel != 0.0 {
+                events.push(UiEvent::ScrollMenu(if wheel > 0.0 { -1 } else { 1 }));
             }
         }
         for ev in events {

@@ -59,9 +59,12 @@ impl Backend {
 
 /// The search configurations offered in the selector, in Fast Downward's
 /// syntax so that both backends run the same strings.
-pub const CONFIGS: [&str; 6] = [
+pub const CONFIGS: [&str; 8] = [
     "astar(lmcut())",
     "lazy_greedy([ff()], preferred=[ff()])",
+    // The assignment's FAQ: "for fast plan" and "for good compromise".
+    "lazy_greedy([ff()])",
+    "lazy_wastar([hmax()], w=5)",
     "eager_greedy([ff()], preferred=[ff()])",
     "eager_wastar([ff()], w=3)",
     "astar(hmax())",

@@ -15,7 +15,7 @@
 use workshop::world::BlockId;
 use workshop::world::ZoneId;
 
-use super::app::{App, ButtonId, Menu, UiEvent, MAX_SPEED, MIN_SPEED};
+use super::app::{App, ButtonId, Menu, UiEvent, MAX_SPEED, MENU_ROWS, MIN_SPEED};
 use super::geom::{Pt, Rect};
 use super::goal_edit::{DropTarget, GoalDraft};
 use super::layout::{self, Layout, SceneGeometry};
@@ -298,7 +298,7 @@ impl Ui {
 
         // An open menu, under the widget that opened it.
         let menu = app.menu.map(|m| {
-            let (title, labels, anchor): (&str, Vec<String>, Rect) = match m {
+            let (title, mut labels, anchor): (&str, Vec<String>, Rect) = match m {
                 Menu::Scenarios => (
                     "Load scenario",
                     app.scenarios.iter().map(|s| s.name.clone()).collect(),
@@ -306,7 +306,14 @@ impl Ui {
                 ),
                 Menu::Configs => (
                     "Search configuration",
-                    CONFIGS.iter().map(|c| c.to_string()).collect(),
+                    CONFIGS
+                        .iter()
+                        .map(|c| c.to_string())
+                        .chain([match &app.typing {
+                            Some(t) => format!("› {t}▏ (Enter)"),
+                            None => "type a configuration…".to_string(),
+                        }])
+                        .collect(),
                     widget_rect(&widgets, ButtonId::Configs),
                 ),
                 Menu::Plans => (
@@ -319,6 +326,21 @@ impl Ui {
                     widget_rect(&widgets, ButtonId::LoadPlan),
                 ),
             };
+            // Long menus show MENU_ROWS entries from `menu_scroll`, and say
+            // which.
+            let total = labels.len();
+            let first = app.menu_scroll.min(total.saturating_sub(MENU_ROWS));
+            let title = if total > MENU_ROWS {
+                format!(
+                    "{title} ({}–{} of {total}, ↑↓ or wheel)",
+                    first + 1,
+                    (first + MENU_ROWS).min(total)
+                )
+            } else {
+                title.to_string()
+            };
+            let title = title.as_str();
+            labels = labels.into_iter().skip(first).take(MENU_ROWS).collect();
             let eh = (font * 1.7).round();
             let w = labels
                 .iter()
@@ -332,16 +354,19 @@ impl Ui {
             let entries = labels
                 .into_iter()
                 .enumerate()
-                .map(|(i, label)| Widget {
-                    id: match m {
-                        Menu::Scenarios => ButtonId::Scenario(i),
-                        Menu::Configs => ButtonId::Config(i),
-                        Menu::Plans => ButtonId::PlanFile(i),
-                    },
-                    rect: Rect::new(x + gap, y + gap + eh * (i as f32 + 1.0), w - 2.0 * gap, eh),
+                .map(|(row, label)| (row, first + row, label))
+                .map(|(row, i, label)| Widget {
+                    id: menu_entry(m, i),
+                    rect: Rect::new(
+                        x + gap,
+                        y + gap + eh * (row as f32 + 1.0),
+                        w - 2.0 * gap,
+                        eh,
+                    ),
                     active: match m {
                         Menu::Scenarios => app.scenarios[i].name == app.scenario.name,
-                        Menu::Configs => i == app.config,
+                        Menu::Configs if i == CONFIGS.len() => app.typing.is_some(),
+                        Menu::Configs => i == app.config && app.custom_config.is_none(),
                         Menu::Plans => false,
                     },
                     label,
@@ -583,20 +608,50 @@ pub enum Key {
     Space,
     Escape,
     Enter,
+    Backspace,
+    Up,
+    Down,
 }
 
-/// The event a key stands for. With a menu open, digits choose its entries.
+/// The button of entry `i` (counted from the top, scrolled or not) of
+/// menu `m`.
+fn menu_entry(m: Menu, i: usize) -> ButtonId {
+    match m {
+        Menu::Scenarios => ButtonId::Scenario(i),
+        Menu::Configs if i == CONFIGS.len() => ButtonId::TypeConfig,
+        Menu::Configs => ButtonId::Config(i),
+        Menu::Plans => ButtonId::PlanFile(i),
+    }
+}
+
+/// The event a key stands for. While a configuration is typed, keys type;
+/// with a menu open, digits choose among the entries shown and Up/Down
+/// scroll.
 pub fn shortcut(app: &App, key: Key) -> Option<UiEvent> {
     let press = |b| Some(UiEvent::Press(b));
-    if let (Some(m), Key::Char(c @ '1'..='9')) = (app.menu, key) {
-        let i = c as usize - '1' as usize;
-        return match m {
-            Menu::Scenarios => press(ButtonId::Scenario(i)),
-            Menu::Configs => press(ButtonId::Config(i)),
-            Menu::Plans => press(ButtonId::PlanFile(i)),
+    if app.typing.is_some() {
+        return match key {
+            Key::Char(c) => Some(UiEvent::TypeChar(c)),
+            Key::Space => Some(UiEvent::TypeChar(' ')),
+            Key::Backspace => Some(UiEvent::Backspace),
+            Key::Enter => Some(UiEvent::SubmitTyped),
+            Key::Escape => press(ButtonId::CloseMenu),
+            Key::Up | Key::Down => None,
         };
     }
+    if let Some(m) = app.menu {
+        match key {
+            Key::Char(c @ '1'..='9') => {
+                let i = app.menu_scroll + (c as usize - '1' as usize);
+                return (i < app.menu_len(m)).then(|| UiEvent::Press(menu_entry(m, i)));
+            }
+            Key::Up => return Some(UiEvent::ScrollMenu(-1)),
+            Key::Down => return Some(UiEvent::ScrollMenu(1)),
+            _ => {}
+        }
+    }
     match key {
+        Key::Up | Key::Down | Key::Backspace => None,
         Key::Escape => {
             if app.drag.is_some() {
                 Some(UiEvent::CancelDrag)
@@ -706,7 +761,7 @@ mod tests {
         app.handle(UiEvent::Press(ButtonId::Load));
         let ui = Ui::build(&app, &Layout::new(1280.0, 800.0));
         let m = ui.menu.as_ref().unwrap();
-        assert_eq!(m.entries.len(), app.scenarios.len());
+        assert_eq!(m.entries.len(), app.scenarios.len().min(MENU_ROWS));
         assert_eq!(
             ui.pointer_down(&app, m.entries[2].rect.centre()),
             Some(UiEvent::Press(ButtonId::Scenario(2)))
@@ -769,5 +824,101 @@ mod tests {
         app.goal = crate::gui::goal_edit::goal_from_world(&app.world);
         let ui = Ui::build(&app, &Layout::new(1280.0, 800.0));
         assert!(ui.goal.blocks.iter().all(|(_, _, ok)| *ok));
+    }
+
+    #[test]
+    fn long_menus_scroll_and_say_where_they_are() {
+        let mut app = app();
+        let n = app.scenarios.len();
+        assert!(
+            n > MENU_ROWS,
+            "the test wants more than {MENU_ROWS} scenarios"
+        );
+        app.handle(UiEvent::Press(ButtonId::Load));
+        let build = |app: &App| Ui::build(app, &Layout::new(1280.0, 800.0));
+        let ui = build(&app);
+        let m = ui.menu.as_ref().unwrap();
+        assert_eq!(m.entries.len(), MENU_ROWS);
+        assert!(m.title.contains(&format!("(1–9 of {n}")), "{}", m.title);
+        assert_eq!(m.entries[0].id, ButtonId::Scenario(0));
+        // Down scrolls by one, the wheel's far scroll stops at the end.
+        let down = shortcut(&app, Key::Down).unwrap();
+        assert_eq!(down, UiEvent::ScrollMenu(1));
+        app.handle(down);
+        assert_eq!(
+            build(&app).menu.unwrap().entries[0].id,
+            ButtonId::Scenario(1)
+        );
+        app.handle(UiEvent::ScrollMenu(100));
+        let ui = build(&app);
+        let m = ui.menu.as_ref().unwrap();
+        assert_eq!(m.entries.last().unwrap().id, ButtonId::Scenario(n - 1));
+        assert!(
+            m.title
+                .contains(&format!("({}–{n} of {n}", n - MENU_ROWS + 1)),
+            "{}",
+            m.title
+        );
+        // Digits choose among the entries shown.
+        assert_eq!(
+            shortcut(&app, Key::Char('9')),
+            Some(UiEvent::Press(ButtonId::Scenario(n - 1)))
+        );
+        app.handle(shortcut(&app, Key::Up).unwrap());
+        assert_eq!(
+            shortcut(&app, Key::Char('1')),
+            Some(UiEvent::Press(ButtonId::Scenario(n - MENU_ROWS - 1)))
+        );
+    }
+
+    #[test]
+    fn the_configuration_menu_takes_a_typed_string() {
+        let mut app = app();
+        app.handle(UiEvent::Press(ButtonId::Configs));
+        let ui = Ui::build(&app, &Layout::new(1280.0, 800.0));
+        let labels: Vec<&str> = ui
+            .menu
+            .as_ref()
+            .unwrap()
+            .entries
+            .iter()
+            .map(|e| e.label.as_str())
+            .collect();
+        assert!(labels.contains(&"lazy_wastar([hmax()], w=5)"), "{labels:?}");
+        assert!(labels.contains(&"lazy_greedy([ff()])"), "{labels:?}");
+        assert_eq!(labels.last(), Some(&"type a configuration…"));
+        let type_in = |app: &mut App, text: &str| {
+            app.handle(UiEvent::Press(ButtonId::TypeConfig));
+            while app.typing.as_ref().is_some_and(|t| !t.is_empty()) {
+                app.handle(shortcut(app, Key::Backspace).unwrap());
+            }
+            for c in text.chars() {
+                let key = if c == ' ' { Key::Space } else { Key::Char(c) };
+                // While typing, letters are text, not shortcuts.
+                let ev = shortcut(app, key).unwrap();
+                assert_eq!(ev, UiEvent::TypeChar(c));
+                app.handle(ev);
+            }
+            app.handle(shortcut(app, Key::Enter).unwrap());
+        };
+        // The FAQ's configuration is one of the list.
+        type_in(&mut app, "lazy_wastar([hmax()], w=5)");
+        assert_eq!(app.menu, None);
+        assert_eq!(app.config_text(), "lazy_wastar([hmax()], w=5)");
+        assert_eq!(app.custom_config, None);
+        // Any other configuration that parses is taken as typed.
+        app.handle(UiEvent::Press(ButtonId::Configs));
+        type_in(&mut app, "eager_wastar([ff()], w=7)");
+        assert_eq!(app.config_text(), "eager_wastar([ff()], w=7)");
+        // One that does not: the message of --search, and the text stays.
+        app.handle(UiEvent::Press(ButtonId::Configs));
+        type_in(&mut app, "astar(lmcut(");
+        let want = format!(
+            "invalid search configuration: {}",
+            planners::config::SearchConfig::parse("astar(lmcut(").unwrap_err()
+        );
+        assert_eq!(app.notices.last().unwrap().text, want);
+        assert_eq!(app.typing.as_deref(), Some("astar(lmcut("));
+        assert_eq!(app.config_text(), "eager_wastar([ff()], w=7)");
     }
 }
