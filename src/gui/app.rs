@@ -1436,7 +1436,7 @@ relations = ["arm1 holds a"]
         assert_eq!(last(&app).level, Level::Info, "{:?}", last(&app));
         assert_eq!(app.plan.as_ref().map(|p| p.plan.len()), Some(1));
         // The menu lists both files of the folder.
-        let listed: Vec<String> = list_plans(&[dir.clone()])
+        let listed: Vec<String> = list_plans(std::slice::from_ref(&dir))
             .into_iter()
             .map(|e| e.name)
             .collect();
