@@ -39,7 +39,8 @@ use super::animation::Animation;
 use super::goal_edit::{self, DropTarget};
 use super::layout;
 use super::planning::{self, Backend, Backends, PlanRequest, PlanResult, PlanningJob, CONFIGS};
-use workshop::planning::PlanningError;
+use workshop::execution::plan_file::read_plan;
+use workshop::planning::{given_plan, PlanningError};
 
 /// How long one time step lasts at speed 1, in seconds.
 pub const STEP_SECONDS: f32 = 1.6;
@@ -71,6 +72,13 @@ pub enum ButtonId {
     Config(usize),
     /// Selects a scenario of [`App::scenarios`].
     Scenario(usize),
+    /// Starts typing a configuration string (the last entry of the
+    /// configuration menu).
+    TypeConfig,
+    /// Opens the plan file menu.
+    LoadPlan,
+    /// Loads a plan file of [`App::plan_files`].
+    PlanFile(usize),
     SpeedDown,
     SpeedUp,
     /// Closes an open menu.
@@ -81,6 +89,14 @@ pub enum ButtonId {
 #[derive(Clone, Debug, PartialEq)]
 pub enum UiEvent {
     Press(ButtonId),
+    /// Scrolls the open menu by this many entries (wheel, Up/Down).
+    ScrollMenu(i32),
+    /// A character typed into the configuration string.
+    TypeChar(char),
+    /// Deletes the last typed character.
+    Backspace,
+    /// Submits the typed configuration string.
+    SubmitTyped,
     SetSpeed(f32),
     /// Loads a scenario file that is not in the list.
     #[cfg(test)]
@@ -103,6 +119,10 @@ pub struct Notice {
     pub level: Level,
     pub text: String,
 }
+
+/// The most entries a menu shows at once; longer menus scroll (wheel,
+/// Up/Down) and keys 1-9 choose among the entries shown.
+pub const MENU_ROWS: usize = 9;
 
 /// An entry of the Load Scenario menu.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -134,6 +154,42 @@ pub fn list_scenarios(dir: &Path) -> Vec<ScenarioEntry> {
 pub enum Menu {
     Scenarios,
     Configs,
+    Plans,
+}
+
+/// The plan files in `dirs`: names ending in `.plan` or starting with
+/// `sas_plan` (Fast Downward writes `sas_plan`, `sas_plan.1`, ...), sorted by
+/// name within each folder, each file once.
+pub fn list_plans(dirs: &[PathBuf]) -> Vec<ScenarioEntry> {
+    let mut out: Vec<ScenarioEntry> = Vec::new();
+    for dir in dirs {
+        let mut here: Vec<ScenarioEntry> = std::fs::read_dir(dir)
+            .into_iter()
+            .flatten()
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| {
+                let name = p
+                    .file_name()
+                    .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+                p.is_file() && (name.ends_with(".plan") || name.starts_with("sas_plan"))
+            })
+            .map(|p| ScenarioEntry {
+                name: p
+                    .file_name()
+                    .map_or_else(String::new, |s| s.to_string_lossy().into_owned()),
+                path: p,
+            })
+            .collect();
+        here.sort_by(|a, b| a.name.cmp(&b.name));
+        for e in here {
+            let canon = e.path.canonicalize().ok();
+            if !out.iter().any(|o| o.path.canonicalize().ok() == canon) {
+                out.push(e);
+            }
+        }
+    }
+    out
 }
 
 /// A plan ready to execute.
@@ -161,12 +217,18 @@ pub struct Execution {
     pub anim: Option<Animation>,
     /// The plan steps of the time step applied last (for highlighting).
     pub current: Vec<usize>,
+    /// What the step being animated does; it becomes
+    /// [`App::last_action`] when its animation ends.
+    pub pending_action: Option<String>,
     pub done: bool,
 }
 
 /// The whole GUI state.
 pub struct App {
     pub scenarios: Vec<ScenarioEntry>,
+    /// The Load Plan menu: plan files next to the scenario and in the
+    /// current folder, listed when the menu opens.
+    pub plan_files: Vec<ScenarioEntry>,
     /// The scenario as loaded: its world is what Reset returns to.
     pub scenario: Scenario,
     /// Where the scenario came from (a path, or "built-in").
@@ -185,6 +247,15 @@ pub struct App {
     pub notices: Vec<Notice>,
     pub last_action: Option<String>,
     pub menu: Option<Menu>,
+    /// The first entry shown of the open menu (menus show at most
+    /// [`MENU_ROWS`] entries at a time).
+    pub menu_scroll: usize,
+    /// A configuration string being typed, while the configuration menu
+    /// is open.
+    pub typing: Option<String>,
+    /// A configuration typed by the user, when it is not one of
+    /// [`CONFIGS`]; it wins over `config`.
+    pub custom_config: Option<String>,
     pub drag: Option<BlockId>,
     /// Where Extract Initial State writes.
     pub extract_path: PathBuf,
@@ -202,6 +273,7 @@ impl App {
     ) -> App {
         let mut app = App {
             scenarios,
+            plan_files: Vec::new(),
             world: scenario.world.clone(),
             goal: scenario.goal.clone(),
             scenario,
@@ -218,6 +290,9 @@ impl App {
             notices: Vec::new(),
             last_action: None,
             menu: None,
+            menu_scroll: 0,
+            typing: None,
+            custom_config: None,
             drag: None,
             extract_path: PathBuf::from("problem.pddl"),
             last_extract: None,
@@ -256,13 +331,15 @@ impl App {
         match CONFIGS.iter().position(|c| canonical(c) == canonical(text)) {
             Some(i) => {
                 self.config = i;
+                self.custom_config = None;
                 self.config_chosen = true;
                 Ok(())
             }
-            None => Err(format!(
-                "`{text}` is not one of the GUI's configurations: {}",
-                CONFIGS.join(", ")
-            )),
+            None => {
+                self.custom_config = Some(text.to_string());
+                self.config_chosen = true;
+                Ok(())
+            }
         }
     }
 
@@ -344,13 +421,80 @@ impl App {
         }
     }
 
-    pub fn config_text(&self) -> &'static str {
-        CONFIGS[self.config.min(CONFIGS.len() - 1)]
+    pub fn config_text(&self) -> &str {
+        match &self.custom_config {
+            Some(c) => c,
+            None => CONFIGS[self.config.min(CONFIGS.len() - 1)],
+        }
+    }
+
+    /// The number of entries of menu `m`.
+    pub fn menu_len(&self, m: Menu) -> usize {
+        match m {
+            Menu::Scenarios => self.scenarios.len(),
+            // The last entry is "type a configuration".
+            Menu::Configs => CONFIGS.len() + 1,
+            Menu::Plans => self.plan_files.len(),
+        }
+    }
+
+    fn open_menu(&mut self, m: Menu) {
+        self.menu = Some(m);
+        self.menu_scroll = 0;
+        self.typing = None;
+    }
+
+    /// Takes a typed configuration string: checked as `--search` is, with
+    /// the same message when it does not parse.
+    fn submit_typed(&mut self) {
+        let Some(text) = self.typing.take() else {
+            return;
+        };
+        let text = text.trim().to_string();
+        match workshop::planning::parse_config(&text) {
+            Ok(c) => {
+                self.menu = None;
+                let canonical = c.to_string();
+                match CONFIGS.iter().position(|k| {
+                    workshop::planning::parse_config(k).map(|x| x.to_string()).ok() == Some(canonical.clone())
+                }) {
+                    Some(i) => {
+                        self.config = i;
+                        self.custom_config = None;
+                    }
+                    None => self.custom_config = Some(text.clone()),
+                }
+                self.config_chosen = true;
+                self.info(format!("configuration: {text}"));
+            }
+            Err(e) => {
+                self.error(format!("invalid search configuration: {e}"));
+                self.typing = Some(text);
+            }
+        }
     }
 
     /// Applies one user event.
     pub fn handle(&mut self, event: UiEvent) {
         match event {
+            UiEvent::ScrollMenu(d) => {
+                if let Some(m) = self.menu {
+                    let max = self.menu_len(m).saturating_sub(MENU_ROWS);
+                    self.menu_scroll =
+                        (self.menu_scroll as i64 + i64::from(d)).clamp(0, max as i64) as usize;
+                }
+            }
+            UiEvent::TypeChar(c) => {
+                if let Some(t) = &mut self.typing {
+                    t.push(c);
+                }
+            }
+            UiEvent::Backspace => {
+                if let Some(t) = &mut self.typing {
+                    t.pop();
+                }
+            }
+            UiEvent::SubmitTyped => self.submit_typed(),
             UiEvent::Press(b) => self.press(b),
             UiEvent::SetSpeed(s) => self.speed = s.clamp(MIN_SPEED, MAX_SPEED),
             #[cfg(test)]
@@ -372,8 +516,15 @@ impl App {
     }
 
     fn press(&mut self, b: ButtonId) {
-        if !matches!(b, ButtonId::Scenario(_) | ButtonId::Config(_)) {
+        if !matches!(
+            b,
+            ButtonId::Scenario(_)
+                | ButtonId::Config(_)
+                | ButtonId::PlanFile(_)
+                | ButtonId::TypeConfig
+        ) {
             self.menu = None;
+            self.typing = None;
         }
         match b {
             ButtonId::Extract => self.extract(),
@@ -383,7 +534,20 @@ impl App {
             ButtonId::Pause => self.pause(),
             ButtonId::Step => self.step(),
             ButtonId::Reset => self.reset(),
-            ButtonId::Load => self.menu = Some(Menu::Scenarios),
+            ButtonId::Load => self.open_menu(Menu::Scenarios),
+            ButtonId::LoadPlan => {
+                self.plan_files = list_plans(&self.plan_dirs());
+                self.open_menu(Menu::Plans);
+            }
+            ButtonId::TypeConfig => {
+                self.typing = Some(self.config_text().to_string());
+            }
+            ButtonId::PlanFile(i) => {
+                self.menu = None;
+                if let Some(e) = self.plan_files.get(i).cloned() {
+                    self.load_plan_path(&e.path);
+                }
+            }
             ButtonId::Cancel => self.cancel_planning(),
             ButtonId::ClearGoal => self.set_goal(Goal::default(), "goal cleared"),
             ButtonId::GoalFromState => {
@@ -400,11 +564,13 @@ impl App {
                     self.info(format!("backend: {}", be.name()));
                 }
             },
-            ButtonId::Configs => self.menu = Some(Menu::Configs),
+            ButtonId::Configs => self.open_menu(Menu::Configs),
             ButtonId::Config(i) => {
                 self.menu = None;
+                self.typing = None;
                 if i < CONFIGS.len() {
                     self.config = i;
+                    self.custom_config = None;
                     self.config_chosen = true;
                     self.info(format!("configuration: {}", CONFIGS[i]));
                 }
@@ -423,11 +589,87 @@ impl App {
 
     /// Loads the scenario at `path`; on failure the current one stays.
     pub fn load_path(&mut self, path: &Path) {
+        if path.extension().is_some_and(|e| e == "pddl") {
+            return self.load_problem(path);
+        }
         match Scenario::load(path) {
             Ok(sc) => {
                 self.replace_scenario(sc, path.display().to_string());
             }
             Err(e) => self.error(format!("cannot load scenario: {e}")),
+        }
+    }
+
+    /// Where the Load Plan menu looks: the scenario's folder, then the
+    /// current one.
+    fn plan_dirs(&self) -> Vec<PathBuf> {
+        let mut dirs = Vec::new();
+        if let Some(parent) = Path::new(&self.source).parent() {
+            if !parent.as_os_str().is_empty() && parent.is_dir() {
+                dirs.push(parent.to_path_buf());
+            }
+        }
+        dirs.push(PathBuf::from("."));
+        dirs
+    }
+
+    /// Loads the plan file at `path` for the current world: read in any
+    /// accepted form, every step checked by the simulation's rules, then
+    /// scheduled, ready for Execute Plan. A refused plan names the first
+    /// failing step and its false precondition; nothing moves.
+    pub fn load_plan_path(&mut self, path: &Path) {
+        let file = path.display().to_string();
+        let text = match std::fs::read_to_string(path) {
+            Ok(t) => t,
+            Err(e) => return self.error(format!("cannot read plan {file}: {e}")),
+        };
+        let plan = match read_plan(&text, &file, &self.world) {
+            Ok(p) => p,
+            Err(d) => return self.error(format!("cannot read plan: {d}")),
+        };
+        match given_plan(&self.world, &self.goal, &self.scenario.name, &plan, &file) {
+            Ok(sol) => {
+                let executor = sol.executor(&self.world);
+                let cost = sol.plan.cost;
+                self.info(format!(
+                    "plan loaded from {file}: {} steps, cost {cost}, makespan {}",
+                    sol.plan.len(),
+                    sol.schedule.makespan()
+                ));
+                self.plan = Some(PlanInfo {
+                    plan: sol.plan,
+                    executor,
+                    schedule: sol.schedule,
+                    stats: Stats::default(),
+                    backend: self.backend,
+                    config: format!("plan file {file}"),
+                    from: self.world.clone(),
+                    cost,
+                });
+                self.exec = None;
+            }
+            Err(PlanningError::InvalidPlan { error, .. }) => {
+                self.error(format!("plan refused: {error}; nothing was executed"))
+            }
+            Err(e) => self.error(e.to_string()),
+        }
+    }
+
+    /// Imports a problem.pddl (of `domain.pddl` or the assignment's
+    /// `blocks-world`) as the scenario; the import's notice is shown.
+    fn load_problem(&mut self, path: &Path) {
+        let file = path.display().to_string();
+        let imported = std::fs::read_to_string(path)
+            .map_err(|e| e.to_string())
+            .and_then(|t| workshop::pddl::import::import(&t, &file).map_err(|e| e.to_string()));
+        match imported {
+            Ok(i) => {
+                self.replace_scenario(i.scenario, file);
+                if let Some(n) = i.notice {
+                    self.info(format!("note: {n}"));
+                }
+            }
+            Err(e) => self.error(format!("cannot load {file}: {e}")),
         }
     }
 
@@ -517,8 +759,8 @@ impl App {
                 return;
             }
         };
-        let config_text = self.config_text();
-        let config = match workshop::planning::parse_config(config_text) {
+        let config_text = self.config_text().to_string();
+        let config = match workshop::planning::parse_config(&config_text) {
             Ok(c) => c,
             Err(e) => {
                 self.error(format!("bad configuration: {e}"));
@@ -651,6 +893,7 @@ impl App {
             stop_after_step: false,
             anim: None,
             current: Vec::new(),
+            pending_action: None,
             done: false,
         });
         true
@@ -675,6 +918,9 @@ impl App {
             // Finish the step being shown (the world already is after it).
             e.paused = true;
             e.stop_after_step = false;
+            if let Some(text) = e.pending_action.take() {
+                self.last_action = Some(text);
+            }
         } else {
             e.paused = false;
             e.stop_after_step = true;
@@ -693,6 +939,14 @@ impl App {
         self.info("reset to the initial state".into());
     }
 
+    /// The world as the window shows it: during an animation, the state
+    /// of the picture at that instant ([`Animation::shown_world`]); else
+    /// the world. The panel, the badges and the goal's progress use it.
+    pub fn shown_world(&self) -> World {
+        self.animation()
+            .map_or_else(|| self.world.clone(), Animation::shown_world)
+    }
+
     /// Advances time by `dt` seconds: collects a finished plan, plays the
     /// animation, applies the next time step when the previous one has
     /// been shown.
@@ -705,19 +959,25 @@ impl App {
         }
         let speed = self.speed;
         let Some(e) = &mut self.exec else { return };
+        let mut shown = None;
         if let Some(anim) = &mut e.anim {
             if !e.paused {
                 anim.advance(dt * speed / STEP_SECONDS);
             }
             if anim.is_done() {
                 e.anim = None;
+                shown = e.pending_action.take();
                 if e.stop_after_step {
                     e.paused = true;
                     e.stop_after_step = false;
                 }
             }
         }
-        if e.anim.is_none() && !e.paused && !e.done {
+        let next = e.anim.is_none() && !e.paused && !e.done;
+        if shown.is_some() {
+            self.last_action = shown;
+        }
+        if next {
             self.apply_next_time_step(true);
         }
     }
@@ -773,7 +1033,11 @@ impl App {
         e.current = steps.clone();
         e.next += 1;
         e.anim = animate.then(|| Animation::new(before, world.clone(), events));
-        self.last_action = Some(text.join("; "));
+        if animate {
+            e.pending_action = Some(text.join("; "));
+        } else {
+            self.last_action = Some(text.join("; "));
+        }
         self.world = world;
         self.grow_capacity();
     }
@@ -1140,5 +1404,176 @@ relations = ["arm1 holds a"]
         // user chose one.
         let big = app_for("large-warehouse");
         assert_eq!(big.config, 1);
+    }
+
+    #[test]
+    fn load_plan_checks_the_file_against_the_current_world() {
+        let dir = std::env::temp_dir().join(format!("armplan-app-plans-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut app = app_for("five-blocks-two-arms");
+        // Two arms and the assignment's clear bug.
+        let bad = dir.join("bug.plan");
+        std::fs::write(
+            &bad,
+            "(unstack arm1 block_d block_e)\n(pick-up arm2 block_e table2)\n(stack arm1 block_d block_e)\n",
+        )
+        .unwrap();
+        let before = app.world.clone();
+        app.load_plan_path(&bad);
+        assert_eq!(last(&app).level, Level::Error);
+        assert!(
+            last(&app).text.starts_with("plan refused: step 3 (stack arm1 block_d block_e): precondition (clear block_e) is false: block_e is held by arm2"),
+            "{:?}",
+            last(&app)
+        );
+        assert!(app.plan.is_none());
+        assert_eq!(app.world, before);
+        let good = dir.join("sas_plan");
+        std::fs::write(
+            &good,
+            "(unstack arm1 block_d block_e)\n; cost = 1 (unit cost)\n",
+        )
+        .unwrap();
+        app.load_plan_path(&good);
+        assert_eq!(last(&app).level, Level::Info, "{:?}", last(&app));
+        assert_eq!(app.plan.as_ref().map(|p| p.plan.len()), Some(1));
+        // The menu lists both files of the folder.
+        let listed: Vec<String> = list_plans(std::slice::from_ref(&dir))
+            .into_iter()
+            .map(|e| e.name)
+            .collect();
+        assert_eq!(listed, ["bug.plan", "sas_plan"]);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    /// Plays `ops` (a valid sequence) in the window's app frame by frame
+    /// (`dts` cycled as frame times) and checks at every frame that the
+    /// panel's arm and block lines and "Last action" say what the picture
+    /// shows at that instant.
+    fn check_frames(ops: Vec<workshop::world::Operation>, dts: &[f32]) -> Result<(), String> {
+        use crate::gui::draw::{arm_state, block_line};
+        use crate::gui::layout::{Layout, SceneGeometry};
+        let mut app = app_for("five-blocks-two-arms");
+        let ws = app.world.workspace_arc().clone();
+        let (_order, schedule) = Schedule::of(&ops);
+        let executor = PlanExecutor::from_operations(&ws, ops.clone());
+        // The text of each time step, as "Last action" should show it once
+        // that step's animation is over.
+        let mut w = app.world.clone();
+        let texts: Vec<String> = schedule
+            .time_steps
+            .iter()
+            .map(|steps| {
+                let t: Vec<String> = steps
+                    .iter()
+                    .map(|&i| executor.apply_index(&mut w, i).unwrap().describe(&ws))
+                    .collect();
+                t.join("; ")
+            })
+            .collect();
+        app.plan = Some(PlanInfo {
+            plan: Plan {
+                steps: ops
+                    .iter()
+                    .map(|op| workshop::execution::executor::to_plan_step(&ws, op))
+                    .collect(),
+                cost: 0,
+                general_cost: true,
+            },
+            executor,
+            schedule,
+            stats: Stats::default(),
+            backend: Backend::Native,
+            config: "test".into(),
+            from: app.world.clone(),
+            cost: 0,
+        });
+        app.handle(UiEvent::Press(ButtonId::Execute));
+        let l = Layout::new(1280.0, 800.0);
+        let geo = SceneGeometry::new(
+            l.workspace,
+            ws.zones().len(),
+            app.capacity(),
+            &ws,
+            true,
+            l.font,
+        );
+        let mut frame = 0;
+        while app.is_executing() && frame < 20_000 {
+            app.update(dts[frame % dts.len()]);
+            frame += 1;
+            let shown = app.shown_world();
+            let Some(anim) = app.animation() else {
+                if shown != app.world {
+                    return Err(format!(
+                        "frame {frame}: no animation, yet the shown world differs"
+                    ));
+                }
+                continue;
+            };
+            let pose = anim.pose(&geo);
+            for arm in ws.arms() {
+                let drawn = pose.arms[arm.id.index()].holding;
+                let want = drawn.map_or("free".to_string(), |b| {
+                    format!("holding {}", ws.block_name(b))
+                });
+                let said = arm_state(&shown, arm.id);
+                if said != want {
+                    return Err(format!(
+                        "frame {frame} t={:.3}: panel says {} {said}, the picture {want}",
+                        anim.t, arm.name
+                    ));
+                }
+            }
+            for b in ws.blocks() {
+                let holder = pose.arms.iter().position(|a| a.holding == Some(b.id));
+                let said = block_line(&shown, b.id);
+                let in_arm = holder.map(|a| format!("{} in {}", b.name, ws.arms()[a].name));
+                if in_arm.as_deref().is_some_and(|t| !said.starts_with(t))
+                    || (in_arm.is_none() && said.contains(" in arm"))
+                {
+                    return Err(format!("frame {frame} t={:.3}: panel line `{said}`, the picture holds it in {holder:?}", anim.t));
+                }
+            }
+            // During time step k, "Last action" is still step k-1.
+            let k = app.exec.as_ref().map_or(0, |e| e.next) - 1;
+            let want = k.checked_sub(1).map(|j| texts[j].clone());
+            if app.last_action != want {
+                return Err(format!(
+                    "frame {frame}: last action {:?} during step {k}, want {want:?}",
+                    app.last_action
+                ));
+            }
+        }
+        if app.last_action.as_ref() != texts.last() {
+            return Err(format!("at the end: last action {:?}", app.last_action));
+        }
+        Ok(())
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(24))]
+        #[test]
+        fn the_panel_matches_the_picture_at_every_frame(
+            choices in proptest::collection::vec(0usize..1000, 1..10),
+            dts in proptest::collection::vec(0.005f32..0.2, 1..8),
+        ) {
+            let sc = Scenario::load(format!("{SCENARIO_DIR}/five-blocks-two-arms.toml")).unwrap();
+            let mut w = sc.world.clone();
+            let mut ops = Vec::new();
+            for c in choices {
+                let options = w.applicable();
+                if options.is_empty() {
+                    break;
+                }
+                let op = options[c % options.len()];
+                w.apply(&op).unwrap();
+                ops.push(op);
+            }
+            if let Err(e) = check_frames(ops, &dts) {
+                return Err(proptest::test_runner::TestCaseError::fail(e));
+            }
+        }
     }
 }
