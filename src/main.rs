@@ -4,9 +4,12 @@
 //!
 //! Only this crate prints and only [`gui`] imports macroquad.
 
+mod backend;
 mod cli;
 mod compare;
+mod fuzz;
 mod gui;
+mod input;
 mod repo;
 
 fn main() -> std::process::ExitCode {

@@ -29,8 +29,10 @@ use crate::compare::{self, report, Backend, Status};
 )]
 pub struct Args {
     /// Backends to run, comma-separated: native, fast-downward, portfolio
-    #[arg(long, value_delimiter = ',', default_value = "native,fast-downward")]
-    pub backends: Vec<String>,
+    /// [default: native,fast-downward, without the fast-downward cells when
+    /// it is not installed; a backend named here must be installed]
+    #[arg(long, value_delimiter = ',', value_name = "BACKENDS")]
+    pub backends: Option<Vec<String>>,
     /// A search configuration in Fast Downward's syntax; repeat for several
     #[arg(
         long = "search",
@@ -45,7 +47,10 @@ pub struct Args {
     /// Also write the table as CSV to this file
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
-    /// Write a plot of total time and expansions to FILE-STEM.svg and FILE-STEM.png
+    /// Write the plots, as SVG and PNG: FILE-STEM-coverage (tasks solved
+    /// against time limit) and, per pair of backends and per pair of
+    /// configurations, the log-log scatter plots FILE-STEM-time-A-vs-B and
+    /// FILE-STEM-expanded-A-vs-B
     #[arg(long, value_name = "FILE-STEM")]
     pub plot: Option<PathBuf>,
     /// Wall-clock limit per run, in seconds
@@ -79,11 +84,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         .iter()
         .map(|s| SearchConfig::parse(s).map_err(|e| anyhow::anyhow!("--search: {e}")))
         .collect::<anyhow::Result<Vec<_>>>()?;
-    let backends = args
-        .backends
-        .iter()
-        .map(|name| make_backend(name.trim(), args.fd_path.as_deref()))
-        .collect::<anyhow::Result<Vec<_>>>()?;
+    let backends = make_backends(args.backends.as_deref(), args.fd_path.as_deref())?;
     let (base_backend, base_config) = match &args.baseline {
         Some(b) => {
             let (backend, config) = b
@@ -140,6 +141,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
 
     let baseline = format!("{base_backend}:{base_config}");
     print!("{}", report::markdown(&rows, &baseline));
+    println!();
+    print!("{}", report::coverage_by_domain(&rows));
     let names: Vec<&str> = backends.iter().map(|b| b.name.as_str()).collect();
     if names.len() >= 2 {
         println!();
@@ -153,7 +156,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         report::write_atomically(path, report::csv(&rows).as_bytes())?;
     }
     if let Some(stem) = &args.plot {
-        compare::plot::write(&rows, stem)?;
+        let written = compare::plot::write(&rows, stem, limits.time.unwrap_or_default())?;
+        let names: Vec<String> = written.iter().map(|p| p.display().to_string()).collect();
+        eprintln!("armplan compare: wrote {}", names.join(", "));
     }
     let any_error = rows.iter().any(|r| matches!(r.status, Status::Error(_)));
     Ok(if any_error {
@@ -163,24 +168,49 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     })
 }
 
-/// A backend by its command-line name.
-fn make_backend(name: &str, fd_path: Option<&std::path::Path>) -> anyhow::Result<Backend> {
-    let planner: Box<dyn planners::planner::Planner> = match name {
-        "native" => Box::new(planners::native::NativePlanner),
-        "fast-downward" => Box::new(
-            planners::fast_downward::FastDownward::locate(fd_path)
-                .map_err(|e| anyhow::anyhow!("{e}"))?,
-        ),
-        "portfolio" => Box::new(planners::portfolio::Portfolio::new(
-            std::sync::Arc::new(planners::native::NativePlanner),
-            planners::portfolio::Portfolio::default_members(),
-        )),
-        other => {
-            bail!("unknown backend `{other}`; expected one of: native, fast-downward, portfolio")
+/// The backends of `--backends`, or the default set without the ones this
+/// machine lacks (each skip is said on stderr). A backend named explicitly
+/// must be available: its absence is an error with the install hint.
+fn make_backends(
+    names: Option<&[String]>,
+    fd_path: Option<&std::path::Path>,
+) -> anyhow::Result<Vec<Backend>> {
+    let mut backends = Vec::new();
+    match names {
+        Some(names) => {
+            for name in names {
+                let backend = crate::backend::Backend::parse_or_error(name.trim())?;
+                let planner = crate::backend::planner(backend, fd_path)
+                    .map_err(|why| anyhow::anyhow!("--backends {}: {why}", backend.name()))?;
+                backends.push(Backend {
+                    name: backend.name().to_string(),
+                    planner,
+                });
+            }
         }
-    };
-    Ok(Backend {
-        name: name.to_string(),
-        planner,
-    })
+        None => {
+            for backend in DEFAULT_BACKENDS {
+                match crate::backend::planner(backend, fd_path) {
+                    Ok(planner) => backends.push(Backend {
+                        name: backend.name().to_string(),
+                        planner,
+                    }),
+                    Err(why) => eprintln!(
+                        "armplan compare: skipping the {} cells: {why}",
+                        backend.name()
+                    ),
+                }
+            }
+        }
+    }
+    if backends.is_empty() {
+        bail!("--backends names no backend");
+    }
+    Ok(backends)
 }
+
+/// What `compare` runs without `--backends`.
+const DEFAULT_BACKENDS: [crate::backend::Backend; 2] = [
+    crate::backend::Backend::Native,
+    crate::backend::Backend::FastDownward,
+];

@@ -28,7 +28,7 @@ pub struct Args {
 }
 
 fn read(path: &Path, what: &str) -> anyhow::Result<String> {
-    std::fs::read_to_string(path).with_context(|| format!("cannot read {what} {}", path.display()))
+    Ok(crate::input::read_pddl(path, what)?)
 }
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {

@@ -20,8 +20,7 @@ pub struct Args {
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let file = args.problem.display().to_string();
-    let text =
-        std::fs::read_to_string(&args.problem).with_context(|| format!("cannot read {file}"))?;
+    let text = crate::input::read_pddl(&args.problem, "problem")?;
     let s = import_text(&text, &file).with_context(|| format!("cannot import {file}"))?;
     let toml = format!(
         "# Imported by armplan from {file}. Shapes and colours are defaults (PDDL does not\n# describe them); sizes are the ranks of the problem's fits-on order.\n{}",

@@ -50,6 +50,9 @@ pub enum Command {
     Generate(generate::Args),
     /// Open the workshop window
     Gui(gui::Args),
+    /// Run the fuzzing campaign (see `cargo run --release --example fuzz`)
+    #[command(hide = true)]
+    Fuzz(crate::fuzz::Args),
 }
 
 pub fn main() -> ExitCode {
@@ -65,6 +68,7 @@ pub fn main() -> ExitCode {
         Some(Command::Import(a)) => import::run(a),
         Some(Command::Generate(a)) => generate::run(a),
         Some(Command::Gui(a)) => gui::run(a),
+        Some(Command::Fuzz(a)) => crate::fuzz::run(a),
     };
     match result {
         Ok(code) => code,

@@ -60,18 +60,7 @@ pub mod exit {
     pub const INTERRUPTED: u8 = 130;
 }
 
-/// The planning backend.
-#[derive(clap::ValueEnum, Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum Backend {
-    /// The embedded planner of this crate.
-    #[default]
-    Native,
-    /// Fast Downward, run as a subprocess (install it with
-    /// planners/install-fast-downward.sh); its plan is validated before use.
-    /// When it is not installed, the native planner runs instead, with a
-    /// warning that says how to install it
-    FastDownward,
-}
+use crate::backend::Backend;
 
 #[derive(clap::Args, Debug, Default)]
 pub struct Args {
@@ -176,15 +165,16 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             return Ok(ExitCode::from(exit::SEARCH_INPUT_ERROR));
         }
     };
-    let read = |p: &Path| {
-        std::fs::read_to_string(p).with_context(|| format!("cannot read {}", p.display()))
-    };
-    let texts = read(&args.domain).and_then(|d| read(&args.problem).map(|p| (d, p)));
+    let texts = crate::input::read_pddl(&args.domain, "domain")
+        .and_then(|d| crate::input::read_pddl(&args.problem, "problem").map(|p| (d, p)));
     let (domain_text, problem_text) = match texts {
         Ok(t) => t,
         Err(e) => {
-            eprintln!("armplan plan: {e:#}");
-            return Ok(ExitCode::from(exit::DRIVER_INPUT_ERROR));
+            eprintln!("armplan plan: {e}");
+            return Ok(ExitCode::from(match e {
+                crate::input::ReadError::Io(_) => exit::DRIVER_INPUT_ERROR,
+                crate::input::ReadError::Bytes(_) => exit::PDDL_INPUT_ERROR,
+            }));
         }
     };
     if let Err(e) = remove_stale_plan(&args.plan_file) {
@@ -204,20 +194,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     println!("Search configuration: {config}");
     let domain_file = args.domain.display().to_string();
     let problem_file = args.problem.display().to_string();
-    let fast_downward = match args.backend {
-        Backend::Native => None,
-        Backend::FastDownward => {
-            match planners::fast_downward::FastDownward::locate(args.fd_path.as_deref()) {
-                Ok(fd) => Some(fd),
-                Err(e) => {
-                    eprintln!("armplan plan: {e}; planning with the native backend instead");
-                    None
-                }
-            }
-        }
-    };
-    let result = match &fast_downward {
-        None => planners::solve_text(
+    let resolved = crate::backend::or_native("plan", args.backend, args.fd_path.as_deref());
+    let result = match resolved.backend {
+        Backend::Native => planners::solve_text(
             &domain_text,
             &domain_file,
             &problem_text,
@@ -227,18 +206,15 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         ),
         // The project's parser reads the files first, so input errors get
         // the same located messages whichever backend runs.
-        Some(fd) => {
-            planners::pddl::parse_task(&domain_text, &domain_file, &problem_text, &problem_file)
-                .map_err(PlanError::from)
-                .and_then(|(domain, problem)| {
-                    use planners::planner::Planner;
-                    let input = planners::planner::PlanningInput {
-                        domain: &domain,
-                        problem: &problem,
-                    };
-                    fd.solve(input, &config, &limits)
-                })
-        }
+        _ => planners::pddl::parse_task(&domain_text, &domain_file, &problem_text, &problem_file)
+            .map_err(PlanError::from)
+            .and_then(|(domain, problem)| {
+                let input = planners::planner::PlanningInput {
+                    domain: &domain,
+                    problem: &problem,
+                };
+                resolved.planner.solve(input, &config, &limits)
+            }),
     };
     if progress.is_some() {
         // End the progress line.
@@ -425,31 +401,10 @@ fn remove_stale_plan(path: &Path) -> anyhow::Result<()> {
     }
 }
 
-/// Writes `text` to `path` through a temporary file in the same directory
-/// and a rename, which is atomic on the same file system.
+/// Writes `text` to `path` atomically, with the mode the umask gives
+/// (see [`workshop::pddl::export::write_atomically`]).
 pub fn write_atomically(path: &Path, text: &str) -> anyhow::Result<()> {
-    let dir = path
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path
-        .file_name()
-        .with_context(|| format!("{} is not a file name", path.display()))?;
-    let tmp = dir.join(format!(
-        ".{}.{}.tmp",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let write = || -> std::io::Result<()> {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(text.as_bytes())?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    };
-    write()
-        .inspect_err(|_| {
-            let _ = std::fs::remove_file(&tmp);
-        })
+    workshop::pddl::export::write_atomically(path, text)
         .with_context(|| format!("cannot write the plan to {}", path.display()))
 }
 

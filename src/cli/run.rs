@@ -20,11 +20,9 @@ use std::time::Duration;
 
 use anyhow::Context;
 use planners::config::SearchConfig;
-use planners::fast_downward::FastDownward;
-use planners::native::NativePlanner;
-use planners::planner::{Limits, Outcome, Planner};
+use planners::planner::{Limits, Outcome};
 
-use crate::cli::plan::Backend;
+use crate::backend::Backend;
 use workshop::planning::{plan, Planned, PlanningError};
 use workshop::scenario::Scenario;
 
@@ -63,29 +61,13 @@ impl Default for Args {
     }
 }
 
-/// The planner behind a `--backend` value. When Fast Downward is asked for
-/// but not installed, the native planner runs instead, with a warning on
-/// stderr (as `armplan plan` does).
-pub fn planner_for(backend: Backend, fd_path: Option<&std::path::Path>) -> Box<dyn Planner> {
-    match backend {
-        Backend::Native => Box::new(NativePlanner),
-        Backend::FastDownward => match FastDownward::locate(fd_path) {
-            Ok(fd) => Box::new(fd),
-            Err(e) => {
-                eprintln!("armplan run: {e}; planning with the native backend instead");
-                Box::new(NativePlanner)
-            }
-        },
-    }
-}
-
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let s = Scenario::load(&args.scenario).context("cannot load the scenario")?;
     let config = SearchConfig::parse(&args.search)
         .map_err(|e| anyhow::anyhow!("invalid search configuration: {e}"))?;
     let time = Duration::try_from_secs_f64(args.time_limit)
         .map_err(|_| anyhow::anyhow!("--time-limit must be a non-negative number of seconds"))?;
-    let planner = planner_for(args.backend, args.fd_path.as_deref());
+    let planner = crate::backend::or_native("run", args.backend, args.fd_path.as_deref()).planner;
     let cancel = Arc::new(AtomicBool::new(false));
     let limits = Limits {
         time: Some(time),

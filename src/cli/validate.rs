@@ -13,7 +13,6 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::Context;
 use planners::pddl::diagnostic::DiagnosticKind;
 use planners::pddl::parse_task;
 use planners::plan::parse_plan;
@@ -30,7 +29,7 @@ pub struct Args {
 }
 
 fn read(path: &Path, what: &str) -> anyhow::Result<String> {
-    std::fs::read_to_string(path).with_context(|| format!("cannot read {what} {}", path.display()))
+    Ok(crate::input::read_pddl(path, what)?)
 }
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {

@@ -88,7 +88,7 @@ pub struct Row {
 /// A backend in the grid, under the name the report uses.
 pub struct Backend {
     pub name: String,
-    pub planner: Box<dyn Planner>,
+    pub planner: std::sync::Arc<dyn Planner>,
 }
 
 /// Checks a plan against its task; returns why it is invalid.
@@ -437,7 +437,7 @@ mod tests {
         let calls = std::sync::Arc::new(std::sync::atomic::AtomicUsize::new(0));
         let backend = Backend {
             name: "scheduled".into(),
-            planner: Box::new(Scheduled {
+            planner: std::sync::Arc::new(Scheduled {
                 sleeps_ms: sleeps_ms.to_vec(),
                 calls: calls.clone(),
                 solve,

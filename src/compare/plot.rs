@@ -1,32 +1,47 @@
-//! The comparison plot: total time and expansions per task, one series per
-//! backend and configuration, both on logarithmic axes.
+//! The comparison plots, as planning papers and Fast Downward's Lab draw
+//! them:
 //!
-//! Drawn with plotters twice from the same code, once into an SVG string
-//! and once into an RGB buffer that is encoded as PNG. The bitmap backend
-//! needs a font to draw text; DejaVu Sans is embedded (crate `dejavu`) and
-//! registered with plotters once, so the PNG is readable on a machine
-//! without any system fonts.
+//! - **scatter plots**, one per pair of backends (each point a task under
+//!   one configuration, the marker saying which) and one per pair of
+//!   configurations (the marker saying which backend), of total time and
+//!   of expanded states, on log-log axes with the same range on both, so
+//!   that the diagonal is `y = x` at 45°: points below it are tasks where
+//!   the y-axis side did better. A task solved by one side only sits on
+//!   that side's opposite border (the "unsolved" line), as in Lab; a task
+//!   neither solved is not drawn;
+//! - a **coverage (cactus) plot**: for each backend × configuration, how
+//!   many tasks it solves within a time limit, for every limit up to the
+//!   run's.
 //!
-//! Only solved rows are plotted: a time limit is not a time, and a missing
-//! point says "not solved" more honestly than a point at the limit.
+//! Each is drawn with plotters twice from the same code, into an SVG string
+//! and into an RGB buffer encoded as PNG. The bitmap backend needs a font:
+//! DejaVu Sans is embedded (crate `dejavu`) and registered with plotters
+//! once, so the PNG is readable on a machine without system fonts.
+//!
+//! Only solved rows give values: a time limit is not a time.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::Once;
+use std::time::Duration;
 
 use anyhow::{anyhow, Context};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
-use plotters::style::FontTransform;
 
 use super::report::write_atomically;
 use super::Row;
 
-const WIDTH: u32 = 1400;
-const HEIGHT: u32 = 640;
 const FONT: &str = "sans-serif";
+/// The side of a scatter plot's square chart (axes and labels included).
+const CHART: u32 = 620;
+/// The width of the legend beside a chart.
+const LEGEND_WIDTH: u32 = 340;
+/// The height of the title strip above a chart.
+const TITLE: u32 = 36;
+const LEGEND_LINE: i32 = 24;
 
-/// Colours of the series, in order; they repeat after the last.
+/// Colours of the categories, in order; they repeat after the last.
 const COLOURS: [RGBColor; 8] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
@@ -38,58 +53,176 @@ const COLOURS: [RGBColor; 8] = [
     RGBColor(23, 190, 207),
 ];
 
-/// What is plotted, extracted from the rows.
+/// The diagonal's colour; no other element uses it.
+pub const DIAGONAL: RGBColor = RGBColor(90, 90, 90);
+/// The colour of the "unsolved" border lines.
+const BORDER: RGBColor = RGBColor(200, 60, 60);
+
+/// What a scatter plot compares.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Quantity {
+    TotalTime,
+    Expanded,
+}
+
+impl Quantity {
+    /// The axis label after the side's name, with the unit.
+    fn axis(self) -> &'static str {
+        match self {
+            Quantity::TotalTime => "total time (s)",
+            Quantity::Expanded => "expanded states",
+        }
+    }
+
+    fn file_part(self) -> &'static str {
+        match self {
+            Quantity::TotalTime => "time",
+            Quantity::Expanded => "expanded",
+        }
+    }
+
+    /// Values below this are drawn at it: zero expansions, or times too
+    /// short to show on a log axis.
+    fn floor(self) -> f64 {
+        match self {
+            Quantity::TotalTime => 1e-3,
+            Quantity::Expanded => 1.0,
+        }
+    }
+
+    fn of(self, row: &Row) -> Option<f64> {
+        if !row.status.is_solved() {
+            return None;
+        }
+        match self {
+            Quantity::TotalTime => Some(row.total_time.as_secs_f64()),
+            Quantity::Expanded => row.expanded.map(|e| e as f64),
+        }
+    }
+}
+
+/// One per-task scatter plot of `x` against `y`.
 #[derive(Clone, Debug, PartialEq)]
-pub struct PlotData {
-    /// Task names, in first-appearance order: the x axis.
-    pub tasks: Vec<String>,
-    /// One series per `backend: configuration`.
-    pub series: Vec<Series>,
+pub struct Scatter {
+    pub quantity: Quantity,
+    /// The two sides' names (backends or configurations).
+    pub x: String,
+    pub y: String,
+    /// One marker per category (the configuration when backends are
+    /// compared, the backend when configurations are).
+    pub categories: Vec<Category>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
-pub struct Series {
-    pub label: String,
-    /// Per task: total seconds, when solved.
-    pub time: Vec<Option<f64>>,
-    /// Per task: expanded states, when solved.
-    pub expanded: Vec<Option<f64>>,
+pub struct Category {
+    pub name: String,
+    /// Per task that at least one side solved: its value on each side.
+    pub points: Vec<(Option<f64>, Option<f64>)>,
 }
 
-impl PlotData {
-    pub fn from_rows(rows: &[Row]) -> PlotData {
-        let mut tasks: Vec<String> = Vec::new();
-        let mut labels: Vec<String> = Vec::new();
-        for r in rows {
-            if !tasks.contains(&r.task) {
-                tasks.push(r.task.clone());
-            }
-            let label = format!("{}: {}", r.backend, r.config);
-            if !labels.contains(&label) {
-                labels.push(label);
+/// First-appearance order of a key over the rows.
+fn distinct(rows: &[Row], key: impl Fn(&Row) -> &str) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for r in rows {
+        if !out.iter().any(|o| o == key(r)) {
+            out.push(key(r).to_string());
+        }
+    }
+    out
+}
+
+/// The scatter plots of a run: every pair of backends, then every pair of
+/// configurations, each for total time and for expanded states.
+pub fn scatters(rows: &[Row]) -> Vec<Scatter> {
+    let backends = distinct(rows, |r| &r.backend);
+    let configs = distinct(rows, |r| &r.config);
+    let tasks = distinct(rows, |r| &r.task);
+    let find = |task: &str, backend: &str, config: &str| {
+        rows.iter()
+            .find(|r| r.task == task && r.backend == backend && r.config == config)
+    };
+    let mut out = Vec::new();
+    for quantity in [Quantity::TotalTime, Quantity::Expanded] {
+        let value = |task: &str, backend: &str, config: &str| {
+            find(task, backend, config).and_then(|r| quantity.of(r))
+        };
+        let points = |side: &dyn Fn(&str, bool) -> Option<f64>| {
+            tasks
+                .iter()
+                .map(|t| (side(t, false), side(t, true)))
+                .filter(|(x, y)| x.is_some() || y.is_some())
+                .collect::<Vec<_>>()
+        };
+        for (i, a) in backends.iter().enumerate() {
+            for b in &backends[i + 1..] {
+                let categories = configs
+                    .iter()
+                    .map(|c| Category {
+                        name: c.clone(),
+                        points: points(&|t, second| value(t, if second { b } else { a }, c)),
+                    })
+                    .collect();
+                out.push(Scatter {
+                    quantity,
+                    x: a.clone(),
+                    y: b.clone(),
+                    categories,
+                });
             }
         }
-        let series = labels
-            .into_iter()
-            .map(|label| {
-                let mut s = Series {
-                    label,
-                    time: vec![None; tasks.len()],
-                    expanded: vec![None; tasks.len()],
-                };
-                for r in rows.iter().filter(|r| {
-                    r.status.is_solved() && format!("{}: {}", r.backend, r.config) == s.label
-                }) {
-                    // The task is in `tasks` by construction.
-                    let i = tasks.iter().position(|t| *t == r.task).unwrap_or(0);
-                    s.time[i] = Some(r.total_time.as_secs_f64());
-                    s.expanded[i] = r.expanded.map(|e| e as f64);
-                }
-                s
-            })
-            .collect();
-        PlotData { tasks, series }
+        for (i, a) in configs.iter().enumerate() {
+            for b in &configs[i + 1..] {
+                let categories = backends
+                    .iter()
+                    .map(|be| Category {
+                        name: be.clone(),
+                        points: points(&|t, second| value(t, be, if second { b } else { a })),
+                    })
+                    .collect();
+                out.push(Scatter {
+                    quantity,
+                    x: a.clone(),
+                    y: b.clone(),
+                    categories,
+                });
+            }
+        }
     }
+    out
+}
+
+/// One curve of the coverage plot: the sorted total times of the tasks a
+/// backend × configuration solved.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Curve {
+    pub label: String,
+    pub solved_times: Vec<f64>,
+}
+
+/// The coverage plot's curves, and how many tasks there are.
+pub fn coverage(rows: &[Row]) -> (Vec<Curve>, usize) {
+    let tasks = distinct(rows, |r| &r.task).len();
+    let mut curves: Vec<Curve> = Vec::new();
+    for r in rows {
+        let label = format!("{}: {}", r.backend, r.config);
+        let i = match curves.iter().position(|c| c.label == label) {
+            Some(i) => i,
+            None => {
+                curves.push(Curve {
+                    label,
+                    solved_times: Vec::new(),
+                });
+                curves.len() - 1
+            }
+        };
+        if let Some(t) = Quantity::TotalTime.of(r) {
+            curves[i].solved_times.push(t);
+        }
+    }
+    for c in &mut curves {
+        c.solved_times.sort_by(f64::total_cmp);
+    }
+    (curves, tasks)
 }
 
 fn register_font() {
@@ -101,36 +234,124 @@ fn register_font() {
     });
 }
 
-/// Writes `STEM.svg` and `STEM.png`, each atomically.
-pub fn write(rows: &[Row], stem: &Path) -> anyhow::Result<()> {
-    let data = PlotData::from_rows(rows);
-    let (svg, png) = render(&data)?;
-    write_atomically(&stem.with_extension("svg"), svg.as_bytes())?;
-    write_atomically(&stem.with_extension("png"), &png)?;
-    Ok(())
+/// A file-name-safe form of a backend or configuration name:
+/// `astar(lmcut())` becomes `astar-lmcut`.
+pub fn slug(name: &str) -> String {
+    let mut s = String::new();
+    for c in name.chars() {
+        if c.is_ascii_alphanumeric() {
+            s.push(c.to_ascii_lowercase());
+        } else if !s.ends_with('-') {
+            s.push('-');
+        }
+    }
+    s.trim_matches('-').to_string()
 }
 
-/// Renders the plot as SVG text and PNG bytes.
-pub fn render(data: &PlotData) -> anyhow::Result<(String, Vec<u8>)> {
+/// `STEM-SUFFIX.EXT`, beside `stem`.
+fn beside(stem: &Path, suffix: &str, ext: &str) -> PathBuf {
+    let name = stem
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "compare".into());
+    stem.with_file_name(format!("{name}-{suffix}.{ext}"))
+}
+
+/// Writes the coverage plot `STEM-coverage.{svg,png}` and the scatter plots
+/// `STEM-{time,expanded}-A-vs-B.{svg,png}`, each atomically, and returns
+/// the paths written. `time_limit` is the right end of the coverage plot.
+pub fn write(rows: &[Row], stem: &Path, time_limit: Duration) -> anyhow::Result<Vec<PathBuf>> {
+    let mut written = Vec::new();
+    let mut save = |suffix: &str, (svg, png): (String, Vec<u8>)| -> anyhow::Result<()> {
+        for (ext, bytes) in [("svg", svg.as_bytes()), ("png", &png[..])] {
+            let path = beside(stem, suffix, ext);
+            write_atomically(&path, bytes)?;
+            written.push(path);
+        }
+        Ok(())
+    };
+    let (curves, tasks) = coverage(rows);
+    let figure = Coverage {
+        curves,
+        tasks,
+        time_limit,
+    };
+    save("coverage", render(&figure)?)?;
+    for s in scatters(rows) {
+        let suffix = format!(
+            "{}-{}-vs-{}",
+            s.quantity.file_part(),
+            slug(&s.x),
+            slug(&s.y)
+        );
+        save(&suffix, render(&s)?)?;
+    }
+    Ok(written)
+}
+
+const SCATTER_SIZE: (u32, u32) = (CHART + LEGEND_WIDTH, CHART + TITLE);
+/// The coverage plot's chart, above its legend.
+const COVERAGE_CHART: (u32, u32) = (900, 480);
+
+type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+
+/// A figure drawn on any plotters backend.
+pub trait Figure {
+    fn size(&self) -> (u32, u32);
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB>;
+}
+
+impl Figure for Scatter {
+    fn size(&self) -> (u32, u32) {
+        SCATTER_SIZE
+    }
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
+        draw_scatter(root, self)
+    }
+}
+
+/// The coverage plot of a run.
+pub struct Coverage {
+    pub curves: Vec<Curve>,
+    pub tasks: usize,
+    pub time_limit: Duration,
+}
+
+impl Figure for Coverage {
+    fn size(&self) -> (u32, u32) {
+        let legend = LEGEND_LINE as u32 * self.curves.len() as u32 + 24;
+        (COVERAGE_CHART.0, TITLE + COVERAGE_CHART.1 + legend)
+    }
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
+        draw_coverage(root, &self.curves, self.tasks, self.time_limit)
+    }
+}
+
+/// Renders `figure` as SVG text and PNG bytes.
+pub fn render(figure: &impl Figure) -> anyhow::Result<(String, Vec<u8>)> {
+    let (w, h) = figure.size();
     register_font();
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (WIDTH, height(data))).into_drawing_area();
-        draw(&root, data).map_err(|e| anyhow!("cannot draw the svg plot: {e}"))?;
+        let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+        figure
+            .draw(&root)
+            .map_err(|e| anyhow!("cannot draw the svg plot: {e}"))?;
         root.present()
             .map_err(|e| anyhow!("cannot draw the svg plot: {e}"))?;
     }
-    let h = height(data);
-    let mut rgb = vec![0u8; (WIDTH * h * 3) as usize];
+    let mut rgb = vec![0u8; (w * h * 3) as usize];
     {
-        let root = BitMapBackend::with_buffer(&mut rgb, (WIDTH, h)).into_drawing_area();
-        draw(&root, data).map_err(|e| anyhow!("cannot draw the png plot: {e}"))?;
+        let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
+        figure
+            .draw(&root)
+            .map_err(|e| anyhow!("cannot draw the png plot: {e}"))?;
         root.present()
             .map_err(|e| anyhow!("cannot draw the png plot: {e}"))?;
     }
     let mut png = Vec::new();
     {
-        let mut encoder = png::Encoder::new(&mut png, WIDTH, h);
+        let mut encoder = png::Encoder::new(&mut png, w, h);
         encoder.set_color(png::ColorType::Rgb);
         encoder.set_depth(png::BitDepth::Eight);
         let mut writer = encoder
@@ -143,119 +364,23 @@ pub fn render(data: &PlotData) -> anyhow::Result<(String, Vec<u8>)> {
     Ok((svg, png))
 }
 
-type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
-
-/// Height of one legend line.
-const LEGEND_LINE: u32 = 22;
-
-/// The image height: the two panels, and a legend below them in two columns.
-fn height(data: &PlotData) -> u32 {
-    HEIGHT + LEGEND_LINE * (data.series.len() as u32).div_ceil(2) + 16
-}
-
-fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, data: &PlotData) -> DrawResult<DB> {
-    root.fill(&WHITE)?;
-    let (charts, legend) = root.split_vertically(HEIGHT);
-    // The legend sits under the panels, where it cannot hide any point.
-    for (k, series) in data.series.iter().enumerate() {
-        let colour = COLOURS[k % COLOURS.len()];
-        let x = 90 + (k as i32 % 2) * (WIDTH as i32 / 2);
-        let y = 8 + (k as i32 / 2) * LEGEND_LINE as i32 + LEGEND_LINE as i32 / 2;
-        legend.draw(&PathElement::new(
-            vec![(x, y), (x + 28, y)],
-            colour.stroke_width(3),
-        ))?;
-        legend.draw(&Circle::new((x + 14, y), 4, colour.filled()))?;
-        legend.draw_text(
-            &series.label,
-            &(FONT, 15)
-                .into_font()
-                .color(&BLACK)
-                .pos(Pos::new(HPos::Left, VPos::Center)),
-            (x + 38, y),
-        )?;
+/// The powers of ten around `values` (after `floor`): the lower end at or
+/// below the smallest, the border strictly above the largest, where the
+/// tasks solved by one side only are drawn.
+fn log_range(values: impl Iterator<Item = f64>, floor: f64) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+    for v in values {
+        lo = lo.min(v.max(floor));
+        hi = hi.max(v.max(floor));
     }
-    let panels = charts.split_evenly((1, 2));
-    let time: Vec<Vec<Option<f64>>> = data.series.iter().map(|s| s.time.clone()).collect();
-    let expanded: Vec<Vec<Option<f64>>> = data.series.iter().map(|s| s.expanded.clone()).collect();
-    panel(&panels[0], data, &time, "total time (s, log scale)", 1e-4)?;
-    panel(
-        &panels[1],
-        data,
-        &expanded,
-        "expanded states (log scale)",
-        1.0,
-    )?;
-    Ok(())
-}
-
-/// One log-scale panel; values below `floor` (zero expansions, unmeasurably
-/// short times) are drawn at `floor`.
-fn panel<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    data: &PlotData,
-    values: &[Vec<Option<f64>>],
-    title: &str,
-    floor: f64,
-) -> DrawResult<DB> {
-    let present: Vec<f64> = values
-        .iter()
-        .flatten()
-        .flatten()
-        .map(|v| v.max(floor))
-        .collect();
-    let lo = present.iter().cloned().fold(f64::INFINITY, f64::min);
-    let hi = present.iter().cloned().fold(0.0, f64::max);
-    let (lo, hi) = if present.is_empty() {
-        (floor, floor * 10.0)
-    } else {
-        (lo / 2.0, (hi * 2.0).max(lo * 10.0))
-    };
-    let n = data.tasks.len().max(1) as i32;
-    let mut chart = ChartBuilder::on(area)
-        .caption(title, (FONT, 20))
-        .margin(12)
-        .x_label_area_size(150)
-        .y_label_area_size(70)
-        .build_cartesian_2d((0..n).into_segmented(), (lo..hi).log_scale())?;
-    chart
-        .configure_mesh()
-        .disable_x_mesh()
-        .x_labels(data.tasks.len().max(1))
-        .x_label_formatter(&|_| String::new())
-        .y_label_style((FONT, 13))
-        .y_label_formatter(&|y| format_number(*y))
-        .draw()?;
-    // Task names, drawn by hand: rotated, their ends just under the axis,
-    // reading upwards, so that long names never cross into the plot.
-    let base = area.get_base_pixel();
-    for (i, name) in data.tasks.iter().enumerate() {
-        let (x, y) = chart.backend_coord(&(SegmentValue::CenterOf(i as i32), lo));
-        area.draw_text(
-            name,
-            &(FONT, 13)
-                .into_font()
-                .transform(FontTransform::Rotate270)
-                .color(&BLACK)
-                .pos(Pos::new(HPos::Right, VPos::Center)),
-            (x - base.0, y - base.1 + 8),
-        )?;
+    if !lo.is_finite() {
+        return (floor, floor * 10.0);
     }
-    for (k, ys) in values.iter().enumerate() {
-        let colour = COLOURS[k % COLOURS.len()];
-        let points: Vec<(SegmentValue<i32>, f64)> = ys
-            .iter()
-            .enumerate()
-            .filter_map(|(i, y)| y.map(|y| (SegmentValue::CenterOf(i as i32), y.max(floor))))
-            .collect();
-        chart.draw_series(LineSeries::new(points.clone(), colour.stroke_width(2)))?;
-        chart.draw_series(
-            points
-                .into_iter()
-                .map(|p| Circle::new(p, 4, colour.filled())),
-        )?;
-    }
-    Ok(())
+    // A decade below a smallest value that sits near one, so that its
+    // points are not drawn on the axis.
+    let lo = 10f64.powf((lo / 1.5).log10().floor());
+    let hi = 10f64.powf(hi.log10().floor() + 1.0);
+    (lo, hi)
 }
 
 /// Axis numbers: `0.001`, `20`, `1e6`.
@@ -270,14 +395,225 @@ fn format_number(v: f64) -> String {
     }
 }
 
+/// The marker of category `k`: its colour and one of four shapes.
+fn marker<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    k: usize,
+    at: (i32, i32),
+) -> DrawResult<DB> {
+    let style = COLOURS[k % COLOURS.len()].stroke_width(2);
+    match k % 4 {
+        0 => area.draw(&Circle::new(at, 4, style)),
+        1 => area.draw(&TriangleMarker::new(at, 5, style)),
+        2 => area.draw(&Cross::new(at, 4, style)),
+        _ => area.draw(&Rectangle::new(
+            [(at.0 - 4, at.1 - 4), (at.0 + 4, at.1 + 4)],
+            style,
+        )),
+    }
+}
+
+fn title<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, text: &str) -> DrawResult<DB> {
+    area.draw_text(
+        text,
+        &(FONT, 18)
+            .into_font()
+            .color(&BLACK)
+            .pos(Pos::new(HPos::Left, VPos::Center)),
+        (16, TITLE as i32 / 2),
+    )
+}
+
+/// Legend entries from `top` down, with markers (scatter plots) or line
+/// samples (coverage).
+fn legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[String],
+    line_markers: bool,
+) -> DrawResult<DB> {
+    let top = if line_markers { 12 } else { 60 };
+    for (k, entry) in entries.iter().enumerate() {
+        let y = top + k as i32 * LEGEND_LINE;
+        let colour = COLOURS[k % COLOURS.len()];
+        if line_markers {
+            area.draw(&PathElement::new(
+                vec![(8, y), (36, y)],
+                colour.stroke_width(3),
+            ))?;
+        } else {
+            marker(area, k, (22, y))?;
+        }
+        area.draw_text(
+            entry,
+            &(FONT, 14)
+                .into_font()
+                .color(&BLACK)
+                .pos(Pos::new(HPos::Left, VPos::Center)),
+            (44, y),
+        )?;
+    }
+    Ok(())
+}
+
+fn draw_scatter<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &Scatter) -> DrawResult<DB> {
+    root.fill(&WHITE)?;
+    let (top, body) = root.split_vertically(TITLE);
+    let what = match s.quantity {
+        Quantity::TotalTime => "Total time",
+        Quantity::Expanded => "Expanded states",
+    };
+    title(&top, &format!("{what}: {} vs {}", s.x, s.y))?;
+    let (chart_area, legend_area) = body.split_horizontally(CHART);
+    let floor = s.quantity.floor();
+    let values = s
+        .categories
+        .iter()
+        .flat_map(|c| c.points.iter())
+        .flat_map(|&(x, y)| [x, y])
+        .flatten();
+    let (lo, border) = log_range(values, floor);
+    // The border is one decade above the largest value; the axes end a
+    // little beyond it so that its points are not cut in half.
+    let hi = border * 1.5;
+    // Equal label areas on both axes keep the plotting area square.
+    let mut chart = ChartBuilder::on(&chart_area)
+        .margin(16)
+        .x_label_area_size(64)
+        .y_label_area_size(64)
+        .build_cartesian_2d((lo..hi).log_scale(), (lo..hi).log_scale())?;
+    chart
+        .configure_mesh()
+        .x_desc(format!("{}: {}", s.x, s.quantity.axis()))
+        .y_desc(format!("{}: {}", s.y, s.quantity.axis()))
+        .axis_desc_style((FONT, 15))
+        .label_style((FONT, 13))
+        .x_label_formatter(&|v| format_number(*v))
+        .y_label_formatter(&|v| format_number(*v))
+        .light_line_style(RGBColor(235, 235, 235))
+        .bold_line_style(RGBColor(215, 215, 215))
+        .draw()?;
+    chart.draw_series(LineSeries::new(
+        vec![(lo, lo), (hi, hi)],
+        DIAGONAL.stroke_width(1),
+    ))?;
+    for line in [
+        vec![(border, lo), (border, hi)],
+        vec![(lo, border), (hi, border)],
+    ] {
+        chart.draw_series(LineSeries::new(line, BORDER.stroke_width(1)))?;
+    }
+    chart.draw_series(std::iter::once(Text::new(
+        "unsolved",
+        (border * 1.05, lo * 1.3),
+        (FONT, 12).into_font().color(&BORDER),
+    )))?;
+    let plot = chart.plotting_area().strip_coord_spec();
+    for (k, c) in s.categories.iter().enumerate() {
+        for &(x, y) in &c.points {
+            let at = chart.backend_coord(&(
+                x.map_or(border, |v| v.max(floor)),
+                y.map_or(border, |v| v.max(floor)),
+            ));
+            let base = plot.get_base_pixel();
+            marker(&plot, k, (at.0 - base.0, at.1 - base.1))?;
+        }
+    }
+    let entries: Vec<String> = s
+        .categories
+        .iter()
+        .map(|c| format!("{} ({} tasks)", c.name, c.points.len()))
+        .collect();
+    legend(&legend_area, &entries, false)?;
+    legend_area.draw_text(
+        "below the diagonal: the y axis side is better;",
+        &(FONT, 12).into_font().color(&BLACK),
+        (8, 60 + entries.len() as i32 * LEGEND_LINE + 8),
+    )?;
+    legend_area.draw_text(
+        "on the red line: solved by one side only",
+        &(FONT, 12).into_font().color(&BLACK),
+        (8, 60 + entries.len() as i32 * LEGEND_LINE + 26),
+    )?;
+    Ok(())
+}
+
+fn draw_coverage<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    curves: &[Curve],
+    tasks: usize,
+    time_limit: Duration,
+) -> DrawResult<DB> {
+    root.fill(&WHITE)?;
+    let (top, body) = root.split_vertically(TITLE);
+    title(
+        &top,
+        &format!("Coverage: tasks solved (of {tasks}) within a time limit"),
+    )?;
+    let (chart_area, legend_area) = body.split_vertically(COVERAGE_CHART.1);
+    let floor = Quantity::TotalTime.floor();
+    let limit = time_limit.as_secs_f64().max(floor * 10.0);
+    let (lo, _) = log_range(
+        curves.iter().flat_map(|c| c.solved_times.iter().copied()),
+        floor,
+    );
+    let hi = limit.max(lo * 10.0);
+    let mut chart = ChartBuilder::on(&chart_area)
+        .margin(16)
+        .x_label_area_size(56)
+        .y_label_area_size(64)
+        .build_cartesian_2d((lo..hi).log_scale(), 0.0..(tasks.max(1) as f64 * 1.05))?;
+    chart
+        .configure_mesh()
+        .x_desc("time limit (s)")
+        .y_desc("tasks solved")
+        .axis_desc_style((FONT, 15))
+        .label_style((FONT, 13))
+        .x_label_formatter(&|v| format_number(*v))
+        // Whole tasks only.
+        .y_label_formatter(&|v| {
+            if v.fract() == 0.0 {
+                format!("{v:.0}")
+            } else {
+                String::new()
+            }
+        })
+        .y_labels((tasks + 1).clamp(2, 11))
+        .light_line_style(RGBColor(235, 235, 235))
+        .bold_line_style(RGBColor(215, 215, 215))
+        .draw()?;
+    for (k, c) in curves.iter().enumerate() {
+        // A step up at each solved task's time, flat to the limit.
+        let mut points = vec![(lo, 0.0)];
+        for (i, &t) in c.solved_times.iter().enumerate() {
+            let t = t.clamp(lo, hi);
+            points.push((t, i as f64));
+            points.push((t, i as f64 + 1.0));
+        }
+        points.push((hi, c.solved_times.len() as f64));
+        let colour = COLOURS[k % COLOURS.len()];
+        chart.draw_series(LineSeries::new(points, colour.stroke_width(2)))?;
+    }
+    let entries: Vec<String> = curves
+        .iter()
+        .map(|c| format!("{} ({})", c.label, c.solved_times.len()))
+        .collect();
+    legend(&legend_area, &entries, true)?;
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::tests::row;
     use super::super::Status;
     use super::*;
 
+    fn with_config(mut r: Row, config: &str) -> Row {
+        r.config = config.into();
+        r
+    }
+
     #[test]
-    fn only_solved_rows_become_points() {
+    fn a_pair_of_backends_gives_one_point_per_task_solved_by_either() {
         let rows = vec![
             row("a", "native", Status::Solved, 10),
             row("a", "fd", Status::Solved, 200),
@@ -288,26 +624,254 @@ mod tests {
                 1000,
             ),
             row("b", "fd", Status::Solved, 300),
+            row("c", "native", Status::Unsolvable, 1),
+            row("c", "fd", Status::Unsolvable, 1),
         ];
-        let data = PlotData::from_rows(&rows);
-        assert_eq!(data.tasks, ["a", "b"]);
-        assert_eq!(data.series.len(), 2);
-        assert_eq!(data.series[0].label, "native: astar(lmcut())");
-        assert_eq!(data.series[0].time, vec![Some(0.01), None]);
-        assert_eq!(data.series[1].expanded, vec![Some(10.0), Some(10.0)]);
+        let s = scatters(&rows);
+        // Time and expansions, one backend pair, no configuration pair.
+        assert_eq!(s.len(), 2);
+        assert_eq!((s[0].x.as_str(), s[0].y.as_str()), ("native", "fd"));
+        assert_eq!(s[0].quantity, Quantity::TotalTime);
+        assert_eq!(
+            s[0].categories[0].points,
+            [(Some(0.01), Some(0.2)), (None, Some(0.3))]
+        );
+        assert_eq!(
+            s[1].categories[0].points,
+            [(Some(10.0), Some(10.0)), (None, Some(10.0))]
+        );
     }
 
     #[test]
-    fn renders_svg_with_labels_and_a_png() {
+    fn configurations_are_compared_per_backend() {
         let rows = vec![
-            row("gripper/instance-1", "native", Status::Solved, 10),
-            row("gripper/instance-1", "fd", Status::Solved, 200),
+            row("a", "native", Status::Solved, 10),
+            with_config(row("a", "native", Status::Solved, 20), "astar(blind())"),
         ];
-        let (svg, png) = render(&PlotData::from_rows(&rows)).unwrap();
-        assert!(svg.starts_with("<svg"), "{}", &svg[..40.min(svg.len())]);
-        assert!(svg.contains("gripper/instance-1"));
-        assert!(svg.contains("native: astar(lmcut())"));
+        let s = scatters(&rows);
+        assert_eq!(s.len(), 2);
+        assert_eq!(
+            (s[0].x.as_str(), s[0].y.as_str()),
+            ("astar(lmcut())", "astar(blind())")
+        );
+        assert_eq!(s[0].categories[0].name, "native");
+        assert_eq!(s[0].categories[0].points, [(Some(0.01), Some(0.02))]);
+    }
+
+    #[test]
+    fn coverage_curves_are_sorted_solved_times() {
+        let rows = vec![
+            row("a", "native", Status::Solved, 30),
+            row("b", "native", Status::Solved, 10),
+            row(
+                "c",
+                "native",
+                Status::Limit(planners::planner::Limit::Time),
+                1000,
+            ),
+        ];
+        let (curves, tasks) = coverage(&rows);
+        assert_eq!(tasks, 3);
+        assert_eq!(curves[0].label, "native: astar(lmcut())");
+        assert_eq!(curves[0].solved_times, [0.01, 0.03]);
+    }
+
+    #[test]
+    fn ranges_are_decades_with_the_border_above_the_largest_value() {
+        assert_eq!(log_range([0.02, 0.5].into_iter(), 1e-3), (0.01, 1.0));
+        assert_eq!(log_range([1.0, 10.0].into_iter(), 1e-3), (0.1, 100.0));
+        assert_eq!(log_range([0.0].into_iter(), 1.0), (0.1, 10.0));
+        assert_eq!(log_range(std::iter::empty(), 1.0), (1.0, 10.0));
+    }
+
+    /// The `points` of every `<polyline>` drawn in `colour` (`#RRGGBB`).
+    fn polylines(svg: &str, colour: &str) -> Vec<Vec<(f64, f64)>> {
+        svg.split("<polyline")
+            .skip(1)
+            .filter(|e| e.contains(&format!("stroke=\"{colour}\"")))
+            .map(|e| {
+                let points = e
+                    .split("points=\"")
+                    .nth(1)
+                    .unwrap()
+                    .split('"')
+                    .next()
+                    .unwrap();
+                points
+                    .split_whitespace()
+                    .map(|p| {
+                        let (x, y) = p.split_once(',').unwrap();
+                        (x.parse().unwrap(), y.parse().unwrap())
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// The centres of every `<circle>`.
+    fn circles(svg: &str) -> Vec<(f64, f64)> {
+        let attr = |e: &str, name: &str| -> f64 {
+            e.split(&format!(" {name}=\""))
+                .nth(1)
+                .unwrap()
+                .split('"')
+                .next()
+                .unwrap()
+                .parse()
+                .unwrap()
+        };
+        svg.split("<circle")
+            .skip(1)
+            .map(|e| (attr(e, "cx"), attr(e, "cy")))
+            .collect()
+    }
+
+    /// The content of every `<text>`, trimmed.
+    fn texts(svg: &str) -> Vec<String> {
+        svg.split("<text")
+            .skip(1)
+            .filter_map(|e| {
+                let body = &e[e.find('>')? + 1..];
+                Some(body[..body.find("</text>")?].trim().to_string())
+            })
+            .collect()
+    }
+
+    fn hex(c: RGBColor) -> String {
+        format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2)
+    }
+
+    /// Three tasks: both solve `a`, only fd solves `b`, only native `c`.
+    #[test]
+    fn a_scatter_plot_has_labelled_axes_the_diagonal_and_a_point_per_task() {
+        let rows = vec![
+            row("a", "native", Status::Solved, 10),
+            row("a", "fd", Status::Solved, 200),
+            row(
+                "b",
+                "native",
+                Status::Limit(planners::planner::Limit::Time),
+                1000,
+            ),
+            row("b", "fd", Status::Solved, 300),
+            row("c", "native", Status::Solved, 20),
+            row(
+                "c",
+                "fd",
+                Status::Limit(planners::planner::Limit::Time),
+                1000,
+            ),
+            row("d", "native", Status::Unsolvable, 5),
+            row("d", "fd", Status::Unsolvable, 5),
+        ];
+        let time = scatters(&rows).remove(0);
+        assert_eq!(time.quantity, Quantity::TotalTime);
+        let (svg, png) = render(&time).unwrap();
         assert_eq!(&png[1..4], b"PNG");
+        let texts = texts(&svg);
+        for label in [
+            "native: total time (s)",
+            "fd: total time (s)",
+            "astar(lmcut()) (3 tasks)",
+            "Total time: native vs fd",
+        ] {
+            assert!(
+                texts.iter().any(|t| t == label),
+                "{label} missing from {texts:?}"
+            );
+        }
+
+        // The diagonal: one line from the bottom-left corner to the
+        // top-right one, at 45 degrees (the same range on both axes).
+        let diagonal = polylines(&svg, &hex(DIAGONAL));
+        assert_eq!(diagonal.len(), 1);
+        let [(x0, y0), (x1, y1)] = diagonal[0][..] else {
+            panic!("{:?}", diagonal[0])
+        };
+        assert!(x1 > x0 && y1 < y0, "up and to the right");
+        assert!(
+            ((x1 - x0) - (y0 - y1)).abs() <= 1.0,
+            "45 degrees: {:?}",
+            diagonal[0]
+        );
+
+        // Three points (d, solved by neither, is not drawn) and the legend's
+        // marker: all circles, this being the first category.
+        let circles = circles(&svg);
+        assert_eq!(circles.len(), 3 + 1, "{circles:?}");
+        // The unsolved border lines: x = border (vertical), y = border.
+        let borders = polylines(&svg, &hex(BORDER));
+        assert_eq!(borders.len(), 2);
+        let border_x = borders[0][0].0;
+        let border_y = borders[1][0].1;
+        let on_x_border = circles
+            .iter()
+            .filter(|c| (c.0 - border_x).abs() <= 1.0)
+            .count();
+        let on_y_border = circles
+            .iter()
+            .filter(|c| (c.1 - border_y).abs() <= 1.0)
+            .count();
+        assert_eq!(
+            (on_x_border, on_y_border),
+            (1, 1),
+            "b and c sit on the borders"
+        );
+    }
+
+    #[test]
+    fn the_coverage_plot_has_one_curve_per_configuration() {
+        let rows = vec![
+            row("a", "native", Status::Solved, 10),
+            row("a", "fd", Status::Solved, 200),
+            row("b", "native", Status::Solved, 30),
+            row(
+                "b",
+                "fd",
+                Status::Limit(planners::planner::Limit::Time),
+                1000,
+            ),
+        ];
+        let (curves, tasks) = coverage(&rows);
+        let figure = Coverage {
+            curves,
+            tasks,
+            time_limit: Duration::from_secs(1),
+        };
+        let (svg, _) = render(&figure).unwrap();
+        let texts = texts(&svg);
+        for label in [
+            "time limit (s)",
+            "tasks solved",
+            "native: astar(lmcut()) (2)",
+        ] {
+            assert!(
+                texts.iter().any(|t| t == label),
+                "{label} missing from {texts:?}"
+            );
+        }
+        // The legend's line samples have two points; the curves more.
+        let curve = |colour| -> Vec<Vec<(f64, f64)>> {
+            polylines(&svg, &hex(colour))
+                .into_iter()
+                .filter(|p| p.len() > 2)
+                .collect()
+        };
+        let (native, fd) = (curve(COLOURS[0]), curve(COLOURS[1]));
+        assert_eq!((native.len(), fd.len()), (1, 1));
+        // A start, two points per solved task, the end at the limit.
+        assert_eq!(native[0].len(), 1 + 2 * 2 + 1);
+        assert_eq!(fd[0].len(), 1 + 2 + 1);
+    }
+
+    #[test]
+    fn names_become_file_names() {
+        assert_eq!(slug("astar(lmcut())"), "astar-lmcut");
+        assert_eq!(
+            slug("lazy_greedy([ff()], preferred=[ff()])"),
+            "lazy-greedy-ff-preferred-ff"
+        );
+        assert_eq!(slug("fast-downward"), "fast-downward");
     }
 
     #[test]

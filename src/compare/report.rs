@@ -7,7 +7,6 @@
 //! given.
 
 use std::fmt::Write as _;
-use std::io::Write as _;
 use std::path::Path;
 use std::time::Duration;
 
@@ -81,6 +80,66 @@ pub fn markdown(rows: &[Row], baseline: &str) -> String {
             opt(r.ratio, ratio),
         );
     }
+    s
+}
+
+/// The domain of a task, for the coverage table: the PDDL domain of a
+/// PDDL task (`blocks/instance-5`), `scenarios` for a scenario file.
+pub fn domain_of(task: &str) -> &str {
+    task.split_once('/').map_or("scenarios", |(d, _)| d)
+}
+
+/// Coverage per domain, as Lab's absolute report shows it: per domain and
+/// backend × configuration, how many of the domain's tasks were solved,
+/// and the sum over the domains.
+pub fn coverage_by_domain(rows: &[Row]) -> String {
+    let mut columns: Vec<String> = Vec::new();
+    let mut domains: Vec<(&str, Vec<&str>)> = Vec::new();
+    for r in rows {
+        let column = format!("{}: `{}`", r.backend, r.config);
+        if !columns.contains(&column) {
+            columns.push(column);
+        }
+        let domain = domain_of(&r.task);
+        let i = match domains.iter().position(|(d, _)| *d == domain) {
+            Some(i) => i,
+            None => {
+                domains.push((domain, Vec::new()));
+                domains.len() - 1
+            }
+        };
+        if !domains[i].1.contains(&r.task.as_str()) {
+            domains[i].1.push(&r.task);
+        }
+    }
+    let solved = |domain: &str, column: &str| {
+        rows.iter()
+            .filter(|r| {
+                domain_of(&r.task) == domain
+                    && format!("{}: `{}`", r.backend, r.config) == column
+                    && r.status.is_solved()
+            })
+            .count()
+    };
+    let mut s = String::new();
+    let _ = writeln!(s, "| coverage | tasks | {} |", columns.join(" | "));
+    let _ = writeln!(s, "|---|---:|{}", "---:|".repeat(columns.len()));
+    for (domain, tasks) in &domains {
+        let cells: Vec<String> = columns
+            .iter()
+            .map(|c| solved(domain, c).to_string())
+            .collect();
+        let _ = writeln!(s, "| {domain} | {} | {} |", tasks.len(), cells.join(" | "));
+    }
+    let total: usize = domains.iter().map(|(_, t)| t.len()).sum();
+    let sums: Vec<String> = columns
+        .iter()
+        .map(|c| {
+            let n: usize = domains.iter().map(|(d, _)| solved(d, c)).sum();
+            format!("**{n}**")
+        })
+        .collect();
+    let _ = writeln!(s, "| **sum** | **{total}** | {} |", sums.join(" | "));
     s
 }
 
@@ -208,22 +267,11 @@ pub fn ratio_summary(rows: &[Row], a: &str, b: &str) -> String {
     s
 }
 
-/// Writes `contents` to `path` atomically: a temporary file in the same
-/// directory, flushed, then renamed over `path`. A crash leaves either the
-/// old file or the new one, never half of one.
+/// Writes `contents` to `path` atomically, with the mode the umask gives
+/// (see [`workshop::pddl::export::write_atomically`]).
 pub fn write_atomically(path: &Path, contents: &[u8]) -> anyhow::Result<()> {
-    let dir = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    };
-    let mut tmp = tempfile::NamedTempFile::new_in(dir)
-        .with_context(|| format!("cannot create a temporary file in {}", dir.display()))?;
-    tmp.write_all(contents)
-        .and_then(|()| tmp.as_file().sync_all())
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    tmp.persist(path)
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    Ok(())
+    workshop::pddl::export::write_atomically(path, contents)
+        .with_context(|| format!("cannot write {}", path.display()))
 }
 
 #[cfg(test)]
@@ -231,6 +279,31 @@ mod tests {
     use super::super::tests::row;
     use super::super::Status;
     use super::*;
+
+    #[test]
+    fn coverage_is_counted_per_domain_with_a_sum() {
+        let rows = vec![
+            row("blocks/p1", "native", Status::Solved, 10),
+            row("blocks/p1", "fd", Status::Solved, 10),
+            row(
+                "blocks/p2",
+                "native",
+                Status::Limit(planners::planner::Limit::Time),
+                10,
+            ),
+            row("blocks/p2", "fd", Status::Solved, 10),
+            row("hanoi", "native", Status::Solved, 10),
+            row("hanoi", "fd", Status::Error("x".into()), 10),
+        ];
+        assert_eq!(
+            coverage_by_domain(&rows),
+            "| coverage | tasks | native: `astar(lmcut())` | fd: `astar(lmcut())` |\n\
+             |---|---:|---:|---:|\n\
+             | blocks | 2 | 1 | 2 |\n\
+             | scenarios | 1 | 1 | 0 |\n\
+             | **sum** | **3** | **2** | **2** |\n"
+        );
+    }
 
     #[test]
     fn markdown_has_one_line_per_row_and_dashes_for_missing_values() {

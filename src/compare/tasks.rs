@@ -12,7 +12,7 @@
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use anyhow::{bail, Context};
+use anyhow::bail;
 use planners::pddl::ast::{Domain, Problem};
 
 /// A parsed task.
@@ -39,8 +39,7 @@ pub fn load(paths: &[PathBuf]) -> anyhow::Result<Vec<Task>> {
             continue;
         }
         let start = Instant::now();
-        let text = std::fs::read_to_string(path)
-            .with_context(|| format!("cannot read {}", path.display()))?;
+        let text = crate::input::read_pddl(path, "task")?;
         let file = path.display().to_string();
         if planners::pddl::is_domain_text(&text) {
             if let Some((_, prev, _, false)) = &domain {

@@ -21,7 +21,6 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use planners::config::SearchConfig;
-use planners::fast_downward::FastDownward;
 use planners::native::NativePlanner;
 use planners::planner::{Limits, Planner, Progress};
 
@@ -30,32 +29,10 @@ use workshop::pddl::export;
 use workshop::planning::{self, Planned, PlanningError};
 use workshop::world::World;
 
-/// A planning backend the GUI offers.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Backend {
-    Native,
-    FastDownward,
-}
+pub use crate::backend::Backend;
 
-impl Backend {
-    pub const ALL: [Backend; 2] = [Backend::Native, Backend::FastDownward];
-
-    /// The name the CLI uses (`--backend`).
-    pub fn name(self) -> &'static str {
-        match self {
-            Backend::Native => "native",
-            Backend::FastDownward => planners::fast_downward::NAME,
-        }
-    }
-
-    pub fn parse(name: &str) -> Option<Backend> {
-        match name {
-            "native" => Some(Backend::Native),
-            "fast-downward" | "fd" => Some(Backend::FastDownward),
-            _ => None,
-        }
-    }
-}
+/// The backends the window offers, one button each.
+pub const OFFERED: [Backend; 2] = [Backend::Native, Backend::FastDownward];
 
 /// The search configurations offered in the selector, in Fast Downward's
 /// syntax so that both backends run the same strings.
@@ -80,16 +57,12 @@ impl Backends {
     pub fn detect() -> Backends {
         Backends {
             native: Arc::new(NativePlanner),
-            fast_downward: FastDownward::locate(None)
-                // Its own `Planner` impl reads `sas_plan` with the project's
-                // plan parser and validates it before accepting it.
-                .map(|fd| Arc::new(fd) as Arc<dyn Planner>)
-                .map_err(|e| e.to_string()),
+            fast_downward: crate::backend::planner(Backend::FastDownward, None),
         }
     }
 
-    /// Only the native planner, and Fast Downward missing for `why`.
-    #[cfg(test)]
+    /// Only the native planner, and Fast Downward missing for `why` (tests,
+    /// and the event-stream fuzzer, which must not start subprocesses).
     pub fn native_only(why: &str) -> Backends {
         Backends {
             native: Arc::new(NativePlanner),
@@ -102,6 +75,7 @@ impl Backends {
         match backend {
             Backend::Native => Ok(self.native.clone()),
             Backend::FastDownward => self.fast_downward.clone(),
+            Backend::Portfolio => Err("the window does not offer the portfolio".to_string()),
         }
     }
 
@@ -110,6 +84,7 @@ impl Backends {
         match backend {
             Backend::Native => None,
             Backend::FastDownward => self.fast_downward.as_ref().err().map(String::as_str),
+            Backend::Portfolio => Some("the window does not offer the portfolio"),
         }
     }
 }

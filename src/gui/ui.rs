@@ -216,7 +216,7 @@ impl Ui {
         let (heading, rest) = p.split_top(font * 1.6);
         let (backend_row, rest) = rest.split_top(row + gap);
         let half = (backend_row.w - gap) / 2.0;
-        for (i, be) in Backend::ALL.into_iter().enumerate() {
+        for (i, be) in crate::gui::planning::OFFERED.into_iter().enumerate() {
             let missing = app.backends().unavailable(be).is_some();
             widgets.push(Widget {
                 id: ButtonId::Backend(be),
@@ -599,7 +599,7 @@ pub fn shortcut(app: &App, key: Key) -> Option<UiEvent> {
             'k' => press(ButtonId::Configs),
             'b' => press(ButtonId::Backend(match app.backend {
                 Backend::Native => Backend::FastDownward,
-                Backend::FastDownward => Backend::Native,
+                Backend::FastDownward | Backend::Portfolio => Backend::Native,
             })),
             '-' => press(ButtonId::SpeedDown),
             '+' | '=' => press(ButtonId::SpeedUp),

@@ -30,6 +30,7 @@
 
 pub mod ast;
 pub mod diagnostic;
+pub mod text;
 
 mod check;
 mod parser;

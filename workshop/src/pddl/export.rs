@@ -217,9 +217,19 @@ pub fn problem_text(world: &World, goal: &Goal, name: &str) -> String {
     )
 }
 
-/// Writes `text` to `path` atomically: into a temporary file in the same
-/// directory, flushed to disk, then renamed over `path`.
-pub fn write_atomically(path: &Path, text: &str) -> std::io::Result<()> {
+/// Writes `contents` to `path` atomically: into a temporary file in the
+/// same directory, flushed to disk, then renamed over `path`, so that a
+/// crash leaves the old file or the new one, never half of one.
+///
+/// A new file gets the mode `open(2)` gives under the process's umask
+/// (0644 under the usual 022), as any file a Unix tool creates; a file
+/// that is replaced keeps its mode. Every file the project writes goes
+/// through here.
+pub fn write_atomically(path: &Path, contents: impl AsRef<[u8]>) -> std::io::Result<()> {
+    use std::sync::atomic::{AtomicU64, Ordering};
+    // Unique per write within the process, so that threads writing the
+    // same file do not share a temporary file.
+    static WRITES: AtomicU64 = AtomicU64::new(0);
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => std::path::PathBuf::from("."),
@@ -228,13 +238,17 @@ pub fn write_atomically(path: &Path, text: &str) -> std::io::Result<()> {
         std::io::Error::new(std::io::ErrorKind::InvalidInput, "the path names no file")
     })?;
     let tmp = dir.join(format!(
-        ".{}.{}.tmp",
+        ".{}.{}.{}.tmp",
         file_name.to_string_lossy(),
-        std::process::id()
+        std::process::id(),
+        WRITES.fetch_add(1, Ordering::Relaxed)
     ));
     let result = (|| {
         let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(text.as_bytes())?;
+        f.write_all(contents.as_ref())?;
+        if let Ok(old) = std::fs::metadata(path) {
+            f.set_permissions(old.permissions())?;
+        }
         f.sync_all()?;
         std::fs::rename(&tmp, path)
     })();

@@ -75,6 +75,10 @@ pub struct Scenario {
 pub enum ScenarioError {
     #[error("cannot read {path}: {message}")]
     Io { path: String, message: String },
+    /// A byte that is not UTF-8 (TOML files are UTF-8 throughout), at its
+    /// file, line and column.
+    #[error("{0}")]
+    Bytes(Box<planners::pddl::diagnostic::Diagnostic>),
     /// Malformed TOML or a field of the wrong type; the message has the
     /// line and column.
     #[error("{0}")]
@@ -92,7 +96,7 @@ impl ScenarioError {
     /// The error with the file it came from in front.
     fn in_file(self, path: &Path) -> ScenarioError {
         match self {
-            e @ ScenarioError::Io { .. } => e,
+            e @ (ScenarioError::Io { .. } | ScenarioError::Bytes(_)) => e,
             e => ScenarioError::Invalid(format!("{}: {e}", path.display())),
         }
     }
@@ -102,10 +106,12 @@ impl Scenario {
     /// Reads and loads a scenario file. Errors start with the path.
     pub fn load(path: impl AsRef<Path>) -> Result<Scenario, ScenarioError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::Io {
+        let bytes = std::fs::read(path).map_err(|e| ScenarioError::Io {
             path: path.display().to_string(),
             message: e.to_string(),
         })?;
+        let text = planners::pddl::text::decode(&bytes, &path.display().to_string(), None)
+            .map_err(ScenarioError::Bytes)?;
         Scenario::from_toml(&text).map_err(|e| e.in_file(path))
     }
 
