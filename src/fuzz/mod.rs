@@ -167,12 +167,24 @@ fn make_target(surface: Surface) -> anyhow::Result<Box<dyn Target + Send>> {
 thread_local! {
     /// The message of the last panic on this thread.
     static LAST_PANIC: std::cell::RefCell<Option<String>> = const { std::cell::RefCell::new(None) };
+    /// Whether this thread runs fuzzing inputs (its panics are recorded,
+    /// not printed).
+    static FUZZING: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
-/// Panics are caught and reported by the campaign; the default hook would
-/// print each one's backtrace line too.
+/// Panics on fuzzing workers are caught and reported by the campaign; the
+/// default hook would print each one. Other threads keep the hook they had.
 fn quiet_panics() {
-    std::panic::set_hook(Box::new(|info| {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(install_quiet_hook);
+}
+
+fn install_quiet_hook() {
+    let previous = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        if !FUZZING.with(|f| f.get()) {
+            return previous(info);
+        }
         let message = match info.payload().downcast_ref::<&str>() {
             Some(s) => s.to_string(),
             None => match info.payload().downcast_ref::<String>() {
@@ -217,6 +229,7 @@ pub fn campaign(
         let current = current.clone();
         let done = done.clone();
         std::thread::spawn(move || {
+            FUZZING.with(|f| f.set(true));
             let mut rng = StdRng::seed_from_u64(seed);
             let mut report = Report::default();
             let mut seen: Vec<String> = Vec::new();

@@ -488,3 +488,45 @@ impl Target for Config {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every bundled file passes its own surface unmutated: the harness
+    /// reads them, and their properties hold.
+    #[test]
+    fn every_seed_passes_its_surface() {
+        let mut pddl = Pddl::new().unwrap();
+        for seed in pddl.seeds.clone() {
+            assert_eq!(pddl.run(&seed), Ok(()));
+        }
+        let mut plans = PlanFile::new().unwrap();
+        for seed in plans.seeds.clone() {
+            assert_eq!(plans.run(&seed), Ok(()));
+        }
+        let mut scenarios = ScenarioToml::new().unwrap();
+        for seed in scenarios.seeds.clone() {
+            assert_eq!(scenarios.run(&seed), Ok(()));
+        }
+        let mut configs = Config::new();
+        for seed in configs.seeds.clone() {
+            assert_eq!(configs.run(&seed), Ok(()));
+        }
+    }
+
+    /// The campaign's first finding, a false alarm of the harness: an
+    /// alias (names are case-insensitive) prints as its expansion, which
+    /// does not remember the alias's name; printing must still round-trip.
+    #[test]
+    fn an_alias_in_any_case_round_trips_as_printed() {
+        let mut configs = Config::new();
+        for input in ["seq-opt-lmcuT", " armplan-sat", "aRmplan-sAt"] {
+            assert_eq!(configs.run(input.as_bytes()), Ok(()), "{input}");
+        }
+        assert!(
+            configs.run(b"astar(lmcut()").is_ok(),
+            "an error inside the input is fine"
+        );
+    }
+}

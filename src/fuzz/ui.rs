@@ -221,3 +221,25 @@ impl Target for Events {
         self.since_reset.clone()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use rand::SeedableRng;
+
+    use super::*;
+
+    /// A short monkey run through the real widget layout: every action
+    /// keeps the world consistent, and some of them plan and execute.
+    #[test]
+    fn a_thousand_random_actions_keep_the_world_consistent() {
+        let mut events = Events::new().unwrap();
+        let mut rng = StdRng::seed_from_u64(7);
+        let mut planned = false;
+        for i in 0..1000 {
+            let input = events.input(&mut rng);
+            assert_eq!(events.run(&input), Ok(()), "action {i}");
+            planned |= events.app.plan.is_some();
+        }
+        assert!(planned, "some action found a plan");
+    }
+}
