@@ -67,7 +67,7 @@ fn a_latin1_byte_outside_a_pddl_comment_is_located() {
     let o = armplan(&[
         "plan",
         "latin1-domain.pddl",
-        "latin1-outside-comment.pddl",
+        "bad/latin1-outside-comment.pddl",
         "--search",
         "astar(blind())",
     ]);
@@ -76,7 +76,7 @@ fn a_latin1_byte_outside_a_pddl_comment_is_located() {
     let o = armplan(&[
         "ground",
         "latin1-domain.pddl",
-        "latin1-outside-comment.pddl",
+        "bad/latin1-outside-comment.pddl",
     ]);
     assert_eq!(o.status.code(), Some(2));
     golden("ground.stderr", &text(&o.stderr));

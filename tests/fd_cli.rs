@@ -169,8 +169,24 @@ fn compare_prints_a_table_and_writes_csv_and_plots() {
     );
     let csv = std::fs::read_to_string(dir.path().join("out.csv")).unwrap();
     assert_eq!(csv.lines().count(), 1 + 8);
-    let svg = std::fs::read_to_string(dir.path().join("out.svg")).unwrap();
-    assert!(svg.contains("stack/problem2"), "the svg names the tasks");
-    let png = std::fs::read(dir.path().join("out.png")).unwrap();
-    assert_eq!(&png[1..4], b"PNG");
+    // The backends' scatter plot, a point per task and configuration.
+    let svg =
+        std::fs::read_to_string(dir.path().join("out-time-native-vs-fast-downward.svg")).unwrap();
+    assert!(
+        svg.contains("native: total time (s)"),
+        "the x axis is labelled"
+    );
+    assert_eq!(
+        svg.matches("<circle").count(),
+        2 + 1,
+        "two tasks and a legend marker"
+    );
+    for plot in ["out-coverage", "out-expanded-native-vs-fast-downward"] {
+        let png = std::fs::read(dir.path().join(format!("{plot}.png"))).unwrap();
+        assert_eq!(&png[1..4], b"PNG");
+    }
+    assert!(
+        stdout.contains("| **sum** | **2** | **2** | **2** | **2** | **2** |"),
+        "{stdout}"
+    );
 }

@@ -93,7 +93,10 @@ fn every_good_pddl_file_in_the_repository_round_trips() {
         if f.components().any(|c| c.as_os_str() == "bad") {
             continue;
         }
-        let text = fs::read_to_string(f).expect("readable file");
+        // Latin-1 in comments is accepted (tests/data/bytes/).
+        let bytes = fs::read(f).expect("readable file");
+        let text = planners::pddl::text::decode(&bytes, &f.display().to_string(), Some(b';'))
+            .unwrap_or_else(|e| panic!("{e}"));
         round_trip(&text, &f.display().to_string()).unwrap_or_else(|e| panic!("{e}"));
         checked += 1;
     }
