@@ -22,8 +22,7 @@ pub struct Args {
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let file = args.problem.display().to_string();
-    let text =
-        std::fs::read_to_string(&args.problem).with_context(|| format!("cannot read {file}"))?;
+    let text = crate::input::read_pddl(&args.problem, "problem")?;
     let imported = import(&text, &file).with_context(|| format!("cannot import {file}"))?;
     let s = &imported.scenario;
     let mut toml = format!(
