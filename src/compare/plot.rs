@@ -658,12 +658,7 @@ mod tests {
         let rows = vec![
             row("a", "native", Status::Solved, 30),
             row("b", "native", Status::Solved, 10),
-            row(
-                "c",
-                "native",
-                Status::Limit(planners::planner::Limit::Time),
-                1000,
-            ),
+            row("c", "native", Status::Limit(planners::Limit::Time), 1000),
         ];
         let (curves, tasks) = coverage(&rows);
         assert_eq!(tasks, 3);
@@ -742,20 +737,10 @@ mod tests {
         let rows = vec![
             row("a", "native", Status::Solved, 10),
             row("a", "fd", Status::Solved, 200),
-            row(
-                "b",
-                "native",
-                Status::Limit(planners::planner::Limit::Time),
-                1000,
-            ),
+            row("b", "native", Status::Limit(planners::Limit::Time), 1000),
             row("b", "fd", Status::Solved, 300),
             row("c", "native", Status::Solved, 20),
-            row(
-                "c",
-                "fd",
-                Status::Limit(planners::planner::Limit::Time),
-                1000,
-            ),
+            row("c", "fd", Status::Limit(planners::Limit::Time), 1000),
             row("d", "native", Status::Unsolvable, 5),
             row("d", "fd", Status::Unsolvable, 5),
         ];
@@ -820,12 +805,7 @@ mod tests {
             row("a", "native", Status::Solved, 10),
             row("a", "fd", Status::Solved, 200),
             row("b", "native", Status::Solved, 30),
-            row(
-                "b",
-                "fd",
-                Status::Limit(planners::planner::Limit::Time),
-                1000,
-            ),
+            row("b", "fd", Status::Limit(planners::Limit::Time), 1000),
         ];
         let (curves, tasks) = coverage(&rows);
         let figure = Coverage {

@@ -288,7 +288,7 @@ mod tests {
             row(
                 "blocks/p2",
                 "native",
-                Status::Limit(planners::planner::Limit::Time),
+                Status::Limit(planners::Limit::Time),
                 10,
             ),
             row("blocks/p2", "fd", Status::Solved, 10),

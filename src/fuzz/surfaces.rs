@@ -6,7 +6,7 @@ use std::time::Duration;
 
 use planners::config::SearchConfig;
 use planners::pddl::ast::{Domain, Problem};
-use planners::planner::{Limits, Outcome, Planner, PlanningInput};
+use planners::{Limits, Outcome, Planner, PlanningInput};
 use rand::rngs::StdRng;
 use rand::Rng;
 
@@ -171,7 +171,7 @@ impl Target for Pddl {
             domain: &domain,
             problem: &problem,
         };
-        match planners::native::NativePlanner.solve(input, &self.config, &self.limits) {
+        match planners::NativePlanner.solve(input, &self.config, &self.limits) {
             Ok(Outcome::Solved { plan, .. }) => check_plan(&domain, &problem, &plan),
             _ => Ok(()),
         }
@@ -179,13 +179,9 @@ impl Target for Pddl {
 }
 
 /// A plan the planner returned must validate, at the cost it claims.
-fn check_plan(
-    domain: &Domain,
-    problem: &Problem,
-    plan: &planners::plan::Plan,
-) -> Result<(), String> {
-    match planners::validate::validate(domain, problem, plan) {
-        planners::validate::Validation::Valid { cost, .. } if cost == plan.cost => Ok(()),
+fn check_plan(domain: &Domain, problem: &Problem, plan: &planners::Plan) -> Result<(), String> {
+    match planners::validate(domain, problem, plan) {
+        planners::Validation::Valid { cost, .. } if cost == plan.cost => Ok(()),
         v => Err(format!("the planner's plan does not validate: {v}")),
     }
 }
@@ -216,8 +212,7 @@ impl PlanFile {
                     };
                     let config = SearchConfig::parse("lazy_greedy([ff()], preferred=[ff()])")
                         .map_err(|e| anyhow::anyhow!("{}", e.message))?;
-                    match planners::native::NativePlanner.solve(input, &config, &Limits::default())
-                    {
+                    match planners::NativePlanner.solve(input, &config, &Limits::default()) {
                         Ok(Outcome::Solved { plan, .. }) => plan.to_sas_plan().into_bytes(),
                         _ => anyhow::bail!("{} has no plan to seed with", problem.display()),
                     }
@@ -288,11 +283,11 @@ impl Target for PlanFile {
         let Ok(text) = planners::pddl::text::decode(bytes, "fuzz.plan", Some(b';')) else {
             return Ok(());
         };
-        if let Ok(plan) = planners::plan::parse_plan(&text, "fuzz.plan", domain, problem) {
+        if let Ok(plan) = planners::parse_plan(&text, "fuzz.plan", domain, problem) {
             // Whatever the verdict, it must be reached and printable.
-            let _ = planners::validate::validate(domain, problem, &plan).to_string();
+            let _ = planners::validate(domain, problem, &plan).to_string();
             let printed = plan.to_sas_plan();
-            if planners::plan::parse_plan(&printed, "printed", domain, problem).is_err() {
+            if planners::parse_plan(&printed, "printed", domain, problem).is_err() {
                 return Err(format!(
                     "a parsed plan does not parse once printed:\n{printed}"
                 ));
@@ -405,9 +400,12 @@ impl Config {
             .iter()
             .map(|c| c.as_bytes().to_vec())
             .collect();
-        for (name, expansion) in planners::config::ALIASES {
-            seeds.push(name.as_bytes().to_vec());
-            seeds.push(expansion.as_bytes().to_vec());
+        for alias in planners::config::ALIASES
+            .iter()
+            .chain(workshop::planning::ALIASES.iter())
+        {
+            seeds.push(alias.name.as_bytes().to_vec());
+            seeds.push(alias.expansion.as_bytes().to_vec());
         }
         for c in [
             "let(h, ff(), lazy_greedy([h], preferred=[h]))",
@@ -462,12 +460,12 @@ impl Target for Config {
 
     fn run(&mut self, input: &[u8]) -> Result<(), String> {
         let text = String::from_utf8_lossy(input);
-        match SearchConfig::parse(&text) {
+        match workshop::planning::parse_config(&text) {
             Ok(c) => {
                 let printed = c.to_string();
                 // Compared as printed: an alias remembers its name, which
                 // its expansion does not have.
-                match SearchConfig::parse(&printed) {
+                match workshop::planning::parse_config(&printed) {
                     Ok(again) if again.to_string() == printed => Ok(()),
                     Ok(again) => Err(format!(
                         "`{text}` prints as `{printed}`, which parses to another configuration ({again})"

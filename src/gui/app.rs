@@ -456,7 +456,10 @@ impl App {
                 self.menu = None;
                 let canonical = c.to_string();
                 match CONFIGS.iter().position(|k| {
-                    workshop::planning::parse_config(k).map(|x| x.to_string()).ok() == Some(canonical.clone())
+                    workshop::planning::parse_config(k)
+                        .map(|x| x.to_string())
+                        .ok()
+                        == Some(canonical.clone())
                 }) {
                     Some(i) => {
                         self.config = i;

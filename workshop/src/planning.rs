@@ -383,14 +383,6 @@ pub fn check_plan(
                 .join(", "),
         });
     }
-    let exact = schedule_exact(
-        world.workspace(),
-        &operations_as_planned,
-        Some(Instant::now() + SCHEDULE_TIME),
-    );
-    let mut operations = exact.ops;
-    let mut schedule = exact.schedule;
-
     Ok(scheduled(world, plan, operations_as_planned, final_world))
 }
 
@@ -442,16 +434,21 @@ pub fn given_plan(
 }
 
 /// The solution of a plan whose operations replay on `world` to
-/// `final_world`: lifted to a partial order and scheduled, with moves
-/// handed to idle arms when that shortens the makespan.
+/// `final_world`: scheduled as briefly as the exact scheduler finds within
+/// [`SCHEDULE_TIME`], and lifted to the partial order of that sequence.
 fn scheduled(
     world: &World,
     plan: &Plan,
     operations_as_planned: Vec<Operation>,
     mut final_world: World,
 ) -> Solution {
-    let (mut operations, mut order, mut schedule) =
-        Schedule::best_of(world.workspace(), &operations_as_planned);
+    let exact = schedule_exact(
+        world.workspace(),
+        &operations_as_planned,
+        Some(Instant::now() + SCHEDULE_TIME),
+    );
+    let mut operations = exact.ops;
+    let mut schedule = exact.schedule;
     if operations != operations_as_planned {
         // The scheduler keeps the plan valid by construction; replaying it
         // is cheap insurance that the executed plan is the one we checked.
