@@ -501,3 +501,29 @@ fn run_executes_plan_files_in_our_form_and_reports_bad_ones() {
         stderr(&o)
     );
 }
+
+#[test]
+fn run_can_minimise_the_makespan_instead_of_the_cost() {
+    let by_cost = armplan(&["run", "-s", &scenario("action-costs")]);
+    let cost_out = stdout(&by_cost);
+    assert!(
+        cost_out.contains("plan: 6 steps, cost 24 (optimal), makespan 6 time steps"),
+        "{cost_out}"
+    );
+    let o = armplan(&[
+        "run",
+        "-s",
+        &scenario("action-costs"),
+        "--objective",
+        "makespan",
+    ]);
+    let out = stdout(&o);
+    assert_eq!(o.status.code(), Some(0), "{out}");
+    // Two arms working in parallel on dearer moves: shorter, costlier.
+    assert!(out.contains("planning for makespan"), "{out}");
+    assert!(
+        out.contains("makespan 4 time steps (makespan-optimal)"),
+        "{out}"
+    );
+    assert!(out.ends_with("goal reached\n"), "{out}");
+}

@@ -72,13 +72,17 @@ def armplan_binary():
 
 def fast_downward():
     """Fast Downward's driver and the Python to run it with, or None."""
+    # A FAST_DOWNWARD that is set is the only place looked at, so setting
+    # it to a missing file leaves Fast Downward out of the experiment.
     given = os.environ.get("FAST_DOWNWARD")
-    candidates = [Path(given)] if given else []
-    candidates += sorted(
-        (REPO / "planners" / ".venv").glob(
-            "lib/python*/site-packages/up_fast_downward/downward/fast-downward.py"
+    if given:
+        candidates = [Path(given)]
+    else:
+        candidates = sorted(
+            (REPO / "planners" / ".venv").glob(
+                "lib/python*/site-packages/up_fast_downward/downward/fast-downward.py"
+            )
         )
-    )
     for driver in candidates:
         if driver.is_file():
             # The driver runs the translator with its own interpreter: use

@@ -45,7 +45,7 @@ pub fn run(s: &Scenario, plan_path: &Path) -> anyhow::Result<ExitCode> {
     println!("executing the plan in {file} ({} steps)", plan.len());
     match given_plan(&s.world, &s.goal, &s.name, &plan, &file) {
         Ok(sol) => {
-            print!("{}", crate::cli::run::plan_summary(&sol, ""));
+            print!("{}", crate::cli::run::plan_summary(&sol, "", ""));
             print!("{}", crate::cli::run::execution_log(s, &sol));
             Ok(if s.goal.holds(&sol.final_world) {
                 ExitCode::SUCCESS

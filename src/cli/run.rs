@@ -20,11 +20,10 @@ use std::sync::Arc;
 use std::time::Duration;
 
 use anyhow::Context;
-use planners::config::SearchConfig;
 use planners::{Limits, Outcome};
 
 use crate::backend::Backend;
-use workshop::planning::{plan, Planned, PlanningError, Solution};
+use workshop::planning::{plan, plan_for_makespan, Planned, PlanningError, Solution};
 use workshop::scenario::Scenario;
 
 /// Not reaching the goal is an outcome with its own exit code.
@@ -52,6 +51,22 @@ pub struct Args {
     /// assignment's 3-argument form) instead of planning
     #[arg(long, value_name = "PLANFILE")]
     pub plan: Option<PathBuf>,
+    /// What the plan minimises: its cost (the sum of move costs, then the
+    /// shortest schedule of that plan), or its makespan (the number of
+    /// parallel time steps; the cost objective with --search takes over if
+    /// the makespan search does not finish in half the time limit)
+    #[arg(long, value_enum, default_value_t = Objective::Cost)]
+    pub objective: Objective,
+}
+
+/// What `armplan run` minimises.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Objective {
+    /// The plan's cost.
+    #[default]
+    Cost,
+    /// The plan's makespan (parallel time steps).
+    Makespan,
 }
 
 impl Default for Args {
@@ -63,6 +78,7 @@ impl Default for Args {
             fd_path: None,
             time_limit: 60.0,
             plan: None,
+            objective: Objective::Cost,
         }
     }
 }
@@ -94,6 +110,34 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     if let Some(plan) = &args.plan {
         return crate::cli::plan_file::run(&s, plan);
     }
+    if args.objective == Objective::Makespan {
+        let half = Limits {
+            time: Some(time / 2),
+            ..limits.clone()
+        };
+        println!(
+            "planning for makespan, at most {:.1} s",
+            time.as_secs_f64() / 2.0
+        );
+        match plan_for_makespan(&s.world, &s.goal, &s.name, &half) {
+            Ok((planned, _)) if planned.solution.is_some() => {
+                print!("{}", report(&s, &planned, "", " (makespan-optimal)"));
+                return Ok(exit_code(&s, &planned));
+            }
+            Ok((planned, search)) => {
+                println!(
+                    "makespan search: {} states expanded, stopped: every plan needs at least {} time steps",
+                    planned.stats().expanded,
+                    search.lower_bound
+                );
+            }
+            Err(PlanningError::Goal(e)) => {
+                println!("goal not reached: the goal is refused before planning: {e}");
+                return Ok(ExitCode::from(GOAL_NOT_REACHED));
+            }
+            Err(e) => return Err(e).context("planning failed"),
+        }
+    }
     println!("planning with {} and {config}", planner.name());
     let planned = match plan(
         &s.world,
@@ -110,15 +154,27 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         }
         Err(e) => return Err(e).context("planning failed"),
     };
-    print!("{}", report(&s, &planned, &config));
-    Ok(ExitCode::from(match &planned.solution {
-        Some(sol) if s.goal.holds(&sol.final_world) => 0,
-        _ => GOAL_NOT_REACHED,
-    }))
+    let optimal = if config.is_optimal() {
+        " (optimal)"
+    } else {
+        ""
+    };
+    print!("{}", report(&s, &planned, optimal, ""));
+    Ok(exit_code(&s, &planned))
 }
 
-/// The text `run` prints after planning.
-pub fn report(s: &Scenario, planned: &Planned, config: &SearchConfig) -> String {
+/// 0 when the plan reached the goal, [`GOAL_NOT_REACHED`] otherwise.
+fn exit_code(s: &Scenario, planned: &Planned) -> ExitCode {
+    ExitCode::from(match &planned.solution {
+        Some(sol) if s.goal.holds(&sol.final_world) => 0,
+        _ => GOAL_NOT_REACHED,
+    })
+}
+
+/// The text `run` prints after planning; `cost_note` follows the cost
+/// (` (optimal)` or nothing), `makespan_note` the makespan when the plan
+/// itself is makespan-optimal.
+pub fn report(s: &Scenario, planned: &Planned, cost_note: &str, makespan_note: &str) -> String {
     let stats = planned.stats();
     let mut out = String::new();
     let Some(sol) = &planned.solution else {
@@ -138,27 +194,25 @@ pub fn report(s: &Scenario, planned: &Planned, config: &SearchConfig) -> String 
         let _ = writeln!(out, "goal not reached: {why}");
         return out;
     };
-    let optimal = if config.is_optimal() {
-        " (optimal)"
-    } else {
-        ""
-    };
     let search = format!(
         "search: {} states expanded in {:.3}s\n",
         stats.expanded,
         stats.total_time.as_secs_f64()
     );
-    out.push_str(&plan_summary(sol, optimal));
+    out.push_str(&plan_summary(sol, cost_note, makespan_note));
     out.push_str(&search);
     out.push_str(&execution_log(s, sol));
     out
 }
 
 /// `plan: N steps, cost C, makespan M time steps (...)`; `optimal` follows
-/// the cost (` (optimal)` or nothing), the note in brackets says whether the
-/// schedule is proved the plan's shortest or gives the proved lower bound.
-pub fn plan_summary(sol: &Solution, optimal: &str) -> String {
-    let makespan_note = if sol.makespan_optimal {
+/// the cost (` (optimal)` or nothing). The makespan's note is
+/// `makespan_note` when given; otherwise it says whether the schedule is
+/// proved the plan's shortest, or gives the proved lower bound.
+pub fn plan_summary(sol: &Solution, optimal: &str, makespan_note: &str) -> String {
+    let makespan_note = if !makespan_note.is_empty() {
+        makespan_note.to_string()
+    } else if sol.makespan_optimal {
         " (the shortest schedule of this plan)".to_string()
     } else {
         format!(" (lower bound {})", sol.makespan_lower_bound)
