@@ -9,7 +9,8 @@
 //! - no `todo!`, `unimplemented!` or `dbg!` anywhere, and no `.unwrap()`
 //!   outside tests.
 //!
-//! Test code (a `#[cfg(test)] mod NAME { ... }` block, and the libraries'
+//! Test code (a `#[cfg(test)] mod NAME { ... }` block, a `tests.rs` file
+//! that a `#[cfg(test)] mod tests;` declares, and the libraries'
 //! `test_support` modules) is exempt from the printing and `unwrap` rules.
 
 use std::path::{Path, PathBuf};
@@ -86,6 +87,17 @@ fn non_test_lines(text: &str) -> Vec<(usize, &str)> {
     out
 }
 
+/// Whether the whole file is test code (see the module documentation).
+fn is_test_file(p: &Path) -> bool {
+    let under_test = |name: &str| {
+        p.parent()
+            .map(|d| d.join("mod.rs"))
+            .and_then(|m| std::fs::read_to_string(m).ok())
+            .is_some_and(|m| m.contains(&format!("#[cfg(test)]\nmod {name};")))
+    };
+    p.ends_with("test_support.rs") || (p.ends_with("tests.rs") && under_test("tests"))
+}
+
 /// Whether `line` (code, not a comment) uses `token`.
 fn uses(line: &str, token: &str) -> bool {
     let code = line.trim_start();
@@ -151,7 +163,7 @@ fn only_the_binary_prints() {
             continue;
         }
         for f in files_of(krate) {
-            if f.ends_with("test_support.rs") {
+            if is_test_file(&f) {
                 continue;
             }
             let text = read(&f);
@@ -182,7 +194,7 @@ fn no_placeholders_and_no_unwrap_outside_tests() {
                     found.push(format!("{}:{}: {}", relative(&f), n + 1, line.trim()));
                 }
             }
-            if f.ends_with("test_support.rs") {
+            if is_test_file(&f) {
                 continue;
             }
             for (n, line) in non_test_lines(&text) {

@@ -397,7 +397,7 @@ fn run_executes_fast_downwards_plan_for_the_assignment_domain() {
     let out = stdout(&o);
     assert_eq!(o.status.code(), Some(0), "{out}{}", stderr(&o));
     assert!(
-        out.contains("(14 steps)\nplan: 14 steps, cost 14, makespan 14 time steps\n"),
+        out.contains("(14 steps)\nplan: 14 steps, cost 14, makespan 14 time steps (the shortest schedule of this plan; greedy: 14)\n"),
         "{out}"
     );
     assert!(
@@ -464,7 +464,7 @@ fn run_executes_plan_files_in_our_form_and_reports_bad_ones() {
     let out = stdout(&o);
     assert_eq!(o.status.code(), Some(0), "{out}{}", stderr(&o));
     assert!(
-        out.contains("plan: 4 steps, cost 4, makespan 4 time steps\n"),
+        out.contains("plan: 4 steps, cost 4, makespan 4 time steps (the shortest schedule of this plan; greedy: 4)\n"),
         "{out}"
     );
     assert!(out.ends_with("final arrangement:\n  table1: [block_c block_b block_a]\n  table2: -\n  table3: -\n  arm1: empty\ngoal reached\n"), "{out}");

@@ -213,9 +213,15 @@ pub fn plan_summary(sol: &Solution, optimal: &str, makespan_note: &str) -> Strin
     let makespan_note = if !makespan_note.is_empty() {
         makespan_note.to_string()
     } else if sol.makespan_optimal {
-        " (the shortest schedule of this plan)".to_string()
+        format!(
+            " (the shortest schedule of this plan; greedy: {})",
+            sol.greedy_makespan
+        )
     } else {
-        format!(" (lower bound {})", sol.makespan_lower_bound)
+        format!(
+            " (lower bound {}; greedy: {})",
+            sol.makespan_lower_bound, sol.greedy_makespan
+        )
     };
     format!(
         "plan: {} steps, cost {}{optimal}, makespan {} time steps{makespan_note}\n",

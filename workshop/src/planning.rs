@@ -90,6 +90,8 @@ pub struct Solution {
     pub makespan_lower_bound: usize,
     /// Whether `schedule` is proved to be the plan's shortest.
     pub makespan_optimal: bool,
+    /// The makespan of the greedy list schedule of the plan, for comparison.
+    pub greedy_makespan: usize,
     /// The world after executing the plan.
     pub final_world: World,
 }
@@ -480,6 +482,7 @@ fn scheduled(
         order,
         makespan_lower_bound: exact.lower_bound.min(schedule.makespan()),
         makespan_optimal: exact.optimal && schedule.makespan() == exact.lower_bound,
+        greedy_makespan: exact.greedy_makespan,
         schedule,
         final_world,
     }

@@ -72,6 +72,9 @@ pub struct ExactSchedule {
     /// Whether [`ExactSchedule::schedule`] is proved shortest (its makespan
     /// equals [`ExactSchedule::lower_bound`]).
     pub optimal: bool,
+    /// The makespan of the greedy schedule the search started from
+    /// ([`Schedule::best_of`]).
+    pub greedy_makespan: usize,
 }
 
 /// The plan's structure as the search sees it.
@@ -439,6 +442,7 @@ pub fn schedule_exact(
         let (ops, schedule) = in_time_order(&ops, &schedule);
         ExactSchedule {
             optimal: schedule.makespan() == lower,
+            greedy_makespan: schedule.makespan(),
             ops,
             schedule,
             lower_bound: lower,
@@ -470,6 +474,7 @@ pub fn schedule_exact(
                 schedule,
                 lower_bound: makespan,
                 optimal: true,
+                greedy_makespan: greedy.makespan(),
             };
         }
         if search.out_of_time {
