@@ -240,10 +240,9 @@ mod tests {
                     which: Limit::Time,
                     stats,
                 }),
-                Act::Fail => Err(crate::planner::UnsupportedConfig::NoHeuristic(
-                    "mock failure".into(),
-                )
-                .into()),
+                Act::Fail => {
+                    Err(crate::planner::UnsupportedConfig::NoHeuristic("mock".into()).into())
+                }
             };
             self.finished.fetch_add(1, Ordering::SeqCst);
             result
@@ -319,7 +318,10 @@ mod tests {
     #[test]
     fn an_error_only_when_every_member_failed() {
         let (result, _) = run(vec![], &Limits::default());
-        assert_eq!(result.unwrap_err().to_string(), "mock failure");
+        assert_eq!(
+            result.unwrap_err().to_string(),
+            "the configuration mock names no heuristic for the open list"
+        );
     }
 
     #[test]
