@@ -286,64 +286,167 @@ fn complements(
     Ok((needed, effects))
 }
 
-/// Builds the task from the instantiated operators.
+/// Builds the task from the instantiated operators: complements of the
+/// atoms negative conditions need, relaxed reachability, static facts,
+/// relevance, then Fast Downward's numbering of facts and operators.
 pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, GroundError> {
     let n = inputs.atoms.len();
     let (needed, comp_effects) = complements(&ops, &inputs.goal, n, inputs.max_dnf)?;
-    // Provisional numbering: atoms first, then complements.
-    let mut comp_of: Vec<u32> = vec![u32::MAX; n];
-    let mut atom_of_comp: Vec<AtomId> = Vec::new();
-    for a in 0..n {
-        if needed[a] {
-            comp_of[a] = (n + atom_of_comp.len()) as u32;
-            atom_of_comp.push(a as AtomId);
+    let facts = FactNumbering::new(&needed, inputs.max_facts)?;
+    let num_facts = facts.len();
+    let mut work = with_complements(ops, comp_effects, &facts);
+    let init = facts.initial_state(&inputs.init);
+    let mut goal: Vec<u32> = facts.facts_of(&inputs.goal);
+
+    // Operators whose precondition holds two atoms of one mutex group can
+    // never apply (Fast Downward's translator drops them too), nor can
+    // effects whose condition does; then ground relaxed reachability.
+    drop_mutex_violations(&mut work, &inputs.groups, num_facts);
+    let reached = relaxed_reachable(&work, &init, num_facts);
+    drop_unreached(&mut work, &reached);
+    remove_static_facts(&mut work, &mut goal, &init, &facts.opposite);
+    drop_subsumed(&mut work);
+    let sas_order::Order { keys, first_var } =
+        fact_keys(&work, &inputs, &reached, &facts.atom_of_comp, &goal);
+    if goal.iter().any(|&f| !reached[f as usize]) {
+        // Some goal fact can never become true: the task is unsolvable, and
+        // like Fast Downward's translator we keep only the goal to say so.
+        work.clear();
+    } else if inputs.prune_irrelevant {
+        prune_irrelevant(&mut work, &goal, num_facts);
+    }
+
+    let used = used_facts(&work, &goal, num_facts);
+    let kept = ordered_facts(&used, &keys, &facts, &inputs);
+    let mut new_id: Vec<u32> = vec![u32::MAX; num_facts];
+    for (i, (_, f)) in kept.iter().enumerate() {
+        new_id[*f] = i as u32;
+    }
+    let map = |v: &[u32]| -> Vec<FactId> {
+        let mut out: Vec<FactId> = v.iter().map(|&f| FactId(new_id[f as usize])).collect();
+        out.sort_unstable();
+        out.dedup();
+        out
+    };
+    let order = operator_order(&work, &inputs);
+    let operators = build_operators(work, order, &new_id, &inputs);
+    let init_facts: Vec<u32> = (0..num_facts as u32)
+        .filter(|&f| init[f as usize] && used[f as usize])
+        .collect();
+    let task = Task::from_parts(TaskParts {
+        fact_var: kept.iter().map(|&(_, f)| first_var[f]).collect(),
+        facts: kept.into_iter().map(|(f, _)| f).collect(),
+        operators,
+        init: map(&init_facts),
+        goal: map(&goal),
+        uses_action_costs: inputs.uses_action_costs,
+    });
+    debug_assert_eq!(task.check(), Ok(()));
+    Ok(task)
+}
+
+/// The provisional numbering of facts: the `n` atoms first, then the
+/// complements of the atoms that need one.
+struct FactNumbering {
+    n: usize,
+    /// Per atom, the fact of its complement (`u32::MAX` for none).
+    comp_of: Vec<u32>,
+    /// Per complement, its atom.
+    atom_of_comp: Vec<AtomId>,
+    /// The opposite of each fact (`u32::MAX` when it has none).
+    opposite: Vec<u32>,
+}
+
+impl FactNumbering {
+    fn new(needed: &[bool], max_facts: usize) -> Result<FactNumbering, GroundError> {
+        let n = needed.len();
+        let mut comp_of: Vec<u32> = vec![u32::MAX; n];
+        let mut atom_of_comp: Vec<AtomId> = Vec::new();
+        for a in 0..n {
+            if needed[a] {
+                comp_of[a] = (n + atom_of_comp.len()) as u32;
+                atom_of_comp.push(a as AtomId);
+            }
         }
+        let num_facts = n + atom_of_comp.len();
+        if num_facts > max_facts {
+            return Err(GroundError::TooLarge {
+                what: "facts",
+                limit: max_facts,
+            });
+        }
+        let mut opposite: Vec<u32> = vec![u32::MAX; num_facts];
+        for (i, &a) in atom_of_comp.iter().enumerate() {
+            opposite[a as usize] = (n + i) as u32;
+            opposite[n + i] = a;
+        }
+        Ok(FactNumbering {
+            n,
+            comp_of,
+            atom_of_comp,
+            opposite,
+        })
     }
-    let num_facts = n + atom_of_comp.len();
-    if num_facts > inputs.max_facts {
-        return Err(GroundError::TooLarge {
-            what: "facts",
-            limit: inputs.max_facts,
-        });
+
+    fn len(&self) -> usize {
+        self.n + self.atom_of_comp.len()
     }
-    let fact = |l: Lit| -> u32 {
+
+    fn fact(&self, l: Lit) -> u32 {
         if l.positive() {
             l.atom()
         } else {
-            comp_of[l.atom() as usize]
+            self.comp_of[l.atom() as usize]
         }
-    };
-    let facts_of = |ls: &[Lit]| -> Vec<u32> {
-        let mut v: Vec<u32> = ls.iter().map(|&l| fact(l)).collect();
-        sort_dedup(&mut v);
-        v
-    };
-    // The same, reusing the list's allocation (same element size).
-    let facts_of_owned = |ls: Vec<Lit>| -> Vec<u32> {
-        let mut v: Vec<u32> = ls.into_iter().map(fact).collect();
-        sort_dedup(&mut v);
-        v
-    };
-    // The opposite of each fact (u32::MAX when it has none).
-    let mut opposite: Vec<u32> = vec![u32::MAX; num_facts];
-    for (i, &a) in atom_of_comp.iter().enumerate() {
-        opposite[a as usize] = (n + i) as u32;
-        opposite[n + i] = a;
     }
 
+    fn facts_of(&self, ls: &[Lit]) -> Vec<u32> {
+        let mut v: Vec<u32> = ls.iter().map(|&l| self.fact(l)).collect();
+        sort_dedup(&mut v);
+        v
+    }
+
+    /// [`FactNumbering::facts_of`], reusing the list's allocation (same
+    /// element size).
+    fn facts_of_owned(&self, ls: Vec<Lit>) -> Vec<u32> {
+        let mut v: Vec<u32> = ls.into_iter().map(|l| self.fact(l)).collect();
+        sort_dedup(&mut v);
+        v
+    }
+
+    /// The initial state over all facts: the atoms of `init`, and the
+    /// complements of the other atoms.
+    fn initial_state(&self, init_atoms: &[AtomId]) -> Vec<bool> {
+        let mut init = vec![false; self.len()];
+        for &a in init_atoms {
+            init[a as usize] = true;
+        }
+        for (i, &a) in self.atom_of_comp.iter().enumerate() {
+            init[self.n + i] = !init[a as usize];
+        }
+        init
+    }
+}
+
+/// The operators over fact numbers, with the effects on complements.
+fn with_complements(
+    ops: Vec<ProtoOp>,
+    comp_effects: Vec<ComplementEffects>,
+    facts: &FactNumbering,
+) -> Vec<Op> {
     let mut work: Vec<Op> = Vec::with_capacity(ops.len());
     for (op, ce) in ops.into_iter().zip(comp_effects) {
         let mut o = Op {
             action: op.action,
             args: op.args,
-            pre: facts_of_owned(op.pre),
+            pre: facts.facts_of_owned(op.pre),
             add: op.add,
             del: op.del,
             conds: op
                 .conds
                 .into_iter()
                 .map(|c| Cond {
-                    cond: facts_of_owned(c.cond),
+                    cond: facts.facts_of_owned(c.cond),
                     add: c.add,
                     del: c.del,
                 })
@@ -351,24 +454,24 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
             cost: op.cost,
         };
         for (cond, a) in ce.add {
-            let f = comp_of[a as usize];
+            let f = facts.comp_of[a as usize];
             if cond.is_empty() {
                 o.add.push(f);
             } else {
                 o.conds.push(Cond {
-                    cond: facts_of(&cond),
+                    cond: facts.facts_of(&cond),
                     add: vec![f],
                     del: vec![],
                 });
             }
         }
         for (cond, a) in ce.del {
-            let f = comp_of[a as usize];
+            let f = facts.comp_of[a as usize];
             if cond.is_empty() {
                 o.del.push(f);
             } else {
                 o.conds.push(Cond {
-                    cond: facts_of(&cond),
+                    cond: facts.facts_of(&cond),
                     add: vec![],
                     del: vec![f],
                 });
@@ -379,24 +482,13 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
         merge_conds(&mut o.conds);
         work.push(o);
     }
+    work
+}
 
-    let mut init = vec![false; num_facts];
-    for &a in &inputs.init {
-        init[a as usize] = true;
-    }
-    for (i, &a) in atom_of_comp.iter().enumerate() {
-        init[n + i] = !init[a as usize];
-    }
-    let mut goal: Vec<u32> = facts_of(&inputs.goal);
-
-    // Step 2: operators whose precondition holds two atoms of one mutex
-    // group can never apply (Fast Downward's translator drops them too),
-    // nor can effects whose condition does; then ground relaxed
-    // reachability.
-    drop_mutex_violations(&mut work, &inputs.groups, num_facts);
-    let reached = relaxed_reachable(&work, &init, num_facts);
+/// Drops operators, effects and deletes that need a fact outside `reached`.
+fn drop_unreached(work: &mut Vec<Op>, reached: &[bool]) {
     work.retain(|o| o.pre.iter().all(|&f| reached[f as usize]));
-    for o in &mut work {
+    for o in work {
         o.conds
             .retain(|c| c.cond.iter().all(|&f| reached[f as usize]));
         o.del.retain(|&f| reached[f as usize]);
@@ -404,9 +496,13 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
             c.del.retain(|&f| reached[f as usize]);
         }
     }
+}
 
-    // Step 3: static facts and clean-up, to a fixpoint: removing effects
-    // can make more facts static.
+/// Removes static facts (never changed by an effect) from conditions and
+/// the goal, and what a static false fact disables, then cleans the
+/// operators; to a fixpoint, since removing effects can make more facts
+/// static.
+fn remove_static_facts(work: &mut Vec<Op>, goal: &mut Vec<u32>, init: &[bool], opposite: &[u32]) {
     let effect_entries = |work: &[Op]| -> usize {
         work.iter()
             .map(|o| {
@@ -419,10 +515,10 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
             })
             .sum()
     };
-    let mut entries = effect_entries(&work);
+    let mut entries = effect_entries(work);
     loop {
-        let mut changed = vec![false; num_facts];
-        for o in &work {
+        let mut changed = vec![false; init.len()];
+        for o in work.iter() {
             for &f in o
                 .add
                 .iter()
@@ -435,7 +531,7 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
         let is_static_true = |f: u32| init[f as usize] && !changed[f as usize];
         let is_static_false = |f: u32| !init[f as usize] && !changed[f as usize];
         work.retain(|o| !o.pre.iter().any(|&f| is_static_false(f)));
-        for o in &mut work {
+        for o in work.iter_mut() {
             o.pre.retain(|&f| !is_static_true(f));
             o.conds
                 .retain(|c| !c.cond.iter().any(|&f| is_static_false(f)));
@@ -443,28 +539,20 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
                 c.cond.retain(|&f| !is_static_true(f));
             }
         }
-        work.retain_mut(|o| clean(o, &opposite));
+        work.retain_mut(|o| clean(o, opposite));
         goal.retain(|&f| !is_static_true(f));
-        let now = effect_entries(&work);
+        let now = effect_entries(work);
         if now == entries {
             break;
         }
         entries = now;
     }
-    drop_subsumed(&mut work);
-    let sas_order::Order { keys, first_var } =
-        fact_keys(&work, &inputs, &reached, &atom_of_comp, &goal);
-    if goal.iter().any(|&f| !reached[f as usize]) {
-        // Some goal fact can never become true: the task is unsolvable, and
-        // like Fast Downward's translator we keep only the goal to say so.
-        work.clear();
-    } else if inputs.prune_irrelevant {
-        prune_irrelevant(&mut work, &goal, num_facts);
-    }
+}
 
-    // Step 4: numbering.
+/// Which facts an operator or the goal mentions.
+fn used_facts(work: &[Op], goal: &[u32], num_facts: usize) -> Vec<bool> {
     let mut used = vec![false; num_facts];
-    for o in &work {
+    for o in work {
         for &f in o.pre.iter().chain(&o.add).chain(&o.del).chain(
             o.conds
                 .iter()
@@ -473,24 +561,38 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
             used[f as usize] = true;
         }
     }
-    for &f in &goal {
+    for &f in goal {
         used[f as usize] = true;
     }
-    let universe = inputs.universe;
+    used
+}
+
+/// The used facts with their provisional numbers, in the task's order: by
+/// Fast Downward's variable key, then by name.
+fn ordered_facts(
+    used: &[bool],
+    keys: &[u64],
+    facts: &FactNumbering,
+    inputs: &Inputs<'_>,
+) -> Vec<(Fact, usize)> {
+    let n = facts.n;
     let describe = |f: usize| -> Fact {
         let (atom, negated) = if f < n {
             (f, false)
         } else {
-            (atom_of_comp[f - n] as usize, true)
+            (facts.atom_of_comp[f - n] as usize, true)
         };
         let (pred, args) = &inputs.atoms.list[atom];
         Fact {
             predicate: inputs.preds.names[*pred as usize].clone(),
-            args: args.iter().map(|&o| universe.name(o).to_string()).collect(),
+            args: args
+                .iter()
+                .map(|&o| inputs.universe.name(o).to_string())
+                .collect(),
             negated,
         }
     };
-    let mut kept: Vec<(Fact, usize)> = (0..num_facts)
+    let mut kept: Vec<(Fact, usize)> = (0..used.len())
         .filter(|&f| used[f])
         .map(|f| (describe(f), f))
         .collect();
@@ -502,17 +604,14 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
             b.0.negated,
         ))
     });
-    let mut new_id: Vec<u32> = vec![u32::MAX; num_facts];
-    for (i, (_, f)) in kept.iter().enumerate() {
-        new_id[*f] = i as u32;
-    }
-    let map = |v: &[u32]| -> Vec<FactId> {
-        let mut out: Vec<FactId> = v.iter().map(|&f| FactId(new_id[f as usize])).collect();
-        out.sort_unstable();
-        out.dedup();
-        out
-    };
-    // Operators sorted by action, then argument names, then precondition.
+    kept
+}
+
+/// The order of the operators in the task, as Fast Downward sorts them by
+/// name: by action name, then argument names, then precondition (for the
+/// disjuncts of one binding). Returns a permutation of `work`'s indices.
+fn operator_order(work: &[Op], inputs: &Inputs<'_>) -> Vec<u32> {
+    let universe = inputs.universe;
     let mut rank = vec![0u32; universe.num_objects()];
     {
         let mut by_name: Vec<u32> = (0..universe.num_objects() as u32).collect();
@@ -521,7 +620,6 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
             rank[o as usize] = r as u32;
         }
     }
-    // Actions by name, as Fast Downward sorts its operators by name.
     let mut action_rank = vec![0u32; inputs.action_names.len()];
     {
         let mut by_name: Vec<usize> = (0..inputs.action_names.len()).collect();
@@ -530,9 +628,7 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
             action_rank[a] = r as u32;
         }
     }
-    // Sort a permutation by a flat key (action, argument ranks), then by
-    // precondition for the disjuncts of one binding; the operators are then
-    // built in that order, each from its own data, moved rather than copied.
+    // A flat key (action, argument ranks) when it fits in 128 bits.
     let mut order: Vec<u32> = (0..work.len() as u32).collect();
     let packed: Option<Vec<u128>> = work
         .iter()
@@ -580,6 +676,18 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
                 .then_with(|| tie(a as usize, b as usize))
         }),
     }
+    order
+}
+
+/// The task's operators in `order`, with facts renumbered by `new_id`;
+/// each is built from its own data, moved rather than copied.
+fn build_operators(
+    work: Vec<Op>,
+    order: Vec<u32>,
+    new_id: &[u32],
+    inputs: &Inputs<'_>,
+) -> Vec<Operator> {
+    let universe = inputs.universe;
     let names: Vec<String> = (0..universe.num_objects() as u32)
         .map(|o| universe.name(ObjId(o)).to_string())
         .collect();
@@ -591,7 +699,7 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
         out
     };
     let mut slots: Vec<Option<Op>> = work.into_iter().map(Some).collect();
-    let operators: Vec<Operator> = order
+    order
         .into_iter()
         .filter_map(|i| slots[i as usize].take())
         .map(|o| {
@@ -621,20 +729,7 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
                 cost: o.cost,
             }
         })
-        .collect();
-    let init_facts: Vec<u32> = (0..num_facts as u32)
-        .filter(|&f| init[f as usize] && used[f as usize])
-        .collect();
-    let task = Task::from_parts(TaskParts {
-        fact_var: kept.iter().map(|&(_, f)| first_var[f]).collect(),
-        facts: kept.into_iter().map(|(f, _)| f).collect(),
-        operators,
-        init: map(&init_facts),
-        goal: map(&goal),
-        uses_action_costs: inputs.uses_action_costs,
-    });
-    debug_assert_eq!(task.check(), Ok(()));
-    Ok(task)
+        .collect()
 }
 
 /// Removes what cannot matter for reaching the goal (Fast Downward's

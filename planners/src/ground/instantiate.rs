@@ -137,6 +137,17 @@ pub(crate) struct Instantiator<'a> {
     exhausted: bool,
 }
 
+/// How [`Instantiator::operators`] costs and bounds the operators it makes.
+#[derive(Clone, Copy)]
+pub(crate) struct OperatorLimits<'a> {
+    /// Whether the task has action costs (otherwise every operator costs 1).
+    pub(crate) use_costs: bool,
+    /// The most operators allowed in all.
+    pub(crate) max_operators: usize,
+    /// Set from another thread to stop grounding.
+    pub(crate) cancel: Option<&'a AtomicBool>,
+}
+
 impl<'a> Instantiator<'a> {
     pub(crate) fn new(
         universe: &'a Universe,
@@ -329,17 +340,19 @@ impl<'a> Instantiator<'a> {
 
     /// The ground operators of `action` under each binding in `bindings`
     /// (tuples of its relation in the model), appended to `out`.
-    #[allow(clippy::too_many_arguments)]
     pub(crate) fn operators(
         &mut self,
         ai: usize,
         action: &NormAction,
         bindings: impl Iterator<Item = Vec<ObjId>>,
-        use_costs: bool,
-        max_operators: usize,
-        cancel: Option<&AtomicBool>,
+        limits: OperatorLimits<'_>,
         out: &mut Vec<ProtoOp>,
     ) -> Result<(), GroundError> {
+        let OperatorLimits {
+            use_costs,
+            max_operators,
+            cancel,
+        } = limits;
         let used: Vec<Vec<bool>> = action
             .effects
             .iter()

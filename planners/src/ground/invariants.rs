@@ -433,14 +433,40 @@ fn too_heavy(action: &Action, inv: &Invariant) -> bool {
             // The same instance of a quantified group, unless it is one
             // effect compared with itself.
             if !std::ptr::eq(a1, a2)
-                && heavy_pair(action, gs, a1, p1, &action.groups[gj], a2, p2, None)
+                && heavy_pair(
+                    action,
+                    GroupAdd {
+                        group: gs,
+                        atom: a1,
+                        part: p1,
+                    },
+                    GroupAdd {
+                        group: &action.groups[gj],
+                        atom: a2,
+                        part: p2,
+                    },
+                    None,
+                )
             {
                 return true;
             }
             // Two instances of the same quantified group.
             if gi == gj
                 && !gs.vars.is_empty()
-                && heavy_pair(action, gs, a1, p1, gs, a2, p2, Some(offset))
+                && heavy_pair(
+                    action,
+                    GroupAdd {
+                        group: gs,
+                        atom: a1,
+                        part: p1,
+                    },
+                    GroupAdd {
+                        group: gs,
+                        atom: a2,
+                        part: p2,
+                    },
+                    Some(offset),
+                )
             {
                 return true;
             }
@@ -449,19 +475,33 @@ fn too_heavy(action: &Action, inv: &Invariant) -> bool {
     false
 }
 
-/// Whether adds `a1` (of `g1`) and `a2` (of `g2`, its quantified variables
+/// An add effect of an action's effect group, with the invariant part it
+/// matches.
+#[derive(Clone, Copy)]
+struct GroupAdd<'a> {
+    group: &'a Group,
+    atom: &'a LAtom,
+    part: &'a Part,
+}
+
+/// Whether adds `first` and `second` (its group's quantified variables
 /// renamed when `rename` is set) can be different atoms of one instance.
-#[allow(clippy::too_many_arguments)]
 fn heavy_pair(
     action: &Action,
-    g1: &Group,
-    a1: &LAtom,
-    p1: &Part,
-    g2: &Group,
-    a2: &LAtom,
-    p2: &Part,
+    first: GroupAdd<'_>,
+    second: GroupAdd<'_>,
     rename: Option<u32>,
 ) -> bool {
+    let GroupAdd {
+        group: g1,
+        atom: a1,
+        part: p1,
+    } = first;
+    let GroupAdd {
+        group: g2,
+        atom: a2,
+        part: p2,
+    } = second;
     let (a2, c2) = match rename {
         Some(off) => (
             renamed(a2, &g2.vars, off),

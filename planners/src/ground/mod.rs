@@ -183,9 +183,11 @@ pub fn ground_with(
             ai,
             action,
             rel.iter().map(|t| t.to_vec()),
-            use_costs,
-            options.max_operators,
-            cancel,
+            instantiate::OperatorLimits {
+                use_costs,
+                max_operators: options.max_operators,
+                cancel,
+            },
             &mut ops,
         )?;
     }
@@ -223,9 +225,13 @@ pub fn ground_with(
         }
     }
     let mut atoms = std::mem::take(&mut inst.atoms);
-    let groups = mutex_groups(
-        &actions, &preds, &universe, problem, &program, &model, options, &mut atoms,
-    )?;
+    let lifted = Lifted {
+        actions: &actions,
+        preds: &preds,
+        universe: &universe,
+        problem,
+    };
+    let groups = mutex_groups(&lifted, &program, &model, options, &mut atoms)?;
     finalize::finalize(
         ops,
         finalize::Inputs {
@@ -269,23 +275,34 @@ pub(crate) fn explore(
     Ok((program, model))
 }
 
+/// The normalized task before grounding.
+#[derive(Clone, Copy)]
+struct Lifted<'a> {
+    actions: &'a [normalize::NormAction],
+    preds: &'a Predicates,
+    universe: &'a Universe,
+    problem: &'a Problem,
+}
+
 /// The mutex groups of invariant synthesis, over interned atoms (see
 /// `invariants`). Groups are instantiated over the atoms of a relaxed
 /// exploration that ignores negative conditions, as Fast Downward's
 /// translator does, because which groups become variables depends on
 /// their sizes; that exploration is run again only when some action has a
 /// negative condition.
-#[allow(clippy::too_many_arguments)]
 fn mutex_groups(
-    actions: &[normalize::NormAction],
-    preds: &Predicates,
-    universe: &Universe,
-    problem: &Problem,
+    lifted: &Lifted<'_>,
     program: &program::Program,
     model: &reachability::Model,
     options: &GroundOptions,
     atoms: &mut instantiate::Atoms,
 ) -> Result<Vec<Vec<instantiate::AtomId>>, GroundError> {
+    let Lifted {
+        actions,
+        preds,
+        universe,
+        problem,
+    } = *lifted;
     let invs = invariants::synthesize(actions, preds, invariants::DEFAULT_MAX_CANDIDATES);
     if invs.is_empty() {
         return Ok(Vec::new());
