@@ -9,6 +9,62 @@
 
 use std::fmt;
 
+pub use crate::landmarks::LandmarkFactoryKind;
+use crate::task::Cost;
+
+/// How operator costs are seen (Fast Downward's `cost_type`): as they are,
+/// all 1, or each plus 1.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum CostType {
+    #[default]
+    Normal,
+    One,
+    PlusOne,
+}
+
+impl CostType {
+    pub fn name(self) -> &'static str {
+        match self {
+            CostType::Normal => "normal",
+            CostType::One => "one",
+            CostType::PlusOne => "plusone",
+        }
+    }
+
+    /// The cost of an operator of cost `c` under this cost type.
+    pub fn adjust(self, c: Cost) -> Cost {
+        match self {
+            CostType::Normal => c,
+            CostType::One => 1,
+            CostType::PlusOne => c.saturating_add(1),
+        }
+    }
+}
+
+/// A heuristic without parameters, which `eval_modify_costs` can wrap.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum PlainHeuristic {
+    Blind,
+    GoalCount,
+    HMax,
+    Add,
+    Ff,
+    LmCut,
+}
+
+impl PlainHeuristic {
+    pub fn kind(self) -> HeuristicKind {
+        match self {
+            PlainHeuristic::Blind => HeuristicKind::Blind,
+            PlainHeuristic::GoalCount => HeuristicKind::GoalCount,
+            PlainHeuristic::HMax => HeuristicKind::HMax,
+            PlainHeuristic::Add => HeuristicKind::Add,
+            PlainHeuristic::Ff => HeuristicKind::Ff,
+            PlainHeuristic::LmCut => HeuristicKind::LmCut,
+        }
+    }
+}
+
 /// A heuristic named in a configuration.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum HeuristicKind {
@@ -24,6 +80,19 @@ pub enum HeuristicKind {
     Ff,
     /// `lmcut()`.
     LmCut,
+    /// `landmark_sum(lm_factory=F, pref=P)` (old name `lmcount`), inside
+    /// `eval_modify_costs(..., cost_type=C)` unless `cost_type` is normal.
+    LandmarkSum {
+        factory: LandmarkFactoryKind,
+        pref: bool,
+        cost_type: CostType,
+    },
+    /// `eval_modify_costs(H, cost_type=C)` of a heuristic without
+    /// parameters, `C` not normal.
+    CostAdapted {
+        of: PlainHeuristic,
+        cost_type: CostType,
+    },
 }
 
 impl HeuristicKind {
@@ -45,6 +114,47 @@ impl HeuristicKind {
             HeuristicKind::Add => "add",
             HeuristicKind::Ff => "ff",
             HeuristicKind::LmCut => "lmcut",
+            HeuristicKind::LandmarkSum { .. } => "landmark_sum",
+            HeuristicKind::CostAdapted { of, .. } => of.kind().name(),
+        }
+    }
+
+    /// The cost type the heuristic sees operator costs with.
+    pub fn cost_type(self) -> CostType {
+        match self {
+            HeuristicKind::LandmarkSum { cost_type, .. }
+            | HeuristicKind::CostAdapted { cost_type, .. } => cost_type,
+            _ => CostType::Normal,
+        }
+    }
+
+    /// The plain heuristic of this kind, if it is one.
+    fn plain(self) -> Option<PlainHeuristic> {
+        Some(match self {
+            HeuristicKind::Blind => PlainHeuristic::Blind,
+            HeuristicKind::GoalCount => PlainHeuristic::GoalCount,
+            HeuristicKind::HMax => PlainHeuristic::HMax,
+            HeuristicKind::Add => PlainHeuristic::Add,
+            HeuristicKind::Ff => PlainHeuristic::Ff,
+            HeuristicKind::LmCut => PlainHeuristic::LmCut,
+            HeuristicKind::CostAdapted { of, .. } => of,
+            HeuristicKind::LandmarkSum { .. } => return None,
+        })
+    }
+
+    /// This heuristic with operator costs seen as `cost_type`.
+    fn with_cost_type(self, cost_type: CostType) -> HeuristicKind {
+        match self {
+            HeuristicKind::LandmarkSum { factory, pref, .. } => HeuristicKind::LandmarkSum {
+                factory,
+                pref,
+                cost_type,
+            },
+            _ => match (self.plain(), cost_type) {
+                (Some(of), CostType::Normal) => of.kind(),
+                (Some(of), cost_type) => HeuristicKind::CostAdapted { of, cost_type },
+                (None, _) => self,
+            },
         }
     }
 
@@ -59,7 +169,16 @@ impl HeuristicKind {
 
 impl fmt::Display for HeuristicKind {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}()", self.name())
+        let inner = match *self {
+            HeuristicKind::LandmarkSum { factory, pref, .. } => {
+                format!("landmark_sum(lm_factory={factory}, pref={pref})")
+            }
+            _ => format!("{}()", self.name()),
+        };
+        match self.cost_type() {
+            CostType::Normal => f.write_str(&inner),
+            c => write!(f, "eval_modify_costs({inner}, cost_type={})", c.name()),
+        }
     }
 }
 
@@ -92,6 +211,23 @@ pub struct SearchConfig {
     /// The alias the user wrote, if any (`seq-opt-lmcut`), kept so messages
     /// can echo it.
     pub alias: Option<String>,
+    /// Engine options that differ from the engine's defaults.
+    pub options: SearchOptions,
+}
+
+/// Engine options of Fast Downward's searches; `None` (and
+/// [`CostType::Normal`]) is the engine's default, and parsing stores
+/// `None` for a value equal to the default.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct SearchOptions {
+    /// `cost_type=`: the operator costs g is summed with.
+    pub cost_type: CostType,
+    /// `reopen_closed=`.
+    pub reopen_closed: Option<bool>,
+    /// `boost=`: the preferred-operator queues' priority boost on progress.
+    pub boost: Option<i64>,
+    /// `bound=`: only plans cheaper than this (in the search's costs).
+    pub bound: Option<Cost>,
 }
 
 impl SearchConfig {
@@ -103,6 +239,7 @@ impl SearchConfig {
             preferred: vec![],
             weight: 1,
             alias: None,
+            options: SearchOptions::default(),
         }
     }
 
@@ -114,6 +251,7 @@ impl SearchConfig {
             preferred: vec![HeuristicKind::Ff],
             weight: 1,
             alias: None,
+            options: SearchOptions::default(),
         }
     }
 
@@ -138,12 +276,28 @@ impl fmt::Display for SearchConfig {
         } else {
             format!(", preferred=[{}]", list(&self.preferred))
         };
+        let o = &self.options;
+        let mut opts = String::new();
+        if o.cost_type != CostType::Normal {
+            opts += &format!(", cost_type={}", o.cost_type.name());
+        }
+        if let Some(r) = o.reopen_closed {
+            opts += &format!(", reopen_closed={r}");
+        }
+        if let Some(b) = o.boost {
+            opts += &format!(", boost={b}");
+        }
+        if let Some(b) = o.bound {
+            opts += &format!(", bound={b}");
+        }
         match self.engine {
-            Engine::AStar => write!(f, "astar({hs})"),
-            Engine::EagerGreedy => write!(f, "eager_greedy([{hs}]{pref})"),
-            Engine::LazyGreedy => write!(f, "lazy_greedy([{hs}]{pref})"),
-            Engine::EagerWAStar => write!(f, "eager_wastar([{hs}]{pref}, w={})", self.weight),
-            Engine::LazyWAStar => write!(f, "lazy_wastar([{hs}]{pref}, w={})", self.weight),
+            Engine::AStar => write!(f, "astar({hs}{opts})"),
+            Engine::EagerGreedy => write!(f, "eager_greedy([{hs}]{pref}{opts})"),
+            Engine::LazyGreedy => write!(f, "lazy_greedy([{hs}]{pref}{opts})"),
+            Engine::EagerWAStar => {
+                write!(f, "eager_wastar([{hs}]{pref}, w={}{opts})", self.weight)
+            }
+            Engine::LazyWAStar => write!(f, "lazy_wastar([{hs}]{pref}, w={}{opts})", self.weight),
         }
     }
 }
@@ -184,17 +338,23 @@ pub struct ConfigError {
 ///   simplest landmarks), with FF's helpful actions as preferred operators
 ///   and Fast Downward's boost of 1000. LAMA also plans with unit costs in
 ///   this first iteration; we keep the real costs.
-pub const ALIASES: [(&str, &str); 2] = [
+pub const ALIASES: [(&str, &str); 3] = [
     ("seq-opt-lmcut", "astar(lmcut())"),
+    ("lama-first", LAMA_FIRST),
     (
         "armplan-sat",
         "lazy_greedy([ff(), goalcount()], preferred=[ff()])",
     ),
 ];
 
+/// Fast Downward's `lama-first`, as its driver defines it: lazy greedy
+/// search alternating FF and the landmark-sum heuristic with RHW landmarks
+/// and reasonable orderings, both on unit costs, with the preferred
+/// operators of both (the landmark heuristic gives none with `pref=false`).
+pub const LAMA_FIRST: &str = "let(hlm, eval_modify_costs(landmark_sum(lm_factory=lm_reasonable_orders_hps(lm_rhw()),pref=false),cost_type=one), let(hff, eval_modify_costs(ff(),cost_type=one), lazy_greedy([hff,hlm],preferred=[hff,hlm], cost_type=one,reopen_closed=false)))";
+
 /// Fast Downward aliases that need components the native planner lacks.
-const FAST_DOWNWARD_ONLY_ALIASES: [&str; 6] = [
-    "lama-first",
+const FAST_DOWNWARD_ONLY_ALIASES: [&str; 5] = [
     "lama",
     "seq-sat-lama-2011",
     "seq-opt-bjolp",
@@ -585,6 +745,14 @@ enum ParamKind {
     Verbosity,
     /// Not supported at all (`lazy_evaluator`).
     Unsupported,
+    /// `normal`, `one` or `plusone`.
+    CostTypeP,
+    /// `true` or `false` (`reopen_closed`).
+    Flag,
+    /// A non-negative integer (`boost`).
+    Boost,
+    /// A non-negative integer or `infinity` (`bound`).
+    Bound,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -610,14 +778,17 @@ const fn req(name: &'static str, kind: ParamKind) -> Param {
     }
 }
 
-use ParamKind::{AnyInt, AnyStr, Default as Def, Eval, EvalList, Unsupported, Verbosity, Weight};
+use ParamKind::{
+    AnyInt, AnyStr, Boost, Bound, CostTypeP, Default as Def, Eval, EvalList, Flag, Unsupported,
+    Verbosity, Weight,
+};
 
 const ASTAR_PARAMS: &[Param] = &[
     req("eval", Eval),
     p("lazy_evaluator", Unsupported),
     p("pruning", Def("null()")),
-    p("cost_type", Def("normal")),
-    p("bound", Def("infinity")),
+    p("cost_type", CostTypeP),
+    p("bound", Bound),
     p("max_time", Def("infinity")),
     p("description", AnyStr),
     p("verbosity", Verbosity),
@@ -625,24 +796,24 @@ const ASTAR_PARAMS: &[Param] = &[
 const EAGER_GREEDY_PARAMS: &[Param] = &[
     req("evals", EvalList),
     p("preferred", EvalList),
-    p("boost", Def("0")),
+    p("boost", Boost),
     p("pruning", Def("null()")),
-    p("cost_type", Def("normal")),
-    p("bound", Def("infinity")),
+    p("cost_type", CostTypeP),
+    p("bound", Bound),
     p("max_time", Def("infinity")),
     p("description", AnyStr),
     p("verbosity", Verbosity),
 ];
 const LAZY_GREEDY_PARAMS: &[Param] = &[
     req("evals", EvalList),
-    p("boost", Def("1000")),
-    p("reopen_closed", Def("false")),
+    p("boost", Boost),
+    p("reopen_closed", Flag),
     p("preferred", EvalList),
     p("randomize_successors", Def("false")),
     p("preferred_successors_first", Def("false")),
     p("random_seed", AnyInt),
-    p("cost_type", Def("normal")),
-    p("bound", Def("infinity")),
+    p("cost_type", CostTypeP),
+    p("bound", Bound),
     p("max_time", Def("infinity")),
     p("description", AnyStr),
     p("verbosity", Verbosity),
@@ -650,12 +821,12 @@ const LAZY_GREEDY_PARAMS: &[Param] = &[
 const EAGER_WASTAR_PARAMS: &[Param] = &[
     req("evals", EvalList),
     p("preferred", EvalList),
-    p("reopen_closed", Def("true")),
-    p("boost", Def("0")),
+    p("reopen_closed", Flag),
+    p("boost", Boost),
     p("w", Weight),
     p("pruning", Def("null()")),
-    p("cost_type", Def("normal")),
-    p("bound", Def("infinity")),
+    p("cost_type", CostTypeP),
+    p("bound", Bound),
     p("max_time", Def("infinity")),
     p("description", AnyStr),
     p("verbosity", Verbosity),
@@ -663,14 +834,14 @@ const EAGER_WASTAR_PARAMS: &[Param] = &[
 const LAZY_WASTAR_PARAMS: &[Param] = &[
     req("evals", EvalList),
     p("preferred", EvalList),
-    p("reopen_closed", Def("true")),
-    p("boost", Def("1000")),
+    p("reopen_closed", Flag),
+    p("boost", Boost),
     p("w", Weight),
     p("randomize_successors", Def("false")),
     p("preferred_successors_first", Def("false")),
     p("random_seed", AnyInt),
-    p("cost_type", Def("normal")),
-    p("bound", Def("infinity")),
+    p("cost_type", CostTypeP),
+    p("bound", Bound),
     p("max_time", Def("infinity")),
     p("description", AnyStr),
     p("verbosity", Verbosity),
@@ -692,7 +863,8 @@ fn accepted_searches() -> String {
 }
 
 fn accepted_heuristics(env: &[(String, HeuristicKind)]) -> String {
-    let hs = HeuristicKind::ALL.map(|h| h.to_string()).join(", ");
+    let hs = HeuristicKind::ALL.map(|h| h.to_string()).join(", ")
+        + ", landmark_sum(lm_factory=F, pref=P), eval_modify_costs(H, cost_type=C)";
     if env.is_empty() {
         format!("expected one of: {hs}")
     } else {
@@ -735,6 +907,7 @@ fn search_config(
         preferred: Vec::new(),
         weight: 1,
         alias: None,
+        options: SearchOptions::default(),
     };
     for (param, value) in params.iter().zip(&bound) {
         let Some(value) = value else { continue };
@@ -826,9 +999,232 @@ fn search_config(
                     &format!("expected no {} argument", param.name),
                 ));
             }
+            CostTypeP => config.options.cost_type = cost_type(input, value)?,
+            Flag => config.options.reopen_closed = Some(flag(input, param.name, value)?),
+            Boost => {
+                let b = non_negative(input, param.name, value)?;
+                config.options.boost = Some(i64::try_from(b).unwrap_or(i64::MAX));
+            }
+            Bound => {
+                config.options.bound = match value {
+                    Expr::Name(n, _) if n == "infinity" => None,
+                    _ => Some(non_negative(input, param.name, value)?),
+                }
+            }
         }
     }
+    // Values equal to the engine's defaults are stored as defaults.
+    let defaults = crate::search::EngineSpec::for_config(&SearchConfig {
+        options: SearchOptions::default(),
+        ..config.clone()
+    });
+    if config.options.reopen_closed == Some(defaults.reopen_closed) {
+        config.options.reopen_closed = None;
+    }
+    if config.options.boost == Some(defaults.boost) {
+        config.options.boost = None;
+    }
     Ok(config)
+}
+
+fn cost_type(input: &str, value: &Expr) -> Result<CostType, ConfigError> {
+    match value {
+        Expr::Name(n, _) if n == "normal" => Ok(CostType::Normal),
+        Expr::Name(n, _) if n == "one" => Ok(CostType::One),
+        Expr::Name(n, _) if n == "plusone" => Ok(CostType::PlusOne),
+        _ => Err(error(
+            input,
+            value.col(),
+            "unknown cost_type",
+            "expected one of: normal, one, plusone",
+        )),
+    }
+}
+
+fn flag(input: &str, name: &str, value: &Expr) -> Result<bool, ConfigError> {
+    match value {
+        Expr::Name(n, _) if n == "true" => Ok(true),
+        Expr::Name(n, _) if n == "false" => Ok(false),
+        _ => Err(error(
+            input,
+            value.col(),
+            format!("{name} must be true or false"),
+            "expected true or false",
+        )),
+    }
+}
+
+fn non_negative(input: &str, name: &str, value: &Expr) -> Result<u64, ConfigError> {
+    match value {
+        Expr::Int(v, _) if *v >= 0 => Ok(*v as u64),
+        _ => Err(error(
+            input,
+            value.col(),
+            format!("{name} must be a non-negative integer"),
+            "expected a non-negative integer",
+        )),
+    }
+}
+
+/// `landmark_sum(...)` / `lmcount(...)` and `eval_modify_costs(...)`.
+fn parameterized_heuristic(
+    input: &str,
+    name: &str,
+    col: usize,
+    args: &[Arg],
+    env: &[(String, HeuristicKind)],
+) -> Result<HeuristicKind, ConfigError> {
+    if name == "eval_modify_costs" {
+        const PARAMS: &[Param] = &[
+            req("nested", Eval),
+            p("cost_type", CostTypeP),
+            p("cache_estimates", Def("true")),
+            p("description", AnyStr),
+            p("verbosity", Verbosity),
+        ];
+        let bound = bind_args(input, name, col, PARAMS, args)?;
+        check_plain_params(input, name, PARAMS, &bound)?;
+        let nested = heuristic(input, bound[0].expect("required"), env)?;
+        let ct = match bound[1] {
+            Some(v) => cost_type(input, v)?,
+            None => CostType::Normal,
+        };
+        return Ok(nested.with_cost_type(ct));
+    }
+    const PARAMS: &[Param] = &[
+        req("lm_factory", Eval),
+        p("pref", Flag),
+        p("prog_goal", Def("true")),
+        p("prog_gn", Def("true")),
+        p("prog_r", Def("true")),
+        p("axioms", Def("approximate_negative_cycles")),
+        p("cache_estimates", Def("true")),
+        p("description", AnyStr),
+        p("verbosity", Verbosity),
+    ];
+    let bound = bind_args(input, name, col, PARAMS, args)?;
+    check_plain_params(input, name, PARAMS, &bound)?;
+    let factory = landmark_factory(input, bound[0].expect("required"))?;
+    let pref = match bound[1] {
+        Some(v) => flag(input, "pref", v)?,
+        None => false,
+    };
+    Ok(HeuristicKind::LandmarkSum {
+        factory,
+        pref,
+        cost_type: CostType::Normal,
+    })
+}
+
+/// Checks the parameters of kinds `Def`, `AnyStr` and `Verbosity`.
+fn check_plain_params(
+    input: &str,
+    name: &str,
+    params: &[Param],
+    bound: &[Option<&Expr>],
+) -> Result<(), ConfigError> {
+    for (param, value) in params.iter().zip(bound) {
+        let Some(value) = value else { continue };
+        match param.kind {
+            Def(default) if render(value) != default => {
+                return Err(error(
+                    input,
+                    value.col(),
+                    format!(
+                        "the native planner supports only {}={default} for {name} (Fast Downward's default)",
+                        param.name
+                    ),
+                    &format!("expected {default}, or leave {} out", param.name),
+                ));
+            }
+            AnyStr if !matches!(value, Expr::Str(..)) => {
+                return Err(error(
+                    input,
+                    value.col(),
+                    format!("{} must be a string", param.name),
+                    "expected a string in double quotes",
+                ));
+            }
+            Verbosity if !matches!(value, Expr::Name(n, _) if ["silent", "normal", "verbose", "debug"].contains(&n.as_str())) =>
+            {
+                return Err(error(
+                    input,
+                    value.col(),
+                    "unknown verbosity",
+                    "expected one of: silent, normal, verbose, debug",
+                ));
+            }
+            _ => {}
+        }
+    }
+    Ok(())
+}
+
+/// `lm_rhw()` or `lm_reasonable_orders_hps(lm_rhw())`.
+fn landmark_factory(input: &str, expr: &Expr) -> Result<LandmarkFactoryKind, ConfigError> {
+    const ACCEPTED: &str = "expected lm_rhw() or lm_reasonable_orders_hps(lm_rhw())";
+    let Expr::Call { name, col, args } = expr else {
+        return Err(error(
+            input,
+            expr.col(),
+            "expected a landmark factory",
+            ACCEPTED,
+        ));
+    };
+    let only_options = |args: &[Arg], skip: usize| -> Result<(), ConfigError> {
+        for a in args.iter().skip(skip) {
+            let ok = match &a.key {
+                Some((k, _)) if k == "verbosity" => true,
+                Some((k, _)) if k == "use_orders" || k == "disjunctive_landmarks" => {
+                    render(&a.value) == "true"
+                }
+                _ => false,
+            };
+            if !ok {
+                return Err(error(
+                    input,
+                    a.value.col(),
+                    format!("unsupported argument of {name}"),
+                    "expected only Fast Downward's defaults",
+                ));
+            }
+        }
+        Ok(())
+    };
+    match name.as_str() {
+        "lm_rhw" => {
+            only_options(args, 0)?;
+            Ok(LandmarkFactoryKind::Rhw)
+        }
+        "lm_reasonable_orders_hps" => {
+            let Some(first) = args.first().filter(|a| {
+                a.key.is_none() || a.key.as_ref().is_some_and(|(k, _)| k == "lm_factory")
+            }) else {
+                return Err(error(
+                    input,
+                    *col,
+                    "lm_reasonable_orders_hps needs a landmark factory",
+                    ACCEPTED,
+                ));
+            };
+            if landmark_factory(input, &first.value)? != LandmarkFactoryKind::Rhw {
+                return Err(error(
+                    input,
+                    first.value.col(),
+                    "unsupported landmark factory",
+                    ACCEPTED,
+                ));
+            }
+            only_options(args, 1)?;
+            Ok(LandmarkFactoryKind::RhwReasonable)
+        }
+        _ => Err(error(
+            input,
+            *col,
+            format!("unknown landmark factory `{name}`"),
+            ACCEPTED,
+        )),
+    }
 }
 
 /// `let(name, heuristic, search)`.
@@ -961,6 +1357,11 @@ fn heuristic(
     env: &[(String, HeuristicKind)],
 ) -> Result<HeuristicKind, ConfigError> {
     match expr {
+        Expr::Call { name, col, args }
+            if ["landmark_sum", "lmcount", "eval_modify_costs"].contains(&name.as_str()) =>
+        {
+            parameterized_heuristic(input, name, *col, args, env)
+        }
         Expr::Call { name, col, args } => {
             let Some(kind) = HeuristicKind::ALL.into_iter().find(|h| h.name() == name) else {
                 let message = if ENGINES.iter().any(|(n, _, _)| n == name) {
@@ -1060,6 +1461,7 @@ mod tests {
             preferred: pref.to_vec(),
             weight: w,
             alias: None,
+            options: Default::default(),
         }
     }
 
@@ -1122,9 +1524,9 @@ mod tests {
             ok("astar(lmcut(), pruning=null(), bound=infinity, description=\"x\")"),
             SearchConfig::astar(LmCut)
         );
-        let e = err("lazy_greedy([ff()], boost=500)");
-        assert_eq!(e.column, 27);
-        assert!(e.message.contains("only boost=1000"), "{e}");
+        let e = err("lazy_greedy([ff()], randomize_successors=true)");
+        assert_eq!(e.column, 42);
+        assert!(e.message.contains("only randomize_successors=false"), "{e}");
     }
 
     #[test]
@@ -1153,11 +1555,82 @@ mod tests {
             (c.engine, c.heuristics.as_slice(), c.preferred.as_slice()),
             (Engine::LazyGreedy, &[Ff, GoalCount][..], &[Ff][..])
         );
-        let e = err("lama-first");
+        let e = err("seq-sat-lama-2011");
         assert!(e.message.contains("Fast Downward backend"), "{e}");
         let e = err("seq-opt-foo");
         assert_eq!(e.message, "unknown alias `seq-opt-foo`");
         assert!(e.accepted.contains("seq-opt-lmcut"));
+    }
+
+    #[test]
+    fn lama_first_is_fast_downwards_alias() {
+        let c = ok("lama-first");
+        let hlm = LandmarkSum {
+            factory: LandmarkFactoryKind::RhwReasonable,
+            pref: false,
+            cost_type: CostType::One,
+        };
+        let hff = CostAdapted {
+            of: PlainHeuristic::Ff,
+            cost_type: CostType::One,
+        };
+        assert_eq!(c.engine, Engine::LazyGreedy);
+        assert_eq!(c.heuristics, [hff, hlm]);
+        assert_eq!(c.preferred, [hff, hlm]);
+        assert_eq!(c.options.cost_type, CostType::One);
+        // reopen_closed=false is lazy_greedy's default.
+        assert_eq!(c.options.reopen_closed, None);
+        assert_eq!(
+            c.to_string(),
+            "lazy_greedy([eval_modify_costs(ff(), cost_type=one), eval_modify_costs(landmark_sum(lm_factory=lm_reasonable_orders_hps(lm_rhw()), pref=false), cost_type=one)], preferred=[eval_modify_costs(ff(), cost_type=one), eval_modify_costs(landmark_sum(lm_factory=lm_reasonable_orders_hps(lm_rhw()), pref=false), cost_type=one)], cost_type=one)"
+        );
+        let mut round = ok(&c.to_string());
+        round.alias = c.alias.clone();
+        assert_eq!(round, c);
+    }
+
+    #[test]
+    fn landmark_sum_and_search_options_parse() {
+        assert_eq!(
+            ok("astar(lmcount(lm_rhw(), pref=true))").heuristics,
+            [LandmarkSum {
+                factory: LandmarkFactoryKind::Rhw,
+                pref: true,
+                cost_type: CostType::Normal,
+            }]
+        );
+        // eval_modify_costs with normal costs is the heuristic itself.
+        assert_eq!(
+            ok("astar(eval_modify_costs(ff(), cost_type=normal))").heuristics,
+            [Ff]
+        );
+        let c = ok(
+            "lazy_wastar([ff()], w=3, reopen_closed=false, boost=100, bound=40, cost_type=plusone)",
+        );
+        assert_eq!(
+            c.options,
+            SearchOptions {
+                cost_type: CostType::PlusOne,
+                reopen_closed: Some(false),
+                boost: Some(100),
+                bound: Some(40),
+            }
+        );
+        assert_eq!(ok(&c.to_string()), c);
+        let spec = crate::search::EngineSpec::for_config(&c);
+        assert_eq!(
+            (spec.reopen_closed, spec.boost, spec.bound),
+            (false, 100, Some(40))
+        );
+        let e = err("astar(landmark_sum(lm_zg()))");
+        assert_eq!(e.message, "unknown landmark factory `lm_zg`");
+        assert_eq!(e.column, 20);
+        let e = err("astar(landmark_sum(lm_rhw(), prog_gn=false))");
+        assert!(e.message.contains("only prog_gn=true"), "{e}");
+        let e = err("lazy_greedy([ff()], cost_type=two)");
+        assert_eq!(e.message, "unknown cost_type");
+        let e = err("lazy_greedy([ff()], bound=-1)");
+        assert_eq!(e.message, "bound must be a non-negative integer");
     }
 
     #[test]
@@ -1197,10 +1670,10 @@ mod tests {
             (1, "unknown search engine `astra`")
         );
         assert!(e.accepted.contains("astar(H)") && e.accepted.contains("lazy_greedy"));
-        let e = err("astar(lmcount())");
+        let e = err("astar(lmcount2())");
         assert_eq!(
             (e.column, e.message.as_str()),
-            (7, "unknown heuristic `lmcount`")
+            (7, "unknown heuristic `lmcount2`")
         );
         assert!(e.accepted.contains("lmcut()") && e.accepted.contains("goalcount()"));
         let e = err("eager_greedy(ff())");
@@ -1242,7 +1715,7 @@ mod tests {
         // The Display form names the column and the alternatives.
         assert_eq!(
             err("astar(foo())").to_string(),
-            "unknown heuristic `foo` at column 7 of `astar(foo())`; expected one of: blind(), goalcount(), hmax(), add(), ff(), lmcut()"
+            "unknown heuristic `foo` at column 7 of `astar(foo())`; expected one of: blind(), goalcount(), hmax(), add(), ff(), lmcut(), landmark_sum(lm_factory=F, pref=P), eval_modify_costs(H, cost_type=C)"
         );
     }
 

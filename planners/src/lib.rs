@@ -20,6 +20,7 @@ pub mod config;
 pub mod fast_downward;
 pub mod ground;
 pub mod heuristics;
+pub mod landmarks;
 pub mod native;
 pub mod pddl;
 pub mod plan;

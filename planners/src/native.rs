@@ -140,8 +140,12 @@ pub fn solve_from(
         });
     }
 
-    let mut evals =
-        Evaluators::for_config(&task, config).map_err(|e| PlanError::Config(e.to_string()))?;
+    // Heuristics and the search see the costs their cost types ask for;
+    // the plan's cost is the task's.
+    let cost_tasks = search::evaluator::CostTasks::for_config(&task, config);
+    let search_task = cost_tasks.get(&task, config.options.cost_type);
+    let mut evals = Evaluators::for_config_with(&task, Some(&cost_tasks), config)
+        .map_err(|e| PlanError::Config(e.to_string()))?;
     let spec = EngineSpec::for_config(config);
     let mut control = Control::new(start);
     control.deadline = deadline;
@@ -150,7 +154,7 @@ pub fn solve_from(
     control.cancel = limits.cancel.as_deref();
     control.progress = limits.progress.as_deref();
     let search_start = Instant::now();
-    let result = search::search(&task, &spec, &mut evals, &mut control);
+    let result = search::search(search_task, &spec, &mut evals, &mut control);
     stats.search_time = search_start.elapsed();
     let s = result.stats;
     stats.expanded = s.expanded;
@@ -161,7 +165,10 @@ pub fn solve_from(
     stats.initial_h = s.initial_h;
 
     Ok(match result.outcome {
-        SearchOutcome::Solved { plan: ops, cost } => {
+        SearchOutcome::Solved { plan: ops, .. } => {
+            let cost = ops
+                .iter()
+                .fold(0, |c: Cost, &o| c.saturating_add(task.operator(o).cost));
             let plan = to_plan(&task, &ops, cost);
             check_plan(&task, domain, problem, &ops, &plan)?;
             stats.plan_length = Some(plan.len());

@@ -129,6 +129,13 @@ pub struct Task {
     /// Downward lists an operator's preconditions on the variables it
     /// changes in this order (see [`Task::fd_precondition_order`]).
     pub fact_var: Vec<u32>,
+    /// The mutex groups of invariant synthesis over this task's facts
+    /// (each sorted, at least two facts; at most one fact of a group holds
+    /// in any reachable state), as Fast Downward's translator writes them
+    /// to its output; empty if unknown (a task built by hand). Facts of one
+    /// [`Task::fact_var`] variable are mutex too. The landmark factories
+    /// read them (`crate::landmarks`).
+    pub mutex_groups: Vec<Vec<FactId>>,
 }
 
 /// The size of a ground task, as the CLI reports it.
@@ -150,6 +157,50 @@ impl fmt::Display for TaskSize {
 }
 
 impl Task {
+    pub fn facts(&self) -> &[Fact] {
+        &self.facts
+    }
+
+    pub fn operators(&self) -> &[Operator] {
+        &self.operators
+    }
+
+    pub fn init(&self) -> &[FactId] {
+        &self.init
+    }
+
+    pub fn goal(&self) -> &[FactId] {
+        &self.goal
+    }
+
+    pub fn uses_action_costs(&self) -> bool {
+        self.uses_action_costs
+    }
+
+    pub fn fact_var(&self) -> &[u32] {
+        &self.fact_var
+    }
+
+    pub fn mutex_groups(&self) -> &[Vec<FactId>] {
+        &self.mutex_groups
+    }
+
+    /// The same task with every operator costing 1 (Fast Downward's
+    /// `cost_type=one`).
+    pub fn with_unit_costs(&self) -> Task {
+        let mut t = self.clone();
+        for o in &mut t.operators {
+            o.cost = 1;
+        }
+        t
+    }
+
+    /// Whether every operator costs 1, so that `cost_type=one` changes
+    /// nothing.
+    pub fn has_unit_costs(&self) -> bool {
+        self.operators.iter().all(|o| o.cost == 1)
+    }
+
     pub fn fact(&self, id: FactId) -> &Fact {
         &self.facts[id.index()]
     }
@@ -216,6 +267,9 @@ impl Task {
         if !self.fact_var.is_empty() && self.fact_var.len() != n {
             return Err("fact_var: one entry per fact, or none".into());
         }
+        for g in &self.mutex_groups {
+            list_ok("mutex group", g)?;
+        }
         list_ok("init", &self.init)?;
         list_ok("goal", &self.goal)?;
         for o in &self.operators {
@@ -272,6 +326,7 @@ mod tests {
             goal: Vec::new(),
             uses_action_costs: false,
             fact_var: vec![3, 1, 1, 0, 2],
+            mutex_groups: Vec::new(),
         };
         let order = |t: &Task, o: u32| -> Vec<u32> {
             t.fd_precondition_order(OpId(o))

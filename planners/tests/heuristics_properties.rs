@@ -60,6 +60,7 @@ fn build(n: u32, raw_ops: &[RawOp], init: u8, goal: u8) -> Task {
         goal: facts_of(goal, n),
         uses_action_costs: true,
         fact_var: Vec::new(),
+        mutex_groups: Vec::new(),
     }
 }
 

@@ -625,7 +625,28 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
     let init_facts: Vec<u32> = (0..num_facts as u32)
         .filter(|&f| init[f as usize] && used[f as usize])
         .collect();
+    // The candidate groups over the facts kept; atoms are provisional facts
+    // below `n`.
+    let mut mutex_groups: Vec<Vec<FactId>> = inputs
+        .groups
+        .iter()
+        .map(|g| {
+            let mut v: Vec<FactId> = g
+                .iter()
+                .map(|&a| new_id[a as usize])
+                .filter(|&i| i != u32::MAX)
+                .map(FactId)
+                .collect();
+            v.sort_unstable();
+            v.dedup();
+            v
+        })
+        .filter(|g| g.len() >= 2)
+        .collect();
+    mutex_groups.sort();
+    mutex_groups.dedup();
     let task = Task {
+        mutex_groups,
         fact_var: kept.iter().map(|&(_, f)| first_var[f]).collect(),
         facts: kept.into_iter().map(|(f, _)| f).collect(),
         operators,

@@ -16,6 +16,13 @@
 //! | `add()` | [`hadd`] | no | no | yes | no | Bonet & Geffner 2001 |
 //! | `ff()` | [`ff`] | no | no | yes | yes (helpful actions) | Hoffmann & Nebel 2001 |
 //! | `lmcut()` | [`lmcut`] | yes | no | yes | no | Helmert & Domshlak 2009 |
+//! | `landmark_sum(F, pref)` | [`landmark_sum`] | no | no | yes | with `pref=true` | Richter, Helmert & Westphal 2008 |
+//!
+//! `landmark_sum` is path-dependent: it keeps per-state data that the
+//! search feeds through [`Heuristic::notify_initial`] and
+//! [`Heuristic::notify_transition`], and reads it for the state named by
+//! [`Heuristic::set_state_id`]. `eval_modify_costs(H, cost_type=one)`
+//! builds `H` on a copy of the task with unit costs.
 //!
 //! The four relaxation heuristics share [`relaxed`]: the delete relaxation
 //! laid out in flat arrays once per task, and a Dijkstra-like exploration
@@ -27,10 +34,12 @@ pub mod ff;
 pub mod goalcount;
 pub mod hadd;
 pub mod hmax;
+pub mod landmark_sum;
 pub mod lmcut;
 mod relaxed;
 
 use crate::config::HeuristicKind;
+use crate::search::registry::StateId;
 use crate::state::StateRef;
 use crate::task::{Cost, OpId, Task};
 
@@ -39,6 +48,7 @@ pub use ff::Ff;
 pub use goalcount::GoalCount;
 pub use hadd::HAdd;
 pub use hmax::HMax;
+pub use landmark_sum::LandmarkSum;
 pub use lmcut::LmCut;
 
 /// The value of a heuristic in a state: a finite estimate, or a proof that
@@ -78,6 +88,31 @@ pub trait Heuristic {
     fn preferred_operators(&self) -> &[OpId] {
         &[]
     }
+
+    /// Whether the value depends on the paths the search found to a state
+    /// (then the search must call the `notify_*` methods and
+    /// [`Heuristic::set_state_id`]).
+    fn is_path_dependent(&self) -> bool {
+        false
+    }
+
+    /// Names the registered state the next [`Heuristic::evaluate`] is for.
+    fn set_state_id(&mut self, _id: StateId) {}
+
+    /// The search starts in `state`, registered as `id`.
+    fn notify_initial(&mut self, _id: StateId, _state: StateRef<'_>) {}
+
+    /// The search follows `op` from `parent` to `child` (before it
+    /// evaluates `child`, also when `child` was seen before).
+    fn notify_transition(
+        &mut self,
+        _parent: StateId,
+        _parent_state: StateRef<'_>,
+        _op: OpId,
+        _child: StateId,
+        _child_state: StateRef<'_>,
+    ) {
+    }
 }
 
 /// Errors raised when a heuristic cannot be built for a task.
@@ -107,6 +142,10 @@ pub fn create<'t>(
         HeuristicKind::Add => Box::new(HAdd::new(task)),
         HeuristicKind::Ff => Box::new(Ff::new(task)),
         HeuristicKind::LmCut => Box::new(LmCut::new(task)?),
+        HeuristicKind::LandmarkSum { factory, pref, .. } => {
+            Box::new(LandmarkSum::new(task, factory, pref))
+        }
+        HeuristicKind::CostAdapted { of, .. } => return create(of.kind(), task),
     })
 }
 
@@ -155,6 +194,7 @@ pub(crate) mod testing {
             goal: facts(goal),
             uses_action_costs: true,
             fact_var: Vec::new(),
+            mutex_groups: Vec::new(),
         };
         debug_assert_eq!(t.check(), Ok(()));
         t

@@ -96,7 +96,8 @@ pub(crate) fn run(
         return SearchOutcome::Stopped(REGISTRY_FULL);
     };
     space.ensure(init_id);
-    let dead = evals.evaluate(initial.as_ref(), Want::Values);
+    evals.notify_initial(init_id, initial.as_ref());
+    let dead = evals.evaluate_at(init_id, initial.as_ref(), Want::Values);
     stats.evaluated += 1;
     stats.initial_h = evals.first_value();
     if dead {
@@ -175,12 +176,16 @@ pub(crate) fn run(
         }
 
         if evals.uses_preferred() {
-            evals.evaluate(state, Want::Preferred);
+            evals.evaluate_at(id, state, Want::Preferred);
         }
         applicable.clear();
         successors.applicable(state, &mut applicable);
         for &op_id in &applicable {
             let op = task.operator(op_id);
+            let new_g = g.saturating_add(op.cost);
+            if spec.bound.is_some_and(|b| new_g >= b) {
+                continue;
+            }
             apply_into(op, state, &mut child);
             stats.generated += 1;
             let Ok((sid, _)) = registry.insert(&child) else {
@@ -188,12 +193,14 @@ pub(crate) fn run(
                 return SearchOutcome::Stopped(REGISTRY_FULL);
             };
             space.ensure(sid);
-            let new_g = g.saturating_add(op.cost);
+            if evals.has_path_dependent() {
+                evals.notify_transition(id, state, op_id, sid, StateRef::new(&child));
+            }
             let preferred = evals.is_preferred_op(op_id);
             match space.status(sid) {
                 Status::DeadEnd => {}
                 Status::New => {
-                    let dead = evals.evaluate(StateRef::new(&child), Want::Values);
+                    let dead = evals.evaluate_at(sid, StateRef::new(&child), Want::Values);
                     stats.evaluated += 1;
                     if let Some(stop) = control.poll() {
                         stats.registered = registry.len() as u64;

@@ -17,8 +17,9 @@
 //! passed to [`Evaluators::evaluate`], for every heuristic that call
 //! evaluated.
 
-use crate::config::{HeuristicKind, SearchConfig};
+use crate::config::{CostType, HeuristicKind, SearchConfig};
 use crate::heuristics::{self, HValue, Heuristic, HeuristicError};
+use crate::search::registry::StateId;
 use crate::state::StateRef;
 use crate::task::{Cost, OpId, Task};
 
@@ -47,6 +48,49 @@ pub struct Evaluators<'h> {
     /// `mark[op] == stamp` iff `op` is in `preferred_ops`.
     mark: Vec<u32>,
     stamp: u32,
+    /// Indices of the path-dependent heuristics.
+    path_dependent: Vec<usize>,
+}
+
+/// Copies of a task with the operator costs that the heuristics of a
+/// configuration see (`eval_modify_costs(H, cost_type=...)`) and that its
+/// search sums (`cost_type=`), for the cost types that change some cost.
+#[derive(Clone, Debug, Default)]
+pub struct CostTasks {
+    adapted: Vec<(CostType, Task)>,
+}
+
+impl CostTasks {
+    /// The copies `config` needs for `task`.
+    pub fn for_config(task: &Task, config: &SearchConfig) -> CostTasks {
+        let mut adapted: Vec<(CostType, Task)> = Vec::new();
+        let types = config
+            .heuristics
+            .iter()
+            .chain(&config.preferred)
+            .map(|h| h.cost_type())
+            .chain([config.options.cost_type]);
+        for ct in types {
+            let changes = task.operators().iter().any(|o| ct.adjust(o.cost) != o.cost);
+            if changes && !adapted.iter().any(|(c, _)| *c == ct) {
+                let mut t = task.clone();
+                for o in &mut t.operators {
+                    o.cost = ct.adjust(o.cost);
+                }
+                adapted.push((ct, t));
+            }
+        }
+        CostTasks { adapted }
+    }
+
+    /// `task` with costs seen as `ct` (`task` itself if that changes
+    /// nothing).
+    pub fn get<'a>(&'a self, task: &'a Task, ct: CostType) -> &'a Task {
+        self.adapted
+            .iter()
+            .find(|(c, _)| *c == ct)
+            .map_or(task, |(_, t)| t)
+    }
 }
 
 impl<'h> Evaluators<'h> {
@@ -68,7 +112,11 @@ impl<'h> Evaluators<'h> {
         for &i in preferred {
             is_preferred[i] = true;
         }
+        let path_dependent = (0..n)
+            .filter(|&i| heuristics[i].is_path_dependent())
+            .collect();
         Evaluators {
+            path_dependent,
             heuristics,
             is_open,
             is_preferred,
@@ -82,6 +130,17 @@ impl<'h> Evaluators<'h> {
 
     /// Builds the heuristics `config` names for `task`, each kind once.
     pub fn for_config(task: &'h Task, config: &SearchConfig) -> Result<Self, HeuristicError> {
+        Self::for_config_with(task, None, config)
+    }
+
+    /// Like [`Evaluators::for_config`], with the cost-adapted copies of
+    /// `task` the configuration's heuristics need (see [`CostTasks`]);
+    /// without them every heuristic sees `task`'s costs.
+    pub fn for_config_with(
+        task: &'h Task,
+        costs: Option<&'h CostTasks>,
+        config: &SearchConfig,
+    ) -> Result<Self, HeuristicError> {
         let mut kinds: Vec<HeuristicKind> = Vec::new();
         let index = |k: HeuristicKind, kinds: &mut Vec<HeuristicKind>| {
             if let Some(i) = kinds.iter().position(|&x| x == k) {
@@ -103,7 +162,10 @@ impl<'h> Evaluators<'h> {
             .collect();
         let heuristics = kinds
             .iter()
-            .map(|&k| heuristics::create(k, task))
+            .map(|&k| {
+                let t = costs.map_or(task, |c| c.get(task, k.cost_type()));
+                heuristics::create(k, t)
+            })
             .collect::<Result<Vec<_>, _>>()?;
         Ok(Evaluators::new(
             heuristics,
@@ -123,8 +185,46 @@ impl<'h> Evaluators<'h> {
         self.is_preferred.iter().any(|&p| p)
     }
 
+    /// Tells the path-dependent heuristics that the search starts in
+    /// `state`, registered as `id`.
+    pub fn notify_initial(&mut self, id: StateId, state: StateRef<'_>) {
+        for &i in &self.path_dependent {
+            self.heuristics[i].notify_initial(id, state);
+        }
+    }
+
+    /// Tells the path-dependent heuristics that the search follows `op`
+    /// from `parent` to `child`.
+    pub fn notify_transition(
+        &mut self,
+        parent: StateId,
+        parent_state: StateRef<'_>,
+        op: OpId,
+        child: StateId,
+        child_state: StateRef<'_>,
+    ) {
+        for &i in &self.path_dependent {
+            self.heuristics[i].notify_transition(parent, parent_state, op, child, child_state);
+        }
+    }
+
+    /// Whether some heuristic is path-dependent.
+    pub fn has_path_dependent(&self) -> bool {
+        !self.path_dependent.is_empty()
+    }
+
+    /// [`Evaluators::evaluate`] of the registered state `id`.
+    pub fn evaluate_at(&mut self, id: StateId, state: StateRef<'_>, want: Want) -> bool {
+        for &i in &self.path_dependent {
+            self.heuristics[i].set_state_id(id);
+        }
+        self.evaluate(state, want)
+    }
+
     /// Evaluates `state`; returns true iff an open-list evaluator computed
-    /// in this call says it is a dead end.
+    /// in this call says it is a dead end. Path-dependent heuristics
+    /// evaluate the state last named to them (see
+    /// [`Evaluators::evaluate_at`]).
     pub fn evaluate(&mut self, state: StateRef<'_>, want: Want) -> bool {
         let collect = want != Want::Values;
         if collect {

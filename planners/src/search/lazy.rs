@@ -81,6 +81,7 @@ pub(crate) fn run(
         return SearchOutcome::Stopped(REGISTRY_FULL);
     };
     space.ensure(init_id);
+    evals.notify_initial(init_id, initial.as_ref());
 
     // The state to handle next, the edge it was reached by, and its g.
     let mut current = init_id;
@@ -110,7 +111,12 @@ pub(crate) fn run(
         if status == Status::New || reopen {
             buf.copy_from_slice(registry.get(current).words());
             let state = StateRef::new(&buf);
-            let dead = evals.evaluate(state, want);
+            if let Some(e) = edge {
+                if evals.has_path_dependent() {
+                    evals.notify_transition(e.parent, registry.get(e.parent), e.op, current, state);
+                }
+            }
+            let dead = evals.evaluate_at(current, state, want);
             stats.evaluated += 1;
             if edge.is_none() {
                 stats.initial_h = evals.first_value();
@@ -153,6 +159,9 @@ pub(crate) fn run(
                 stats.generated += applicable.len() as u64;
                 for &op in &applicable {
                     let new_g = g.saturating_add(task.operator(op).cost);
+                    if spec.bound.is_some_and(|b| new_g >= b) {
+                        continue;
+                    }
                     let preferred = evals.is_preferred_op(op);
                     open.insert(
                         new_g,

@@ -76,6 +76,8 @@ pub struct EngineSpec {
     pub reopen_closed: bool,
     /// Priority boost of preferred-only queues on progress.
     pub boost: i64,
+    /// Successors whose g reaches this are not generated (`bound=`).
+    pub bound: Option<Cost>,
 }
 
 impl EngineSpec {
@@ -85,7 +87,22 @@ impl EngineSpec {
     /// `eager_wastar` = eager, `single(g + w h)`, reopening, boost 0;
     /// `lazy_greedy` = lazy, `single(h)`, no reopening, boost 1000;
     /// `lazy_wastar` = lazy, `single(g + w h)`, reopening, boost 1000.
+    /// Options the configuration sets ([`crate::config::SearchOptions`])
+    /// override these defaults.
     pub fn for_config(config: &SearchConfig) -> EngineSpec {
+        let mut spec = EngineSpec::defaults(config);
+        let o = &config.options;
+        if let Some(r) = o.reopen_closed {
+            spec.reopen_closed = r;
+        }
+        if let Some(b) = o.boost {
+            spec.boost = b;
+        }
+        spec.bound = o.bound;
+        spec
+    }
+
+    fn defaults(config: &SearchConfig) -> EngineSpec {
         let w = Cost::from(config.weight);
         match config.engine {
             Engine::AStar => EngineSpec {
@@ -93,30 +110,35 @@ impl EngineSpec {
                 key: KeyKind::FThenH,
                 reopen_closed: true,
                 boost: 0,
+                bound: None,
             },
             Engine::EagerGreedy => EngineSpec {
                 lazy: false,
                 key: KeyKind::H,
                 reopen_closed: false,
                 boost: 0,
+                bound: None,
             },
             Engine::EagerWAStar => EngineSpec {
                 lazy: false,
                 key: KeyKind::WeightedF(w),
                 reopen_closed: true,
                 boost: 0,
+                bound: None,
             },
             Engine::LazyGreedy => EngineSpec {
                 lazy: true,
                 key: KeyKind::H,
                 reopen_closed: false,
                 boost: LAZY_BOOST,
+                bound: None,
             },
             Engine::LazyWAStar => EngineSpec {
                 lazy: true,
                 key: KeyKind::WeightedF(w),
                 reopen_closed: true,
                 boost: LAZY_BOOST,
+                bound: None,
             },
         }
     }

@@ -187,6 +187,7 @@ mod tests {
             goal: vec![FactId(3), FactId(4)],
             uses_action_costs: false,
             fact_var: Vec::new(),
+            mutex_groups: Vec::new(),
         };
         let s = State::initial(&t);
         assert_eq!(
@@ -205,6 +206,7 @@ mod tests {
             goal: vec![FactId(1)],
             uses_action_costs: false,
             fact_var: Vec::new(),
+            mutex_groups: Vec::new(),
         };
         assert!(unreachable_goals(&t, State::initial(&t).as_ref()).is_empty());
     }

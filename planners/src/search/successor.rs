@@ -324,6 +324,7 @@ mod tests {
             goal: vec![],
             uses_action_costs: false,
             fact_var: Vec::new(),
+            mutex_groups: Vec::new(),
         }
     }
 

@@ -42,6 +42,7 @@ pub fn roads(places: &[&str], edges: &[(&str, &str, Cost)], init: &str, goal: &s
         goal: vec![at(goal)],
         uses_action_costs: edges.iter().any(|e| e.2 != 1),
         fact_var: Vec::new(),
+        mutex_groups: Vec::new(),
     };
     debug_assert_eq!(t.check(), Ok(()));
     t
@@ -275,6 +276,7 @@ pub fn run_config(
         preferred: vec![HeuristicKind::Blind; preferred.len()],
         weight: w,
         alias: None,
+        options: Default::default(),
     };
     let spec = EngineSpec::for_config(&config);
     let mut evals = test_evaluators(t, open, preferred);

@@ -1,0 +1,362 @@
+//! `landmark_sum(lm_factory, pref)`: the landmark-sum (landmark-count)
+//! heuristic of LAMA (Richter, Helmert & Westphal 2008; Richter & Westphal
+//! 2010), with the landmark progression of Büchner, Keller, Eriksson and
+//! Helmert (ICAPS 2023), as Fast Downward's `landmark_sum` computes it.
+//! Fast Downward's old name `lmcount` is accepted as an alias.
+//!
+//! Path-dependent: per registered state the search has reached, two
+//! bitsets over the landmarks, *past* (achieved on every path the search
+//! has found to the state) and *future* (still to be achieved on some such
+//! path). The search reports the initial state and every transition it
+//! follows ([`Heuristic::notify_initial`], [`Heuristic::notify_transition`]);
+//! a state seen again through another path combines the paths: past is
+//! intersected, future united. On a transition `s -> t`, a landmark stays
+//! future if it was future in `s` and is false in `t`, or held in `s`
+//! already; a goal landmark false in `t`, a landmark false in `t` that is
+//! greedy-necessarily ordered before a landmark not past in `t`, and a
+//! landmark with a reasonable predecessor not past in `t` become future.
+//! In the initial state, landmarks false in it are future and not past, a
+//! true one is future if some predecessor is false.
+//!
+//! h = the sum, over future landmarks, of the cheapest first achiever's
+//! cost (of the cheapest possible achiever's, if the landmark is past);
+//! infinite if some future landmark has no such achiever, or if the
+//! natural orderings have a cycle. Not admissible; safe (it is infinite
+//! only when some landmark cannot be achieved again); 0 in a goal state
+//! whose path achieved every landmark in an order the orderings accept.
+//!
+//! Preferred operators (`pref=true`): the applicable operators with a
+//! firing effect on a prop of a future landmark, as in Fast Downward
+//! (which also omits the original LAMA's relaxed exploration towards the
+//! nearest landmarks).
+
+use super::{HValue, Heuristic};
+use crate::landmarks::{self, LandmarkFactoryKind, Landmarks, Ordering};
+use crate::search::registry::StateId;
+use crate::search::successor::SuccessorGenerator;
+use crate::state::StateRef;
+use crate::task::{Cost, OpId, Task};
+
+/// See the module documentation.
+pub struct LandmarkSum {
+    lms: Landmarks,
+    pref: bool,
+    words: usize,
+    /// Per state id: `words` words of past, then `words` of future.
+    status: Vec<u64>,
+    /// Per landmark: its cheapest first and possible achiever's cost.
+    first_cost: Vec<Option<Cost>>,
+    possible_cost: Vec<Option<Cost>>,
+    goal_lms: Vec<usize>,
+    /// (tail, its greedy-necessary children).
+    gn_children: Vec<(usize, Vec<usize>)>,
+    /// (head, its reasonable parents).
+    reasonable_parents: Vec<(usize, Vec<usize>)>,
+    /// Per landmark, all its parents (for the initial state).
+    parents: Vec<Vec<usize>>,
+    /// Per prop: the landmarks containing it.
+    lms_of_prop: Vec<Vec<usize>>,
+    natural_cycle: bool,
+    current: Option<StateId>,
+    successors: Option<SuccessorGenerator>,
+    preferred: Vec<OpId>,
+    scratch: Vec<bool>,
+    applicable: Vec<OpId>,
+}
+
+impl LandmarkSum {
+    /// Builds the landmark graph of `factory` for `task`; operator costs
+    /// are `task`'s (pass a unit-cost task for `cost_type=one`).
+    pub fn new(task: &Task, factory: LandmarkFactoryKind, pref: bool) -> LandmarkSum {
+        let lms = landmarks::build(factory, task);
+        let g = &lms.graph;
+        let n = g.len();
+        let cost = |ops: &[OpId]| ops.iter().map(|o| task.operator(*o).cost).min();
+        let mut first_cost = Vec::with_capacity(n);
+        let mut possible_cost = Vec::with_capacity(n);
+        let mut goal_lms = Vec::new();
+        let mut gn_children = Vec::new();
+        let mut reasonable_parents = Vec::new();
+        let mut parents = Vec::with_capacity(n);
+        let mut lms_of_prop = vec![Vec::new(); lms.fdr.num_props()];
+        for id in 0..n {
+            let lm = g.landmark(id);
+            first_cost.push(cost(&lm.first_achievers));
+            possible_cost.push(cost(&lm.possible_achievers));
+            if lm.in_goal {
+                goal_lms.push(id);
+            }
+            let gn: Vec<usize> = g
+                .children(id)
+                .iter()
+                .filter(|(_, &t)| t == Ordering::GreedyNecessary)
+                .map(|(&c, _)| c)
+                .collect();
+            if !gn.is_empty() {
+                gn_children.push((id, gn));
+            }
+            let rp: Vec<usize> = g
+                .parents(id)
+                .iter()
+                .filter(|(_, &t)| t == Ordering::Reasonable)
+                .map(|(&p, _)| p)
+                .collect();
+            if !rp.is_empty() {
+                reasonable_parents.push((id, rp));
+            }
+            parents.push(g.parents(id).keys().copied().collect());
+            for &p in &lm.props {
+                lms_of_prop[p as usize].push(id);
+            }
+        }
+        let natural_cycle = g.has_natural_cycle();
+        LandmarkSum {
+            pref,
+            words: n.div_ceil(64).max(1),
+            status: Vec::new(),
+            first_cost,
+            possible_cost,
+            goal_lms,
+            gn_children,
+            reasonable_parents,
+            parents,
+            lms_of_prop,
+            natural_cycle,
+            current: None,
+            successors: pref.then(|| SuccessorGenerator::new(task)),
+            preferred: Vec::new(),
+            scratch: vec![false; n],
+            applicable: Vec::new(),
+            lms,
+        }
+    }
+
+    /// The landmark graph.
+    pub fn landmarks(&self) -> &Landmarks {
+        &self.lms
+    }
+
+    fn num_landmarks(&self) -> usize {
+        self.first_cost.len()
+    }
+
+    /// Makes room for `id`: unseen states have every landmark past and
+    /// none future (the neutral elements of intersection and union).
+    fn ensure(&mut self, id: StateId) {
+        let need = (id.index() + 1) * 2 * self.words;
+        if self.status.len() < need {
+            let words = self.words;
+            let n = self.num_landmarks();
+            let mut block = vec![0u64; 2 * words];
+            for i in 0..n {
+                block[i / 64] |= 1 << (i % 64);
+            }
+            while self.status.len() < need {
+                self.status.extend_from_slice(&block);
+            }
+        }
+    }
+
+    fn bit(&self, id: StateId, future: bool, i: usize) -> bool {
+        let base = (id.index() * 2 + usize::from(future)) * self.words;
+        self.status[base + i / 64] >> (i % 64) & 1 == 1
+    }
+
+    fn set_bit(&mut self, id: StateId, future: bool, i: usize, v: bool) {
+        let base = (id.index() * 2 + usize::from(future)) * self.words;
+        let w = &mut self.status[base + i / 64];
+        if v {
+            *w |= 1 << (i % 64);
+        } else {
+            *w &= !(1 << (i % 64));
+        }
+    }
+
+    fn holds(&self, lm: usize, state: StateRef<'_>) -> bool {
+        let fdr = &self.lms.fdr;
+        self.lms
+            .graph
+            .landmark(lm)
+            .props
+            .iter()
+            .any(|&p| fdr.holds(p, state))
+    }
+
+    /// Whether landmark `i` is past / future in state `id` (after the
+    /// search reported it).
+    pub fn is_past(&self, id: StateId, i: usize) -> bool {
+        self.bit(id, false, i)
+    }
+
+    pub fn is_future(&self, id: StateId, i: usize) -> bool {
+        self.bit(id, true, i)
+    }
+
+    fn value(&self, id: StateId) -> HValue {
+        if self.natural_cycle {
+            return HValue::DeadEnd;
+        }
+        let mut h: Cost = 0;
+        for i in 0..self.num_landmarks() {
+            if self.bit(id, true, i) {
+                let c = if self.bit(id, false, i) {
+                    self.possible_cost[i]
+                } else {
+                    self.first_cost[i]
+                };
+                match c {
+                    Some(c) => h = h.saturating_add(c),
+                    None => return HValue::DeadEnd,
+                }
+            }
+        }
+        HValue::Finite(h)
+    }
+
+    fn compute_preferred(&mut self, id: StateId, state: StateRef<'_>) {
+        self.preferred.clear();
+        let Some(successors) = &self.successors else {
+            return;
+        };
+        self.applicable.clear();
+        successors.applicable(state, &mut self.applicable);
+        let fdr = &self.lms.fdr;
+        for &o in &self.applicable {
+            let op = &fdr.ops[o.index()];
+            let hit = op.effects.iter().any(|e| {
+                e.cond.iter().all(|&p| fdr.holds(p, state))
+                    && self.lms_of_prop[e.prop as usize]
+                        .iter()
+                        .any(|&lm| self.bit(id, true, lm))
+            });
+            if hit {
+                self.preferred.push(o);
+            }
+        }
+    }
+}
+
+impl Heuristic for LandmarkSum {
+    fn name(&self) -> &'static str {
+        "landmark_sum"
+    }
+
+    fn evaluate(&mut self, state: StateRef<'_>, want_preferred: bool) -> HValue {
+        let Some(id) = self.current else {
+            // Not told which state this is: the initial state by default.
+            self.notify_initial(StateId(0), state);
+            return self.evaluate(state, want_preferred);
+        };
+        self.ensure(id);
+        let h = self.value(id);
+        if want_preferred && self.pref {
+            self.compute_preferred(id, state);
+        } else {
+            self.preferred.clear();
+        }
+        h
+    }
+
+    fn preferred_operators(&self) -> &[OpId] {
+        &self.preferred
+    }
+
+    fn is_path_dependent(&self) -> bool {
+        true
+    }
+
+    fn set_state_id(&mut self, id: StateId) {
+        self.current = Some(id);
+    }
+
+    fn notify_initial(&mut self, id: StateId, state: StateRef<'_>) {
+        self.ensure(id);
+        self.current = Some(id);
+        let n = self.num_landmarks();
+        for i in 0..n {
+            self.scratch[i] = self.holds(i, state);
+        }
+        for i in 0..n {
+            if self.scratch[i] {
+                let some_parent_false = self.parents[i].iter().any(|&p| !self.scratch[p]);
+                if some_parent_false {
+                    self.set_bit(id, true, i, true);
+                }
+            } else {
+                self.set_bit(id, false, i, false);
+                self.set_bit(id, true, i, true);
+            }
+        }
+    }
+
+    fn notify_transition(
+        &mut self,
+        parent: StateId,
+        parent_state: StateRef<'_>,
+        _op: OpId,
+        child: StateId,
+        child_state: StateRef<'_>,
+    ) {
+        self.current = Some(child);
+        if parent == child {
+            return;
+        }
+        self.ensure(parent.max(child));
+        let n = self.num_landmarks();
+        for i in 0..n {
+            self.scratch[i] = self.holds(i, child_state);
+        }
+        for i in 0..n {
+            if !self.bit(parent, true, i) {
+                continue;
+            }
+            if !self.scratch[i] {
+                self.set_bit(child, true, i, true);
+                if !self.bit(parent, false, i) {
+                    self.set_bit(child, false, i, false);
+                }
+            } else if self.holds(i, parent_state) {
+                self.set_bit(child, true, i, true);
+            }
+        }
+        for k in 0..self.goal_lms.len() {
+            let g = self.goal_lms[k];
+            if !self.scratch[g] {
+                self.set_bit(child, true, g, true);
+            }
+        }
+        for k in 0..self.gn_children.len() {
+            let tail = self.gn_children[k].0;
+            if self.scratch[tail] {
+                continue;
+            }
+            let needed = self.gn_children[k]
+                .1
+                .iter()
+                .any(|&c| !self.bit(child, false, c));
+            if needed {
+                self.set_bit(child, true, tail, true);
+            }
+        }
+        for k in 0..self.reasonable_parents.len() {
+            let head = self.reasonable_parents[k].0;
+            let needed = self.reasonable_parents[k]
+                .1
+                .iter()
+                .any(|&p| !self.bit(child, false, p));
+            if needed {
+                self.set_bit(child, true, head, true);
+            }
+        }
+    }
+}
+
+/// The number of landmarks, of disjunctive ones and of orderings of a
+/// task's landmark graph, for statistics.
+pub fn graph_size(lms: &Landmarks) -> (usize, usize, usize) {
+    (
+        lms.graph.len(),
+        lms.graph.num_disjunctive(),
+        lms.graph.num_orderings(),
+    )
+}
