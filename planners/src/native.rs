@@ -146,6 +146,7 @@ pub fn solve_from(
     let search_task = cost_tasks.get(&task, config.options.cost_type);
     let mut evals = Evaluators::for_config_with(&task, Some(&cost_tasks), config)
         .map_err(|e| PlanError::Config(e.to_string()))?;
+    stats.landmarks = evals.landmark_stats();
     let spec = EngineSpec::for_config(config);
     let mut control = Control::new(start);
     control.deadline = deadline;

@@ -89,6 +89,19 @@ pub struct Stats {
     pub peak_memory_kb: Option<u64>,
     pub plan_length: Option<usize>,
     pub plan_cost: Option<Cost>,
+    /// The landmark graph of a landmark heuristic, when one was built
+    /// (Fast Downward: as its log reports it).
+    pub landmarks: Option<LandmarkStats>,
+}
+
+/// The size of a landmark graph, as Fast Downward logs it ("Landmark graph
+/// contains N landmarks, of which D are disjunctive ...", "... contains O
+/// orderings").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct LandmarkStats {
+    pub landmarks: usize,
+    pub disjunctive: usize,
+    pub orderings: usize,
 }
 
 /// Which limit stopped a call.

@@ -118,6 +118,19 @@ pub fn parse_line(log: &mut FdLog, raw: &str) {
             // which stays `None`.
             stats.initial_h = rest.rsplit(": ").next().and_then(|v| v.trim().parse().ok());
         }
+    } else if let Some(rest) = line.strip_prefix("Landmark graph contains ") {
+        // `130 landmarks, of which 0 are disjunctive and 0 are
+        // conjunctive.` or `1785 orderings.`
+        let words: Vec<&str> = rest.split_whitespace().collect();
+        let lm = stats.landmarks.get_or_insert_with(Default::default);
+        match words.as_slice() {
+            [n, "landmarks,", "of", "which", d, ..] => {
+                lm.landmarks = n.parse().unwrap_or(0);
+                lm.disjunctive = d.parse().unwrap_or(0);
+            }
+            [n, "orderings."] => lm.orderings = n.parse().unwrap_or(0),
+            _ => {}
+        }
     } else if let Some(p) = parse_progress(line) {
         log.last_progress = Some(p);
     }

@@ -32,6 +32,7 @@
 
 use super::{HValue, Heuristic};
 use crate::landmarks::{self, LandmarkFactoryKind, Landmarks, Ordering};
+use crate::planner::LandmarkStats;
 use crate::search::registry::StateId;
 use crate::search::successor::SuccessorGenerator;
 use crate::state::StateRef;
@@ -265,6 +266,15 @@ impl Heuristic for LandmarkSum {
         true
     }
 
+    fn landmark_stats(&self) -> Option<LandmarkStats> {
+        let g = &self.lms.graph;
+        Some(LandmarkStats {
+            landmarks: g.len(),
+            disjunctive: g.num_disjunctive(),
+            orderings: g.num_orderings(),
+        })
+    }
+
     fn set_state_id(&mut self, id: StateId) {
         self.current = Some(id);
     }
@@ -351,12 +361,136 @@ impl Heuristic for LandmarkSum {
     }
 }
 
-/// The number of landmarks, of disjunctive ones and of orderings of a
-/// task's landmark graph, for statistics.
-pub fn graph_size(lms: &Landmarks) -> (usize, usize, usize) {
-    (
-        lms.graph.len(),
-        lms.graph.num_disjunctive(),
-        lms.graph.num_orderings(),
-    )
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::landmarks::testing::truck_and_package;
+    use crate::state::{apply, State};
+
+    /// Follows `ops` from the initial state, registering the i-th state
+    /// reached as `StateId(i)`; returns h of every state on the way.
+    fn values_along(h: &mut LandmarkSum, task: &Task, ops: &[u32]) -> Vec<HValue> {
+        let mut state = State::initial(task);
+        h.notify_initial(StateId(0), state.as_ref());
+        let mut out = vec![h.evaluate(state.as_ref(), false)];
+        for (i, &o) in ops.iter().enumerate() {
+            let next = apply(task.operator(OpId(o)), state.as_ref());
+            let (parent, child) = (StateId(i as u32), StateId(i as u32 + 1));
+            h.notify_transition(parent, state.as_ref(), OpId(o), child, next.as_ref());
+            h.set_state_id(child);
+            out.push(h.evaluate(next.as_ref(), false));
+            state = next;
+        }
+        out
+    }
+
+    #[test]
+    fn counts_future_landmarks_along_a_path() {
+        // Landmarks (see landmarks::tests): (at p b), (at t b), (in p t),
+        // (at t a), (at p a); the last two hold initially and have no
+        // predecessors, so h(init) = 3. Plan load-a, drive-ab, unload-b:
+        // each achieves one of the three, h = 2, 1, 0.
+        let t = truck_and_package();
+        let mut h = LandmarkSum::new(&t, LandmarkFactoryKind::RhwReasonable, false);
+        assert_eq!(h.landmark_stats().map(|s| s.landmarks), Some(5));
+        let plan = [2, 0, 5];
+        assert_eq!(
+            values_along(&mut h, &t, &plan),
+            [3, 2, 1, 0].map(HValue::Finite)
+        );
+        // In the goal state every landmark is past and none future.
+        for i in 0..5 {
+            assert!(h.is_past(StateId(3), i) && !h.is_future(StateId(3), i));
+        }
+    }
+
+    #[test]
+    fn a_greedy_necessary_landmark_is_needed_again() {
+        // Driving to b first achieves (at t b), but (in p t) is still to
+        // come and (at t a) is greedy-necessarily ordered before it and now
+        // false: (at t a) is needed again. h = (at p b) + (in p t) +
+        // (at t a) = 3. Driving back achieves (at t a), but now (at t b),
+        // greedy-necessarily ordered before the goal, which is not past,
+        // is false and needed again: h = (at p b) + (in p t) + (at t b) = 3.
+        let t = truck_and_package();
+        let mut h = LandmarkSum::new(&t, LandmarkFactoryKind::RhwReasonable, false);
+        assert_eq!(
+            values_along(&mut h, &t, &[0, 1]),
+            [3, 3, 3].map(HValue::Finite)
+        );
+        let tb = landmark_of(&h, &t, 1);
+        assert!(h.is_past(StateId(2), tb) && h.is_future(StateId(2), tb));
+    }
+
+    #[test]
+    fn a_state_reached_by_two_paths_keeps_what_both_achieved() {
+        // State 1 (package in the truck at a) is reached by load-a from
+        // the initial state, then again by drive-ab, drive-ba, load-a,
+        // which also achieved (at t b). Past is intersected: (at t b) is
+        // not past in state 1, since the first path did not achieve it.
+        let t = truck_and_package();
+        let mut h = LandmarkSum::new(&t, LandmarkFactoryKind::RhwReasonable, false);
+        let init = State::initial(&t);
+        h.notify_initial(StateId(0), init.as_ref());
+        // Path A: load-a to state 1 (package in truck).
+        let s1 = apply(t.operator(OpId(2)), init.as_ref());
+        h.notify_transition(StateId(0), init.as_ref(), OpId(2), StateId(1), s1.as_ref());
+        h.set_state_id(StateId(1));
+        assert_eq!(h.evaluate(s1.as_ref(), false), HValue::Finite(2));
+        // Path B to state 2: drive-ab, drive-ba (truck back at a); then
+        // load-a from state 2 reaches the same state as state 1, reported
+        // as state 1 again.
+        let s2a = apply(t.operator(OpId(0)), init.as_ref());
+        h.notify_transition(StateId(0), init.as_ref(), OpId(0), StateId(2), s2a.as_ref());
+        let s2 = apply(t.operator(OpId(1)), s2a.as_ref());
+        h.notify_transition(StateId(2), s2a.as_ref(), OpId(1), StateId(3), s2.as_ref());
+        assert_eq!(s2.words(), init.words());
+        // Path B's state 3 (= the initial facts) has (at t b) past.
+        assert!(h.is_past(StateId(3), landmark_of(&h, &t, 1)));
+        let s1b = apply(t.operator(OpId(2)), s2.as_ref());
+        assert_eq!(s1b.words(), s1.words());
+        h.notify_transition(StateId(3), s2.as_ref(), OpId(2), StateId(1), s1b.as_ref());
+        h.set_state_id(StateId(1));
+        // Path A did not achieve (at t b): it stays not past, and future.
+        let tb = landmark_of(&h, &t, 1);
+        assert!(!h.is_past(StateId(1), tb) && h.is_future(StateId(1), tb));
+        assert_eq!(h.evaluate(s1.as_ref(), false), HValue::Finite(2));
+    }
+
+    fn landmark_of(h: &LandmarkSum, _t: &Task, fact: usize) -> usize {
+        let lms = h.landmarks();
+        lms.graph
+            .simple(lms.fdr.fact_prop[fact])
+            .expect("the fact is a landmark")
+    }
+
+    #[test]
+    fn preferred_operators_achieve_future_landmarks() {
+        // In the initial state load-a achieves (in p t) and drive-ab
+        // achieves (at t b), both future: both preferred.
+        let t = truck_and_package();
+        let mut h = LandmarkSum::new(&t, LandmarkFactoryKind::Rhw, true);
+        let init = State::initial(&t);
+        h.notify_initial(StateId(0), init.as_ref());
+        assert_eq!(h.evaluate(init.as_ref(), true), HValue::Finite(3));
+        let mut pref = h.preferred_operators().to_vec();
+        pref.sort();
+        assert_eq!(pref, [OpId(0), OpId(2)]);
+        // Without pref=true there are none.
+        let mut h = LandmarkSum::new(&t, LandmarkFactoryKind::Rhw, false);
+        h.notify_initial(StateId(0), init.as_ref());
+        h.evaluate(init.as_ref(), true);
+        assert!(h.preferred_operators().is_empty());
+    }
+
+    #[test]
+    fn an_unachievable_landmark_is_a_dead_end() {
+        // Without unload-b the goal (at p b) has no achiever at all.
+        let mut t = truck_and_package();
+        t.operators.truncate(5);
+        let mut h = LandmarkSum::new(&t, LandmarkFactoryKind::Rhw, false);
+        let init = State::initial(&t);
+        h.notify_initial(StateId(0), init.as_ref());
+        assert_eq!(h.evaluate(init.as_ref(), false), HValue::DeadEnd);
+    }
 }

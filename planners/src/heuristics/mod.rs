@@ -89,6 +89,12 @@ pub trait Heuristic {
         &[]
     }
 
+    /// The size of the heuristic's landmark graph, for a landmark
+    /// heuristic.
+    fn landmark_stats(&self) -> Option<crate::planner::LandmarkStats> {
+        None
+    }
+
     /// Whether the value depends on the paths the search found to a state
     /// (then the search must call the `notify_*` methods and
     /// [`Heuristic::set_state_id`]).

@@ -208,6 +208,11 @@ impl<'h> Evaluators<'h> {
         }
     }
 
+    /// The landmark graph size of the first landmark heuristic.
+    pub fn landmark_stats(&self) -> Option<crate::planner::LandmarkStats> {
+        self.heuristics.iter().find_map(|h| h.landmark_stats())
+    }
+
     /// Whether some heuristic is path-dependent.
     pub fn has_path_dependent(&self) -> bool {
         !self.path_dependent.is_empty()
