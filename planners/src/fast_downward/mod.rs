@@ -91,6 +91,9 @@ pub struct Run {
 }
 
 /// What a run means, before any plan is read.
+// One verdict exists per Fast Downward run, so the size difference of its
+// variants (an outcome with its statistics) costs nothing worth a box.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Verdict {
     /// Fast Downward reports a plan; its text is `sas_plan`.
