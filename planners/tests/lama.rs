@@ -1,0 +1,152 @@
+//! LAMA's first iteration (`lama-first`) and the landmark-sum heuristic
+//! in the native planner: plans validate, and where Fast Downward is
+//! installed, expansions, plan costs and landmark graph sizes equal its
+//! own.
+//!
+//! The IPC part needs `ARMPLAN_IPC_DIR` and Fast Downward; it skips with a
+//! visible message without them (and fails without Fast Downward when
+//! `ARMPLAN_REQUIRE_FD=1`).
+
+mod fd_support;
+mod search_support;
+
+use std::path::PathBuf;
+
+use fd_support::fast_downward;
+use planners::planner::{LandmarkStats, Limits, Outcome, Planner, PlanningInput};
+use search_support::{config, solve, BLOCKS};
+
+/// Three blocks on the table, goal the tower a on b on c.
+const TOWER: &str = "(define (problem tower) (:domain blocks)
+  (:objects a b c)
+  (:init (clear a) (clear b) (clear c) (ontable a) (ontable b) (ontable c) (handempty))
+  (:goal (and (on a b) (on b c))))";
+
+/// c on a, a and b on the table; goal a on b on c (the Sussman anomaly).
+const SUSSMAN: &str = "(define (problem sussman) (:domain blocks)
+  (:objects a b c)
+  (:init (clear b) (clear c) (on c a) (ontable a) (ontable b) (handempty))
+  (:goal (and (on a b) (on b c))))";
+
+fn solved_stats(outcome: &Outcome, what: &str) -> (u64, u64, u64, u64) {
+    match outcome {
+        Outcome::Solved { plan, stats } => {
+            (stats.expanded, stats.evaluated, stats.generated, plan.cost)
+        }
+        other => panic!("{what}: expected a plan, got {other:?}"),
+    }
+}
+
+#[test]
+fn lama_first_and_landmark_sum_solve_hand_tasks_with_valid_plans() {
+    let configs = [
+        "lama-first",
+        "lazy_greedy([landmark_sum(lm_rhw())])",
+        "let(h, lmcount(lm_reasonable_orders_hps(lm_rhw()), pref=true), eager_greedy([h], preferred=[h]))",
+        "lazy_wastar([ff(), landmark_sum(lm_rhw())], w=3, preferred=[ff()])",
+    ];
+    for problem in [TOWER, SUSSMAN] {
+        for c in configs {
+            let outcome = solve(BLOCKS, problem, c, &Limits::default());
+            let (_, _, _, cost) = solved_stats(&outcome, c);
+            // Both need at least 4 steps; the Sussman anomaly 6.
+            assert!(cost >= 4, "{c}: cost {cost}");
+            let Outcome::Solved { stats, .. } = &outcome else {
+                unreachable!()
+            };
+            assert!(stats.landmarks.is_some(), "{c}: {stats:?}");
+        }
+    }
+    // Fast Downward's lama-first on the tower: expanded 7, evaluated 8,
+    // generated 18, plan length 4; 10 landmarks and 15 orderings.
+    let outcome = solve(BLOCKS, TOWER, "lama-first", &Limits::default());
+    assert_eq!(solved_stats(&outcome, "lama-first"), (7, 8, 18, 4));
+    let Outcome::Solved { stats, .. } = outcome else {
+        unreachable!()
+    };
+    assert_eq!(
+        stats.landmarks,
+        Some(LandmarkStats {
+            landmarks: 10,
+            disjunctive: 0,
+            orderings: 15
+        })
+    );
+}
+
+fn ipc_dir() -> Option<PathBuf> {
+    match std::env::var_os("ARMPLAN_IPC_DIR") {
+        Some(d) => Some(PathBuf::from(d)),
+        None => {
+            eprintln!("SKIPPED: lama: ARMPLAN_IPC_DIR is not set");
+            None
+        }
+    }
+}
+
+#[test]
+fn lama_first_expands_as_fast_downward_on_ipc_tasks() {
+    let Some(root) = ipc_dir() else {
+        return;
+    };
+    let Some(fd) = fast_downward("lama_first_expands_as_fast_downward_on_ipc_tasks") else {
+        return;
+    };
+    // Small enough for a test run; the landmark graphs of depots and
+    // logistics 25 have disjunctive landmarks.
+    let tasks: &[(&str, u32)] = &[
+        ("blocksworld", 41),
+        ("depots", 2),
+        ("depots", 7),
+        ("logistics", 10),
+        ("logistics", 25),
+    ];
+    let c = config("lama-first");
+    let mut differences = Vec::new();
+    for &(domain, instance) in tasks {
+        let dir = root.join(domain);
+        let domain_text = std::fs::read_to_string(dir.join("domain.pddl")).unwrap();
+        let problem_text =
+            std::fs::read_to_string(dir.join(format!("instances/instance-{instance}.pddl")))
+                .unwrap();
+        let task = format!("{domain} {instance}");
+        let native = solve(
+            &domain_text,
+            &problem_text,
+            "lama-first",
+            &Limits::default(),
+        );
+        let (d, p) =
+            planners::pddl::parse_task(&domain_text, "domain.pddl", &problem_text, "problem.pddl")
+                .unwrap();
+        let theirs = fd
+            .solve(
+                PlanningInput {
+                    domain: &d,
+                    problem: &p,
+                },
+                &c,
+                &Limits::default(),
+            )
+            .unwrap();
+        let n = solved_stats(&native, &format!("native {task}"));
+        let f = solved_stats(&theirs, &format!("fast downward {task}"));
+        if n != f {
+            differences.push(format!(
+                "{task}: native (expanded, evaluated, generated, cost) {n:?}, fast downward {f:?}"
+            ));
+        }
+        let lm = |o: &Outcome| match o {
+            Outcome::Solved { stats, .. } => stats.landmarks,
+            _ => None,
+        };
+        if lm(&native) != lm(&theirs) || lm(&native).is_none() {
+            differences.push(format!(
+                "{task}: landmarks native {:?}, fast downward {:?}",
+                lm(&native),
+                lm(&theirs)
+            ));
+        }
+    }
+    assert!(differences.is_empty(), "{}", differences.join("\n"));
+}
