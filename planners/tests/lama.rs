@@ -150,3 +150,29 @@ fn lama_first_expands_as_fast_downward_on_ipc_tasks() {
     }
     assert!(differences.is_empty(), "{}", differences.join("\n"));
 }
+
+#[test]
+fn unit_cost_search_reports_the_real_plan_cost() {
+    // lama-first plans with unit costs (cost_type=one for the search and
+    // both heuristics); the plan's cost is still the task's: `solve`
+    // checks it against the validator. Fast Downward finds the Sussman
+    // plan unstack c, put-down c, pick-up b, stack b c, pick-up a,
+    // stack a b here: 1 + 1 + 1 + 1 + 5 + 5 = 14, expanding 9 states.
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/pddl/good/costs");
+    let domain = std::fs::read_to_string(format!("{dir}/domain.pddl")).unwrap();
+    let problem = std::fs::read_to_string(format!("{dir}/problem.pddl")).unwrap();
+    let outcome = solve(&domain, &problem, "lama-first", &Limits::default());
+    let Outcome::Solved { plan, .. } = &outcome else {
+        panic!("{outcome:?}")
+    };
+    assert_eq!((plan.len(), plan.cost), (6, 14));
+    assert_eq!(solved_stats(&outcome, "lama-first").0, 9);
+    // With normal costs the search sums real costs; the same plan here.
+    let normal = solve(
+        &domain,
+        &problem,
+        "let(h, landmark_sum(lm_reasonable_orders_hps(lm_rhw())), lazy_greedy([ff(), h], preferred=[ff()]))",
+        &Limits::default(),
+    );
+    assert!(matches!(normal, Outcome::Solved { .. }), "{normal:?}");
+}
