@@ -213,6 +213,13 @@ pub struct SearchConfig {
     pub alias: Option<String>,
     /// Engine options that differ from the engine's defaults.
     pub options: SearchOptions,
+    /// For `iterated([S1, S2, ...], ...)`: the searches, run one after the
+    /// other, each bounded by the best plan cost found so far (Fast
+    /// Downward's `pass_bound=true`); the fields above are then those of
+    /// `S1`, and [`SearchOptions::repeat_last`] and
+    /// [`SearchOptions::continue_on_fail`] are the iteration's. Empty for
+    /// a single search.
+    pub phases: Vec<SearchConfig>,
 }
 
 /// Engine options of Fast Downward's searches; `None` (and
@@ -228,6 +235,12 @@ pub struct SearchOptions {
     pub boost: Option<i64>,
     /// `bound=`: only plans cheaper than this (in the search's costs).
     pub bound: Option<Cost>,
+    /// `iterated(..., repeat_last=)`: run the last search again while it
+    /// finds better plans.
+    pub repeat_last: bool,
+    /// `iterated(..., continue_on_fail=)`: go on to the next search when
+    /// one finds no plan.
+    pub continue_on_fail: bool,
 }
 
 impl SearchConfig {
@@ -240,6 +253,7 @@ impl SearchConfig {
             weight: 1,
             alias: None,
             options: SearchOptions::default(),
+            phases: Vec::new(),
         }
     }
 
@@ -252,6 +266,7 @@ impl SearchConfig {
             weight: 1,
             alias: None,
             options: SearchOptions::default(),
+            phases: Vec::new(),
         }
     }
 
@@ -264,6 +279,16 @@ impl SearchConfig {
 impl fmt::Display for SearchConfig {
     /// The canonical Fast Downward form (aliases are written expanded).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if !self.phases.is_empty() {
+            let phases: Vec<String> = self.phases.iter().map(|p| p.to_string()).collect();
+            return write!(
+                f,
+                "iterated([{}], repeat_last={}, continue_on_fail={})",
+                phases.join(", "),
+                self.options.repeat_last,
+                self.options.continue_on_fail
+            );
+        }
         let list = |hs: &[HeuristicKind]| {
             hs.iter()
                 .map(|h| h.to_string())
@@ -892,6 +917,9 @@ fn search_config(
     if name == "let" {
         return let_binding(input, *col, args, env);
     }
+    if name == "iterated" {
+        return iterated(input, *col, args, env);
+    }
     let Some(&(engine_name, engine, params)) = ENGINES.iter().find(|(n, _, _)| n == name) else {
         let message = if HeuristicKind::ALL.iter().any(|h| h.name() == name) {
             format!("`{name}()` is a heuristic, not a search engine (try astar({name}()))")
@@ -908,6 +936,7 @@ fn search_config(
         weight: 1,
         alias: None,
         options: SearchOptions::default(),
+        phases: Vec::new(),
     };
     for (param, value) in params.iter().zip(&bound) {
         let Some(value) = value else { continue };
@@ -1016,6 +1045,7 @@ fn search_config(
     // Values equal to the engine's defaults are stored as defaults.
     let defaults = crate::search::EngineSpec::for_config(&SearchConfig {
         options: SearchOptions::default(),
+        phases: Vec::new(),
         ..config.clone()
     });
     if config.options.reopen_closed == Some(defaults.reopen_closed) {
@@ -1024,6 +1054,70 @@ fn search_config(
     if config.options.boost == Some(defaults.boost) {
         config.options.boost = None;
     }
+    Ok(config)
+}
+
+/// `iterated([S1, ...], repeat_last=, continue_on_fail=)`.
+fn iterated(
+    input: &str,
+    col: usize,
+    args: &[Arg],
+    env: &mut Vec<(String, HeuristicKind)>,
+) -> Result<SearchConfig, ConfigError> {
+    const PARAMS: &[Param] = &[
+        req("algorithm_configs", EvalList),
+        p("pass_bound", Def("true")),
+        p("repeat_last", Flag),
+        p("continue_on_fail", Flag),
+        p("continue_on_solve", Def("true")),
+        p("cost_type", Def("normal")),
+        p("bound", Def("infinity")),
+        p("max_time", Def("infinity")),
+        p("description", AnyStr),
+        p("verbosity", Verbosity),
+    ];
+    let bound = bind_args(input, "iterated", col, PARAMS, args)?;
+    check_plain_params(input, "iterated", PARAMS, &bound)?;
+    let list = bound[0].expect("required");
+    let Expr::List { items, .. } = list else {
+        return Err(error(
+            input,
+            list.col(),
+            "the searches of iterated must be a list in brackets",
+            "expected iterated([SEARCH, ...])",
+        ));
+    };
+    if items.is_empty() {
+        return Err(error(
+            input,
+            list.col(),
+            "iterated needs at least one search",
+            &accepted_searches(),
+        ));
+    }
+    let mut phases = Vec::with_capacity(items.len());
+    for item in items {
+        let phase = search_config(input, item, env)?;
+        if !phase.phases.is_empty() {
+            return Err(error(
+                input,
+                item.col(),
+                "iterated searches cannot be nested",
+                "expected a single search",
+            ));
+        }
+        phases.push(phase);
+    }
+    let mut config = phases[0].clone();
+    config.options.repeat_last = match bound[2] {
+        Some(v) => flag(input, "repeat_last", v)?,
+        None => false,
+    };
+    config.options.continue_on_fail = match bound[3] {
+        Some(v) => flag(input, "continue_on_fail", v)?,
+        None => false,
+    };
+    config.phases = phases;
     Ok(config)
 }
 
@@ -1462,6 +1556,7 @@ mod tests {
             weight: w,
             alias: None,
             options: Default::default(),
+            phases: Vec::new(),
         }
     }
 
@@ -1590,6 +1685,31 @@ mod tests {
     }
 
     #[test]
+    fn iterated_parses_its_phases_and_prints_them_back() {
+        let c = ok("let(h, ff(), iterated([lazy_greedy([h], preferred=[h]), lazy_wastar([h], preferred=[h], w=5)], repeat_last=true))");
+        assert_eq!(c.phases.len(), 2);
+        assert_eq!(c.phases[0], SearchConfig::lazy_greedy_ff());
+        assert_eq!(
+            (c.phases[1].engine, c.phases[1].weight),
+            (Engine::LazyWAStar, 5)
+        );
+        assert!(c.options.repeat_last && !c.options.continue_on_fail);
+        // The first phase's fields stand for the iteration's.
+        assert_eq!(c.engine, Engine::LazyGreedy);
+        assert_eq!(
+            c.to_string(),
+            "iterated([lazy_greedy([ff()], preferred=[ff()]), lazy_wastar([ff()], preferred=[ff()], w=5)], repeat_last=true, continue_on_fail=false)"
+        );
+        assert_eq!(ok(&c.to_string()), c);
+        let e = err("iterated([])");
+        assert_eq!(e.message, "iterated needs at least one search");
+        let e = err("iterated([iterated([astar(blind())])])");
+        assert_eq!(e.message, "iterated searches cannot be nested");
+        let e = err("iterated([astar(blind())], pass_bound=false)");
+        assert!(e.message.contains("only pass_bound=true"), "{e}");
+    }
+
+    #[test]
     fn landmark_sum_and_search_options_parse() {
         assert_eq!(
             ok("astar(lmcount(lm_rhw(), pref=true))").heuristics,
@@ -1614,6 +1734,7 @@ mod tests {
                 reopen_closed: Some(false),
                 boost: Some(100),
                 bound: Some(40),
+                ..SearchOptions::default()
             }
         );
         assert_eq!(ok(&c.to_string()), c);

@@ -30,7 +30,7 @@ use crate::ground::{self, GroundError, GroundOptions};
 use crate::pddl::ast::{Atom, Condition, Domain, Problem, Span};
 use crate::plan::{Plan, PlanStep};
 use crate::planner::{
-    Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Stats, Unsolvability,
+    Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Progress, Stats, Unsolvability,
 };
 use crate::search::control::{peak_memory_kb, Control};
 use crate::search::{self, reachability, EngineSpec, Evaluators, SearchOutcome, Stop};
@@ -140,36 +140,84 @@ pub fn solve_from(
         });
     }
 
-    // Heuristics and the search see the costs their cost types ask for;
-    // the plan's cost is the task's.
-    let cost_tasks = search::evaluator::CostTasks::for_config(&task, config);
-    let search_task = cost_tasks.get(&task, config.options.cost_type);
-    let mut evals = Evaluators::for_config_with(&task, Some(&cost_tasks), config)
-        .map_err(|e| PlanError::Config(e.to_string()))?;
-    stats.landmarks = evals.landmark_stats();
-    let spec = EngineSpec::for_config(config);
-    let mut control = Control::new(start);
-    control.deadline = deadline;
-    control.memory_limit = limits.memory_mb.map(|mb| mb.saturating_mul(1 << 20));
-    control.base_memory = task_bytes;
-    control.cancel = limits.cancel.as_deref();
-    control.progress = limits.progress.as_deref();
+    // A single search is an iteration of one phase.
+    let single = [config.clone()];
+    let phases: &[SearchConfig] = if config.phases.is_empty() {
+        &single
+    } else {
+        &config.phases
+    };
+    let opts = &config.options;
+    let mut best: Option<(Vec<OpId>, Cost)> = None;
+    let mut stopped: Option<Stop> = None;
+    let mut last_found = false;
+    let mut phase = 0usize;
     let search_start = Instant::now();
-    let result = search::search(search_task, &spec, &mut evals, &mut control);
+    loop {
+        // Fast Downward's iterated search: phases in order, the last one
+        // again while it finds better plans (repeat_last); a phase that
+        // finds nothing ends the iteration unless continue_on_fail.
+        let index = if phase < phases.len() {
+            phase
+        } else if opts.repeat_last && last_found {
+            phases.len() - 1
+        } else {
+            break;
+        };
+        if phase > 0 && !last_found && !opts.continue_on_fail {
+            break;
+        }
+        let mut phase_config = phases[index].clone();
+        if let Some((_, c)) = &best {
+            phase_config.options.bound = Some(phase_config.options.bound.map_or(*c, |b| b.min(*c)));
+        }
+        phase += 1;
+        let run = run_phase(&task, &phase_config, limits, deadline, start, task_bytes)?;
+        stats.expanded += run.stats.expanded;
+        stats.evaluated += run.stats.evaluated;
+        stats.generated += run.stats.generated;
+        stats.reopened += run.stats.reopened;
+        stats.dead_ends += run.stats.dead_ends;
+        if phase == 1 {
+            stats.initial_h = run.stats.initial_h;
+            stats.landmarks = run.landmarks;
+        }
+        last_found = false;
+        match run.outcome {
+            SearchOutcome::Solved { plan: ops, .. } => {
+                last_found = true;
+                let cost = ops
+                    .iter()
+                    .fold(0, |c: Cost, &o| c.saturating_add(task.operator(o).cost));
+                if best.as_ref().is_none_or(|(_, b)| cost < *b) {
+                    if config.phases.len() > 1 || opts.repeat_last {
+                        if let Some(report) = limits.progress.as_deref() {
+                            let plan = to_plan(&task, &ops, cost);
+                            check_plan(&task, domain, problem, &ops, &plan)?;
+                            report(&Progress {
+                                expanded: stats.expanded,
+                                evaluated: stats.evaluated,
+                                generated: stats.generated,
+                                bound: Some(cost),
+                                elapsed: start.elapsed(),
+                                plan: Some(Arc::new(plan)),
+                            });
+                        }
+                    }
+                    best = Some((ops, cost));
+                }
+            }
+            SearchOutcome::Exhausted => {}
+            SearchOutcome::Stopped(stop) => {
+                stopped = Some(stop);
+                break;
+            }
+        }
+    }
     stats.search_time = search_start.elapsed();
-    let s = result.stats;
-    stats.expanded = s.expanded;
-    stats.evaluated = s.evaluated;
-    stats.generated = s.generated;
-    stats.reopened = s.reopened;
-    stats.dead_ends = s.dead_ends;
-    stats.initial_h = s.initial_h;
 
-    Ok(match result.outcome {
-        SearchOutcome::Solved { plan: ops, .. } => {
-            let cost = ops
-                .iter()
-                .fold(0, |c: Cost, &o| c.saturating_add(task.operator(o).cost));
+    Ok(match (best, stopped) {
+        (Some((ops, cost)), _) => {
             let plan = to_plan(&task, &ops, cost);
             check_plan(&task, domain, problem, &ops, &plan)?;
             stats.plan_length = Some(plan.len());
@@ -179,17 +227,58 @@ pub fn solve_from(
                 stats: finish(stats),
             }
         }
-        SearchOutcome::Exhausted => Outcome::Unsolvable {
-            reason: Unsolvability::SearchExhausted,
-            stats: finish(stats),
-        },
-        SearchOutcome::Stopped(Stop::Limit(which)) => Outcome::LimitReached {
+        (None, Some(Stop::Limit(which))) => Outcome::LimitReached {
             which,
             stats: finish(stats),
         },
-        SearchOutcome::Stopped(Stop::Cancelled) => Outcome::Cancelled {
+        (None, Some(Stop::Cancelled)) => Outcome::Cancelled {
             stats: finish(stats),
         },
+        // A first phase that exhausts its (unbounded) search proves the
+        // task unsolvable; the phases after it only run with a bound.
+        (None, None) => Outcome::Unsolvable {
+            reason: Unsolvability::SearchExhausted,
+            stats: finish(stats),
+        },
+    })
+}
+
+/// What one search phase returns.
+struct PhaseRun {
+    outcome: SearchOutcome,
+    stats: search::SearchStats,
+    landmarks: Option<crate::planner::LandmarkStats>,
+}
+
+/// Runs one search on `task` with `config` (a single search, not an
+/// iteration).
+fn run_phase(
+    task: &Task,
+    config: &SearchConfig,
+    limits: &Limits,
+    deadline: Option<Instant>,
+    start: Instant,
+    task_bytes: u64,
+) -> Result<PhaseRun, PlanError> {
+    // Heuristics and the search see the costs their cost types ask for;
+    // the plan's cost is the task's.
+    let cost_tasks = search::evaluator::CostTasks::for_config(task, config);
+    let search_task = cost_tasks.get(task, config.options.cost_type);
+    let mut evals = Evaluators::for_config_with(task, Some(&cost_tasks), config)
+        .map_err(|e| PlanError::Config(e.to_string()))?;
+    let landmarks = evals.landmark_stats();
+    let spec = EngineSpec::for_config(config);
+    let mut control = Control::new(start);
+    control.deadline = deadline;
+    control.memory_limit = limits.memory_mb.map(|mb| mb.saturating_mul(1 << 20));
+    control.base_memory = task_bytes;
+    control.cancel = limits.cancel.as_deref();
+    control.progress = limits.progress.as_deref();
+    let result = search::search(search_task, &spec, &mut evals, &mut control);
+    Ok(PhaseRun {
+        outcome: result.outcome,
+        stats: result.stats,
+        landmarks,
     })
 }
 

@@ -29,6 +29,10 @@ pub struct Progress {
     /// The current f-value (A*) or best h-value (greedy searches).
     pub bound: Option<Cost>,
     pub elapsed: Duration,
+    /// An iterated (anytime) search reports each plan that improves on the
+    /// best so far here, `bound` then being its cost; `None` in every
+    /// other report.
+    pub plan: Option<Arc<Plan>>,
 }
 
 pub type ProgressFn = Arc<dyn Fn(&Progress) + Send + Sync>;

@@ -176,3 +176,46 @@ fn unit_cost_search_reports_the_real_plan_cost() {
     );
     assert!(matches!(normal, Outcome::Solved { .. }), "{normal:?}");
 }
+
+#[test]
+fn iterated_search_reports_each_better_plan_and_ends_with_the_best() {
+    use std::sync::{Arc, Mutex};
+    // Greedy search on goal count first, then A* bounded by the best cost
+    // so far, repeated while it improves: the A* phase finds an optimal
+    // plan, its repetition (bounded by that cost) finds none and ends the
+    // iteration.
+    let iterated = "iterated([lazy_greedy([goalcount()]), astar(blind())], repeat_last=true, continue_on_fail=true)";
+    let reported: Arc<Mutex<Vec<(u64, usize)>>> = Arc::default();
+    let sink = reported.clone();
+    let limits = Limits {
+        progress: Some(Arc::new(move |p: &planners::planner::Progress| {
+            if let Some(plan) = &p.plan {
+                assert_eq!(p.bound, Some(plan.cost));
+                sink.lock().unwrap().push((plan.cost, plan.len()));
+            }
+        })),
+        ..Limits::default()
+    };
+    for problem in [SUSSMAN, TOWER] {
+        reported.lock().unwrap().clear();
+        let outcome = solve(BLOCKS, problem, iterated, &limits);
+        let optimum = search_support::cost(
+            &solve(BLOCKS, problem, "astar(lmcut())", &Limits::default()),
+            "astar",
+        );
+        let Outcome::Solved { plan, .. } = &outcome else {
+            panic!("{outcome:?}")
+        };
+        assert_eq!(plan.cost, optimum);
+        let costs: Vec<u64> = reported.lock().unwrap().iter().map(|r| r.0).collect();
+        assert!(!costs.is_empty());
+        assert!(costs.windows(2).all(|w| w[1] < w[0]), "{costs:?}");
+        assert_eq!(costs.last(), Some(&optimum));
+    }
+    // Without continue_on_fail an iteration stops at the first phase that
+    // finds nothing; a single search reports no plan through progress.
+    reported.lock().unwrap().clear();
+    let outcome = solve(BLOCKS, TOWER, "lama-first", &limits);
+    assert!(matches!(outcome, Outcome::Solved { .. }));
+    assert!(reported.lock().unwrap().is_empty());
+}

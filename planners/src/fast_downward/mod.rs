@@ -181,7 +181,7 @@ impl FastDownward {
                 locate::INSTALL_COMMAND
             ))
         })?;
-        let sas_plan = std::fs::read_to_string(work_dir.join("sas_plan")).ok();
+        let sas_plan = read_plan_file(work_dir);
         Ok(Run {
             ending: finished.ending,
             log: output::parse_log(&finished.stdout),
@@ -265,6 +265,23 @@ impl Planner for FastDownward {
             accept_plan(text, input.domain, input.problem)
         })
     }
+}
+
+/// The text of the plan a run wrote: `sas_plan`, or for an iterated
+/// (anytime) search, which writes `sas_plan.1`, `sas_plan.2`, ... (each
+/// better than the one before), the last of them.
+fn read_plan_file(work_dir: &std::path::Path) -> Option<String> {
+    if let Ok(text) = std::fs::read_to_string(work_dir.join("sas_plan")) {
+        return Some(text);
+    }
+    let mut last = None;
+    for n in 1.. {
+        match std::fs::read_to_string(work_dir.join(format!("sas_plan.{n}"))) {
+            Ok(text) => last = Some(text),
+            Err(_) => break,
+        }
+    }
+    last
 }
 
 /// Reads Fast Downward's `sas_plan` with the project's plan parser and

@@ -182,6 +182,7 @@ pub fn parse_progress(line: &str) -> Option<Progress> {
         generated: 0,
         bound,
         elapsed: Duration::ZERO,
+        plan: None,
     })
 }
 

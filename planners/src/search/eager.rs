@@ -129,6 +129,7 @@ pub(crate) fn run(
             generated: stats.generated,
             bound: if is_astar { last_f } else { best_h[0] },
             elapsed: Default::default(),
+            plan: None,
         };
         if let Some(stop) = control.tick(memory, snapshot) {
             stats.registered = registry.len() as u64;
@@ -163,6 +164,7 @@ pub(crate) fn run(
                     generated: stats.generated,
                     bound: Some(f),
                     elapsed: Default::default(),
+                    plan: None,
                 });
             }
         }
@@ -225,6 +227,7 @@ pub(crate) fn run(
                                 generated: stats.generated,
                                 bound: best_h[0],
                                 elapsed: Default::default(),
+                                plan: None,
                             });
                         }
                     }

@@ -100,6 +100,7 @@ pub(crate) fn run(
             generated: stats.generated,
             bound: best_h[0],
             elapsed: Default::default(),
+            plan: None,
         };
         if let Some(stop) = control.tick(memory, snapshot) {
             stats.registered = registry.len() as u64;
@@ -152,6 +153,7 @@ pub(crate) fn run(
                         generated: stats.generated,
                         bound: best_h[0],
                         elapsed: Default::default(),
+                        plan: None,
                     });
                 }
                 applicable.clear();

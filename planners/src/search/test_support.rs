@@ -277,6 +277,7 @@ pub fn run_config(
         weight: w,
         alias: None,
         options: Default::default(),
+        phases: Vec::new(),
     };
     let spec = EngineSpec::for_config(&config);
     let mut evals = test_evaluators(t, open, preferred);
