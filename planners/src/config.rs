@@ -280,13 +280,19 @@ impl fmt::Display for SearchConfig {
     /// The canonical Fast Downward form (aliases are written expanded).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         if !self.phases.is_empty() {
+            // continue_on_fail only when set: the installed Fast Downward
+            // does not know the option (newer versions do).
             let phases: Vec<String> = self.phases.iter().map(|p| p.to_string()).collect();
+            let fail = if self.options.continue_on_fail {
+                ", continue_on_fail=true"
+            } else {
+                ""
+            };
             return write!(
                 f,
-                "iterated([{}], repeat_last={}, continue_on_fail={})",
+                "iterated([{}], repeat_last={}{fail})",
                 phases.join(", "),
                 self.options.repeat_last,
-                self.options.continue_on_fail
             );
         }
         let list = |hs: &[HeuristicKind]| {
@@ -1698,7 +1704,7 @@ mod tests {
         assert_eq!(c.engine, Engine::LazyGreedy);
         assert_eq!(
             c.to_string(),
-            "iterated([lazy_greedy([ff()], preferred=[ff()]), lazy_wastar([ff()], preferred=[ff()], w=5)], repeat_last=true, continue_on_fail=false)"
+            "iterated([lazy_greedy([ff()], preferred=[ff()]), lazy_wastar([ff()], preferred=[ff()], w=5)], repeat_last=true)"
         );
         assert_eq!(ok(&c.to_string()), c);
         let e = err("iterated([])");
