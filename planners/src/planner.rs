@@ -33,6 +33,10 @@ pub struct Progress {
     pub bound: Option<Cost>,
     /// Time since the call started.
     pub elapsed: Duration,
+    /// An iterated (anytime) search reports each plan that improves on the
+    /// best so far here, `bound` then being its cost; `None` in every
+    /// other report.
+    pub plan: Option<Arc<Plan>>,
 }
 
 /// The progress callback of [`Limits::progress`].
@@ -105,6 +109,22 @@ pub struct Stats {
     pub plan_length: Option<usize>,
     /// Cost of the plan found.
     pub plan_cost: Option<Cost>,
+    /// The landmark graph of a landmark heuristic, when one was built
+    /// (Fast Downward: as its log reports it).
+    pub landmarks: Option<LandmarkStats>,
+}
+
+/// The size of a landmark graph, as Fast Downward logs it ("Landmark graph
+/// contains N landmarks, of which D are disjunctive ...", "... contains O
+/// orderings").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct LandmarkStats {
+    /// The number of landmarks.
+    pub landmarks: usize,
+    /// How many of them are disjunctive.
+    pub disjunctive: usize,
+    /// The number of orderings between them.
+    pub orderings: usize,
 }
 
 /// Which limit stopped a call.

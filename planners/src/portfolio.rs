@@ -319,7 +319,10 @@ mod tests {
     #[test]
     fn an_error_only_when_every_member_failed() {
         let (result, _) = run(vec![], &Limits::default());
-        assert_eq!(result.unwrap_err().to_string(), "mock failure");
+        assert_eq!(
+            result.unwrap_err().to_string(),
+            "the configuration mock failure names no heuristic for the open list"
+        );
     }
 
     #[test]

@@ -9,6 +9,73 @@
 
 use std::fmt;
 
+pub use crate::landmarks::LandmarkFactoryKind;
+use crate::task::Cost;
+
+/// How operator costs are seen (Fast Downward's `cost_type`): as they are,
+/// all 1, or each plus 1.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum CostType {
+    /// `normal`: the task's costs.
+    #[default]
+    Normal,
+    /// `one`: every operator costs 1.
+    One,
+    /// `plusone`: every operator costs its cost plus 1.
+    PlusOne,
+}
+
+impl CostType {
+    /// The name as written in a configuration.
+    pub fn name(self) -> &'static str {
+        match self {
+            CostType::Normal => "normal",
+            CostType::One => "one",
+            CostType::PlusOne => "plusone",
+        }
+    }
+
+    /// The cost of an operator of cost `c` under this cost type.
+    pub fn adjust(self, c: Cost) -> Cost {
+        match self {
+            CostType::Normal => c,
+            CostType::One => 1,
+            CostType::PlusOne => c.saturating_add(1),
+        }
+    }
+}
+
+/// A heuristic without parameters, which `eval_modify_costs` can wrap.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum PlainHeuristic {
+    /// `blind()`.
+    Blind,
+    /// `goalcount()`.
+    GoalCount,
+    /// `hmax()`.
+    HMax,
+    /// `add()`.
+    Add,
+    /// `ff()`.
+    Ff,
+    /// `lmcut()`.
+    LmCut,
+}
+
+impl PlainHeuristic {
+    /// The heuristic as a [`HeuristicKind`] with the task's costs.
+    pub fn kind(self) -> HeuristicKind {
+        match self {
+            PlainHeuristic::Blind => HeuristicKind::Blind,
+            PlainHeuristic::GoalCount => HeuristicKind::GoalCount,
+            PlainHeuristic::HMax => HeuristicKind::HMax,
+            PlainHeuristic::Add => HeuristicKind::Add,
+            PlainHeuristic::Ff => HeuristicKind::Ff,
+            PlainHeuristic::LmCut => HeuristicKind::LmCut,
+        }
+    }
+}
+
 /// A heuristic named in a configuration.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum HeuristicKind {
@@ -24,6 +91,24 @@ pub enum HeuristicKind {
     Ff,
     /// `lmcut()`.
     LmCut,
+    /// `landmark_sum(lm_factory=F, pref=P)` (old name `lmcount`), inside
+    /// `eval_modify_costs(..., cost_type=C)` unless `cost_type` is normal.
+    LandmarkSum {
+        /// The landmark factory `F`.
+        factory: LandmarkFactoryKind,
+        /// Whether the heuristic computes preferred operators (`pref=`).
+        pref: bool,
+        /// The costs the heuristic sees.
+        cost_type: CostType,
+    },
+    /// `eval_modify_costs(H, cost_type=C)` of a heuristic without
+    /// parameters, `C` not normal.
+    CostAdapted {
+        /// The heuristic `H`.
+        of: PlainHeuristic,
+        /// The costs it sees, `C`.
+        cost_type: CostType,
+    },
 }
 
 impl HeuristicKind {
@@ -46,6 +131,47 @@ impl HeuristicKind {
             HeuristicKind::Add => "add",
             HeuristicKind::Ff => "ff",
             HeuristicKind::LmCut => "lmcut",
+            HeuristicKind::LandmarkSum { .. } => "landmark_sum",
+            HeuristicKind::CostAdapted { of, .. } => of.kind().name(),
+        }
+    }
+
+    /// The cost type the heuristic sees operator costs with.
+    pub fn cost_type(self) -> CostType {
+        match self {
+            HeuristicKind::LandmarkSum { cost_type, .. }
+            | HeuristicKind::CostAdapted { cost_type, .. } => cost_type,
+            _ => CostType::Normal,
+        }
+    }
+
+    /// The plain heuristic of this kind, if it is one.
+    fn plain(self) -> Option<PlainHeuristic> {
+        Some(match self {
+            HeuristicKind::Blind => PlainHeuristic::Blind,
+            HeuristicKind::GoalCount => PlainHeuristic::GoalCount,
+            HeuristicKind::HMax => PlainHeuristic::HMax,
+            HeuristicKind::Add => PlainHeuristic::Add,
+            HeuristicKind::Ff => PlainHeuristic::Ff,
+            HeuristicKind::LmCut => PlainHeuristic::LmCut,
+            HeuristicKind::CostAdapted { of, .. } => of,
+            HeuristicKind::LandmarkSum { .. } => return None,
+        })
+    }
+
+    /// This heuristic with operator costs seen as `cost_type`.
+    pub(super) fn with_cost_type(self, cost_type: CostType) -> HeuristicKind {
+        match self {
+            HeuristicKind::LandmarkSum { factory, pref, .. } => HeuristicKind::LandmarkSum {
+                factory,
+                pref,
+                cost_type,
+            },
+            _ => match (self.plain(), cost_type) {
+                (Some(of), CostType::Normal) => of.kind(),
+                (Some(of), cost_type) => HeuristicKind::CostAdapted { of, cost_type },
+                (None, _) => self,
+            },
         }
     }
 
@@ -60,7 +186,16 @@ impl HeuristicKind {
 
 impl fmt::Display for HeuristicKind {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}()", self.name())
+        let inner = match *self {
+            HeuristicKind::LandmarkSum { factory, pref, .. } => {
+                format!("landmark_sum(lm_factory={factory}, pref={pref})")
+            }
+            _ => format!("{}()", self.name()),
+        };
+        match self.cost_type() {
+            CostType::Normal => f.write_str(&inner),
+            c => write!(f, "eval_modify_costs({inner}, cost_type={})", c.name()),
+        }
     }
 }
 
@@ -94,6 +229,36 @@ pub struct SearchConfig {
     /// The alias the user wrote, if any (`seq-opt-lmcut`), kept so messages
     /// can echo it.
     pub alias: Option<String>,
+    /// Engine options that differ from the engine's defaults.
+    pub options: SearchOptions,
+    /// For `iterated([S1, S2, ...], ...)`: the searches, run one after the
+    /// other, each bounded by the best plan cost found so far (Fast
+    /// Downward's `pass_bound=true`); the fields above are then those of
+    /// `S1`, and [`SearchOptions::repeat_last`] and
+    /// [`SearchOptions::continue_on_fail`] are the iteration's. Empty for
+    /// a single search.
+    pub phases: Vec<SearchConfig>,
+}
+
+/// Engine options of Fast Downward's searches; `None` (and
+/// [`CostType::Normal`]) is the engine's default, and parsing stores
+/// `None` for a value equal to the default.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct SearchOptions {
+    /// `cost_type=`: the operator costs g is summed with.
+    pub cost_type: CostType,
+    /// `reopen_closed=`.
+    pub reopen_closed: Option<bool>,
+    /// `boost=`: the preferred-operator queues' priority boost on progress.
+    pub boost: Option<i64>,
+    /// `bound=`: only plans cheaper than this (in the search's costs).
+    pub bound: Option<Cost>,
+    /// `iterated(..., repeat_last=)`: run the last search again while it
+    /// finds better plans.
+    pub repeat_last: bool,
+    /// `iterated(..., continue_on_fail=)`: go on to the next search when
+    /// one finds no plan.
+    pub continue_on_fail: bool,
 }
 
 impl SearchConfig {
@@ -105,6 +270,8 @@ impl SearchConfig {
             preferred: vec![],
             weight: 1,
             alias: None,
+            options: SearchOptions::default(),
+            phases: Vec::new(),
         }
     }
 
@@ -116,6 +283,8 @@ impl SearchConfig {
             preferred: vec![HeuristicKind::Ff],
             weight: 1,
             alias: None,
+            options: SearchOptions::default(),
+            phases: Vec::new(),
         }
     }
 
@@ -128,6 +297,22 @@ impl SearchConfig {
 impl fmt::Display for SearchConfig {
     /// The canonical Fast Downward form (aliases are written expanded).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if !self.phases.is_empty() {
+            // continue_on_fail only when set: the installed Fast Downward
+            // does not know the option (newer versions do).
+            let phases: Vec<String> = self.phases.iter().map(|p| p.to_string()).collect();
+            let fail = if self.options.continue_on_fail {
+                ", continue_on_fail=true"
+            } else {
+                ""
+            };
+            return write!(
+                f,
+                "iterated([{}], repeat_last={}{fail})",
+                phases.join(", "),
+                self.options.repeat_last,
+            );
+        }
         let list = |hs: &[HeuristicKind]| {
             hs.iter()
                 .map(|h| h.to_string())
@@ -140,12 +325,28 @@ impl fmt::Display for SearchConfig {
         } else {
             format!(", preferred=[{}]", list(&self.preferred))
         };
+        let o = &self.options;
+        let mut opts = String::new();
+        if o.cost_type != CostType::Normal {
+            opts += &format!(", cost_type={}", o.cost_type.name());
+        }
+        if let Some(r) = o.reopen_closed {
+            opts += &format!(", reopen_closed={r}");
+        }
+        if let Some(b) = o.boost {
+            opts += &format!(", boost={b}");
+        }
+        if let Some(b) = o.bound {
+            opts += &format!(", bound={b}");
+        }
         match self.engine {
-            Engine::AStar => write!(f, "astar({hs})"),
-            Engine::EagerGreedy => write!(f, "eager_greedy([{hs}]{pref})"),
-            Engine::LazyGreedy => write!(f, "lazy_greedy([{hs}]{pref})"),
-            Engine::EagerWAStar => write!(f, "eager_wastar([{hs}]{pref}, w={})", self.weight),
-            Engine::LazyWAStar => write!(f, "lazy_wastar([{hs}]{pref}, w={})", self.weight),
+            Engine::AStar => write!(f, "astar({hs}{opts})"),
+            Engine::EagerGreedy => write!(f, "eager_greedy([{hs}]{pref}{opts})"),
+            Engine::LazyGreedy => write!(f, "lazy_greedy([{hs}]{pref}{opts})"),
+            Engine::EagerWAStar => {
+                write!(f, "eager_wastar([{hs}]{pref}, w={}{opts})", self.weight)
+            }
+            Engine::LazyWAStar => write!(f, "lazy_wastar([{hs}]{pref}, w={}{opts})", self.weight),
         }
     }
 }
@@ -193,16 +394,27 @@ pub struct Alias {
 }
 
 /// The aliases every parse accepts: Fast Downward's own aliases that the
-/// native planner can run (`seq-opt-lmcut`). Applications add theirs with
-/// [`SearchConfig::parse_with`].
-pub const ALIASES: [Alias; 1] = [Alias {
-    name: "seq-opt-lmcut",
-    expansion: "astar(lmcut())",
-}];
+/// native planner can run (`seq-opt-lmcut`, `lama-first`). Applications add
+/// theirs with [`SearchConfig::parse_with`].
+pub const ALIASES: [Alias; 2] = [
+    Alias {
+        name: "seq-opt-lmcut",
+        expansion: "astar(lmcut())",
+    },
+    Alias {
+        name: "lama-first",
+        expansion: LAMA_FIRST,
+    },
+];
+
+/// Fast Downward's `lama-first`, as its driver defines it: lazy greedy
+/// search alternating FF and the landmark-sum heuristic with RHW landmarks
+/// and reasonable orderings, both on unit costs, with the preferred
+/// operators of both (the landmark heuristic gives none with `pref=false`).
+pub const LAMA_FIRST: &str = "let(hlm, eval_modify_costs(landmark_sum(lm_factory=lm_reasonable_orders_hps(lm_rhw()),pref=false),cost_type=one), let(hff, eval_modify_costs(ff(),cost_type=one), lazy_greedy([hff,hlm],preferred=[hff,hlm], cost_type=one,reopen_closed=false)))";
 
 /// Fast Downward aliases that need components the native planner lacks.
-const FAST_DOWNWARD_ONLY_ALIASES: [&str; 6] = [
-    "lama-first",
+const FAST_DOWNWARD_ONLY_ALIASES: [&str; 5] = [
     "lama",
     "seq-sat-lama-2011",
     "seq-opt-bjolp",

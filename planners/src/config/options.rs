@@ -25,6 +25,14 @@ pub(super) enum ParamKind {
     Verbosity,
     /// Not supported at all (`lazy_evaluator`).
     Unsupported,
+    /// `normal`, `one` or `plusone`.
+    CostTypeP,
+    /// `true` or `false` (`reopen_closed`).
+    Flag,
+    /// A non-negative integer (`boost`).
+    Boost,
+    /// A non-negative integer or `infinity` (`bound`).
+    Bound,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -34,7 +42,7 @@ pub(super) struct Param {
     pub(super) required: bool,
 }
 
-const fn p(name: &'static str, kind: ParamKind) -> Param {
+pub(super) const fn p(name: &'static str, kind: ParamKind) -> Param {
     Param {
         name,
         kind,
@@ -42,7 +50,7 @@ const fn p(name: &'static str, kind: ParamKind) -> Param {
     }
 }
 
-const fn req(name: &'static str, kind: ParamKind) -> Param {
+pub(super) const fn req(name: &'static str, kind: ParamKind) -> Param {
     Param {
         name,
         kind,
@@ -50,14 +58,17 @@ const fn req(name: &'static str, kind: ParamKind) -> Param {
     }
 }
 
-use ParamKind::{AnyInt, AnyStr, Default as Def, Eval, EvalList, Unsupported, Verbosity, Weight};
+use ParamKind::{
+    AnyInt, AnyStr, Boost, Bound, CostTypeP, Default as Def, Eval, EvalList, Flag, Unsupported,
+    Verbosity, Weight,
+};
 
 const ASTAR_PARAMS: &[Param] = &[
     req("eval", Eval),
     p("lazy_evaluator", Unsupported),
     p("pruning", Def("null()")),
-    p("cost_type", Def("normal")),
-    p("bound", Def("infinity")),
+    p("cost_type", CostTypeP),
+    p("bound", Bound),
     p("max_time", Def("infinity")),
     p("description", AnyStr),
     p("verbosity", Verbosity),
@@ -65,24 +76,24 @@ const ASTAR_PARAMS: &[Param] = &[
 const EAGER_GREEDY_PARAMS: &[Param] = &[
     req("evals", EvalList),
     p("preferred", EvalList),
-    p("boost", Def("0")),
+    p("boost", Boost),
     p("pruning", Def("null()")),
-    p("cost_type", Def("normal")),
-    p("bound", Def("infinity")),
+    p("cost_type", CostTypeP),
+    p("bound", Bound),
     p("max_time", Def("infinity")),
     p("description", AnyStr),
     p("verbosity", Verbosity),
 ];
 const LAZY_GREEDY_PARAMS: &[Param] = &[
     req("evals", EvalList),
-    p("boost", Def("1000")),
-    p("reopen_closed", Def("false")),
+    p("boost", Boost),
+    p("reopen_closed", Flag),
     p("preferred", EvalList),
     p("randomize_successors", Def("false")),
     p("preferred_successors_first", Def("false")),
     p("random_seed", AnyInt),
-    p("cost_type", Def("normal")),
-    p("bound", Def("infinity")),
+    p("cost_type", CostTypeP),
+    p("bound", Bound),
     p("max_time", Def("infinity")),
     p("description", AnyStr),
     p("verbosity", Verbosity),
@@ -90,12 +101,12 @@ const LAZY_GREEDY_PARAMS: &[Param] = &[
 const EAGER_WASTAR_PARAMS: &[Param] = &[
     req("evals", EvalList),
     p("preferred", EvalList),
-    p("reopen_closed", Def("true")),
-    p("boost", Def("0")),
+    p("reopen_closed", Flag),
+    p("boost", Boost),
     p("w", Weight),
     p("pruning", Def("null()")),
-    p("cost_type", Def("normal")),
-    p("bound", Def("infinity")),
+    p("cost_type", CostTypeP),
+    p("bound", Bound),
     p("max_time", Def("infinity")),
     p("description", AnyStr),
     p("verbosity", Verbosity),
@@ -103,14 +114,14 @@ const EAGER_WASTAR_PARAMS: &[Param] = &[
 const LAZY_WASTAR_PARAMS: &[Param] = &[
     req("evals", EvalList),
     p("preferred", EvalList),
-    p("reopen_closed", Def("true")),
-    p("boost", Def("1000")),
+    p("reopen_closed", Flag),
+    p("boost", Boost),
     p("w", Weight),
     p("randomize_successors", Def("false")),
     p("preferred_successors_first", Def("false")),
     p("random_seed", AnyInt),
-    p("cost_type", Def("normal")),
-    p("bound", Def("infinity")),
+    p("cost_type", CostTypeP),
+    p("bound", Bound),
     p("max_time", Def("infinity")),
     p("description", AnyStr),
     p("verbosity", Verbosity),

@@ -21,6 +21,8 @@ fn config(engine: Engine, h: &[HeuristicKind], pref: &[HeuristicKind], w: u32) -
         preferred: pref.to_vec(),
         weight: w,
         alias: None,
+        options: Default::default(),
+        phases: Vec::new(),
     }
 }
 
@@ -83,9 +85,9 @@ fn accepts_fast_downward_defaults_of_unimplemented_options() {
         ok("astar(lmcut(), pruning=null(), bound=infinity, description=\"x\")"),
         SearchConfig::astar(LmCut)
     );
-    let e = err("lazy_greedy([ff()], boost=500)");
-    assert_eq!(e.column, 27);
-    assert!(e.message.contains("only boost=1000"), "{e}");
+    let e = err("lazy_greedy([ff()], randomize_successors=true)");
+    assert_eq!(e.column, 42);
+    assert!(e.message.contains("only randomize_successors=false"), "{e}");
 }
 
 #[test]
@@ -121,12 +123,111 @@ fn aliases_expand_and_remember_their_name() {
     assert_eq!(c.alias.as_deref(), Some("app-sat"));
     assert_eq!(err("app-sat").message, "unknown alias `app-sat`");
     let e = SearchConfig::parse_with("astar", &app).unwrap_err();
-    assert!(e.accepted.contains("seq-opt-lmcut, app-sat"), "{e}");
-    let e = err("lama-first");
+    assert!(
+        e.accepted.contains("seq-opt-lmcut, lama-first, app-sat"),
+        "{e}"
+    );
+    let e = err("seq-sat-lama-2011");
     assert!(e.message.contains("Fast Downward backend"), "{e}");
     let e = err("seq-opt-foo");
     assert_eq!(e.message, "unknown alias `seq-opt-foo`");
     assert!(e.accepted.contains("seq-opt-lmcut"));
+}
+
+#[test]
+fn lama_first_is_fast_downwards_alias() {
+    let c = ok("lama-first");
+    let hlm = LandmarkSum {
+        factory: LandmarkFactoryKind::RhwReasonable,
+        pref: false,
+        cost_type: CostType::One,
+    };
+    let hff = CostAdapted {
+        of: PlainHeuristic::Ff,
+        cost_type: CostType::One,
+    };
+    assert_eq!(c.engine, Engine::LazyGreedy);
+    assert_eq!(c.heuristics, [hff, hlm]);
+    assert_eq!(c.preferred, [hff, hlm]);
+    assert_eq!(c.options.cost_type, CostType::One);
+    // reopen_closed=false is lazy_greedy's default.
+    assert_eq!(c.options.reopen_closed, None);
+    assert_eq!(
+        c.to_string(),
+        "lazy_greedy([eval_modify_costs(ff(), cost_type=one), eval_modify_costs(landmark_sum(lm_factory=lm_reasonable_orders_hps(lm_rhw()), pref=false), cost_type=one)], preferred=[eval_modify_costs(ff(), cost_type=one), eval_modify_costs(landmark_sum(lm_factory=lm_reasonable_orders_hps(lm_rhw()), pref=false), cost_type=one)], cost_type=one)"
+    );
+    let mut round = ok(&c.to_string());
+    round.alias = c.alias.clone();
+    assert_eq!(round, c);
+}
+
+#[test]
+fn iterated_parses_its_phases_and_prints_them_back() {
+    let c = ok("let(h, ff(), iterated([lazy_greedy([h], preferred=[h]), lazy_wastar([h], preferred=[h], w=5)], repeat_last=true))");
+    assert_eq!(c.phases.len(), 2);
+    assert_eq!(c.phases[0], SearchConfig::lazy_greedy_ff());
+    assert_eq!(
+        (c.phases[1].engine, c.phases[1].weight),
+        (Engine::LazyWAStar, 5)
+    );
+    assert!(c.options.repeat_last && !c.options.continue_on_fail);
+    // The first phase's fields stand for the iteration's.
+    assert_eq!(c.engine, Engine::LazyGreedy);
+    assert_eq!(
+        c.to_string(),
+        "iterated([lazy_greedy([ff()], preferred=[ff()]), lazy_wastar([ff()], preferred=[ff()], w=5)], repeat_last=true)"
+    );
+    assert_eq!(ok(&c.to_string()), c);
+    let e = err("iterated([])");
+    assert_eq!(e.message, "iterated needs at least one search");
+    let e = err("iterated([iterated([astar(blind())])])");
+    assert_eq!(e.message, "iterated searches cannot be nested");
+    let e = err("iterated([astar(blind())], pass_bound=false)");
+    assert!(e.message.contains("only pass_bound=true"), "{e}");
+}
+
+#[test]
+fn landmark_sum_and_search_options_parse() {
+    assert_eq!(
+        ok("astar(lmcount(lm_rhw(), pref=true))").heuristics,
+        [LandmarkSum {
+            factory: LandmarkFactoryKind::Rhw,
+            pref: true,
+            cost_type: CostType::Normal,
+        }]
+    );
+    // eval_modify_costs with normal costs is the heuristic itself.
+    assert_eq!(
+        ok("astar(eval_modify_costs(ff(), cost_type=normal))").heuristics,
+        [Ff]
+    );
+    let c =
+        ok("lazy_wastar([ff()], w=3, reopen_closed=false, boost=100, bound=40, cost_type=plusone)");
+    assert_eq!(
+        c.options,
+        SearchOptions {
+            cost_type: CostType::PlusOne,
+            reopen_closed: Some(false),
+            boost: Some(100),
+            bound: Some(40),
+            ..SearchOptions::default()
+        }
+    );
+    assert_eq!(ok(&c.to_string()), c);
+    let spec = crate::search::EngineSpec::for_config(&c);
+    assert_eq!(
+        (spec.reopen_closed, spec.boost, spec.bound),
+        (false, 100, Some(40))
+    );
+    let e = err("astar(landmark_sum(lm_zg()))");
+    assert_eq!(e.message, "unknown landmark factory `lm_zg`");
+    assert_eq!(e.column, 20);
+    let e = err("astar(landmark_sum(lm_rhw(), prog_gn=false))");
+    assert!(e.message.contains("only prog_gn=true"), "{e}");
+    let e = err("lazy_greedy([ff()], cost_type=two)");
+    assert_eq!(e.message, "unknown cost_type");
+    let e = err("lazy_greedy([ff()], bound=-1)");
+    assert_eq!(e.message, "bound must be a non-negative integer");
 }
 
 #[test]
@@ -166,10 +267,10 @@ fn errors_point_at_the_problem_and_list_what_is_accepted() {
         (1, "unknown search engine `astra`")
     );
     assert!(e.accepted.contains("astar(H)") && e.accepted.contains("lazy_greedy"));
-    let e = err("astar(lmcount())");
+    let e = err("astar(lmcount2())");
     assert_eq!(
         (e.column, e.message.as_str()),
-        (7, "unknown heuristic `lmcount`")
+        (7, "unknown heuristic `lmcount2`")
     );
     assert!(e.accepted.contains("lmcut()") && e.accepted.contains("goalcount()"));
     let e = err("eager_greedy(ff())");
@@ -211,7 +312,7 @@ fn errors_point_at_the_problem_and_list_what_is_accepted() {
     // The Display form names the column and the alternatives.
     assert_eq!(
         err("astar(foo())").to_string(),
-        "unknown heuristic `foo` at column 7 of `astar(foo())`; expected one of: blind(), goalcount(), hmax(), add(), ff(), lmcut()"
+        "unknown heuristic `foo` at column 7 of `astar(foo())`; expected one of: blind(), goalcount(), hmax(), add(), ff(), lmcut(), landmark_sum(lm_factory=F, pref=P), eval_modify_costs(H, cost_type=C)"
     );
 }
 

@@ -34,6 +34,8 @@ pub(crate) struct Core<'t, E> {
     pub(crate) stats: SearchStats,
     /// Words of a packed state.
     pub(crate) words: usize,
+    /// Successors whose g reaches this are not generated (`bound=`).
+    bound: Option<Cost>,
     /// Bytes held by structures that do not grow during search.
     base_memory: u64,
 }
@@ -57,6 +59,7 @@ impl<'t, E: Copy> Core<'t, E> {
             open,
             stats: SearchStats::default(),
             words,
+            bound: spec.bound,
         }
     }
 
@@ -71,6 +74,24 @@ impl<'t, E: Copy> Core<'t, E> {
         Ok(id)
     }
 
+    /// Registers the initial state `words` and tells the path-dependent
+    /// evaluators that the search starts there.
+    pub(crate) fn register_initial(
+        &mut self,
+        words: &[u64],
+        evals: &mut Evaluators<'_>,
+    ) -> Result<StateId, Stop> {
+        let id = self.register(words)?;
+        evals.notify_initial(id, self.registry.get(id));
+        Ok(id)
+    }
+
+    /// Whether the bound prunes a successor reached with cost `g`.
+    #[inline]
+    pub(crate) fn beyond_bound(&self, g: Cost) -> bool {
+        self.bound.is_some_and(|b| g >= b)
+    }
+
     /// The counters reported to the progress callback, with `bound` as the
     /// engine's current bound.
     pub(crate) fn progress(&self, bound: Option<Cost>) -> Progress {
@@ -80,6 +101,7 @@ impl<'t, E: Copy> Core<'t, E> {
             generated: self.stats.generated,
             bound,
             elapsed: Default::default(),
+            plan: None,
         }
     }
 

@@ -111,8 +111,8 @@ impl Eager {
     ) -> Result<SearchOutcome, Stop> {
         let task = core.task;
         let initial = State::initial(task);
-        let init_id = core.register(initial.words())?;
-        let dead = evals.evaluate(initial.as_ref(), Want::Values);
+        let init_id = core.register_initial(initial.words(), evals)?;
+        let dead = evals.evaluate_at(init_id, initial.as_ref(), Want::Values);
         core.stats.evaluated += 1;
         core.stats.initial_h = evals.first_value();
         if dead {
@@ -185,21 +185,27 @@ impl Eager {
         let task = core.task;
         let g = core.space.g(id);
         if evals.uses_preferred() {
-            evals.evaluate(state, Want::Preferred);
+            evals.evaluate_at(id, state, Want::Preferred);
         }
         self.applicable.clear();
         core.successors.applicable(state, &mut self.applicable);
         for &op_id in &self.applicable {
             let op = task.operator(op_id);
+            let new_g = g.saturating_add(op.cost);
+            if core.beyond_bound(new_g) {
+                continue;
+            }
             apply_into(op, state, &mut self.child);
             core.stats.generated += 1;
             let sid = core.register(&self.child)?;
-            let new_g = g.saturating_add(op.cost);
+            if evals.has_path_dependent() {
+                evals.notify_transition(id, state, op_id, sid, StateRef::new(&self.child));
+            }
             let preferred = evals.is_preferred_op(op_id);
             match core.space.status(sid) {
                 Status::DeadEnd => {}
                 Status::New => {
-                    let dead = evals.evaluate(StateRef::new(&self.child), Want::Values);
+                    let dead = evals.evaluate_at(sid, StateRef::new(&self.child), Want::Values);
                     core.stats.evaluated += 1;
                     if let Some(stop) = control.poll() {
                         return Err(stop);

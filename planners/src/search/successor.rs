@@ -79,7 +79,7 @@ struct Group {
 
 /// See the module documentation.
 #[derive(Clone, Debug)]
-pub(super) struct SuccessorGenerator {
+pub(crate) struct SuccessorGenerator {
     nodes: Vec<Node>,
     ops: Vec<OpId>,
     groups: Vec<Group>,
@@ -90,7 +90,7 @@ pub(super) struct SuccessorGenerator {
 }
 
 impl SuccessorGenerator {
-    pub(super) fn new(task: &Task) -> SuccessorGenerator {
+    pub(crate) fn new(task: &Task) -> SuccessorGenerator {
         // The order is the numbering itself: rank and fact coincide.
         let rank: Vec<u32> = (0..task.facts().len() as u32).collect();
         // Each operator's precondition as ranks, sorted: the trie key.
@@ -192,7 +192,7 @@ impl SuccessorGenerator {
 
     /// Appends to `out` the operators applicable in `state` (see the module
     /// invariants for the order). `out` is not cleared.
-    pub(super) fn applicable(&self, state: StateRef<'_>, out: &mut Vec<OpId>) {
+    pub(crate) fn applicable(&self, state: StateRef<'_>, out: &mut Vec<OpId>) {
         let words = state.words();
         let nodes = &self.nodes[..];
         let mut i = 0;
@@ -325,6 +325,7 @@ mod tests {
             goal: vec![],
             uses_action_costs: false,
             fact_var: Vec::new(),
+            mutex_groups: Vec::new(),
         })
     }
 
