@@ -362,13 +362,12 @@ pub struct ConfigError {
 /// convenience), with the configuration each stands for.
 ///
 /// - `seq-opt-lmcut` is Fast Downward's alias of the same name.
-/// - `armplan-sat` is our satisficing default, modelled on Fast Downward's
-///   `lama-first` but honestly different: lazy greedy search alternating
-///   between FF and goal count (LAMA alternates FF and the landmark-count
-///   heuristic, which the native planner does not have; goal facts are the
-///   simplest landmarks), with FF's helpful actions as preferred operators
-///   and Fast Downward's boost of 1000. LAMA also plans with unit costs in
-///   this first iteration; we keep the real costs.
+/// - `lama-first` is Fast Downward's alias of the same name ([`LAMA_FIRST`]).
+/// - `armplan-sat` is a cheaper satisficing configuration: lazy greedy
+///   search alternating between FF and goal count (goal facts are the
+///   simplest landmarks; no landmark graph is built), with FF's helpful
+///   actions as preferred operators and Fast Downward's boost of 1000, on
+///   the real operator costs.
 pub const ALIASES: [(&str, &str); 3] = [
     ("seq-opt-lmcut", "astar(lmcut())"),
     ("lama-first", LAMA_FIRST),
@@ -413,8 +412,13 @@ impl SearchConfig {
     /// `lazy_greedy([H, ...], preferred=[H, ...])`,
     /// `eager_wastar([H, ...], preferred=[...], w=N)`,
     /// `lazy_wastar([H, ...], preferred=[...], w=N)`, `let(name, H, SEARCH)`,
-    /// with `H` one of `blind()`, `goalcount()`, `hmax()`, `add()`, `ff()`,
-    /// `lmcut()` or a name bound by `let`; arguments by position (in Fast
+    /// `iterated([SEARCH, ...], repeat_last=B, continue_on_fail=B)`, with
+    /// `H` one of `blind()`, `goalcount()`, `hmax()`, `add()`, `ff()`,
+    /// `lmcut()`, `landmark_sum(lm_factory=F, pref=B)` (or `lmcount`) with
+    /// `F` `lm_rhw()` or `lm_reasonable_orders_hps(lm_rhw())`,
+    /// `eval_modify_costs(H, cost_type=C)`, or a name bound by `let`; the
+    /// searches also take `cost_type=`, `reopen_closed=`, `boost=` and
+    /// `bound=`; arguments by position (in Fast
     /// Downward's order) or by keyword; names case-insensitive; whitespace
     /// anywhere between tokens.
     pub fn parse(input: &str) -> Result<SearchConfig, ConfigError> {
