@@ -111,15 +111,13 @@ impl Planned {
 }
 
 /// The application's configuration aliases, accepted besides the library's
-/// (`seq-opt-lmcut`) wherever a search configuration is read.
+/// (`seq-opt-lmcut`, `lama-first`) wherever a search configuration is read.
 ///
-/// `armplan-sat` is our satisficing default, modelled on Fast Downward's
-/// `lama-first` but honestly different: lazy greedy search alternating
-/// between FF and goal count (LAMA alternates FF and the landmark-count
-/// heuristic, which the native planner does not have; goal facts are the
-/// simplest landmarks), with FF's helpful actions as preferred operators
-/// and Fast Downward's boost of 1000. LAMA also plans with unit costs in
-/// this first iteration; we keep the real costs.
+/// `armplan-sat` is our satisficing default, cheaper than `lama-first`:
+/// lazy greedy search alternating between FF and goal count (goal facts are
+/// the simplest landmarks; no landmark graph is built), with FF's helpful
+/// actions as preferred operators and Fast Downward's boost of 1000, on the
+/// real operator costs.
 pub const ALIASES: [planners::config::Alias; 1] = [planners::config::Alias {
     name: "armplan-sat",
     expansion: "lazy_greedy([ff(), goalcount()], preferred=[ff()])",
