@@ -139,19 +139,7 @@ fn apply_arg(
                 )
             })?;
         }
-        Def(default) => {
-            if render(value) != default {
-                return Err(error(
-                    input,
-                    value.col(),
-                    format!(
-                        "the native planner supports only {}={default} for {engine_name} (Fast Downward's default)",
-                        param.name
-                    ),
-                    &format!("expected {default}, or leave {} out", param.name),
-                ));
-            }
-        }
+        Def(_) | AnyStr | Verbosity => check_plain(input, engine_name, param, value)?,
         AnyInt => {
             if !matches!(value, Expr::Int(..)) {
                 return Err(error(
@@ -159,27 +147,6 @@ fn apply_arg(
                     value.col(),
                     format!("{} must be an integer", param.name),
                     "expected an integer",
-                ));
-            }
-        }
-        AnyStr => {
-            if !matches!(value, Expr::Str(..)) {
-                return Err(error(
-                    input,
-                    value.col(),
-                    format!("{} must be a string", param.name),
-                    "expected a string in double quotes",
-                ));
-            }
-        }
-        Verbosity => {
-            let ok = matches!(value, Expr::Name(n, _) if ["silent", "normal", "verbose", "debug"].contains(&n.as_str()));
-            if !ok {
-                return Err(error(
-                    input,
-                    value.col(),
-                    "unknown verbosity",
-                    "expected one of: silent, normal, verbose, debug",
                 ));
             }
         }
@@ -361,7 +328,8 @@ fn parameterized_heuristic(
     })
 }
 
-/// Checks the parameters of kinds `Def`, `AnyStr` and `Verbosity`.
+/// Checks the parameters of kinds `Def`, `AnyStr` and `Verbosity` of
+/// `name` (see [`check_plain`]).
 fn check_plain_params(
     input: &str,
     name: &str,
@@ -369,40 +337,45 @@ fn check_plain_params(
     bound: &[Option<&Expr>],
 ) -> Result<(), ConfigError> {
     for (param, value) in params.iter().zip(bound) {
-        let Some(value) = value else { continue };
-        match param.kind {
-            Def(default) if render(value) != default => {
-                return Err(error(
-                    input,
-                    value.col(),
-                    format!(
-                        "the native planner supports only {}={default} for {name} (Fast Downward's default)",
-                        param.name
-                    ),
-                    &format!("expected {default}, or leave {} out", param.name),
-                ));
-            }
-            AnyStr if !matches!(value, Expr::Str(..)) => {
-                return Err(error(
-                    input,
-                    value.col(),
-                    format!("{} must be a string", param.name),
-                    "expected a string in double quotes",
-                ));
-            }
-            Verbosity if !matches!(value, Expr::Name(n, _) if ["silent", "normal", "verbose", "debug"].contains(&n.as_str())) =>
-            {
-                return Err(error(
-                    input,
-                    value.col(),
-                    "unknown verbosity",
-                    "expected one of: silent, normal, verbose, debug",
-                ));
-            }
-            _ => {}
+        if let Some(value) = value {
+            check_plain(input, name, param, value)?;
         }
     }
     Ok(())
+}
+
+/// Checks `value` of a parameter that sets nothing: a `Def` must be Fast
+/// Downward's default, an `AnyStr` a string, a `Verbosity` a level; other
+/// kinds pass.
+fn check_plain(input: &str, name: &str, param: &Param, value: &Expr) -> Result<(), ConfigError> {
+    match param.kind {
+        Def(default) if render(value) != default => Err(error(
+            input,
+            value.col(),
+            format!(
+                "the native planner supports only {}={default} for {name} (Fast Downward's default)",
+                param.name
+            ),
+            &format!("expected {default}, or leave {} out", param.name),
+        )),
+        AnyStr if !matches!(value, Expr::Str(..)) => Err(error(
+            input,
+            value.col(),
+            format!("{} must be a string", param.name),
+            "expected a string in double quotes",
+        )),
+        Verbosity
+            if !matches!(value, Expr::Name(n, _) if ["silent", "normal", "verbose", "debug"].contains(&n.as_str())) =>
+        {
+            Err(error(
+                input,
+                value.col(),
+                "unknown verbosity",
+                "expected one of: silent, normal, verbose, debug",
+            ))
+        }
+        _ => Ok(()),
+    }
 }
 
 /// `lm_rhw()` or `lm_reasonable_orders_hps(lm_rhw())`.

@@ -189,7 +189,7 @@ impl LandmarkGraph {
         *self = g;
     }
 
-    /// The number of nodes (after [`LandmarkGraph::compact`], ids are
+    /// The number of nodes (after compaction, ids are
     /// `0..len()`).
     pub fn len(&self) -> usize {
         self.nodes.iter().filter(|n| n.is_some()).count()

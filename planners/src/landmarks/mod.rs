@@ -4,10 +4,10 @@
 //!
 //! | factory | file | finds | omits relative to Fast Downward |
 //! |---|---|---|---|
-//! | `lm_rhw()` | [`rhw`] | goal facts; shared needed props of first achievers (greedy-necessary orderings); domain-transition-graph cut values (natural); disjunctive landmarks of one predicate, 2 to 4 props (greedy-necessary); natural orderings to landmarks unreachable before | the "effect always happens" test for conditional effects; landmark ids follow our order, not its hash-set order |
-//! | `lm_reasonable_orders_hps(F)` | [`reasonable`] | `F`'s landmarks plus reasonable orderings (Hoffmann, Porteous, Sebastia 2004) | the same conditional-effect test |
+//! | `lm_rhw()` | `rhw` | goal facts; shared needed props of first achievers (greedy-necessary orderings); domain-transition-graph cut values (natural); disjunctive landmarks of one predicate, 2 to 4 props (greedy-necessary); natural orderings to landmarks unreachable before | the "effect always happens" test for conditional effects; landmark ids follow our order, not its hash-set order |
+//! | `lm_reasonable_orders_hps(F)` | `reasonable` | `F`'s landmarks plus reasonable orderings (Hoffmann, Porteous, Sebastia 2004) | the same conditional-effect test |
 //!
-//! Both run on the finite-domain view of [`fdr`]: the translator's
+//! Both run on the finite-domain view of `fdr` ([`Fdr`]): the translator's
 //! variables, from [`crate::task::Task::fact_var`], and its mutex groups,
 //! from [`crate::task::Task::mutex_groups`]. On a hand-built task without
 //! them every fact is a binary variable and only facts of one variable

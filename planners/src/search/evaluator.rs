@@ -56,13 +56,13 @@ pub struct Evaluators<'h> {
 /// configuration see (`eval_modify_costs(H, cost_type=...)`) and that its
 /// search sums (`cost_type=`), for the cost types that change some cost.
 #[derive(Clone, Debug, Default)]
-pub struct CostTasks {
+pub(crate) struct CostTasks {
     adapted: Vec<(CostType, Task)>,
 }
 
 impl CostTasks {
     /// The copies `config` needs for `task`.
-    pub fn for_config(task: &Task, config: &SearchConfig) -> CostTasks {
+    pub(crate) fn for_config(task: &Task, config: &SearchConfig) -> CostTasks {
         let mut adapted: Vec<(CostType, Task)> = Vec::new();
         let types = config
             .heuristics
@@ -82,7 +82,7 @@ impl CostTasks {
 
     /// `task` with costs seen as `ct` (`task` itself if that changes
     /// nothing).
-    pub fn get<'a>(&'a self, task: &'a Task, ct: CostType) -> &'a Task {
+    pub(crate) fn get<'a>(&'a self, task: &'a Task, ct: CostType) -> &'a Task {
         self.adapted
             .iter()
             .find(|(c, _)| *c == ct)
@@ -133,7 +133,7 @@ impl<'h> Evaluators<'h> {
     /// Like [`Evaluators::for_config`], with the cost-adapted copies of
     /// `task` the configuration's heuristics need (see [`CostTasks`]);
     /// without them every heuristic sees `task`'s costs.
-    pub fn for_config_with(
+    pub(crate) fn for_config_with(
         task: &'h Task,
         costs: Option<&'h CostTasks>,
         config: &SearchConfig,
