@@ -25,6 +25,7 @@ pub mod config;
 pub mod fast_downward;
 pub mod ground;
 pub mod heuristics;
+pub mod landmarks;
 mod native;
 pub mod pddl;
 mod plan;
@@ -40,8 +41,8 @@ pub use fast_downward::FastDownward;
 pub use native::NativePlanner;
 pub use plan::{parse_plan, Plan, PlanStep};
 pub use planner::{
-    Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Progress, ProgressFn, Stats,
-    Unsolvability, UnsupportedConfig,
+    LandmarkStats, Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Progress, ProgressFn,
+    Stats, Unsolvability, UnsupportedConfig,
 };
 pub use portfolio::Portfolio;
 pub use task::{Cost, Task, TaskError, TaskParts};

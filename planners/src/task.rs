@@ -136,6 +136,7 @@ pub struct Task {
     goal: Vec<FactId>,
     uses_action_costs: bool,
     fact_var: Vec<u32>,
+    mutex_groups: Vec<Vec<FactId>>,
 }
 
 /// The contents of a [`Task`], to build one with [`Task::new`].
@@ -159,6 +160,13 @@ pub struct TaskParts {
     /// Downward lists an operator's preconditions on the variables it
     /// changes in this order (see [`Task::fd_precondition_order`]).
     pub fact_var: Vec<u32>,
+    /// The mutex groups of invariant synthesis over this task's facts
+    /// (each sorted, at least two facts; at most one fact of a group holds
+    /// in any reachable state), as Fast Downward's translator writes them
+    /// to its output; empty if unknown (a task built by hand). Facts of one
+    /// [`Task::fact_var`] variable are mutex too. The landmark factories
+    /// read them (`crate::landmarks`).
+    pub mutex_groups: Vec<Vec<FactId>>,
 }
 
 /// A broken invariant of a task (see the module documentation).
@@ -221,6 +229,7 @@ impl Task {
             goal,
             uses_action_costs,
             fact_var,
+            mutex_groups,
         } = parts;
         Task {
             facts,
@@ -229,6 +238,7 @@ impl Task {
             goal,
             uses_action_costs,
             fact_var,
+            mutex_groups,
         }
     }
 
@@ -304,6 +314,23 @@ impl Task {
         &mut self.fact_var
     }
 
+    /// The mutex groups of invariant synthesis over this task's facts (see
+    /// [`TaskParts::mutex_groups`]); empty if unknown.
+    #[inline]
+    pub fn mutex_groups(&self) -> &[Vec<FactId>] {
+        &self.mutex_groups
+    }
+
+    /// The same task with each operator cost `c` replaced by `adjust(c)`
+    /// (Fast Downward's `cost_type`).
+    pub(crate) fn with_adjusted_costs(&self, adjust: impl Fn(Cost) -> Cost) -> Task {
+        let mut t = self.clone();
+        for o in &mut t.operators {
+            o.cost = adjust(o.cost);
+        }
+        t
+    }
+
     /// The fact `id`.
     pub fn fact(&self, id: FactId) -> &Fact {
         &self.facts[id.index()]
@@ -373,6 +400,9 @@ impl Task {
         if !self.fact_var.is_empty() && self.fact_var.len() != n {
             return Err(TaskError::FactVarLength);
         }
+        for g in &self.mutex_groups {
+            list_ok("mutex group", g)?;
+        }
         list_ok("init", &self.init)?;
         list_ok("goal", &self.goal)?;
         for o in &self.operators {
@@ -429,6 +459,7 @@ mod tests {
             goal: Vec::new(),
             uses_action_costs: false,
             fact_var: vec![3, 1, 1, 0, 2],
+            mutex_groups: Vec::new(),
         };
         let order = |t: &Task, o: u32| -> Vec<u32> {
             t.fd_precondition_order(OpId(o))

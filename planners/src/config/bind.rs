@@ -2,11 +2,15 @@
 //! [`SearchConfig`] it stands for.
 
 use super::options::ParamKind::{
-    AnyInt, AnyStr, Default as Def, Eval, EvalList, Unsupported, Verbosity, Weight,
+    AnyInt, AnyStr, Boost, Bound, CostTypeP, Default as Def, Eval, EvalList, Flag, Unsupported,
+    Verbosity, Weight,
 };
-use super::options::{Param, ENGINES};
+use super::options::{p, req, Param, ENGINES};
 use super::parser::{Arg, Expr};
-use super::{alias_names, error, Alias, ConfigError, HeuristicKind, SearchConfig};
+use super::{
+    alias_names, error, Alias, ConfigError, CostType, HeuristicKind, LandmarkFactoryKind,
+    SearchConfig, SearchOptions,
+};
 
 fn accepted_searches(extra: &[Alias]) -> String {
     let aliases = alias_names(extra);
@@ -16,7 +20,8 @@ fn accepted_searches(extra: &[Alias]) -> String {
 }
 
 fn accepted_heuristics(env: &[(String, HeuristicKind)]) -> String {
-    let hs = HeuristicKind::ALL.map(|h| h.to_string()).join(", ");
+    let hs = HeuristicKind::ALL.map(|h| h.to_string()).join(", ")
+        + ", landmark_sum(lm_factory=F, pref=P), eval_modify_costs(H, cost_type=C)";
     if env.is_empty() {
         format!("expected one of: {hs}")
     } else {
@@ -47,6 +52,9 @@ pub(super) fn search_config(
     if name == "let" {
         return let_binding(input, extra, *col, args, env);
     }
+    if name == "iterated" {
+        return iterated(input, extra, *col, args, env);
+    }
     let Some(&(engine_name, engine, params)) = ENGINES.iter().find(|(n, _, _)| n == name) else {
         let message = if HeuristicKind::ALL.iter().any(|h| h.name() == name) {
             format!("`{name}()` is a heuristic, not a search engine (try astar({name}()))")
@@ -62,11 +70,25 @@ pub(super) fn search_config(
         preferred: Vec::new(),
         weight: 1,
         alias: None,
+        options: SearchOptions::default(),
+        phases: Vec::new(),
     };
     for (param, value) in params.iter().zip(&bound) {
         if let Some(value) = value {
             apply_arg(input, engine_name, param, value, env, &mut config)?;
         }
+    }
+    // Values equal to the engine's defaults are stored as defaults.
+    let defaults = crate::search::EngineSpec::for_config(&SearchConfig {
+        options: SearchOptions::default(),
+        phases: Vec::new(),
+        ..config.clone()
+    });
+    if config.options.reopen_closed == Some(defaults.reopen_closed) {
+        config.options.reopen_closed = None;
+    }
+    if config.options.boost == Some(defaults.boost) {
+        config.options.boost = None;
     }
     Ok(config)
 }
@@ -117,19 +139,7 @@ fn apply_arg(
                 )
             })?;
         }
-        Def(default) => {
-            if render(value) != default {
-                return Err(error(
-                    input,
-                    value.col(),
-                    format!(
-                        "the native planner supports only {}={default} for {engine_name} (Fast Downward's default)",
-                        param.name
-                    ),
-                    &format!("expected {default}, or leave {} out", param.name),
-                ));
-            }
-        }
+        Def(_) | AnyStr | Verbosity => check_plain(input, engine_name, param, value)?,
         AnyInt => {
             if !matches!(value, Expr::Int(..)) {
                 return Err(error(
@@ -137,27 +147,6 @@ fn apply_arg(
                     value.col(),
                     format!("{} must be an integer", param.name),
                     "expected an integer",
-                ));
-            }
-        }
-        AnyStr => {
-            if !matches!(value, Expr::Str(..)) {
-                return Err(error(
-                    input,
-                    value.col(),
-                    format!("{} must be a string", param.name),
-                    "expected a string in double quotes",
-                ));
-            }
-        }
-        Verbosity => {
-            let ok = matches!(value, Expr::Name(n, _) if ["silent", "normal", "verbose", "debug"].contains(&n.as_str()));
-            if !ok {
-                return Err(error(
-                    input,
-                    value.col(),
-                    "unknown verbosity",
-                    "expected one of: silent, normal, verbose, debug",
                 ));
             }
         }
@@ -169,8 +158,291 @@ fn apply_arg(
                 &format!("expected no {} argument", param.name),
             ));
         }
+        CostTypeP => config.options.cost_type = cost_type(input, value)?,
+        Flag => config.options.reopen_closed = Some(flag(input, param.name, value)?),
+        Boost => {
+            let b = non_negative(input, param.name, value)?;
+            config.options.boost = Some(i64::try_from(b).unwrap_or(i64::MAX));
+        }
+        Bound => {
+            config.options.bound = match value {
+                Expr::Name(n, _) if n == "infinity" => None,
+                _ => Some(non_negative(input, param.name, value)?),
+            }
+        }
     }
     Ok(())
+}
+
+/// `iterated([S1, ...], repeat_last=, continue_on_fail=)`.
+fn iterated(
+    input: &str,
+    extra: &[Alias],
+    col: usize,
+    args: &[Arg],
+    env: &mut Vec<(String, HeuristicKind)>,
+) -> Result<SearchConfig, ConfigError> {
+    const PARAMS: &[Param] = &[
+        req("algorithm_configs", EvalList),
+        p("pass_bound", Def("true")),
+        p("repeat_last", Flag),
+        p("continue_on_fail", Flag),
+        p("continue_on_solve", Def("true")),
+        p("cost_type", Def("normal")),
+        p("bound", Def("infinity")),
+        p("max_time", Def("infinity")),
+        p("description", AnyStr),
+        p("verbosity", Verbosity),
+    ];
+    let bound = bind_args(input, "iterated", col, PARAMS, args)?;
+    check_plain_params(input, "iterated", PARAMS, &bound)?;
+    let list = bound[0].expect("required");
+    let Expr::List { items, .. } = list else {
+        return Err(error(
+            input,
+            list.col(),
+            "the searches of iterated must be a list in brackets",
+            "expected iterated([SEARCH, ...])",
+        ));
+    };
+    if items.is_empty() {
+        return Err(error(
+            input,
+            list.col(),
+            "iterated needs at least one search",
+            &accepted_searches(extra),
+        ));
+    }
+    let mut phases = Vec::with_capacity(items.len());
+    for item in items {
+        let phase = search_config(input, extra, item, env)?;
+        if !phase.phases.is_empty() {
+            return Err(error(
+                input,
+                item.col(),
+                "iterated searches cannot be nested",
+                "expected a single search",
+            ));
+        }
+        phases.push(phase);
+    }
+    let mut config = phases[0].clone();
+    config.options.repeat_last = match bound[2] {
+        Some(v) => flag(input, "repeat_last", v)?,
+        None => false,
+    };
+    config.options.continue_on_fail = match bound[3] {
+        Some(v) => flag(input, "continue_on_fail", v)?,
+        None => false,
+    };
+    config.phases = phases;
+    Ok(config)
+}
+
+fn cost_type(input: &str, value: &Expr) -> Result<CostType, ConfigError> {
+    match value {
+        Expr::Name(n, _) if n == "normal" => Ok(CostType::Normal),
+        Expr::Name(n, _) if n == "one" => Ok(CostType::One),
+        Expr::Name(n, _) if n == "plusone" => Ok(CostType::PlusOne),
+        _ => Err(error(
+            input,
+            value.col(),
+            "unknown cost_type",
+            "expected one of: normal, one, plusone",
+        )),
+    }
+}
+
+fn flag(input: &str, name: &str, value: &Expr) -> Result<bool, ConfigError> {
+    match value {
+        Expr::Name(n, _) if n == "true" => Ok(true),
+        Expr::Name(n, _) if n == "false" => Ok(false),
+        _ => Err(error(
+            input,
+            value.col(),
+            format!("{name} must be true or false"),
+            "expected true or false",
+        )),
+    }
+}
+
+fn non_negative(input: &str, name: &str, value: &Expr) -> Result<u64, ConfigError> {
+    match value {
+        Expr::Int(v, _) if *v >= 0 => Ok(*v as u64),
+        _ => Err(error(
+            input,
+            value.col(),
+            format!("{name} must be a non-negative integer"),
+            "expected a non-negative integer",
+        )),
+    }
+}
+
+/// `landmark_sum(...)` / `lmcount(...)` and `eval_modify_costs(...)`.
+fn parameterized_heuristic(
+    input: &str,
+    name: &str,
+    col: usize,
+    args: &[Arg],
+    env: &[(String, HeuristicKind)],
+) -> Result<HeuristicKind, ConfigError> {
+    if name == "eval_modify_costs" {
+        const PARAMS: &[Param] = &[
+            req("nested", Eval),
+            p("cost_type", CostTypeP),
+            p("cache_estimates", Def("true")),
+            p("description", AnyStr),
+            p("verbosity", Verbosity),
+        ];
+        let bound = bind_args(input, name, col, PARAMS, args)?;
+        check_plain_params(input, name, PARAMS, &bound)?;
+        let nested = heuristic(input, bound[0].expect("required"), env)?;
+        let ct = match bound[1] {
+            Some(v) => cost_type(input, v)?,
+            None => CostType::Normal,
+        };
+        return Ok(nested.with_cost_type(ct));
+    }
+    const PARAMS: &[Param] = &[
+        req("lm_factory", Eval),
+        p("pref", Flag),
+        p("prog_goal", Def("true")),
+        p("prog_gn", Def("true")),
+        p("prog_r", Def("true")),
+        p("axioms", Def("approximate_negative_cycles")),
+        p("cache_estimates", Def("true")),
+        p("description", AnyStr),
+        p("verbosity", Verbosity),
+    ];
+    let bound = bind_args(input, name, col, PARAMS, args)?;
+    check_plain_params(input, name, PARAMS, &bound)?;
+    let factory = landmark_factory(input, bound[0].expect("required"))?;
+    let pref = match bound[1] {
+        Some(v) => flag(input, "pref", v)?,
+        None => false,
+    };
+    Ok(HeuristicKind::LandmarkSum {
+        factory,
+        pref,
+        cost_type: CostType::Normal,
+    })
+}
+
+/// Checks the parameters of kinds `Def`, `AnyStr` and `Verbosity` of
+/// `name` (see [`check_plain`]).
+fn check_plain_params(
+    input: &str,
+    name: &str,
+    params: &[Param],
+    bound: &[Option<&Expr>],
+) -> Result<(), ConfigError> {
+    for (param, value) in params.iter().zip(bound) {
+        if let Some(value) = value {
+            check_plain(input, name, param, value)?;
+        }
+    }
+    Ok(())
+}
+
+/// Checks `value` of a parameter that sets nothing: a `Def` must be Fast
+/// Downward's default, an `AnyStr` a string, a `Verbosity` a level; other
+/// kinds pass.
+fn check_plain(input: &str, name: &str, param: &Param, value: &Expr) -> Result<(), ConfigError> {
+    match param.kind {
+        Def(default) if render(value) != default => Err(error(
+            input,
+            value.col(),
+            format!(
+                "the native planner supports only {}={default} for {name} (Fast Downward's default)",
+                param.name
+            ),
+            &format!("expected {default}, or leave {} out", param.name),
+        )),
+        AnyStr if !matches!(value, Expr::Str(..)) => Err(error(
+            input,
+            value.col(),
+            format!("{} must be a string", param.name),
+            "expected a string in double quotes",
+        )),
+        Verbosity
+            if !matches!(value, Expr::Name(n, _) if ["silent", "normal", "verbose", "debug"].contains(&n.as_str())) =>
+        {
+            Err(error(
+                input,
+                value.col(),
+                "unknown verbosity",
+                "expected one of: silent, normal, verbose, debug",
+            ))
+        }
+        _ => Ok(()),
+    }
+}
+
+/// `lm_rhw()` or `lm_reasonable_orders_hps(lm_rhw())`.
+fn landmark_factory(input: &str, expr: &Expr) -> Result<LandmarkFactoryKind, ConfigError> {
+    const ACCEPTED: &str = "expected lm_rhw() or lm_reasonable_orders_hps(lm_rhw())";
+    let Expr::Call { name, col, args } = expr else {
+        return Err(error(
+            input,
+            expr.col(),
+            "expected a landmark factory",
+            ACCEPTED,
+        ));
+    };
+    let only_options = |args: &[Arg], skip: usize| -> Result<(), ConfigError> {
+        for a in args.iter().skip(skip) {
+            let ok = match &a.key {
+                Some((k, _)) if k == "verbosity" => true,
+                Some((k, _)) if k == "use_orders" || k == "disjunctive_landmarks" => {
+                    render(&a.value) == "true"
+                }
+                _ => false,
+            };
+            if !ok {
+                return Err(error(
+                    input,
+                    a.value.col(),
+                    format!("unsupported argument of {name}"),
+                    "expected only Fast Downward's defaults",
+                ));
+            }
+        }
+        Ok(())
+    };
+    match name.as_str() {
+        "lm_rhw" => {
+            only_options(args, 0)?;
+            Ok(LandmarkFactoryKind::Rhw)
+        }
+        "lm_reasonable_orders_hps" => {
+            let Some(first) = args.first().filter(|a| {
+                a.key.is_none() || a.key.as_ref().is_some_and(|(k, _)| k == "lm_factory")
+            }) else {
+                return Err(error(
+                    input,
+                    *col,
+                    "lm_reasonable_orders_hps needs a landmark factory",
+                    ACCEPTED,
+                ));
+            };
+            if landmark_factory(input, &first.value)? != LandmarkFactoryKind::Rhw {
+                return Err(error(
+                    input,
+                    first.value.col(),
+                    "unsupported landmark factory",
+                    ACCEPTED,
+                ));
+            }
+            only_options(args, 1)?;
+            Ok(LandmarkFactoryKind::RhwReasonable)
+        }
+        _ => Err(error(
+            input,
+            *col,
+            format!("unknown landmark factory `{name}`"),
+            ACCEPTED,
+        )),
+    }
 }
 
 /// `let(name, heuristic, search)`.
@@ -298,6 +570,11 @@ fn heuristic(
     env: &[(String, HeuristicKind)],
 ) -> Result<HeuristicKind, ConfigError> {
     match expr {
+        Expr::Call { name, col, args }
+            if ["landmark_sum", "lmcount", "eval_modify_costs"].contains(&name.as_str()) =>
+        {
+            parameterized_heuristic(input, name, *col, args, env)
+        }
         Expr::Call { name, col, args } => {
             let Some(kind) = HeuristicKind::ALL.into_iter().find(|h| h.name() == name) else {
                 let message = if ENGINES.iter().any(|(n, _, _)| n == name) {

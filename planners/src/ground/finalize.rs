@@ -333,7 +333,9 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
     let init_facts: Vec<u32> = (0..num_facts as u32)
         .filter(|&f| init[f as usize] && used[f as usize])
         .collect();
+    let mutex_groups = kept_mutex_groups(&inputs.groups, &new_id);
     let task = Task::from_parts(TaskParts {
+        mutex_groups,
         fact_var: kept.iter().map(|&(_, f)| first_var[f]).collect(),
         facts: kept.into_iter().map(|(f, _)| f).collect(),
         operators,
@@ -343,6 +345,30 @@ pub(crate) fn finalize(ops: Vec<ProtoOp>, inputs: Inputs<'_>) -> Result<Task, Gr
     });
     debug_assert_eq!(task.check(), Ok(()));
     Ok(task)
+}
+
+/// The candidate mutex groups over the facts kept (renumbered by `new_id`;
+/// atoms are provisional facts below `n`), each sorted, of two facts or
+/// more, without repeats.
+fn kept_mutex_groups(groups: &[Vec<AtomId>], new_id: &[u32]) -> Vec<Vec<FactId>> {
+    let mut mutex_groups: Vec<Vec<FactId>> = groups
+        .iter()
+        .map(|g| {
+            let mut v: Vec<FactId> = g
+                .iter()
+                .map(|&a| new_id[a as usize])
+                .filter(|&i| i != u32::MAX)
+                .map(FactId)
+                .collect();
+            v.sort_unstable();
+            v.dedup();
+            v
+        })
+        .filter(|g| g.len() >= 2)
+        .collect();
+    mutex_groups.sort();
+    mutex_groups.dedup();
+    mutex_groups
 }
 
 /// The provisional numbering of facts: the `n` atoms first, then the

@@ -98,7 +98,7 @@ impl Lazy {
         control: &mut Control<'_>,
     ) -> Result<SearchOutcome, Stop> {
         let initial = State::initial(core.task);
-        self.current = core.register(initial.words())?;
+        self.current = core.register_initial(initial.words(), evals)?;
         loop {
             core.tick(control, || 0, core.best_h[0])?;
             let status = core.space.status(self.current);
@@ -130,7 +130,18 @@ impl Lazy {
         let current = self.current;
         self.buf.copy_from_slice(core.registry.get(current).words());
         let state = StateRef::new(&self.buf);
-        let dead = evals.evaluate(state, self.want);
+        if let Some(e) = self.edge {
+            if evals.has_path_dependent() {
+                evals.notify_transition(
+                    e.parent,
+                    core.registry.get(e.parent),
+                    e.op,
+                    current,
+                    state,
+                );
+            }
+        }
+        let dead = evals.evaluate_at(current, state, self.want);
         core.stats.evaluated += 1;
         if self.edge.is_none() {
             core.stats.initial_h = evals.first_value();
@@ -167,6 +178,9 @@ impl Lazy {
         core.stats.generated += self.applicable.len() as u64;
         for &op in &self.applicable {
             let new_g = self.g.saturating_add(task.operator(op).cost);
+            if core.beyond_bound(new_g) {
+                continue;
+            }
             let preferred = evals.is_preferred_op(op);
             core.open.insert(
                 new_g,

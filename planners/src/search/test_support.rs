@@ -42,6 +42,7 @@ pub(crate) fn roads(places: &[&str], edges: &[(&str, &str, Cost)], init: &str, g
         goal: vec![at(goal)],
         uses_action_costs: edges.iter().any(|e| e.2 != 1),
         fact_var: Vec::new(),
+        mutex_groups: Vec::new(),
     });
     debug_assert_eq!(t.check(), Ok(()));
     t
@@ -279,6 +280,8 @@ pub(crate) fn run_config(
         preferred: vec![HeuristicKind::Blind; preferred.len()],
         weight: w,
         alias: None,
+        options: Default::default(),
+        phases: Vec::new(),
     };
     let spec = EngineSpec::for_config(&config);
     let mut evals = test_evaluators(t, open, preferred);

@@ -1,0 +1,210 @@
+//! LAMA's first iteration (`lama-first`) and the landmark-sum heuristic
+//! in the native planner: plans validate, and where Fast Downward is
+//! installed, expansions, plan costs and landmark graph sizes equal its
+//! own.
+//!
+//! The IPC part needs `ARMPLAN_IPC_DIR` and Fast Downward; it skips with a
+//! visible message without them (and fails without Fast Downward when
+//! `ARMPLAN_REQUIRE_FD=1`).
+
+mod fd_support;
+mod search_support;
+mod skip;
+
+use fd_support::fast_downward;
+use planners::{LandmarkStats, Limits, Outcome, Planner, PlanningInput};
+use search_support::{config, solve, BLOCKS};
+
+/// Three blocks on the table, goal the tower a on b on c.
+const TOWER: &str = "(define (problem tower) (:domain blocks)
+  (:objects a b c)
+  (:init (clear a) (clear b) (clear c) (ontable a) (ontable b) (ontable c) (handempty))
+  (:goal (and (on a b) (on b c))))";
+
+/// c on a, a and b on the table; goal a on b on c (the Sussman anomaly).
+const SUSSMAN: &str = "(define (problem sussman) (:domain blocks)
+  (:objects a b c)
+  (:init (clear b) (clear c) (on c a) (ontable a) (ontable b) (handempty))
+  (:goal (and (on a b) (on b c))))";
+
+fn solved_stats(outcome: &Outcome, what: &str) -> (u64, u64, u64, u64) {
+    match outcome {
+        Outcome::Solved { plan, stats } => {
+            (stats.expanded, stats.evaluated, stats.generated, plan.cost)
+        }
+        other => panic!("{what}: expected a plan, got {other:?}"),
+    }
+}
+
+#[test]
+fn lama_first_and_landmark_sum_solve_hand_tasks_with_valid_plans() {
+    let configs = [
+        "lama-first",
+        "lazy_greedy([landmark_sum(lm_rhw())])",
+        "let(h, lmcount(lm_reasonable_orders_hps(lm_rhw()), pref=true), eager_greedy([h], preferred=[h]))",
+        "lazy_wastar([ff(), landmark_sum(lm_rhw())], w=3, preferred=[ff()])",
+    ];
+    for problem in [TOWER, SUSSMAN] {
+        for c in configs {
+            let outcome = solve(BLOCKS, problem, c, &Limits::default());
+            let (_, _, _, cost) = solved_stats(&outcome, c);
+            // Both need at least 4 steps; the Sussman anomaly 6.
+            assert!(cost >= 4, "{c}: cost {cost}");
+            let Outcome::Solved { stats, .. } = &outcome else {
+                unreachable!()
+            };
+            assert!(stats.landmarks.is_some(), "{c}: {stats:?}");
+        }
+    }
+    // Fast Downward's lama-first on the tower: expanded 7, evaluated 8,
+    // generated 18, plan length 4; 10 landmarks and 15 orderings.
+    let outcome = solve(BLOCKS, TOWER, "lama-first", &Limits::default());
+    assert_eq!(solved_stats(&outcome, "lama-first"), (7, 8, 18, 4));
+    let Outcome::Solved { stats, .. } = outcome else {
+        unreachable!()
+    };
+    assert_eq!(
+        stats.landmarks,
+        Some(LandmarkStats {
+            landmarks: 10,
+            disjunctive: 0,
+            orderings: 15
+        })
+    );
+}
+
+#[test]
+fn lama_first_expands_as_fast_downward_on_ipc_tasks() {
+    let Some(root) = skip::ipc_dir("lama_first_expands_as_fast_downward_on_ipc_tasks") else {
+        return;
+    };
+    let Some(fd) = fast_downward("lama_first_expands_as_fast_downward_on_ipc_tasks") else {
+        return;
+    };
+    // Small enough for a test run; the landmark graphs of depots and
+    // logistics 25 have disjunctive landmarks.
+    let tasks: &[(&str, u32)] = &[
+        ("blocksworld", 41),
+        ("depots", 2),
+        ("depots", 7),
+        ("logistics", 10),
+        ("logistics", 25),
+    ];
+    let c = config("lama-first");
+    let mut differences = Vec::new();
+    for &(domain, instance) in tasks {
+        let dir = root.join(domain);
+        let domain_text = std::fs::read_to_string(dir.join("domain.pddl")).unwrap();
+        let problem_text =
+            std::fs::read_to_string(dir.join(format!("instances/instance-{instance}.pddl")))
+                .unwrap();
+        let task = format!("{domain} {instance}");
+        let native = solve(
+            &domain_text,
+            &problem_text,
+            "lama-first",
+            &Limits::default(),
+        );
+        let (d, p) =
+            planners::pddl::parse_task(&domain_text, "domain.pddl", &problem_text, "problem.pddl")
+                .unwrap();
+        let theirs = fd
+            .solve(
+                PlanningInput {
+                    domain: &d,
+                    problem: &p,
+                },
+                &c,
+                &Limits::default(),
+            )
+            .unwrap();
+        let n = solved_stats(&native, &format!("native {task}"));
+        let f = solved_stats(&theirs, &format!("fast downward {task}"));
+        if n != f {
+            differences.push(format!(
+                "{task}: native (expanded, evaluated, generated, cost) {n:?}, fast downward {f:?}"
+            ));
+        }
+        let lm = |o: &Outcome| match o {
+            Outcome::Solved { stats, .. } => stats.landmarks,
+            _ => None,
+        };
+        if lm(&native) != lm(&theirs) || lm(&native).is_none() {
+            differences.push(format!(
+                "{task}: landmarks native {:?}, fast downward {:?}",
+                lm(&native),
+                lm(&theirs)
+            ));
+        }
+    }
+    assert!(differences.is_empty(), "{}", differences.join("\n"));
+}
+
+#[test]
+fn unit_cost_search_reports_the_real_plan_cost() {
+    // lama-first plans with unit costs (cost_type=one for the search and
+    // both heuristics); the plan's cost is still the task's: `solve`
+    // checks it against the validator. Fast Downward finds the Sussman
+    // plan unstack c, put-down c, pick-up b, stack b c, pick-up a,
+    // stack a b here: 1 + 1 + 1 + 1 + 5 + 5 = 14, expanding 9 states.
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/pddl/good/costs");
+    let domain = std::fs::read_to_string(format!("{dir}/domain.pddl")).unwrap();
+    let problem = std::fs::read_to_string(format!("{dir}/problem.pddl")).unwrap();
+    let outcome = solve(&domain, &problem, "lama-first", &Limits::default());
+    let Outcome::Solved { plan, .. } = &outcome else {
+        panic!("{outcome:?}")
+    };
+    assert_eq!((plan.len(), plan.cost), (6, 14));
+    assert_eq!(solved_stats(&outcome, "lama-first").0, 9);
+    // With normal costs the search sums real costs; the same plan here.
+    let normal = solve(
+        &domain,
+        &problem,
+        "let(h, landmark_sum(lm_reasonable_orders_hps(lm_rhw())), lazy_greedy([ff(), h], preferred=[ff()]))",
+        &Limits::default(),
+    );
+    assert!(matches!(normal, Outcome::Solved { .. }), "{normal:?}");
+}
+
+#[test]
+fn iterated_search_reports_each_better_plan_and_ends_with_the_best() {
+    use std::sync::{Arc, Mutex};
+    // Greedy search on goal count first, then A* bounded by the best cost
+    // so far, repeated while it improves: the A* phase finds an optimal
+    // plan, its repetition (bounded by that cost) finds none and ends the
+    // iteration.
+    let iterated = "iterated([lazy_greedy([goalcount()]), astar(blind())], repeat_last=true, continue_on_fail=true)";
+    let reported: Arc<Mutex<Vec<(u64, usize)>>> = Arc::default();
+    let sink = reported.clone();
+    let limits = Limits {
+        progress: Some(Arc::new(move |p: &planners::Progress| {
+            if let Some(plan) = &p.plan {
+                assert_eq!(p.bound, Some(plan.cost));
+                sink.lock().unwrap().push((plan.cost, plan.len()));
+            }
+        })),
+        ..Limits::default()
+    };
+    for problem in [SUSSMAN, TOWER] {
+        reported.lock().unwrap().clear();
+        let outcome = solve(BLOCKS, problem, iterated, &limits);
+        let optimum = search_support::cost(
+            &solve(BLOCKS, problem, "astar(lmcut())", &Limits::default()),
+            "astar",
+        );
+        let Outcome::Solved { plan, .. } = &outcome else {
+            panic!("{outcome:?}")
+        };
+        assert_eq!(plan.cost, optimum);
+        let costs: Vec<u64> = reported.lock().unwrap().iter().map(|r| r.0).collect();
+        assert!(!costs.is_empty());
+        assert!(costs.windows(2).all(|w| w[1] < w[0]), "{costs:?}");
+        assert_eq!(costs.last(), Some(&optimum));
+    }
+    // Without continue_on_fail an iteration stops at the first phase that
+    // finds nothing; a single search reports no plan through progress.
+    reported.lock().unwrap().clear();
+    let outcome = solve(BLOCKS, TOWER, "lama-first", &limits);
+    assert!(matches!(outcome, Outcome::Solved { .. }));
+    assert!(reported.lock().unwrap().is_empty());
+}
