@@ -34,8 +34,9 @@ pub struct Args {
     /// The scenario file (TOML)
     #[arg(long, short)]
     pub scenario: PathBuf,
-    /// The search configuration in Fast Downward's syntax, or an alias
-    #[arg(long, value_name = "CONFIG", default_value = "astar(lmcut())")]
+    /// The search configuration in Fast Downward's syntax, or an alias;
+    /// `auto` is astar(lmcut()) up to 10 blocks and lazy greedy FF above
+    #[arg(long, value_name = "CONFIG", default_value = "auto")]
     pub search: String,
     /// Which planner runs
     #[arg(long, value_enum, default_value_t = Backend::Native)]
@@ -73,7 +74,7 @@ impl Default for Args {
     fn default() -> Args {
         Args {
             scenario: PathBuf::from(crate::repo::DEFAULT_SCENARIO),
-            search: "astar(lmcut())".into(),
+            search: "auto".into(),
             backend: Backend::Native,
             fd_path: None,
             time_limit: 60.0,
@@ -86,7 +87,11 @@ impl Default for Args {
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let s =
         crate::cli::plan_file::load_scenario(&args.scenario).context("cannot load the scenario")?;
-    let config = workshop::planning::parse_config(&args.search)
+    let search = match args.search.as_str() {
+        "auto" => workshop::planning::default_config(&s.world),
+        other => other,
+    };
+    let config = workshop::planning::parse_config(search)
         .map_err(|e| anyhow::anyhow!("invalid search configuration: {e}"))?;
     let time = Duration::try_from_secs_f64(args.time_limit)
         .map_err(|_| anyhow::anyhow!("--time-limit must be a non-negative number of seconds"))?;

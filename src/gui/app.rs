@@ -47,9 +47,6 @@ pub const STEP_SECONDS: f32 = 1.6;
 /// The speed slider's range (multiples of normal speed).
 pub const MIN_SPEED: f32 = 0.25;
 pub const MAX_SPEED: f32 = 8.0;
-/// Above this many blocks the default configuration is the fast satisficing
-/// one: optimal search on the large scenario takes too long to be a default.
-pub const OPTIMAL_DEFAULT_MAX_BLOCKS: usize = 10;
 
 /// A button (or menu entry) of the window.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -305,11 +302,11 @@ impl App {
 
     fn after_load(&mut self) {
         if !self.config_chosen {
-            self.config = if self.world.workspace().blocks().len() <= OPTIMAL_DEFAULT_MAX_BLOCKS {
-                0
-            } else {
-                1
-            };
+            // `armplan run`'s policy: CONFIGS lists its two defaults first.
+            self.config = usize::from(
+                workshop::planning::default_config(&self.world)
+                    != workshop::planning::OPTIMAL_DEFAULT,
+            );
         }
         self.capacity = 0.0;
         self.grow_capacity();

@@ -36,9 +36,11 @@ pub const OFFERED: [Backend; 2] = [Backend::Native, Backend::FastDownward];
 
 /// The search configurations offered in the selector, in Fast Downward's
 /// syntax so that both backends run the same strings.
-pub const CONFIGS: [&str; 8] = [
+pub const CONFIGS: [&str; 9] = [
+    // The defaults of `workshop::planning::default_config`, in this order.
     "astar(lmcut())",
     "lazy_greedy([ff()], preferred=[ff()])",
+    "lama-first",
     // The assignment's FAQ: "for fast plan" and "for good compromise".
     "lazy_greedy([ff()])",
     "lazy_wastar([hmax()], w=5)",

@@ -875,6 +875,8 @@ mod tests {
     fn the_configuration_menu_takes_a_typed_string() {
         let mut app = app();
         app.handle(UiEvent::Press(ButtonId::Configs));
+        // The menu is longer than it shows: scroll to its end.
+        app.handle(UiEvent::ScrollMenu(100));
         let ui = Ui::build(&app, &Layout::new(1280.0, 800.0));
         let labels: Vec<&str> = ui
             .menu

@@ -134,6 +134,27 @@ pub const ALIASES: [planners::config::Alias; 1] = [planners::config::Alias {
     expansion: "lazy_greedy([ff(), goalcount()], preferred=[ff()])",
 }];
 
+/// The default search of `armplan run` and of the window: optimal search
+/// (`astar(lmcut())`) where it finishes quickly, lazy greedy FF with
+/// preferred operators otherwise (on the large warehouse its plans are
+/// cheaper than `lama-first`'s, 52 steps against 110, and nothing improves
+/// either yet); the block count decides, as a proxy for the size of the
+/// state space.
+pub fn default_config(world: &World) -> &'static str {
+    if world.workspace().blocks().len() <= OPTIMAL_DEFAULT_MAX_BLOCKS {
+        OPTIMAL_DEFAULT
+    } else {
+        SATISFICING_DEFAULT
+    }
+}
+
+/// Up to this many blocks [`default_config`] is the optimal search.
+pub const OPTIMAL_DEFAULT_MAX_BLOCKS: usize = 10;
+/// [`default_config`]'s optimal search.
+pub const OPTIMAL_DEFAULT: &str = "astar(lmcut())";
+/// [`default_config`]'s satisficing search.
+pub const SATISFICING_DEFAULT: &str = "lazy_greedy([ff()], preferred=[ff()])";
+
 /// Name prefix of Fast Downward's per-call working directories.
 pub const FD_TEMP_PREFIX: &str = "armplan-fd-";
 
