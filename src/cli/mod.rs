@@ -16,6 +16,7 @@ pub mod gui;
 pub mod import;
 pub mod plan;
 pub mod plan_file;
+pub mod report;
 pub mod run;
 pub mod validate;
 

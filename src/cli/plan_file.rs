@@ -5,7 +5,7 @@
 //! reads (ours, Fast Downward's `sas_plan`, the assignment's 3-argument
 //! `stack`/`unstack`). It is checked step by step by the simulation's rules
 //! and by the validator ([`workshop::planning::given_plan`]), then reported
-//! as a planned run is ([`crate::cli::run::execution_log`]). A refused
+//! as a planned run is ([`crate::cli::report::execution_log`]). A refused
 //! step is an outcome (exit code 1) that names the step and the false
 //! precondition; nothing is executed then. Scenarios may also be given as
 //! problem.pddl files of either domain, imported on the fly.
@@ -45,12 +45,12 @@ pub fn run(s: &Scenario, plan_path: &Path) -> anyhow::Result<ExitCode> {
     println!("executing the plan in {file} ({} steps)", plan.len());
     match given_plan(&s.world, &s.goal, &s.name, &plan, &file) {
         Ok(sol) => {
-            print!("{}", crate::cli::run::plan_summary(&sol, "", ""));
-            print!("{}", crate::cli::run::execution_log(s, &sol));
+            print!("{}", crate::cli::report::plan_summary(&sol, "", ""));
+            print!("{}", crate::cli::report::execution_log(s, &sol));
             Ok(if s.goal.holds(&sol.final_world) {
                 ExitCode::SUCCESS
             } else {
-                ExitCode::from(crate::cli::run::GOAL_NOT_REACHED)
+                ExitCode::from(crate::cli::report::GOAL_NOT_REACHED)
             })
         }
         Err(PlanningError::InvalidPlan { error, .. }) => {
@@ -60,7 +60,7 @@ pub fn run(s: &Scenario, plan_path: &Path) -> anyhow::Result<ExitCode> {
                 println!("  {line}");
             }
             println!("goal not reached: the plan was refused");
-            Ok(ExitCode::from(crate::cli::run::GOAL_NOT_REACHED))
+            Ok(ExitCode::from(crate::cli::report::GOAL_NOT_REACHED))
         }
         Err(e) => Err(e).context("the plan cannot be executed"),
     }

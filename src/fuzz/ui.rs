@@ -228,18 +228,24 @@ mod tests {
 
     use super::*;
 
-    /// A short monkey run through the real widget layout: every action
-    /// keeps the world consistent, and some of them plan and execute.
+    /// Short monkey runs through the real widget layout: every action
+    /// keeps the world consistent, and in most runs some action plans (a
+    /// run can wander off into menus and goal edits; over four runs of a
+    /// thousand actions, planning has to happen).
     #[test]
     fn a_thousand_random_actions_keep_the_world_consistent() {
-        let mut events = Events::new().unwrap();
-        let mut rng = StdRng::seed_from_u64(7);
-        let mut planned = false;
-        for i in 0..1000 {
-            let input = events.input(&mut rng);
-            assert_eq!(events.run(&input), Ok(()), "action {i}");
-            planned |= events.app.plan.is_some();
+        let mut runs_that_planned = 0;
+        for seed in 0..4 {
+            let mut events = Events::new().unwrap();
+            let mut rng = StdRng::seed_from_u64(seed);
+            let mut planned = false;
+            for i in 0..1000 {
+                let input = events.input(&mut rng);
+                assert_eq!(events.run(&input), Ok(()), "seed {seed}, action {i}");
+                planned |= events.app.plan.is_some();
+            }
+            runs_that_planned += usize::from(planned);
         }
-        assert!(planned, "some action found a plan");
+        assert!(runs_that_planned > 0, "no run found a plan");
     }
 }
