@@ -147,13 +147,13 @@ fn input_errors_use_fast_downwards_codes() {
             "domain.pddl",
             "problem.pddl",
             "--search",
-            "astar(lmcount())",
+            "astar(lmcount2())",
         ],
     );
     assert_eq!(o.status.code(), Some(33), "{o:?}");
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(
-        err.contains("unknown heuristic `lmcount` at column 7"),
+        err.contains("unknown heuristic `lmcount2` at column 7"),
         "{err}"
     );
     assert!(err.contains("lmcut()"), "{err}");

@@ -115,7 +115,7 @@ fn aliases_expand_and_remember_their_name() {
         name: "app-sat",
         expansion: "lazy_greedy([ff(), goalcount()], preferred=[ff()])",
     }];
-    let c = SearchConfig::parse_with(" App-Sat ", &app).unwrap();
+    let c = SearchConfig::parse_with(" App-Sat ", &app).expect("app-sat is an alias of app");
     assert_eq!(
         (c.engine, c.heuristics.as_slice(), c.preferred.as_slice()),
         (Engine::LazyGreedy, &[Ff, GoalCount][..], &[Ff][..])
