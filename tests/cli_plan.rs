@@ -143,17 +143,12 @@ fn input_errors_use_fast_downwards_codes() {
     // 33: a bad configuration, with the column and what is accepted.
     let o = plan(
         &dir,
-        &[
-            "domain.pddl",
-            "problem.pddl",
-            "--search",
-            "astar(lmcount2())",
-        ],
+        &["domain.pddl", "problem.pddl", "--search", "astar(nosuch())"],
     );
     assert_eq!(o.status.code(), Some(33), "{o:?}");
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(
-        err.contains("unknown heuristic `lmcount2` at column 7"),
+        err.contains("unknown heuristic `nosuch` at column 7"),
         "{err}"
     );
     assert!(err.contains("lmcut()"), "{err}");
