@@ -33,6 +33,7 @@ mod planner;
 mod portfolio;
 pub mod search;
 pub mod state;
+mod successor;
 pub mod task;
 mod validate;
 

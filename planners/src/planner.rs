@@ -114,18 +114,7 @@ pub struct Stats {
     pub landmarks: Option<LandmarkStats>,
 }
 
-/// The size of a landmark graph, as Fast Downward logs it ("Landmark graph
-/// contains N landmarks, of which D are disjunctive ...", "... contains O
-/// orderings").
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub struct LandmarkStats {
-    /// The number of landmarks.
-    pub landmarks: usize,
-    /// How many of them are disjunctive.
-    pub disjunctive: usize,
-    /// The number of orderings between them.
-    pub orderings: usize,
-}
+pub use crate::landmarks::LandmarkStats;
 
 /// Which limit stopped a call.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

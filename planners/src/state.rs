@@ -11,6 +11,18 @@
 
 use crate::task::{FactId, Operator, Task};
 
+/// Dense index of a state registered by a search, in registration order;
+/// heuristics that keep per-state data (`landmark_sum`) index it by this.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct StateId(pub u32);
+
+impl StateId {
+    /// The id as an index into per-state vectors.
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
 /// Number of 64-bit words a state of `num_facts` facts needs.
 pub fn words_for(num_facts: usize) -> usize {
     num_facts.div_ceil(64)

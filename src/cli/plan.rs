@@ -69,10 +69,10 @@ pub struct Args {
     /// The PDDL problem file
     pub problem: PathBuf,
     /// The search configuration in Fast Downward's syntax, e.g. 'astar(lmcut())'
-    /// or 'lazy_greedy([ff()], preferred=[ff()])', or an alias (seq-opt-lmcut, armplan-sat)
+    /// or 'lazy_greedy([ff()], preferred=[ff()])', or an alias (seq-opt-lmcut, lama-first, armplan-sat)
     #[arg(long, value_name = "CONFIG")]
     pub search: Option<String>,
-    /// A configuration alias, as Fast Downward's `--alias` (seq-opt-lmcut, armplan-sat)
+    /// A configuration alias, as Fast Downward's `--alias` (seq-opt-lmcut, lama-first, armplan-sat)
     #[arg(long, value_name = "NAME", conflicts_with = "search")]
     pub alias: Option<String>,
     /// Binds a heuristic for the search string, as Fast Downward's `--evaluator h=ff()`

@@ -79,15 +79,10 @@ pub(super) fn search_config(
         }
     }
     // Values equal to the engine's defaults are stored as defaults.
-    let defaults = crate::search::EngineSpec::for_config(&SearchConfig {
-        options: SearchOptions::default(),
-        phases: Vec::new(),
-        ..config.clone()
-    });
-    if config.options.reopen_closed == Some(defaults.reopen_closed) {
+    if config.options.reopen_closed == Some(config.engine.reopens_closed_by_default()) {
         config.options.reopen_closed = None;
     }
-    if config.options.boost == Some(defaults.boost) {
+    if config.options.boost == Some(config.engine.default_boost()) {
         config.options.boost = None;
     }
     Ok(config)

@@ -214,6 +214,31 @@ pub enum Engine {
     LazyWAStar,
 }
 
+/// Fast Downward's default boost for preferred-operator queues of lazy
+/// search (`lazy_greedy(..., boost=1000)`, `lazy_wastar(..., boost=1000)`);
+/// its eager searches default to `boost=0`.
+pub const LAZY_BOOST: i64 = 1000;
+
+impl Engine {
+    /// Whether Fast Downward's engine reopens closed states by default
+    /// (A* and the weighted A* engines do, the greedy ones do not).
+    pub fn reopens_closed_by_default(self) -> bool {
+        matches!(
+            self,
+            Engine::AStar | Engine::EagerWAStar | Engine::LazyWAStar
+        )
+    }
+
+    /// Fast Downward's default boost of the engine's preferred-operator
+    /// queues ([`LAZY_BOOST`] for the lazy engines, 0 for the eager ones).
+    pub fn default_boost(self) -> i64 {
+        match self {
+            Engine::LazyGreedy | Engine::LazyWAStar => LAZY_BOOST,
+            Engine::AStar | Engine::EagerGreedy | Engine::EagerWAStar => 0,
+        }
+    }
+}
+
 /// A parsed search configuration.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct SearchConfig {

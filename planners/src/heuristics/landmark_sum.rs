@@ -31,10 +31,11 @@
 //! nearest landmarks).
 
 use super::{HValue, Heuristic};
+use crate::landmarks::LandmarkStats;
 use crate::landmarks::{self, LandmarkFactoryKind, Landmarks, Ordering};
-use crate::planner::LandmarkStats;
-use crate::search::{StateId, SuccessorGenerator};
+use crate::state::StateId;
 use crate::state::StateRef;
+use crate::successor::SuccessorGenerator;
 use crate::task::{Cost, OpId, Task};
 
 /// See the module documentation.

@@ -39,7 +39,7 @@ mod lmcut;
 mod relaxed;
 
 use crate::config::HeuristicKind;
-use crate::search::StateId;
+use crate::state::StateId;
 use crate::state::StateRef;
 use crate::task::{Cost, OpId, Task};
 
@@ -95,7 +95,7 @@ pub trait Heuristic {
 
     /// The size of the heuristic's landmark graph, for a landmark
     /// heuristic.
-    fn landmark_stats(&self) -> Option<crate::planner::LandmarkStats> {
+    fn landmark_stats(&self) -> Option<crate::landmarks::LandmarkStats> {
         None
     }
 

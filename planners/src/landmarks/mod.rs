@@ -25,6 +25,19 @@ pub use graph::{Landmark, LandmarkGraph, Ordering};
 
 use crate::task::Task;
 
+/// The size of a landmark graph, as Fast Downward logs it ("Landmark graph
+/// contains N landmarks, of which D are disjunctive ...", "... contains O
+/// orderings").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct LandmarkStats {
+    /// The number of landmarks.
+    pub landmarks: usize,
+    /// How many of them are disjunctive.
+    pub disjunctive: usize,
+    /// The number of orderings between them.
+    pub orderings: usize,
+}
+
 /// A landmark factory named in a configuration.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum LandmarkFactoryKind {

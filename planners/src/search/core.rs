@@ -12,10 +12,10 @@ use super::evaluator::Evaluators;
 use super::node::SearchSpace;
 use super::open_list::OpenList;
 use super::registry::{StateId, StateRegistry};
-use super::successor::SuccessorGenerator;
 use super::{EngineSpec, SearchOutcome, SearchResult, SearchStats, Stop, REGISTRY_FULL};
 use crate::planner::Progress;
 use crate::state::words_for;
+use crate::successor::SuccessorGenerator;
 use crate::task::{Cost, Task};
 
 /// The bookkeeping of one search, with open-list entries of type `E`

@@ -52,24 +52,17 @@ mod node;
 mod open_list;
 pub(crate) mod reachability;
 mod registry;
-mod successor;
 
 pub(crate) use control::peak_memory_kb;
 pub use control::{Control, Stop};
 pub(crate) use evaluator::CostTasks;
 pub use evaluator::Evaluators;
 pub use registry::StateId;
-pub(crate) use successor::SuccessorGenerator;
 
 use crate::config::{Engine, SearchConfig};
 use crate::planner::Limit;
 use crate::task::{Cost, OpId, Task};
 use open_list::KeyKind;
-
-/// Fast Downward's default boost for preferred-operator queues of lazy
-/// search (`lazy_greedy(..., boost=1000)`, `lazy_wastar(..., boost=1000)`);
-/// its eager searches default to `boost=0`.
-pub const LAZY_BOOST: i64 = 1000;
 
 /// Which loop runs and how it orders and reopens states: the part of a
 /// [`SearchConfig`] the engines need, with Fast Downward's defaults filled
@@ -112,42 +105,19 @@ impl EngineSpec {
 
     fn defaults(config: &SearchConfig) -> EngineSpec {
         let w = Cost::from(config.weight);
-        match config.engine {
-            Engine::AStar => EngineSpec {
-                lazy: false,
-                key: KeyKind::FThenH,
-                reopen_closed: true,
-                boost: 0,
-                bound: None,
-            },
-            Engine::EagerGreedy => EngineSpec {
-                lazy: false,
-                key: KeyKind::H,
-                reopen_closed: false,
-                boost: 0,
-                bound: None,
-            },
-            Engine::EagerWAStar => EngineSpec {
-                lazy: false,
-                key: KeyKind::WeightedF(w),
-                reopen_closed: true,
-                boost: 0,
-                bound: None,
-            },
-            Engine::LazyGreedy => EngineSpec {
-                lazy: true,
-                key: KeyKind::H,
-                reopen_closed: false,
-                boost: LAZY_BOOST,
-                bound: None,
-            },
-            Engine::LazyWAStar => EngineSpec {
-                lazy: true,
-                key: KeyKind::WeightedF(w),
-                reopen_closed: true,
-                boost: LAZY_BOOST,
-                bound: None,
-            },
+        let (lazy, key) = match config.engine {
+            Engine::AStar => (false, KeyKind::FThenH),
+            Engine::EagerGreedy => (false, KeyKind::H),
+            Engine::EagerWAStar => (false, KeyKind::WeightedF(w)),
+            Engine::LazyGreedy => (true, KeyKind::H),
+            Engine::LazyWAStar => (true, KeyKind::WeightedF(w)),
+        };
+        EngineSpec {
+            lazy,
+            key,
+            reopen_closed: config.engine.reopens_closed_by_default(),
+            boost: config.engine.default_boost(),
+            bound: None,
         }
     }
 }

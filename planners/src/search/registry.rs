@@ -37,16 +37,7 @@ use rustc_hash::FxHasher;
 
 use crate::state::StateRef;
 
-/// Dense index of a registered state, in registration order.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct StateId(pub u32);
-
-impl StateId {
-    /// The id as an index into per-state vectors.
-    pub fn index(self) -> usize {
-        self.0 as usize
-    }
-}
+pub use crate::state::StateId;
 
 /// Slots per group: 12 tags and 12 ids fill a 64-byte cache line.
 const LANES: usize = 12;
