@@ -64,28 +64,9 @@ const OPTIMAL_OUT_OF_REACH: [&str; 1] = ["large-warehouse"];
 
 const TIME_LIMIT: Duration = Duration::from_secs(60);
 
-fn fast_downward(test: &str) -> Option<FastDownward> {
-    match workshop::planning::locate_fast_downward(None) {
-        Ok(fd) => Some(fd),
-        Err(e) => {
-            if std::env::var("ARMPLAN_REQUIRE_FD").is_ok_and(|v| v == "1") {
-                panic!("ARMPLAN_REQUIRE_FD=1 but fast downward is unavailable: {e}");
-            }
-            eprintln!("SKIPPED: {test}: fast downward is not installed ({e})");
-            None
-        }
-    }
-}
-
-fn ipc_dir() -> Option<PathBuf> {
-    match std::env::var_os("ARMPLAN_IPC_DIR").filter(|v| !v.is_empty()) {
-        Some(d) => Some(PathBuf::from(d)),
-        None => {
-            eprintln!("SKIPPED: ARMPLAN_IPC_DIR is not set");
-            None
-        }
-    }
-}
+#[path = "../planners/tests/skip/mod.rs"]
+mod skip;
+use skip::fast_downward;
 
 fn ipc_task(dir: &Path, domain: &str, n: u32) -> Task {
     let d = dir.join(domain).join("domain.pddl");
@@ -318,7 +299,9 @@ fn ipc_group(test: &str, domains: &[&str]) {
     let Some(fd) = fast_downward(test) else {
         return;
     };
-    let Some(dir) = ipc_dir() else { return };
+    let Some(dir) = skip::ipc_dir(test) else {
+        return;
+    };
     for (domain, instances) in IPC.iter().filter(|(d, _)| domains.contains(d)) {
         for &n in *instances {
             let task = ipc_task(&dir, domain, n);

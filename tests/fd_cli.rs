@@ -23,17 +23,11 @@ const PROBLEM: &str = "(define (problem stack-ab) (:domain stack)
   (:init (clear a) (clear b) (ontable a) (ontable b) (handempty))
   (:goal (on a b)))";
 
+#[path = "../planners/tests/skip/mod.rs"]
+mod skip;
+
 fn fd_available(test: &str) -> bool {
-    match workshop::planning::locate_fast_downward(None) {
-        Ok(_) => true,
-        Err(e) => {
-            if std::env::var("ARMPLAN_REQUIRE_FD").is_ok_and(|v| v == "1") {
-                panic!("ARMPLAN_REQUIRE_FD=1 but fast downward is unavailable: {e}");
-            }
-            eprintln!("SKIPPED: {test}: fast downward is not installed ({e})");
-            false
-        }
-    }
+    skip::fast_downward(test).is_some()
 }
 
 fn write_task(dir: &Path) {

@@ -20,6 +20,9 @@ use rand::SeedableRng;
 use workshop::scenario::generate::{generate, GenParams};
 use workshop::world::World;
 
+#[path = "../planners/tests/skip/mod.rs"]
+mod skip;
+
 /// The optimal plan costs, derived by hand and cross-checked with Fast
 /// Downward's `astar(lmcut())` on the extracted problems. A block whose
 /// place changes needs at least one grasp and one placing action (2); the
@@ -295,15 +298,8 @@ fn generated_scenarios_are_solved() {
 
 #[test]
 fn fast_downward_agrees_with_the_known_optimal_costs() {
-    let fd = match workshop::planning::locate_fast_downward(None) {
-        Ok(fd) => fd,
-        Err(e) => {
-            if std::env::var("ARMPLAN_REQUIRE_FD").is_ok_and(|v| v == "1") {
-                panic!("ARMPLAN_REQUIRE_FD=1 but fast downward is unavailable: {e}");
-            }
-            eprintln!("SKIPPED: fast_downward_agrees_with_the_known_optimal_costs: {e}");
-            return;
-        }
+    let Some(fd) = skip::fast_downward("fast_downward_agrees_with_the_known_optimal_costs") else {
+        return;
     };
     let config = SearchConfig::astar(HeuristicKind::LmCut);
     for &(name, cost) in OPTIMAL {

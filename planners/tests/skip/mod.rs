@@ -1,7 +1,9 @@
 //! Visible skips, shared by the integration tests that need the IPC tasks
 //! (`ARMPLAN_IPC_DIR`) or an installed Fast Downward: each prints a
 //! `SKIPPED:` line naming the test, and a missing Fast Downward fails the
-//! test when `ARMPLAN_REQUIRE_FD=1`, so CI cannot skip it.
+//! test when `ARMPLAN_REQUIRE_FD=1`, so CI cannot skip it. The planner's
+//! tests and the application's (`tests/`, through `#[path]`) use this one
+//! module.
 
 #![allow(dead_code)]
 
@@ -21,12 +23,14 @@ pub fn ipc_dir(test: &str) -> Option<PathBuf> {
     }
 }
 
-/// The installed Fast Downward (looked for also in this crate's `.venv`),
+/// The installed Fast Downward (looked for also in the `.venv` that
+/// `planners/install-fast-downward.sh` makes, from either crate's tests),
 /// or `None` after printing a `SKIPPED:` line for `test`. Panics when
 /// `ARMPLAN_REQUIRE_FD=1`.
 pub fn fast_downward(test: &str) -> Option<FastDownward> {
-    let venv = Path::new(env!("CARGO_MANIFEST_DIR")).join(".venv");
-    match FastDownward::locate(None, &[venv]) {
+    let here = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let venvs = [here.join(".venv"), here.join("planners").join(".venv")];
+    match FastDownward::locate(None, &venvs) {
         Ok(fd) => Some(fd),
         Err(e) => {
             if std::env::var("ARMPLAN_REQUIRE_FD").is_ok_and(|v| v == "1") {
