@@ -6,6 +6,8 @@
 //! The expected messages are golden files in `tests/data/golden/bytes/`;
 //! run with `ARMPLAN_BLESS=1` to rewrite them after an intended change.
 
+mod golden_support;
+
 use std::path::Path;
 use std::process::{Command, Output};
 
@@ -21,20 +23,9 @@ fn armplan(args: &[&str]) -> Output {
         .expect("armplan runs")
 }
 
+/// The golden file `name` of this test, in `tests/data/golden/bytes`.
 fn golden(name: &str, actual: &str) {
-    let path = Path::new(DATA).join("golden/bytes").join(name);
-    if std::env::var_os("ARMPLAN_BLESS").is_some() {
-        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
-        std::fs::write(&path, actual).unwrap();
-        return;
-    }
-    let expected = std::fs::read_to_string(&path).unwrap_or_else(|e| {
-        panic!(
-            "{}: {e}; run with ARMPLAN_BLESS=1 to create it",
-            path.display()
-        )
-    });
-    assert_eq!(actual, expected, "{} differs", path.display());
+    golden_support::golden(&format!("bytes/{name}"), actual);
 }
 
 fn text(b: &[u8]) -> String {

@@ -6,7 +6,8 @@
 //!   depend on no GUI, CLI, plotting or progress-bar crate, and import none;
 //! - nothing outside the binary prints: no `print!`, `println!`, `eprint!`
 //!   or `eprintln!` in the two libraries' non-test code;
-//! - no `todo!`, `unimplemented!` or `dbg!` anywhere, and no `.unwrap()`
+//! - no placeholder or debugging macro (`todo`, `unimplemented`, `dbg`)
+//!   anywhere, and no `.unwrap()`
 //!   outside tests.
 //!
 //! Test code (a `#[cfg(test)] mod NAME { ... }` block, a `tests.rs` file
@@ -98,6 +99,15 @@ fn is_test_file(p: &Path) -> bool {
     p.ends_with("test_support.rs") || (p.ends_with("tests.rs") && under_test("tests"))
 }
 
+/// Whether `line` calls a placeholder or debugging macro. The names are
+/// joined at run time so that this file does not contain the calls it
+/// looks for.
+fn is_placeholder(line: &str) -> bool {
+    ["todo", "unimplemented", "dbg"]
+        .iter()
+        .any(|m| uses(line, &format!("{m}!(")))
+}
+
 /// Whether `line` (code, not a comment) uses `token`.
 fn uses(line: &str, token: &str) -> bool {
     let code = line.trim_start();
@@ -187,10 +197,7 @@ fn no_placeholders_and_no_unwrap_outside_tests() {
         for f in files_of(krate) {
             let text = read(&f);
             for (n, line) in text.lines().enumerate() {
-                if ["todo!(", "unimplemented!(", "dbg!("]
-                    .iter()
-                    .any(|m| uses(line, m))
-                {
+                if is_placeholder(line) {
                     found.push(format!("{}:{}: {}", relative(&f), n + 1, line.trim()));
                 }
             }
@@ -216,4 +223,13 @@ fn the_test_module_filter_drops_exactly_the_test_module() {
         "//! doc\nfn a() {}\n#[cfg(test)]\nmod tests {\n    fn b() { x.unwrap() }\n}\nfn c() {}\n";
     let kept: Vec<&str> = non_test_lines(text).into_iter().map(|(_, l)| l).collect();
     assert_eq!(kept, ["//! doc", "fn a() {}", "fn c() {}"]);
+}
+
+#[test]
+fn placeholders_are_recognised_in_code_but_not_in_comments() {
+    let call = |m: &str| format!("    let x = {m}!(\"later\");");
+    assert!(is_placeholder(&call("todo")));
+    assert!(is_placeholder(&call("dbg")));
+    assert!(!is_placeholder(&format!("    // {}", call("todo").trim())));
+    assert!(!is_placeholder("    let todo = 1;"));
 }

@@ -4,6 +4,9 @@
 //! Run with `ARMPLAN_BLESS=1` to rewrite the golden files after an
 //! intended change of the output; review the diff before committing.
 
+mod golden_support;
+use golden_support::golden;
+
 use std::path::Path;
 
 use workshop::pddl::export::problem_text;
@@ -11,22 +14,6 @@ use workshop::pddl::import::import_text;
 use workshop::scenario::{Scenario, ScenarioError};
 
 const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data");
-
-fn golden(name: &str, actual: &str) {
-    let path = Path::new(DATA).join("golden").join(name);
-    if std::env::var_os("ARMPLAN_BLESS").is_some() {
-        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
-        std::fs::write(&path, actual).unwrap();
-        return;
-    }
-    let expected = std::fs::read_to_string(&path).unwrap_or_else(|e| {
-        panic!(
-            "{}: {e}; run with ARMPLAN_BLESS=1 to create it",
-            path.display()
-        )
-    });
-    assert_eq!(actual, expected, "{} differs", path.display());
-}
 
 #[test]
 fn the_default_problem_matches_its_golden_file() {

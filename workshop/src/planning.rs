@@ -217,13 +217,7 @@ pub fn plan(
         limits,
     )?;
     let backend = planner.name().to_string();
-    let solution = match outcome.plan() {
-        Some(plan) => {
-            validate_plan(&problem, plan, &backend)?;
-            Some(check_plan(world, goal, plan, &backend)?)
-        }
-        None => None,
-    };
+    let solution = checked_solution(world, goal, &problem, &outcome, &backend)?;
     Ok(Planned {
         backend,
         problem,
@@ -326,13 +320,7 @@ pub fn plan_for_makespan(
             )
         }
     };
-    let solution = match outcome.plan() {
-        Some(plan) => {
-            validate_plan(&problem, plan, &backend)?;
-            Some(check_plan(world, goal, plan, &backend)?)
-        }
-        None => None,
-    };
+    let solution = checked_solution(world, goal, &problem, &outcome, &backend)?;
     let planned = Planned {
         backend,
         problem,
@@ -352,6 +340,22 @@ pub struct MakespanSearch {
     pub lower_bound: usize,
     /// Whether the plan found is makespan-optimal.
     pub optimal: bool,
+}
+
+/// The solution of `outcome`'s plan, if it has one: checked by the
+/// validator on `problem`, replayed on `world` and scheduled.
+fn checked_solution(
+    world: &World,
+    goal: &Goal,
+    problem: &Problem,
+    outcome: &Outcome,
+    backend: &str,
+) -> Result<Option<Solution>, PlanningError> {
+    let Some(plan) = outcome.plan() else {
+        return Ok(None);
+    };
+    validate_plan(problem, plan, backend)?;
+    check_plan(world, goal, plan, backend).map(Some)
 }
 
 /// Checks `plan` with the independent validator on `problem`, cost

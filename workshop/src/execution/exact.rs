@@ -54,7 +54,7 @@ use std::time::Instant;
 
 use crate::world::{ArmId, Fact, Operation, Workspace, ZoneId};
 
-use super::schedule::{effects, with_arm, Schedule};
+use super::schedule::{interference_over, with_arm, Schedule};
 
 /// The largest plan the exact search takes on (its sets of steps are
 /// 128-bit masks).
@@ -89,7 +89,7 @@ struct Problem {
     move_of: Vec<usize>,
     /// Per move: the arms that can do it.
     capable: Vec<Vec<ArmId>>,
-    /// Per move: whether the step is its grasp.
+    /// Per step: whether it is its move's grasp.
     is_grasp: Vec<bool>,
     /// Per arm: the move whose block it holds at the start.
     held_at_start: Vec<Option<usize>>,
@@ -108,20 +108,7 @@ fn is_gripper_fact(f: &Fact) -> bool {
 
 /// Whether `later` must act after `earlier` because of a fact about blocks.
 fn block_interference(earlier: &Operation, later: &Operation) -> bool {
-    let strip =
-        |v: Vec<Fact>| -> Vec<Fact> { v.into_iter().filter(|f| !is_gripper_fact(f)).collect() };
-    let (pi, ai, di) = effects(earlier);
-    let (pj, aj, dj) = effects(later);
-    let (pi, ai, di, pj, aj, dj) = (
-        strip(pi),
-        strip(ai),
-        strip(di),
-        strip(pj),
-        strip(aj),
-        strip(dj),
-    );
-    let meet = |a: &[Fact], b: &[Fact]| a.iter().any(|f| b.contains(f));
-    meet(&ai, &pj) || meet(&di, &pj) || meet(&pi, &dj) || meet(&ai, &dj) || meet(&di, &aj)
+    interference_over(earlier, later, |f| !is_gripper_fact(f)).is_some()
 }
 
 impl Problem {
@@ -204,16 +191,20 @@ impl Problem {
 /// A proved lower bound on the makespan of any schedule of `ops` (see the
 /// module documentation).
 pub fn lower_bound(ws: &Workspace, ops: &[Operation]) -> usize {
-    if ops.is_empty() {
-        return 0;
-    }
     if ops.len() > MAX_EXACT_STEPS {
         // The chain bound needs the block order; the load bounds do not.
         return load_bound(ws, ops);
     }
-    let p = Problem::new(ws, ops);
-    let chain = p.tail.iter().copied().max().unwrap_or(0);
-    chain.max(load_bound(ws, ops))
+    Problem::new(ws, ops).lower_bound(ws)
+}
+
+impl Problem {
+    /// [`lower_bound`] of this problem's plan: the longest chain of the
+    /// block order, or a load bound.
+    fn lower_bound(&self, ws: &Workspace) -> usize {
+        let chain = self.tail.iter().copied().max().unwrap_or(0);
+        chain.max(load_bound(ws, &self.ops))
+    }
 }
 
 /// The zone and arm-group load bounds.
@@ -437,7 +428,13 @@ pub fn schedule_exact(
     deadline: Option<Instant>,
 ) -> ExactSchedule {
     let (greedy_ops, _, greedy) = Schedule::best_of(ws, ops);
-    let lower = lower_bound(ws, ops);
+    // Arms and zones are 64-bit masks in the search.
+    let small = ops.len() <= MAX_EXACT_STEPS && ws.arms().len() <= 64 && ws.zones().len() <= 64;
+    let p = small.then(|| Problem::new(ws, ops));
+    let lower = match &p {
+        Some(p) => p.lower_bound(ws),
+        None => lower_bound(ws, ops),
+    };
     let from_greedy = |ops: Vec<Operation>, schedule: Schedule, lower: usize| {
         let (ops, schedule) = in_time_order(&ops, &schedule);
         ExactSchedule {
@@ -448,12 +445,9 @@ pub fn schedule_exact(
             lower_bound: lower,
         }
     };
-    // Arms and zones are 64-bit masks in the search.
-    let small = ops.len() <= MAX_EXACT_STEPS && ws.arms().len() <= 64 && ws.zones().len() <= 64;
-    if !small || greedy.makespan() <= lower {
+    let Some(p) = p.filter(|_| greedy.makespan() > lower) else {
         return from_greedy(greedy_ops, greedy, lower);
-    }
-    let p = Problem::new(ws, ops);
+    };
     let mut proved = lower;
     for makespan in lower..greedy.makespan() {
         let mut search = Search {

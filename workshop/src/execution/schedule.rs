@@ -127,9 +127,18 @@ pub fn effects(op: &Operation) -> (Vec<Fact>, Vec<Fact>, Vec<Fact>) {
 
 /// Why `later` must stay after `earlier`, if it must.
 pub fn interference(earlier: &Operation, later: &Operation) -> Option<Reason> {
+    interference_over(earlier, later, |_| true)
+}
+
+/// [`interference`] counting only the facts that `keep` accepts.
+pub(crate) fn interference_over(
+    earlier: &Operation,
+    later: &Operation,
+    keep: impl Fn(&Fact) -> bool,
+) -> Option<Reason> {
     let (pre_i, add_i, del_i) = effects(earlier);
     let (pre_j, add_j, del_j) = effects(later);
-    let common = |a: &[Fact], b: &[Fact]| a.iter().find(|f| b.contains(f)).copied();
+    let common = |a: &[Fact], b: &[Fact]| a.iter().find(|f| keep(f) && b.contains(f)).copied();
     common(&add_i, &pre_j)
         .map(Reason::Supports)
         .or_else(|| common(&del_i, &pre_j).map(Reason::Deletes))
