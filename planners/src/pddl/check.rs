@@ -388,6 +388,142 @@ fn duplicate_names<'a>(
 /// already (see [`add_implicit_types`]).
 fn type_table<'d>(d: &'d Domain, text: &str, file: &str) -> PResult<Types<'d>> {
     let err = |kind, span, msg: String| Box::new(Diagnostic::new(kind, file, text, span, msg));
+    let (parent, children) = type_links(d, &err)?;
+    for t in &d.types {
+        // Every parent is a single name here (checked by `type_links`).
+        if let Type::Named(p) = &t.ty {
+            if p.text != "object" && !parent.contains_key(p.as_str()) {
+                return Err(err(
+                    DiagnosticKind::Undefined,
+                    p.span,
+                    format!("undefined type `{p}`"),
+                ));
+            }
+        }
+    }
+    let interval = preorder_intervals(&children);
+    if let Some(first) = d
+        .types
+        .iter()
+        .find(|t| t.name.text != "object" && !interval.contains_key(t.name.as_str()))
+    {
+        return Err(cycle_through(d, first, &parent, &err));
+    }
+    Ok(Types { interval })
+}
+
+/// The parts of a problem's check that need the domain's tables.
+impl<'d> Checker<'_, 'd> {
+    /// The problem's objects: well typed, and no clash with a constant of
+    /// another type. Adds them to the object table.
+    fn problem_objects(&mut self, objects: &'d [TypedName]) -> PResult<()> {
+        self.typed_list(objects, "", "object")?;
+        for o in objects {
+            match self.objects.get(o.name.as_str()) {
+                Some(ty) if **ty == o.ty => {}
+                // Only constants are in the table yet: duplicate objects were
+                // refused by `typed_list` above.
+                Some(ty) => {
+                    return Err(self.err(
+                        DiagnosticKind::Duplicate,
+                        o.name.span,
+                        format!(
+                            "object `{}` is also a constant of the domain, of type `{}`",
+                            o.name,
+                            type_text(ty)
+                        ),
+                    ))
+                }
+                None => {
+                    self.objects.insert(o.name.as_str(), &o.ty);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The facts and function values of `:init`: well formed, costs
+    /// non-negative, no function given two values.
+    fn init_values(&self, init: &[InitEntry]) -> PResult<()> {
+        let mut values: FxHashSet<&FunctionTerm> = FxHashSet::default();
+        for e in init {
+            match e {
+                InitEntry::Atom(a) => self.atom(a, &Scope::default())?,
+                InitEntry::FunctionValue { term, value, span } => {
+                    self.function_term(term, &Scope::default())?;
+                    if *value < 0 {
+                        return Err(self.err(
+                            DiagnosticKind::Invalid,
+                            *span,
+                            format!("expected a non-negative cost, found `{value}`"),
+                        ));
+                    }
+                    // `FunctionTerm` equality ignores spans, so this finds the
+                    // same term written twice.
+                    if !values.insert(term) {
+                        let args: Vec<&str> = term.args.iter().map(|a| a.name().as_str()).collect();
+                        let shown = if args.is_empty() {
+                            format!("({})", term.function)
+                        } else {
+                            format!("({} {})", term.function, args.join(" "))
+                        };
+                        return Err(self.err(
+                            DiagnosticKind::Duplicate,
+                            term.span,
+                            format!("duplicate value for `{shown}`"),
+                        ));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The negative literals of `:init`: well formed, and none also true.
+    fn negative_init(&self, init: &[InitEntry], negatives: &[Atom]) -> PResult<()> {
+        if !negatives.is_empty() {
+            let positive: FxHashSet<&Atom> = init
+                .iter()
+                .filter_map(|e| match e {
+                    InitEntry::Atom(a) => Some(a),
+                    InitEntry::FunctionValue { .. } => None,
+                })
+                .collect();
+            for a in negatives {
+                self.atom(a, &Scope::default())?;
+                if positive.contains(a) {
+                    return Err(self.err(
+                        DiagnosticKind::Invalid,
+                        a.span,
+                        format!(
+                            "`({}{})` is both true and false in `:init`",
+                            a.predicate,
+                            a.args
+                                .iter()
+                                .map(|t| format!(" {}", t.name()))
+                                .collect::<String>()
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Each declared type's parent, and each type's children in declaration order.
+type TypeLinks<'d> = (
+    FxHashMap<&'d str, &'d str>,
+    FxHashMap<&'d str, Vec<&'d str>>,
+);
+
+/// A located diagnostic of one file, as `type_table` builds them.
+type MakeDiagnostic<'e> = dyn Fn(DiagnosticKind, Span, String) -> Box<Diagnostic> + 'e;
+
+/// Each declared type's parent and each type's children, in declaration
+/// order. Refuses a parent for `object`, `either` parents and a type
+/// declared twice.
+fn type_links<'d>(d: &'d Domain, err: &MakeDiagnostic) -> PResult<TypeLinks<'d>> {
     let mut parent: FxHashMap<&str, &str> = FxHashMap::default();
     let mut children: FxHashMap<&str, Vec<&str>> = FxHashMap::default();
     for t in &d.types {
@@ -422,18 +558,14 @@ fn type_table<'d>(d: &'d Domain, text: &str, file: &str) -> PResult<Types<'d>> {
             .or_default()
             .push(t.name.as_str());
     }
-    for t in &d.types {
-        // Every parent is a single name here (checked above).
-        if let Type::Named(p) = &t.ty {
-            if p.text != "object" && !parent.contains_key(p.as_str()) {
-                return Err(err(
-                    DiagnosticKind::Undefined,
-                    p.span,
-                    format!("undefined type `{p}`"),
-                ));
-            }
-        }
-    }
+    Ok((parent, children))
+}
+
+/// The pre-order interval of every type reached from `object`: `a` is a
+/// subtype of `b` when `a`'s interval lies inside `b`'s.
+fn preorder_intervals<'d>(
+    children: &FxHashMap<&'d str, Vec<&'d str>>,
+) -> FxHashMap<&'d str, (u32, u32)> {
     // Depth-first walk from `object` with an explicit stack of (type, index
     // of the next child to visit). Every type has one parent, so what the
     // walk reaches is a tree, and what it does not reach hangs off a cycle.
@@ -457,30 +589,34 @@ fn type_table<'d>(d: &'d Domain, text: &str, file: &str) -> PResult<Types<'d>> {
             }
         }
     }
-    if let Some(first) = d
+    interval
+}
+
+/// The error for a type hierarchy with a cycle; `first` is the first type
+/// that the walk from `object` did not reach.
+fn cycle_through(
+    d: &Domain,
+    first: &TypedName,
+    parent: &FxHashMap<&str, &str>,
+    err: &MakeDiagnostic,
+) -> Box<Diagnostic> {
+    // Walk up from the first unreached type until a type repeats: that
+    // type lies on the cycle.
+    let mut seen = FxHashSet::default();
+    let mut cur = first.name.as_str();
+    while seen.insert(cur) {
+        cur = parent.get(cur).copied().unwrap_or(cur);
+    }
+    let at = d
         .types
         .iter()
-        .find(|t| t.name.text != "object" && !interval.contains_key(t.name.as_str()))
-    {
-        // Walk up from the first unreached type until a type repeats: that
-        // type lies on the cycle.
-        let mut seen = FxHashSet::default();
-        let mut cur = first.name.as_str();
-        while seen.insert(cur) {
-            cur = parent.get(cur).copied().unwrap_or(cur);
-        }
-        let at = d
-            .types
-            .iter()
-            .find(|t| t.name.text == cur)
-            .map_or(first.name.span, |t| t.name.span);
-        return Err(err(
-            DiagnosticKind::Invalid,
-            at,
-            format!("cyclic type hierarchy: `{cur}` is its own ancestor"),
-        ));
-    }
-    Ok(Types { interval })
+        .find(|t| t.name.text == cur)
+        .map_or(first.name.span, |t| t.name.span);
+    err(
+        DiagnosticKind::Invalid,
+        at,
+        format!("cyclic type hierarchy: `{cur}` is its own ancestor"),
+    )
 }
 
 /// All domain-internal checks. Adds implicitly declared parent types first.
@@ -578,86 +714,9 @@ pub(crate) fn problem(
             ),
         ));
     }
-    c.typed_list(&p.objects, "", "object")?;
-    for o in &p.objects {
-        match c.objects.get(o.name.as_str()) {
-            Some(ty) if **ty == o.ty => {}
-            // Only constants are in the table yet: duplicate objects were
-            // refused by `typed_list` above.
-            Some(ty) => {
-                return Err(c.err(
-                    DiagnosticKind::Duplicate,
-                    o.name.span,
-                    format!(
-                        "object `{}` is also a constant of the domain, of type `{}`",
-                        o.name,
-                        type_text(ty)
-                    ),
-                ))
-            }
-            None => {
-                c.objects.insert(o.name.as_str(), &o.ty);
-            }
-        }
-    }
-    let mut values: FxHashSet<&FunctionTerm> = FxHashSet::default();
-    for e in &p.init {
-        match e {
-            InitEntry::Atom(a) => c.atom(a, &Scope::default())?,
-            InitEntry::FunctionValue { term, value, span } => {
-                c.function_term(term, &Scope::default())?;
-                if *value < 0 {
-                    return Err(c.err(
-                        DiagnosticKind::Invalid,
-                        *span,
-                        format!("expected a non-negative cost, found `{value}`"),
-                    ));
-                }
-                // `FunctionTerm` equality ignores spans, so this finds the
-                // same term written twice.
-                if !values.insert(term) {
-                    let args: Vec<&str> = term.args.iter().map(|a| a.name().as_str()).collect();
-                    let shown = if args.is_empty() {
-                        format!("({})", term.function)
-                    } else {
-                        format!("({} {})", term.function, args.join(" "))
-                    };
-                    return Err(c.err(
-                        DiagnosticKind::Duplicate,
-                        term.span,
-                        format!("duplicate value for `{shown}`"),
-                    ));
-                }
-            }
-        }
-    }
-    if !negatives.is_empty() {
-        let positive: FxHashSet<&Atom> = p
-            .init
-            .iter()
-            .filter_map(|e| match e {
-                InitEntry::Atom(a) => Some(a),
-                InitEntry::FunctionValue { .. } => None,
-            })
-            .collect();
-        for a in negatives {
-            c.atom(a, &Scope::default())?;
-            if positive.contains(a) {
-                return Err(c.err(
-                    DiagnosticKind::Invalid,
-                    a.span,
-                    format!(
-                        "`({}{})` is both true and false in `:init`",
-                        a.predicate,
-                        a.args
-                            .iter()
-                            .map(|t| format!(" {}", t.name()))
-                            .collect::<String>()
-                    ),
-                ));
-            }
-        }
-    }
+    c.problem_objects(&p.objects)?;
+    c.init_values(&p.init)?;
+    c.negative_init(&p.init, negatives)?;
     c.condition(&p.goal, &mut Scope::default())?;
     if let Some(m) = &p.metric {
         if !c.functions.contains_key(TOTAL_COST) {

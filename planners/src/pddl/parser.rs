@@ -653,37 +653,8 @@ impl<'t> Parser<'t> {
                 )?;
                 Ok(Condition::Imply(Box::new(a), Box::new(b), span))
             }
-            "exists" | "forall" => {
-                let mut vs = self.list(
-                    items.next(),
-                    "a variable list such as `(?x - block)`",
-                    &items,
-                )?;
-                let vars = self.typed_list(&mut vs, Entry::Variable)?;
-                let body = self.one_condition(
-                    &mut items,
-                    &format!("a condition after the variables of `{key}`"),
-                    &format!("the condition of `{key}`"),
-                )?;
-                Ok(if key == "exists" {
-                    Condition::Exists(vars, Box::new(body), span)
-                } else {
-                    Condition::Forall(vars, Box::new(body), span)
-                })
-            }
-            "=" => {
-                if let Some(e) = items.rest().iter().find(|e| matches!(e, SExpr::List(..))) {
-                    return Err(self.err(
-                        DiagnosticKind::Unsupported,
-                        e.span(),
-                        "unsupported feature `=` on numeric expressions",
-                    ));
-                }
-                let a = self.term(items.next(), &items)?;
-                let b = self.term(items.next(), &items)?;
-                self.end(&mut items, "the two terms of `=`")?;
-                Ok(Condition::Equals(a, b, span))
-            }
+            "exists" | "forall" => self.quantified_condition(&key, &mut items, span),
+            "=" => self.equality(&mut items, span),
             "<" | ">" | "<=" | ">=" => Err(self.err(
                 DiagnosticKind::Unsupported,
                 h.span(),
@@ -695,6 +666,41 @@ impl<'t> Parser<'t> {
             }
             _ => Ok(Condition::Atom(self.atom(&mut items, h, span)?)),
         }
+    }
+
+    /// `(exists (VARS) CONDITION)` or `(forall ...)` after its head `key`.
+    fn quantified_condition(&self, key: &str, items: &mut Items, span: Span) -> PResult<Condition> {
+        let mut vs = self.list(
+            items.next(),
+            "a variable list such as `(?x - block)`",
+            items,
+        )?;
+        let vars = self.typed_list(&mut vs, Entry::Variable)?;
+        let body = self.one_condition(
+            items,
+            &format!("a condition after the variables of `{key}`"),
+            &format!("the condition of `{key}`"),
+        )?;
+        Ok(if key == "exists" {
+            Condition::Exists(vars, Box::new(body), span)
+        } else {
+            Condition::Forall(vars, Box::new(body), span)
+        })
+    }
+
+    /// `(= T1 T2)` after its head.
+    fn equality(&self, items: &mut Items, span: Span) -> PResult<Condition> {
+        if let Some(e) = items.rest().iter().find(|e| matches!(e, SExpr::List(..))) {
+            return Err(self.err(
+                DiagnosticKind::Unsupported,
+                e.span(),
+                "unsupported feature `=` on numeric expressions",
+            ));
+        }
+        let a = self.term(items.next(), items)?;
+        let b = self.term(items.next(), items)?;
+        self.end(items, "the two terms of `=`")?;
+        Ok(Condition::Equals(a, b, span))
     }
 
     /// Exactly one more item, which is returned; `what` says what it is.
@@ -765,86 +771,10 @@ impl<'t> Parser<'t> {
                     .collect::<PResult<Vec<_>>>()?;
                 Ok(Effect::And(es, span))
             }
-            "not" => {
-                let a = self.one(&mut items, "an atom after `not`")?;
-                let not_atom = || {
-                    self.syntax(
-                        a.span(),
-                        format!(
-                            "expected an atom such as `(on ?x ?y)` after `not`, found {}",
-                            a.describe()
-                        ),
-                    )
-                };
-                let SExpr::List(its, aspan) = a else {
-                    return Err(not_atom());
-                };
-                let mut ai = Items::of(its, *aspan);
-                let atom = match ai.next() {
-                    Some(h) if !keyword(h).is_some_and(|k| CONNECTIVES.contains(&k.as_str())) => {
-                        self.atom(&mut ai, h, *aspan)?
-                    }
-                    _ => return Err(not_atom()),
-                };
-                self.end(&mut items, "the atom of `not`")?;
-                Ok(Effect::Delete(atom, span))
-            }
-            "forall" => {
-                let mut vs = self.list(
-                    items.next(),
-                    "a variable list such as `(?x - block)`",
-                    &items,
-                )?;
-                let vars = self.typed_list(&mut vs, Entry::Variable)?;
-                let body = self.one(&mut items, "an effect after the variables of `forall`")?;
-                let body = self.effect(body, Some("forall"))?;
-                self.end(&mut items, "the effect of `forall`")?;
-                Ok(Effect::Forall(vars, Box::new(body), span))
-            }
-            "when" => {
-                let c = self.one(&mut items, "a condition after `when`")?;
-                let c = self.condition(c)?;
-                let body = self.one(&mut items, "an effect after the condition of `when`")?;
-                let body = self.effect(body, Some("when"))?;
-                self.end(&mut items, "the effect of `when`")?;
-                Ok(Effect::When(c, Box::new(body), span))
-            }
-            "increase" => {
-                // A cost that depends on a condition or on quantified
-                // objects is not an action cost in the sense of
-                // `:action-costs`, and the grounder has no place for it.
-                if let Some(k) = inside {
-                    return Err(self.err(
-                        DiagnosticKind::Unsupported,
-                        h.span(),
-                        format!("unsupported feature `increase` inside `{k}`"),
-                    ));
-                }
-                let target = self.one(&mut items, "`(total-cost)` after `increase`")?;
-                match target {
-                    SExpr::List(ts, _) if ts.len() == 1 && keyword(&ts[0]).as_deref() == Some("total-cost") => {}
-                    SExpr::List(ts, _) if ts.first().and_then(keyword).is_some_and(|k| k != "total-cost") => {
-                        return Err(self.err(
-                            DiagnosticKind::Unsupported,
-                            target.span(),
-                            format!(
-                                "unsupported feature `increase` of {}: only `(increase (total-cost) ...)` is supported",
-                                target.describe()
-                            ),
-                        ))
-                    }
-                    _ => {
-                        return Err(self.syntax(
-                            target.span(),
-                            format!("expected `(total-cost)`, found {}", target.describe()),
-                        ))
-                    }
-                }
-                let v = self.one(&mut items, "a cost after `(total-cost)`")?;
-                let v = self.numeric(v)?;
-                self.end(&mut items, "the cost")?;
-                Ok(Effect::IncreaseTotalCost(v, span))
-            }
+            "not" => self.delete_effect(&mut items, span),
+            "forall" => self.forall_effect(&mut items, span),
+            "when" => self.when_effect(&mut items, span),
+            "increase" => self.cost_effect(&mut items, h, inside, span),
             "decrease" | "assign" | "scale-up" | "scale-down" => {
                 Err(self.unsupported(h.span(), &key))
             }
@@ -853,6 +783,101 @@ impl<'t> Parser<'t> {
             }
             _ => Ok(Effect::Add(self.atom(&mut items, h, span)?)),
         }
+    }
+
+    /// `(not ATOM)` in an effect, after its head.
+    fn delete_effect(&self, items: &mut Items, span: Span) -> PResult<Effect> {
+        let a = self.one(items, "an atom after `not`")?;
+        let not_atom = || {
+            self.syntax(
+                a.span(),
+                format!(
+                    "expected an atom such as `(on ?x ?y)` after `not`, found {}",
+                    a.describe()
+                ),
+            )
+        };
+        let SExpr::List(its, aspan) = a else {
+            return Err(not_atom());
+        };
+        let mut ai = Items::of(its, *aspan);
+        let atom = match ai.next() {
+            Some(h) if !keyword(h).is_some_and(|k| CONNECTIVES.contains(&k.as_str())) => {
+                self.atom(&mut ai, h, *aspan)?
+            }
+            _ => return Err(not_atom()),
+        };
+        self.end(items, "the atom of `not`")?;
+        Ok(Effect::Delete(atom, span))
+    }
+
+    /// `(forall (VARS) EFFECT)`, after its head.
+    fn forall_effect(&self, items: &mut Items, span: Span) -> PResult<Effect> {
+        let mut vs = self.list(
+            items.next(),
+            "a variable list such as `(?x - block)`",
+            items,
+        )?;
+        let vars = self.typed_list(&mut vs, Entry::Variable)?;
+        let body = self.one(items, "an effect after the variables of `forall`")?;
+        let body = self.effect(body, Some("forall"))?;
+        self.end(items, "the effect of `forall`")?;
+        Ok(Effect::Forall(vars, Box::new(body), span))
+    }
+
+    /// `(when CONDITION EFFECT)`, after its head.
+    fn when_effect(&self, items: &mut Items, span: Span) -> PResult<Effect> {
+        let c = self.one(items, "a condition after `when`")?;
+        let c = self.condition(c)?;
+        let body = self.one(items, "an effect after the condition of `when`")?;
+        let body = self.effect(body, Some("when"))?;
+        self.end(items, "the effect of `when`")?;
+        Ok(Effect::When(c, Box::new(body), span))
+    }
+
+    /// `(increase (total-cost) COST)` whose head `h` has been read;
+    /// `inside` names the enclosing `forall` or `when`, if any.
+    fn cost_effect(
+        &self,
+        items: &mut Items,
+        h: &SExpr,
+        inside: Option<&str>,
+        span: Span,
+    ) -> PResult<Effect> {
+        // A cost that depends on a condition or on quantified
+        // objects is not an action cost in the sense of
+        // `:action-costs`, and the grounder has no place for it.
+        if let Some(k) = inside {
+            return Err(self.err(
+                DiagnosticKind::Unsupported,
+                h.span(),
+                format!("unsupported feature `increase` inside `{k}`"),
+            ));
+        }
+        let target = self.one(items, "`(total-cost)` after `increase`")?;
+        match target {
+            SExpr::List(ts, _) if ts.len() == 1 && keyword(&ts[0]).as_deref() == Some("total-cost") => {}
+            SExpr::List(ts, _) if ts.first().and_then(keyword).is_some_and(|k| k != "total-cost") => {
+                return Err(self.err(
+                    DiagnosticKind::Unsupported,
+                    target.span(),
+                    format!(
+                        "unsupported feature `increase` of {}: only `(increase (total-cost) ...)` is supported",
+                        target.describe()
+                    ),
+                ))
+            }
+            _ => {
+                return Err(self.syntax(
+                    target.span(),
+                    format!("expected `(total-cost)`, found {}", target.describe()),
+                ))
+            }
+        }
+        let v = self.one(items, "a cost after `(total-cost)`")?;
+        let v = self.numeric(v)?;
+        self.end(items, "the cost")?;
+        Ok(Effect::IncreaseTotalCost(v, span))
     }
 
     /// A cost: a non-negative integer or a function term `(f t1 ...)`.
@@ -919,22 +944,49 @@ impl<'t> Parser<'t> {
     fn problem(&self) -> PResult<(Problem, Vec<Atom>)> {
         let exprs = read(self.text, self.file)?;
         let (mut items, name, span) = self.define(&exprs, "problem")?;
-        let mut d = self.list(items.next(), "`(:domain NAME)`", &items)?;
+        let domain_name = self.problem_domain(&mut items)?;
+        let sections = self.problem_sections(&mut items)?;
+        let missing = |what: &str| {
+            self.syntax(
+                items.close,
+                format!("expected a `({what} ...)` section before the end of the problem"),
+            )
+        };
+        let init = sections.init.ok_or_else(|| missing(":init"))?;
+        let goal = sections.goal.ok_or_else(|| missing(":goal"))?;
+        Ok((
+            Problem {
+                name,
+                domain_name,
+                requirements: sections.requirements,
+                objects: sections.objects,
+                init,
+                goal,
+                metric: sections.metric,
+                span,
+            },
+            sections.negatives,
+        ))
+    }
+
+    /// `(:domain NAME)`, the first item after the problem's name.
+    fn problem_domain(&self, items: &mut Items) -> PResult<Name> {
+        let mut d = self.list(items.next(), "`(:domain NAME)`", items)?;
         match d.next() {
             Some(k) if keyword(k).as_deref() == Some(":domain") => {}
             _ => {
                 let e = items.items.get(items.pos - 1);
-                return Err(self.expected("`(:domain NAME)`", e, &items));
+                return Err(self.expected("`(:domain NAME)`", e, items));
             }
         }
         let domain_name = self.name(d.next(), "a domain name", &d)?;
         self.end(&mut d, "the domain name")?;
-        let mut requirements = Vec::new();
-        let mut objects = Vec::new();
-        let mut init = None;
-        let mut negatives = Vec::new();
-        let mut goal = None;
-        let mut metric = None;
+        Ok(domain_name)
+    }
+
+    /// The problem's sections after `(:domain NAME)`, each at most once.
+    fn problem_sections(&self, items: &mut Items) -> PResult<ProblemSections> {
+        let mut out = ProblemSections::default();
         let mut seen: Vec<String> = Vec::new();
         while let Some(e) = items.next() {
             let (key, mut its, sspan) = self.section(e)?;
@@ -949,15 +1001,15 @@ impl<'t> Parser<'t> {
             match key.as_str() {
                 // Requirements in a problem are not in PDDL's grammar, but
                 // many files have them (and Fast Downward accepts them).
-                ":requirements" => requirements = self.requirements(&mut its)?,
-                ":objects" => objects = self.typed_list(&mut its, Entry::Name)?,
-                ":init" => init = Some(self.init(&mut its, &mut negatives)?),
+                ":requirements" => out.requirements = self.requirements(&mut its)?,
+                ":objects" => out.objects = self.typed_list(&mut its, Entry::Name)?,
+                ":init" => out.init = Some(self.init(&mut its, &mut out.negatives)?),
                 ":goal" => {
                     let g = self.one(&mut its, "a goal condition")?;
-                    goal = Some(self.condition(g)?);
+                    out.goal = Some(self.condition(g)?);
                     self.end(&mut its, "the goal")?;
                 }
-                ":metric" => metric = Some(self.metric(&mut its, sspan)?),
+                ":metric" => out.metric = Some(self.metric(&mut its, sspan)?),
                 ":constraints" | ":length" => return Err(self.unsupported(key_span, &key)),
                 ":domain" => {
                     return Err(self.err(
@@ -975,27 +1027,7 @@ impl<'t> Parser<'t> {
             }
             seen.push(key);
         }
-        let missing = |what: &str| {
-            self.syntax(
-                items.close,
-                format!("expected a `({what} ...)` section before the end of the problem"),
-            )
-        };
-        let init = init.ok_or_else(|| missing(":init"))?;
-        let goal = goal.ok_or_else(|| missing(":goal"))?;
-        Ok((
-            Problem {
-                name,
-                domain_name,
-                requirements,
-                objects,
-                init,
-                goal,
-                metric,
-                span,
-            },
-            negatives,
-        ))
+        Ok(out)
     }
 
     /// The facts of `:init`. Negative literals `(not (p a))` say nothing
@@ -1122,6 +1154,18 @@ impl<'t> Parser<'t> {
         self.end(items, "the metric")?;
         Ok(Metric { span })
     }
+}
+
+/// The sections of a problem file as they are read; `:init` and `:goal`
+/// are required, the caller says so when they are missing.
+#[derive(Default)]
+struct ProblemSections {
+    requirements: Vec<Requirement>,
+    objects: Vec<TypedName>,
+    init: Option<Vec<InitEntry>>,
+    negatives: Vec<Atom>,
+    goal: Option<Condition>,
+    metric: Option<Metric>,
 }
 
 /// The span of a section's keyword (its first item), or of the section.
