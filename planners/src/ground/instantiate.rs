@@ -18,7 +18,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use rustc_hash::FxHashMap;
 
-use super::normalize::{Arg, CostTerm, Formula, LAtom, NormAction, Predicates};
+use super::normalize::{Arg, CostTerm, EffectGroup, Formula, LAtom, NormAction, Predicates};
 use super::reachability::{Model, TupleMap};
 use super::universe::{ObjId, TypeId, Universe};
 use super::GroundError;
@@ -116,6 +116,26 @@ pub(crate) struct ProtoOp {
     pub del: Vec<AtomId>,
     pub conds: Vec<ProtoCond>,
     pub cost: Cost,
+}
+
+/// The effects of one ground operator as they are collected.
+#[derive(Default)]
+struct GroundEffects {
+    add: Vec<AtomId>,
+    del: Vec<AtomId>,
+    conds: Vec<ProtoCond>,
+}
+
+impl GroundEffects {
+    /// Sorts and deduplicates every list of atoms.
+    fn sort(&mut self) {
+        sort_dedup(&mut self.add);
+        sort_dedup(&mut self.del);
+        for c in &mut self.conds {
+            sort_dedup(&mut c.add);
+            sort_dedup(&mut c.del);
+        }
+    }
 }
 
 pub(crate) struct Instantiator<'a> {
@@ -358,11 +378,6 @@ impl<'a> Instantiator<'a> {
             .iter()
             .map(|g| group_used_vars(g, action.num_vars))
             .collect();
-        let plain: Vec<bool> = action
-            .effects
-            .iter()
-            .map(|g| g.vars.is_empty() && g.cond == Formula::True)
-            .collect();
         let simple = simple_literals(&action.pre);
         let mut binding = vec![ObjId(0); action.num_vars as usize];
         let mut args = Vec::new();
@@ -386,94 +401,16 @@ impl<'a> Instantiator<'a> {
                     terms
                 }
             };
-            let mut add = Vec::new();
-            let mut del = Vec::new();
-            let mut conds: Vec<ProtoCond> = Vec::new();
-            for (gi, group) in action.effects.iter().enumerate() {
-                if plain[gi] {
+            let mut effects = GroundEffects::default();
+            for (group, used) in action.effects.iter().zip(&used) {
+                if group.vars.is_empty() && group.cond == Formula::True {
                     // No `forall`, no `when`: nothing to expand or decide.
-                    for a in &group.adds {
-                        self.resolve(&a.args, &binding, &mut args);
-                        add.push(self.atoms.intern(a.pred, &args));
-                    }
-                    for a in &group.dels {
-                        self.resolve(&a.args, &binding, &mut args);
-                        if self.model.relations[a.pred as usize].contains(&args) {
-                            del.push(self.atoms.intern(a.pred, &args));
-                        }
-                    }
-                    continue;
-                }
-                let vars: Vec<(u32, TypeId)> = group
-                    .vars
-                    .iter()
-                    .copied()
-                    .filter(|(v, _)| used[gi][*v as usize])
-                    .collect();
-                if group
-                    .vars
-                    .iter()
-                    .any(|(_, t)| self.universe.members(*t).is_empty())
-                {
-                    continue;
-                }
-                let instances = vars.iter().try_fold(1usize, |n, (_, t)| {
-                    n.checked_mul(self.universe.members(*t).len())
-                });
-                match instances {
-                    Some(n) if n <= self.budget => self.budget -= n,
-                    _ => {
-                        self.exhausted = true;
-                        self.check_budget()?;
-                    }
-                }
-                let mut assignments = Vec::new();
-                collect_assignments(self.universe, &vars, 0, &mut binding, &mut assignments);
-                for assignment in assignments {
-                    for (&(slot, _), &o) in vars.iter().zip(&assignment) {
-                        binding[slot as usize] = o;
-                    }
-                    let cond = self.eval(&group.cond, &mut binding);
-                    self.check_budget()?;
-                    if cond == G::False {
-                        continue;
-                    }
-                    let mut gadd = Vec::new();
-                    let mut gdel = Vec::new();
-                    for a in &group.adds {
-                        self.resolve(&a.args, &binding, &mut args);
-                        gadd.push(self.atoms.intern(a.pred, &args));
-                    }
-                    for a in &group.dels {
-                        self.resolve(&a.args, &binding, &mut args);
-                        // Deleting an atom that is never true does nothing.
-                        if self.model.relations[a.pred as usize].contains(&args) {
-                            gdel.push(self.atoms.intern(a.pred, &args));
-                        }
-                    }
-                    if gadd.is_empty() && gdel.is_empty() {
-                        continue;
-                    }
-                    for term in dnf(&cond, self.max_dnf)? {
-                        if term.is_empty() {
-                            add.extend_from_slice(&gadd);
-                            del.extend_from_slice(&gdel);
-                        } else {
-                            conds.push(ProtoCond {
-                                cond: term,
-                                add: gadd.clone(),
-                                del: gdel.clone(),
-                            });
-                        }
-                    }
+                    self.plain_effects(group, &binding, &mut args, &mut effects);
+                } else {
+                    self.expanded_effects(group, used, &mut binding, &mut args, &mut effects)?;
                 }
             }
-            sort_dedup(&mut add);
-            sort_dedup(&mut del);
-            for c in &mut conds {
-                sort_dedup(&mut c.add);
-                sort_dedup(&mut c.del);
-            }
+            effects.sort();
             let cost = if use_costs {
                 self.cost(action, &binding)?
             } else {
@@ -484,15 +421,104 @@ impl<'a> Instantiator<'a> {
                     action: ai as u32,
                     args: params.clone(),
                     pre: term,
-                    add: add.clone(),
-                    del: del.clone(),
-                    conds: conds.clone(),
+                    add: effects.add.clone(),
+                    del: effects.del.clone(),
+                    conds: effects.conds.clone(),
                     cost,
                 });
                 if out.len() > max_operators {
                     return Err(GroundError::TooLarge {
                         what: "operators",
                         limit: max_operators,
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The adds and deletes of an effect group without variables or
+    /// condition, under `binding`. Deleting an atom that is never true
+    /// does nothing, so such deletes are left out.
+    fn plain_effects(
+        &mut self,
+        group: &EffectGroup,
+        binding: &[ObjId],
+        args: &mut Vec<ObjId>,
+        effects: &mut GroundEffects,
+    ) {
+        for a in &group.adds {
+            self.resolve(&a.args, binding, args);
+            effects.add.push(self.atoms.intern(a.pred, args));
+        }
+        for a in &group.dels {
+            self.resolve(&a.args, binding, args);
+            if self.model.relations[a.pred as usize].contains(args) {
+                effects.del.push(self.atoms.intern(a.pred, args));
+            }
+        }
+    }
+
+    /// The effects of a group with `forall` variables or a `when`
+    /// condition: one instance per assignment of the variables it uses
+    /// (`used`), each unconditional when its condition is true and
+    /// conditional otherwise.
+    fn expanded_effects(
+        &mut self,
+        group: &EffectGroup,
+        used: &[bool],
+        binding: &mut [ObjId],
+        args: &mut Vec<ObjId>,
+        effects: &mut GroundEffects,
+    ) -> Result<(), GroundError> {
+        let vars: Vec<(u32, TypeId)> = group
+            .vars
+            .iter()
+            .copied()
+            .filter(|(v, _)| used[*v as usize])
+            .collect();
+        if group
+            .vars
+            .iter()
+            .any(|(_, t)| self.universe.members(*t).is_empty())
+        {
+            return Ok(());
+        }
+        let instances = vars.iter().try_fold(1usize, |n, (_, t)| {
+            n.checked_mul(self.universe.members(*t).len())
+        });
+        match instances {
+            Some(n) if n <= self.budget => self.budget -= n,
+            _ => {
+                self.exhausted = true;
+                self.check_budget()?;
+            }
+        }
+        let mut assignments = Vec::new();
+        collect_assignments(self.universe, &vars, 0, binding, &mut assignments);
+        for assignment in assignments {
+            for (&(slot, _), &o) in vars.iter().zip(&assignment) {
+                binding[slot as usize] = o;
+            }
+            let cond = self.eval(&group.cond, binding);
+            self.check_budget()?;
+            if cond == G::False {
+                continue;
+            }
+            let mut instance = GroundEffects::default();
+            self.plain_effects(group, binding, args, &mut instance);
+            if instance.add.is_empty() && instance.del.is_empty() {
+                continue;
+            }
+            for term in dnf(&cond, self.max_dnf)? {
+                if term.is_empty() {
+                    effects.add.extend_from_slice(&instance.add);
+                    effects.del.extend_from_slice(&instance.del);
+                } else {
+                    effects.conds.push(ProtoCond {
+                        cond: term,
+                        add: instance.add.clone(),
+                        del: instance.del.clone(),
                     });
                 }
             }
@@ -579,7 +605,7 @@ fn simple_literals(f: &Formula) -> Option<Vec<(&LAtom, bool)>> {
     Some(out)
 }
 
-fn group_used_vars(g: &super::normalize::EffectGroup, num_vars: u32) -> Vec<bool> {
+fn group_used_vars(g: &EffectGroup, num_vars: u32) -> Vec<bool> {
     let mut used = vec![false; num_vars as usize];
     fn mark_args(args: &[Arg], used: &mut [bool]) {
         for a in args {
