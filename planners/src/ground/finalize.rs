@@ -182,26 +182,56 @@ fn complements(
     num_atoms: usize,
     max_dnf: usize,
 ) -> Result<(Vec<bool>, Vec<ComplementEffects>), GroundError> {
-    let mut needed = vec![false; num_atoms];
-    let mut work: Vec<AtomId> = Vec::new();
-    let need = |l: Lit, needed: &mut Vec<bool>, work: &mut Vec<AtomId>| {
-        if !l.positive() && !needed[l.atom() as usize] {
-            needed[l.atom() as usize] = true;
-            work.push(l.atom());
-        }
+    let mut need = Needed {
+        needed: vec![false; num_atoms],
+        work: Vec::new(),
     };
     for op in ops {
         for &l in op.pre.iter().chain(op.conds.iter().flat_map(|c| &c.cond)) {
-            need(l, &mut needed, &mut work);
+            need.lit(l);
         }
     }
     for &l in goal {
-        need(l, &mut needed, &mut work);
+        need.lit(l);
     }
-    if work.is_empty() {
-        return Ok((needed, vec![ComplementEffects::default(); ops.len()]));
+    if need.work.is_empty() {
+        return Ok((need.needed, vec![ComplementEffects::default(); ops.len()]));
     }
-    // Which operators change each atom.
+    let touching = touching_operators(ops, num_atoms);
+    let mut effects = vec![ComplementEffects::default(); ops.len()];
+    while let Some(p) = need.work.pop() {
+        for &oi in &touching[p as usize] {
+            complement_effects(
+                &ops[oi as usize],
+                p,
+                max_dnf,
+                &mut need,
+                &mut effects[oi as usize],
+            )?;
+        }
+    }
+    Ok((need.needed, effects))
+}
+
+/// The atoms whose complement some condition needs, and those of them
+/// not yet given complement effects.
+struct Needed {
+    needed: Vec<bool>,
+    work: Vec<AtomId>,
+}
+
+impl Needed {
+    /// Marks the atom of a negative literal as needed.
+    fn lit(&mut self, l: Lit) {
+        if !l.positive() && !self.needed[l.atom() as usize] {
+            self.needed[l.atom() as usize] = true;
+            self.work.push(l.atom());
+        }
+    }
+}
+
+/// For each atom, the operators that add or delete it, in order.
+fn touching_operators(ops: &[ProtoOp], num_atoms: usize) -> Vec<Vec<u32>> {
     let mut touching: Vec<Vec<u32>> = vec![Vec::new(); num_atoms];
     for (i, op) in ops.iter().enumerate() {
         let effects = op
@@ -216,74 +246,84 @@ fn complements(
             }
         }
     }
-    let mut effects = vec![ComplementEffects::default(); ops.len()];
-    while let Some(p) = work.pop() {
-        for &oi in &touching[p as usize] {
-            let op = &ops[oi as usize];
-            let mut adds: Vec<&[Lit]> = Vec::new();
-            let mut dels: Vec<&[Lit]> = Vec::new();
-            if contains(&op.add, &p) {
-                adds.push(&[]);
-            }
-            if contains(&op.del, &p) {
-                dels.push(&[]);
-            }
-            for c in &op.conds {
-                if contains(&c.add, &p) {
-                    adds.push(&c.cond);
-                }
-                if contains(&c.del, &p) {
-                    dels.push(&c.cond);
-                }
-            }
-            let eff = &mut effects[oi as usize];
-            for a in &adds {
-                eff.del.push((a.to_vec(), p));
-            }
-            if adds.iter().any(|a| a.is_empty()) {
-                continue;
-            }
-            for d in &dels {
-                // `not p` is added when this delete fires and no add does.
-                let mut known: Vec<Lit> = op.pre.iter().chain(d.iter()).copied().collect();
-                sort_dedup(&mut known);
-                let mut clauses: Vec<G> = Vec::new();
-                let mut impossible = false;
-                for a in &adds {
-                    if a.iter().any(|l| contains(&known, &l.negate())) {
-                        // This add never fires together with the delete.
-                        continue;
-                    }
-                    let options: Vec<G> = a
-                        .iter()
-                        .filter(|l| !contains(&known, l))
-                        .map(|l| G::Lit(l.negate()))
-                        .collect();
-                    if options.is_empty() {
-                        impossible = true;
-                        break;
-                    }
-                    clauses.push(G::Or(options));
-                }
-                if impossible {
-                    continue;
-                }
-                for term in dnf(&G::And(clauses), max_dnf)? {
-                    let mut cond: Vec<Lit> = d.iter().chain(&term).copied().collect();
-                    sort_dedup(&mut cond);
-                    if cond.windows(2).any(|w| w[0].atom() == w[1].atom()) {
-                        // Contradictory: this delete never fires alone.
-                        continue;
-                    }
-                    for &l in &term {
-                        need(l, &mut needed, &mut work);
-                    }
-                    eff.add.push((cond, p));
-                }
-            }
+    touching
+}
+
+/// The effects of `op` on the complement of `p`: `not p` is deleted
+/// wherever `p` is added, and added where a delete of `p` fires and no
+/// add does. The literals that condition needs are marked in `need`.
+fn complement_effects(
+    op: &ProtoOp,
+    p: AtomId,
+    max_dnf: usize,
+    need: &mut Needed,
+    eff: &mut ComplementEffects,
+) -> Result<(), GroundError> {
+    let mut adds: Vec<&[Lit]> = Vec::new();
+    let mut dels: Vec<&[Lit]> = Vec::new();
+    if contains(&op.add, &p) {
+        adds.push(&[]);
+    }
+    if contains(&op.del, &p) {
+        dels.push(&[]);
+    }
+    for c in &op.conds {
+        if contains(&c.add, &p) {
+            adds.push(&c.cond);
+        }
+        if contains(&c.del, &p) {
+            dels.push(&c.cond);
         }
     }
-    Ok((needed, effects))
+    for a in &adds {
+        eff.del.push((a.to_vec(), p));
+    }
+    if adds.iter().any(|a| a.is_empty()) {
+        return Ok(());
+    }
+    for d in &dels {
+        // `not p` is added when this delete fires and no add does.
+        let mut known: Vec<Lit> = op.pre.iter().chain(d.iter()).copied().collect();
+        sort_dedup(&mut known);
+        let Some(clauses) = no_add_fires(&adds, &known) else {
+            continue;
+        };
+        for term in dnf(&G::And(clauses), max_dnf)? {
+            let mut cond: Vec<Lit> = d.iter().chain(&term).copied().collect();
+            sort_dedup(&mut cond);
+            if cond.windows(2).any(|w| w[0].atom() == w[1].atom()) {
+                // Contradictory: this delete never fires alone.
+                continue;
+            }
+            for &l in &term {
+                need.lit(l);
+            }
+            eff.add.push((cond, p));
+        }
+    }
+    Ok(())
+}
+
+/// The clauses saying that none of the conditional adds `adds` fires,
+/// given the `known` literals; `None` when one of them surely fires.
+fn no_add_fires(adds: &[&[Lit]], known: &[Lit]) -> Option<Vec<G>> {
+    let mut clauses: Vec<G> = Vec::new();
+    for a in adds {
+        if a.iter().any(|l| contains(known, &l.negate())) {
+            // This add never fires together with the delete.
+            continue;
+        }
+        let options: Vec<G> = a
+            .iter()
+            .filter(|l| !contains(known, l))
+            .map(|l| G::Lit(l.negate()))
+            .collect();
+        if options.is_empty() {
+            return None;
+        }
+        clauses.push(G::Or(options));
+    }
+    Some(clauses)
 }
 
 /// Builds the task from the instantiated operators: complements of the

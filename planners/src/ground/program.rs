@@ -175,6 +175,8 @@ impl Program {
     }
 }
 
+/// The Datalog program of relaxed reachability: `:init` and type facts,
+/// and rules for each action's head and add effects.
 pub(crate) fn build(
     actions: &[NormAction],
     preds: &Predicates,
@@ -189,10 +191,30 @@ pub(crate) fn build(
     let mut program = Program {
         arities,
         rules: Vec::new(),
-        facts: Vec::new(),
+        facts: init_facts(preds, universe, problem)?,
         first_type_pred,
         first_action_pred,
     };
+    for t in 0..universe.num_types() {
+        let t = TypeId(t as u32);
+        let p = program.type_pred(t);
+        for &o in universe.members(t) {
+            program.facts.push((p, vec![o]));
+        }
+    }
+    for (ai, action) in actions.iter().enumerate() {
+        program.add_action_rules(ai, action, preds);
+    }
+    Ok(program)
+}
+
+/// The `:init` atoms as facts of the program.
+fn init_facts(
+    preds: &Predicates,
+    universe: &Universe,
+    problem: &Problem,
+) -> Result<Vec<(u32, Vec<ObjId>)>, GroundError> {
+    let mut facts = Vec::new();
     for entry in &problem.init {
         let InitEntry::Atom(atom) = entry else {
             continue;
@@ -224,41 +246,46 @@ pub(crate) fn build(
                 ))),
             })
             .collect::<Result<Vec<_>, _>>()?;
-        program.facts.push((pred, args));
+        facts.push((pred, args));
     }
-    for t in 0..universe.num_types() {
-        let t = TypeId(t as u32);
-        let p = program.type_pred(t);
-        for &o in universe.members(t) {
-            program.facts.push((p, vec![o]));
-        }
-    }
-    for (ai, action) in actions.iter().enumerate() {
+    Ok(facts)
+}
+
+impl Program {
+    /// The rules of one action: its head (the action's parameters) from
+    /// each relaxed alternative of its precondition, and each add effect
+    /// from the head and each alternative of its condition.
+    fn add_action_rules(&mut self, ai: usize, action: &NormAction, preds: &Predicates) {
         let head = RAtom {
-            pred: program.action_pred(ai),
+            pred: self.action_pred(ai),
             args: (0..action.params.len() as u32).map(Arg::Var).collect(),
         };
         for alt in relax(&action.pre, preds) {
             let mut body = alt.atoms;
             for (i, &t) in action.params.iter().enumerate() {
                 body.push(RAtom {
-                    pred: program.type_pred(t),
+                    pred: self.type_pred(t),
                     args: vec![Arg::Var(i as u32)],
                 });
             }
             for &(v, t) in &alt.vars {
                 body.push(RAtom {
-                    pred: program.type_pred(t),
+                    pred: self.type_pred(t),
                     args: vec![Arg::Var(v)],
                 });
             }
-            program.rules.push(Rule {
+            self.rules.push(Rule {
                 head: head.clone(),
                 body,
                 filters: alt.filters,
                 num_vars: action.num_vars,
             });
         }
+        self.add_effect_rules(&head, action, preds);
+    }
+
+    /// The rules that derive `action`'s add effects from its `head`.
+    fn add_effect_rules(&mut self, head: &RAtom, action: &NormAction, preds: &Predicates) {
         for group in &action.effects {
             if group.adds.is_empty() {
                 continue;
@@ -274,18 +301,18 @@ pub(crate) fn build(
                     for &(v, t) in &group.vars {
                         if used[v as usize] {
                             body.push(RAtom {
-                                pred: program.type_pred(t),
+                                pred: self.type_pred(t),
                                 args: vec![Arg::Var(v)],
                             });
                         }
                     }
                     for &(v, t) in &alt.vars {
                         body.push(RAtom {
-                            pred: program.type_pred(t),
+                            pred: self.type_pred(t),
                             args: vec![Arg::Var(v)],
                         });
                     }
-                    program.rules.push(Rule {
+                    self.rules.push(Rule {
                         head: add,
                         body,
                         filters: alt.filters.clone(),
@@ -295,5 +322,4 @@ pub(crate) fn build(
             }
         }
     }
-    Ok(program)
 }

@@ -84,82 +84,15 @@ pub(super) fn fact_keys(inp: Inputs<'_>) -> Order {
     // The candidates in name order, which decides the cover's ties.
     let candidates = in_name_order(inp.groups, inp.name);
     let groups = in_name_order(&cover(candidates, inp.coverable, inp.num_atoms), inp.name);
-    const NO_VAR: u32 = u32::MAX;
-    let mut var_of = vec![NO_VAR; inp.num_facts];
-    let mut value_of = vec![0u32; inp.num_facts];
-    for (v, g) in groups.iter().enumerate() {
-        // Values are numbered among the atoms that survive reachability
-        // (Fast Downward drops unreachable values before ordering).
-        let mut i = 0u32;
-        for a in g {
-            var_of[*a as usize] = v as u32;
-            value_of[*a as usize] = 2 * i;
-            if inp.survives[*a as usize] {
-                i += 1;
-            }
-        }
-    }
-    for (i, &a) in inp.comp_atom.iter().enumerate() {
-        let f = inp.num_atoms + i;
-        var_of[f] = var_of[a as usize];
-        value_of[f] = value_of[a as usize] + 1;
-    }
+    let (var_of, value_of) = first_variables(&inp, &groups);
     // Step 2: drop constants, renumber the rest in order.
-    let mut changed = vec![false; groups.len()];
-    for op in &inp.ops {
-        for (_, facts) in &op.effects {
-            for &f in facts {
-                let v = var_of[f as usize];
-                if v != NO_VAR {
-                    changed[v as usize] = true;
-                }
-            }
-        }
-    }
-    let mut dense = vec![NO_VAR; groups.len()];
-    let mut n = 0u32;
-    for (v, &c) in changed.iter().enumerate() {
-        if c {
-            dense[v] = n;
-            n += 1;
-        }
-    }
+    let (dense, n) = changed_variables(&inp.ops, &var_of, groups.len());
     let var = |f: u32| -> Option<u32> {
         let v = var_of[f as usize];
         (v != NO_VAR && dense[v as usize] != NO_VAR).then(|| dense[v as usize])
     };
     // Step 3: the weighted causal graph.
-    let n = n as usize;
-    let mut weights: Vec<FxHashMap<u32, u32>> = vec![FxHashMap::default(); n];
-    let mut sources: Vec<u32> = Vec::new();
-    let mut targets: Vec<u32> = Vec::new();
-    for op in &inp.ops {
-        let pre_vars: Vec<u32> = op.pre.iter().filter_map(|&f| var(f)).collect();
-        for (cond, facts) in &op.effects {
-            targets.clear();
-            targets.extend(facts.iter().filter_map(|&f| var(f)));
-            targets.sort_unstable();
-            targets.dedup();
-            sources.clear();
-            sources.extend(pre_vars.iter().copied());
-            sources.extend(cond.iter().filter_map(|&f| var(f)));
-            for &t in &targets {
-                for &s in &sources {
-                    if s != t {
-                        *weights[s as usize].entry(t).or_insert(0) += 1;
-                    }
-                }
-            }
-        }
-    }
-    let graph: Vec<Vec<(u32, u32)>> = weights
-        .into_iter()
-        .map(|m| {
-            let mut e: Vec<(u32, u32)> = m.into_iter().collect();
-            e.sort_unstable();
-            e
-        })
-        .collect();
+    let graph = causal_graph(&inp.ops, n, &var);
     // Step 4: the order. Goal variables weigh more as targets (see
     // `max_dag`).
     let mut goal_var = vec![false; n];
@@ -190,6 +123,100 @@ pub(super) fn fact_keys(inp: Inputs<'_>) -> Order {
             .collect(),
         first_var: var_of,
     }
+}
+
+/// No variable: the fact is in no group, or its variable was dropped.
+const NO_VAR: u32 = u32::MAX;
+
+/// Each fact's variable (its group's number in name order) and value,
+/// complements right after the atom they negate.
+fn first_variables(inp: &Inputs<'_>, groups: &[Vec<u32>]) -> (Vec<u32>, Vec<u32>) {
+    let mut var_of = vec![NO_VAR; inp.num_facts];
+    let mut value_of = vec![0u32; inp.num_facts];
+    for (v, g) in groups.iter().enumerate() {
+        // Values are numbered among the atoms that survive reachability
+        // (Fast Downward drops unreachable values before ordering).
+        let mut i = 0u32;
+        for a in g {
+            var_of[*a as usize] = v as u32;
+            value_of[*a as usize] = 2 * i;
+            if inp.survives[*a as usize] {
+                i += 1;
+            }
+        }
+    }
+    for (i, &a) in inp.comp_atom.iter().enumerate() {
+        let f = inp.num_atoms + i;
+        var_of[f] = var_of[a as usize];
+        value_of[f] = value_of[a as usize] + 1;
+    }
+    (var_of, value_of)
+}
+
+/// The dense number of each variable some operator changes (`NO_VAR` for
+/// constants), and how many there are.
+fn changed_variables(ops: &[OpView<'_>], var_of: &[u32], num_vars: usize) -> (Vec<u32>, usize) {
+    let mut changed = vec![false; num_vars];
+    for op in ops {
+        for (_, facts) in &op.effects {
+            for &f in facts {
+                let v = var_of[f as usize];
+                if v != NO_VAR {
+                    changed[v as usize] = true;
+                }
+            }
+        }
+    }
+    let mut dense = vec![NO_VAR; num_vars];
+    let mut n = 0u32;
+    for (v, &c) in changed.iter().enumerate() {
+        if c {
+            dense[v] = n;
+            n += 1;
+        }
+    }
+    (dense, n as usize)
+}
+
+/// The causal graph over the `n` kept variables: an arc from each
+/// precondition or condition variable to each effect variable of an
+/// operator, weighted by how many operator effects induce it. Arcs are
+/// sorted by target.
+fn causal_graph(
+    ops: &[OpView<'_>],
+    n: usize,
+    var: &dyn Fn(u32) -> Option<u32>,
+) -> Vec<Vec<(u32, u32)>> {
+    let mut weights: Vec<FxHashMap<u32, u32>> = vec![FxHashMap::default(); n];
+    let mut sources: Vec<u32> = Vec::new();
+    let mut targets: Vec<u32> = Vec::new();
+    for op in ops {
+        let pre_vars: Vec<u32> = op.pre.iter().filter_map(|&f| var(f)).collect();
+        for (cond, facts) in &op.effects {
+            targets.clear();
+            targets.extend(facts.iter().filter_map(|&f| var(f)));
+            targets.sort_unstable();
+            targets.dedup();
+            sources.clear();
+            sources.extend(pre_vars.iter().copied());
+            sources.extend(cond.iter().filter_map(|&f| var(f)));
+            for &t in &targets {
+                for &s in &sources {
+                    if s != t {
+                        *weights[s as usize].entry(t).or_insert(0) += 1;
+                    }
+                }
+            }
+        }
+    }
+    weights
+        .into_iter()
+        .map(|m| {
+            let mut e: Vec<(u32, u32)> = m.into_iter().collect();
+            e.sort_unstable();
+            e
+        })
+        .collect()
 }
 
 /// What [`fact_keys`] computes, per fact.
