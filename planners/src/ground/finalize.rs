@@ -811,83 +811,113 @@ fn build_operators(
 /// is never tested. Deletes of relevant facts are always kept, so every
 /// plan of the pruned task is a plan of the full one.
 fn prune_irrelevant(ops: &mut Vec<Op>, goal: &[u32], num_facts: usize) {
-    const UNCONDITIONAL: u32 = u32::MAX;
-    let mut adders: Vec<Vec<(u32, u32)>> = vec![Vec::new(); num_facts];
-    let mut cond_deleters: Vec<Vec<(u32, u32)>> = vec![Vec::new(); num_facts];
-    for (oi, o) in ops.iter().enumerate() {
-        for &f in &o.add {
-            adders[f as usize].push((oi as u32, UNCONDITIONAL));
-        }
-        for (ci, c) in o.conds.iter().enumerate() {
-            for &f in &c.add {
-                adders[f as usize].push((oi as u32, ci as u32));
+    let relevance = Relevance::of(ops, goal, num_facts);
+    let all = std::mem::take(ops);
+    ops.extend(
+        all.into_iter()
+            .enumerate()
+            .filter_map(|(oi, o)| relevance.prune(oi, o)),
+    );
+}
+
+/// Which facts, operators and conditional effects can matter for the
+/// goal (see [`prune_irrelevant`]).
+struct Relevance {
+    fact: Vec<bool>,
+    op: Vec<bool>,
+    cond: Vec<Vec<bool>>,
+}
+
+impl Relevance {
+    /// Backward relevance from the goal over preconditions and the
+    /// conditions of relevant effects.
+    fn of(ops: &[Op], goal: &[u32], num_facts: usize) -> Relevance {
+        const UNCONDITIONAL: u32 = u32::MAX;
+        let mut adders: Vec<Vec<(u32, u32)>> = vec![Vec::new(); num_facts];
+        let mut cond_deleters: Vec<Vec<(u32, u32)>> = vec![Vec::new(); num_facts];
+        for (oi, o) in ops.iter().enumerate() {
+            for &f in &o.add {
+                adders[f as usize].push((oi as u32, UNCONDITIONAL));
             }
-            for &f in &c.del {
-                cond_deleters[f as usize].push((oi as u32, ci as u32));
+            for (ci, c) in o.conds.iter().enumerate() {
+                for &f in &c.add {
+                    adders[f as usize].push((oi as u32, ci as u32));
+                }
+                for &f in &c.del {
+                    cond_deleters[f as usize].push((oi as u32, ci as u32));
+                }
             }
         }
-    }
-    let mut fact_rel = vec![false; num_facts];
-    let mut op_rel = vec![false; ops.len()];
-    let mut cond_rel: Vec<Vec<bool>> = ops.iter().map(|o| vec![false; o.conds.len()]).collect();
-    let mut queue: Vec<u32> = Vec::new();
-    fn mark(f: u32, fact_rel: &mut [bool], queue: &mut Vec<u32>) {
-        if !fact_rel[f as usize] {
-            fact_rel[f as usize] = true;
-            queue.push(f);
+        let mut fact_rel = vec![false; num_facts];
+        let mut op_rel = vec![false; ops.len()];
+        let mut cond_rel: Vec<Vec<bool>> = ops.iter().map(|o| vec![false; o.conds.len()]).collect();
+        let mut queue: Vec<u32> = Vec::new();
+        fn mark(f: u32, fact_rel: &mut [bool], queue: &mut Vec<u32>) {
+            if !fact_rel[f as usize] {
+                fact_rel[f as usize] = true;
+                queue.push(f);
+            }
         }
-    }
-    for &f in goal {
-        mark(f, &mut fact_rel, &mut queue);
-    }
-    while let Some(f) = queue.pop() {
-        let touched = adders[f as usize]
-            .iter()
-            .chain(&cond_deleters[f as usize])
-            .copied();
-        for (oi, ci) in touched {
-            let is_adder =
-                ci == UNCONDITIONAL || contains(&ops[oi as usize].conds[ci as usize].add, &f);
-            if !op_rel[oi as usize] {
-                if !is_adder {
-                    // A conditional delete matters only in a relevant operator;
-                    // it is looked at again if the operator becomes relevant.
-                    continue;
-                }
-                op_rel[oi as usize] = true;
-                let o = &ops[oi as usize];
-                for &p in &o.pre {
-                    mark(p, &mut fact_rel, &mut queue);
-                }
-                // Conditional effects of a newly relevant operator that
-                // touch facts already known to be relevant.
-                for (cj, c) in o.conds.iter().enumerate() {
-                    if c.add.iter().chain(&c.del).any(|&g| fact_rel[g as usize])
-                        && !cond_rel[oi as usize][cj]
-                    {
-                        cond_rel[oi as usize][cj] = true;
-                        for &p in &c.cond {
-                            mark(p, &mut fact_rel, &mut queue);
+        for &f in goal {
+            mark(f, &mut fact_rel, &mut queue);
+        }
+        while let Some(f) = queue.pop() {
+            let touched = adders[f as usize]
+                .iter()
+                .chain(&cond_deleters[f as usize])
+                .copied();
+            for (oi, ci) in touched {
+                let is_adder =
+                    ci == UNCONDITIONAL || contains(&ops[oi as usize].conds[ci as usize].add, &f);
+                if !op_rel[oi as usize] {
+                    if !is_adder {
+                        // A conditional delete matters only in a relevant operator;
+                        // it is looked at again if the operator becomes relevant.
+                        continue;
+                    }
+                    op_rel[oi as usize] = true;
+                    let o = &ops[oi as usize];
+                    for &p in &o.pre {
+                        mark(p, &mut fact_rel, &mut queue);
+                    }
+                    // Conditional effects of a newly relevant operator that
+                    // touch facts already known to be relevant.
+                    for (cj, c) in o.conds.iter().enumerate() {
+                        if c.add.iter().chain(&c.del).any(|&g| fact_rel[g as usize])
+                            && !cond_rel[oi as usize][cj]
+                        {
+                            cond_rel[oi as usize][cj] = true;
+                            for &p in &c.cond {
+                                mark(p, &mut fact_rel, &mut queue);
+                            }
                         }
                     }
                 }
-            }
-            if ci != UNCONDITIONAL && !cond_rel[oi as usize][ci as usize] {
-                cond_rel[oi as usize][ci as usize] = true;
-                for &p in &ops[oi as usize].conds[ci as usize].cond {
-                    mark(p, &mut fact_rel, &mut queue);
+                if ci != UNCONDITIONAL && !cond_rel[oi as usize][ci as usize] {
+                    cond_rel[oi as usize][ci as usize] = true;
+                    for &p in &ops[oi as usize].conds[ci as usize].cond {
+                        mark(p, &mut fact_rel, &mut queue);
+                    }
                 }
             }
         }
+        Relevance {
+            fact: fact_rel,
+            op: op_rel,
+            cond: cond_rel,
+        }
     }
-    let all = std::mem::take(ops);
-    for (oi, mut o) in all.into_iter().enumerate() {
-        if !op_rel[oi] {
-            continue;
+
+    /// Operator `oi` without its irrelevant effects, or `None` when it is
+    /// irrelevant or has no effect left.
+    fn prune(&self, oi: usize, mut o: Op) -> Option<Op> {
+        let fact_rel = &self.fact;
+        if !self.op[oi] {
+            return None;
         }
         o.add.retain(|&f| fact_rel[f as usize]);
         o.del.retain(|&f| fact_rel[f as usize]);
-        let rel = &cond_rel[oi];
+        let rel = &self.cond[oi];
         let mut ci = 0;
         o.conds.retain_mut(|c| {
             let keep = rel[ci];
@@ -896,9 +926,7 @@ fn prune_irrelevant(ops: &mut Vec<Op>, goal: &[u32], num_facts: usize) {
             c.del.retain(|&f| fact_rel[f as usize]);
             keep && !(c.add.is_empty() && c.del.is_empty())
         });
-        if !(o.add.is_empty() && o.del.is_empty() && o.conds.is_empty()) {
-            ops.push(o);
-        }
+        (!(o.add.is_empty() && o.del.is_empty() && o.conds.is_empty())).then_some(o)
     }
 }
 

@@ -77,8 +77,9 @@ use crate::task::Task;
 
 pub use print::print_task;
 
-use instantiate::{dnf, Instantiator};
-use normalize::{Predicates, Scope};
+use instantiate::{dnf, AtomId, Instantiator, Lit};
+use normalize::{Formula, Predicates, Scope};
+use program::Program;
 use universe::{ObjId, Universe};
 
 /// Why a task could not be grounded.
@@ -192,38 +193,8 @@ pub fn ground_with(
         )?;
     }
 
-    let mut binding = vec![ObjId(0); goal_vars as usize];
-    let g = inst.eval(&goal, &mut binding);
-    inst.check_budget()?;
-    let mut terms = dnf(&g, options.max_disjuncts)?;
-    if terms.is_empty() {
-        // The goal is false in every reachable state: keep the atoms that
-        // make it so, so that the task shows why it is unsolvable.
-        let g = inst.eval_keeping_false(&goal, &mut binding);
-        inst.check_budget()?;
-        terms = dnf(&g, options.max_disjuncts)?;
-        terms.truncate(1);
-    }
-    if terms.len() > 1 {
-        return Err(GroundError::Unsupported(format!(
-            "the goal is a disjunction of {} conjunctions after expanding quantifiers; only conjunctive goals can be grounded",
-            terms.len()
-        )));
-    }
-    let goal_lits = terms.pop().unwrap_or_default();
-
-    // Every fluent atom of `:init`, and the static ones that a goal literal
-    // kept (a complement's initial value depends on them).
-    let mut init = Vec::new();
-    for (p, args) in &program.facts {
-        if (*p as usize) < preds.len() {
-            if preds.fluent[*p as usize] {
-                init.push(inst.atoms.intern(*p, args));
-            } else if let Some(a) = inst.atoms.get(*p, args) {
-                init.push(a);
-            }
-        }
-    }
+    let goal_lits = ground_goal(&mut inst, &goal, goal_vars, options)?;
+    let init = initial_atoms(&program, &preds, &mut inst);
     let mut atoms = std::mem::take(&mut inst.atoms);
     let lifted = Lifted {
         actions: &actions,
@@ -248,6 +219,57 @@ pub fn ground_with(
             groups,
         },
     )
+}
+
+/// The goal as one conjunction of literals over reachable atoms. A goal
+/// false in every reachable state keeps the atoms that make it so, so
+/// that the task shows why it is unsolvable.
+fn ground_goal(
+    inst: &mut Instantiator<'_>,
+    goal: &Formula,
+    goal_vars: u32,
+    options: &GroundOptions,
+) -> Result<Vec<Lit>, GroundError> {
+    let mut binding = vec![ObjId(0); goal_vars as usize];
+    let g = inst.eval(goal, &mut binding);
+    inst.check_budget()?;
+    let mut terms = dnf(&g, options.max_disjuncts)?;
+    if terms.is_empty() {
+        // The goal is false in every reachable state: keep the atoms that
+        // make it so, so that the task shows why it is unsolvable.
+        let g = inst.eval_keeping_false(goal, &mut binding);
+        inst.check_budget()?;
+        terms = dnf(&g, options.max_disjuncts)?;
+        terms.truncate(1);
+    }
+    if terms.len() > 1 {
+        return Err(GroundError::Unsupported(format!(
+            "the goal is a disjunction of {} conjunctions after expanding quantifiers; only conjunctive goals can be grounded",
+            terms.len()
+        )));
+    }
+    Ok(terms.pop().unwrap_or_default())
+}
+
+/// The initial atoms: every fluent atom of `:init`, and the static ones
+/// that a goal literal kept (a complement's initial value depends on
+/// them).
+fn initial_atoms(
+    program: &Program,
+    preds: &Predicates,
+    inst: &mut Instantiator<'_>,
+) -> Vec<AtomId> {
+    let mut init = Vec::new();
+    for (p, args) in &program.facts {
+        if (*p as usize) < preds.len() {
+            if preds.fluent[*p as usize] {
+                init.push(inst.atoms.intern(*p, args));
+            } else if let Some(a) = inst.atoms.get(*p, args) {
+                init.push(a);
+            }
+        }
+    }
+    init
 }
 
 /// The relaxed task of `actions` as Datalog rules and its least model,

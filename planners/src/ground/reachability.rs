@@ -246,33 +246,7 @@ pub(crate) fn evaluate(
     for rule in rules {
         check_rule(rule, arities)?;
     }
-    let derived: Vec<bool> = {
-        let mut d = vec![false; arities.len()];
-        for r in rules {
-            d[r.head.pred as usize] = true;
-        }
-        d
-    };
-    let sizes: Vec<f64> = (0..arities.len())
-        .map(|p| {
-            if derived[p] {
-                (num_objects.max(2) as f64).powi(arities[p] as i32)
-            } else {
-                model.relations[p].len() as f64
-            }
-        })
-        .collect();
-    // Only derived predicates can have new tuples after round 0, so only
-    // they trigger joins.
-    let mut triggers: Vec<Vec<JoinPlan>> = (0..arities.len()).map(|_| Vec::new()).collect();
-    for (ri, rule) in rules.iter().enumerate() {
-        for k in 0..rule.body.len() {
-            if derived[rule.body[k].pred as usize] {
-                let plan = compile(ri, rule, Some(k), &sizes, num_objects);
-                triggers[rule.body[k].pred as usize].push(plan);
-            }
-        }
-    }
+    let (sizes, triggers) = join_plans(arities, rules, &model, num_objects);
     let mut engine = Engine {
         rules,
         out: Vec::new(),
@@ -327,6 +301,44 @@ pub(crate) fn evaluate(
         )?;
     }
     Ok(model)
+}
+
+/// The estimated size of every relation, which orders joins, and for
+/// each derived predicate the joins that a new tuple of it triggers.
+/// Only derived predicates can have new tuples after round 0, so only
+/// they trigger joins.
+fn join_plans(
+    arities: &[usize],
+    rules: &[Rule],
+    model: &Model,
+    num_objects: usize,
+) -> (Vec<f64>, Vec<Vec<JoinPlan>>) {
+    let derived: Vec<bool> = {
+        let mut d = vec![false; arities.len()];
+        for r in rules {
+            d[r.head.pred as usize] = true;
+        }
+        d
+    };
+    let sizes: Vec<f64> = (0..arities.len())
+        .map(|p| {
+            if derived[p] {
+                (num_objects.max(2) as f64).powi(arities[p] as i32)
+            } else {
+                model.relations[p].len() as f64
+            }
+        })
+        .collect();
+    let mut triggers: Vec<Vec<JoinPlan>> = (0..arities.len()).map(|_| Vec::new()).collect();
+    for (ri, rule) in rules.iter().enumerate() {
+        for k in 0..rule.body.len() {
+            if derived[rule.body[k].pred as usize] {
+                let plan = compile(ri, rule, Some(k), &sizes, num_objects);
+                triggers[rule.body[k].pred as usize].push(plan);
+            }
+        }
+    }
+    (sizes, triggers)
 }
 
 fn check_cancel(limits: &EvalLimits<'_>) -> Result<(), GroundError> {
