@@ -143,57 +143,71 @@ pub fn parse_plan(
         else {
             continue;
         };
-        let (action_tok, action_at) = &tokens.words[0];
-        let action_name = action_tok.to_lowercase();
-        let Some(action) = domain.action(&action_name) else {
-            return Err(error(
-                DiagnosticKind::Undefined,
-                *action_at,
-                action_at + action_tok.len(),
-                format!("unknown action `{action_name}`"),
-            ));
-        };
-        let args = &tokens.words[1..];
-        if args.len() != action.parameters.len() {
-            return Err(error(
-                DiagnosticKind::Arity,
-                tokens.start,
-                tokens.end,
-                format!(
-                    "action `{action_name}` takes {} argument{}, found {}",
-                    action.parameters.len(),
-                    if action.parameters.len() == 1 {
-                        ""
-                    } else {
-                        "s"
-                    },
-                    args.len()
-                ),
-            ));
-        }
-        let mut names = Vec::with_capacity(args.len());
-        for (word, at) in args {
-            let name = word.to_lowercase();
-            if !objects.contains(name.as_str()) {
-                return Err(error(
-                    DiagnosticKind::Undefined,
-                    *at,
-                    at + word.len(),
-                    format!("unknown object `{name}`"),
-                ));
-            }
-            names.push(name);
-        }
-        steps.push(PlanStep {
-            action: action_name,
-            args: names,
-        });
+        steps.push(resolve_step(&tokens, domain, &objects, &error)?);
     }
     let (cost, general_cost) = claimed.unwrap_or((steps.len() as Cost, problem.metric.is_some()));
     Ok(Plan {
         steps,
         cost,
         general_cost,
+    })
+}
+
+/// A located plan diagnostic: kind, start and end byte, message.
+type StepError<'e> = dyn Fn(DiagnosticKind, usize, usize, String) -> Box<Diagnostic> + 'e;
+
+/// The step that `tokens` write: a known action, its number of
+/// arguments, known objects. Names are lower-cased, as PDDL's are.
+fn resolve_step(
+    tokens: &StepTokens<'_>,
+    domain: &Domain,
+    objects: &std::collections::HashSet<&str>,
+    error: &StepError,
+) -> Result<PlanStep, Box<Diagnostic>> {
+    let (action_tok, action_at) = &tokens.words[0];
+    let action_name = action_tok.to_lowercase();
+    let Some(action) = domain.action(&action_name) else {
+        return Err(error(
+            DiagnosticKind::Undefined,
+            *action_at,
+            action_at + action_tok.len(),
+            format!("unknown action `{action_name}`"),
+        ));
+    };
+    let args = &tokens.words[1..];
+    if args.len() != action.parameters.len() {
+        return Err(error(
+            DiagnosticKind::Arity,
+            tokens.start,
+            tokens.end,
+            format!(
+                "action `{action_name}` takes {} argument{}, found {}",
+                action.parameters.len(),
+                if action.parameters.len() == 1 {
+                    ""
+                } else {
+                    "s"
+                },
+                args.len()
+            ),
+        ));
+    }
+    let mut names = Vec::with_capacity(args.len());
+    for (word, at) in args {
+        let name = word.to_lowercase();
+        if !objects.contains(name.as_str()) {
+            return Err(error(
+                DiagnosticKind::Undefined,
+                *at,
+                at + word.len(),
+                format!("unknown object `{name}`"),
+            ));
+        }
+        names.push(name);
+    }
+    Ok(PlanStep {
+        action: action_name,
+        args: names,
     })
 }
 
