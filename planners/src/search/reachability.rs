@@ -21,56 +21,10 @@ use crate::task::{FactId, Task};
 
 /// The facts relaxed-reachable from `state`, as a flag per fact.
 pub(crate) fn reachable_facts(task: &Task, state: StateRef<'_>) -> Vec<bool> {
-    let n = task.facts().len();
-    // Triggers: for every fact, the "units" (operators and conditional
-    // effects) that have it in their condition. Unit `u < ops` is operator
-    // `u`; the others are conditional effects in operator order.
+    let units = Units::of(task);
     let num_ops = task.operators().len();
-    let mut unit_op = Vec::new(); // operator of each conditional-effect unit
-    let mut unit_ce = Vec::new(); // its index in the operator's list
-    for (oi, op) in task.operators().iter().enumerate() {
-        for ci in 0..op.cond_effects.len() {
-            unit_op.push(oi);
-            unit_ce.push(ci);
-        }
-    }
-    let num_units = num_ops + unit_op.len();
-    let mut missing = vec![0u32; num_units];
-    let mut triggers_start = vec![0u32; n + 1];
-    let each_condition = |f: &mut dyn FnMut(usize, FactId)| {
-        let mut u = num_ops;
-        for (oi, op) in task.operators().iter().enumerate() {
-            for &p in &op.pre {
-                f(oi, p);
-            }
-            for ce in &op.cond_effects {
-                for &p in &ce.condition {
-                    f(u, p);
-                }
-                u += 1;
-            }
-        }
-    };
-    each_condition(&mut |u, p| {
-        missing[u] += 1;
-        triggers_start[p.index() + 1] += 1;
-    });
-    for i in 0..n {
-        triggers_start[i + 1] += triggers_start[i];
-    }
-    let mut fill = triggers_start.clone();
-    let mut triggers = vec![0u32; triggers_start[n] as usize];
-    each_condition(&mut |u, p| {
-        triggers[fill[p.index()] as usize] = u as u32;
-        fill[p.index()] += 1;
-    });
-
-    let mut reached = vec![false; n];
-    // A conditional effect fires only when its operator is reached too;
-    // count the operator as one more missing condition of the effect.
-    for m in &mut missing[num_ops..] {
-        *m += 1;
-    }
+    let mut missing = units.missing.clone();
+    let mut reached = vec![false; task.facts().len()];
     let mut queue: Vec<FactId> = Vec::new();
     let reach = |f: FactId, reached: &mut Vec<bool>, queue: &mut Vec<FactId>| {
         if !reached[f.index()] {
@@ -81,16 +35,7 @@ pub(crate) fn reachable_facts(task: &Task, state: StateRef<'_>) -> Vec<bool> {
     for f in state.facts() {
         reach(f, &mut reached, &mut queue);
     }
-    let mut fired: Vec<usize> = (0..num_units).filter(|&u| missing[u] == 0).collect();
-    // First offsets of each operator's conditional-effect units.
-    let mut ce_base = vec![0usize; num_ops];
-    {
-        let mut u = num_ops;
-        for (oi, op) in task.operators().iter().enumerate() {
-            ce_base[oi] = u;
-            u += op.cond_effects.len();
-        }
-    }
+    let mut fired: Vec<usize> = (0..missing.len()).filter(|&u| missing[u] == 0).collect();
     loop {
         while let Some(u) = fired.pop() {
             if u < num_ops {
@@ -99,26 +44,21 @@ pub(crate) fn reachable_facts(task: &Task, state: StateRef<'_>) -> Vec<bool> {
                     reach(f, &mut reached, &mut queue);
                 }
                 for ci in 0..op.cond_effects.len() {
-                    let cu = ce_base[u] + ci;
+                    let cu = units.ce_base[u] + ci;
                     missing[cu] -= 1;
                     if missing[cu] == 0 {
                         fired.push(cu);
                     }
                 }
             } else {
-                let k = u - num_ops;
-                let ce = &task.operators()[unit_op[k]].cond_effects[unit_ce[k]];
-                for &f in &ce.add {
+                let (oi, ci) = units.cond_effect[u - num_ops];
+                for &f in &task.operators()[oi].cond_effects[ci].add {
                     reach(f, &mut reached, &mut queue);
                 }
             }
         }
         let Some(f) = queue.pop() else { break };
-        let (s, e) = (
-            triggers_start[f.index()] as usize,
-            triggers_start[f.index() + 1] as usize,
-        );
-        for &u in &triggers[s..e] {
+        for &u in units.triggered_by(f) {
             let u = u as usize;
             missing[u] -= 1;
             if missing[u] == 0 {
@@ -127,6 +67,84 @@ pub(crate) fn reachable_facts(task: &Task, state: StateRef<'_>) -> Vec<bool> {
         }
     }
     reached
+}
+
+/// The "units" of relaxed exploration: operators and conditional effects.
+/// Unit `u < ops` is operator `u`; the others are conditional effects in
+/// operator order.
+struct Units {
+    /// The (operator, index) of each conditional-effect unit.
+    cond_effect: Vec<(usize, usize)>,
+    /// The first conditional-effect unit of each operator.
+    ce_base: Vec<usize>,
+    /// How many conditions of each unit are not yet reached. A conditional
+    /// effect fires only when its operator is reached too, so the operator
+    /// counts as one more condition of the effect.
+    missing: Vec<u32>,
+    /// `triggers[triggers_start[f]..triggers_start[f + 1]]` are the units
+    /// with fact `f` in their condition.
+    triggers_start: Vec<u32>,
+    triggers: Vec<u32>,
+}
+
+impl Units {
+    fn of(task: &Task) -> Units {
+        let n = task.facts().len();
+        let num_ops = task.operators().len();
+        let mut cond_effect = Vec::new();
+        let mut ce_base = vec![0usize; num_ops];
+        for (oi, op) in task.operators().iter().enumerate() {
+            ce_base[oi] = num_ops + cond_effect.len();
+            cond_effect.extend((0..op.cond_effects.len()).map(|ci| (oi, ci)));
+        }
+        let num_units = num_ops + cond_effect.len();
+        let mut missing = vec![0u32; num_units];
+        let mut triggers_start = vec![0u32; n + 1];
+        let each_condition = |f: &mut dyn FnMut(usize, FactId)| {
+            let mut u = num_ops;
+            for (oi, op) in task.operators().iter().enumerate() {
+                for &p in &op.pre {
+                    f(oi, p);
+                }
+                for ce in &op.cond_effects {
+                    for &p in &ce.condition {
+                        f(u, p);
+                    }
+                    u += 1;
+                }
+            }
+        };
+        each_condition(&mut |u, p| {
+            missing[u] += 1;
+            triggers_start[p.index() + 1] += 1;
+        });
+        for i in 0..n {
+            triggers_start[i + 1] += triggers_start[i];
+        }
+        let mut fill = triggers_start.clone();
+        let mut triggers = vec![0u32; triggers_start[n] as usize];
+        each_condition(&mut |u, p| {
+            triggers[fill[p.index()] as usize] = u as u32;
+            fill[p.index()] += 1;
+        });
+        for m in &mut missing[num_ops..] {
+            *m += 1;
+        }
+        Units {
+            cond_effect,
+            ce_base,
+            missing,
+            triggers_start,
+            triggers,
+        }
+    }
+
+    /// The units with `f` in their condition.
+    fn triggered_by(&self, f: FactId) -> &[u32] {
+        let s = self.triggers_start[f.index()] as usize;
+        let e = self.triggers_start[f.index() + 1] as usize;
+        &self.triggers[s..e]
+    }
 }
 
 /// The goal facts of `task` that are not relaxed-reachable from `state`,
