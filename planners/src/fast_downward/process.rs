@@ -20,7 +20,7 @@
 
 use std::io::{BufRead, BufReader, Read};
 use std::os::unix::process::CommandExt;
-use std::process::{Command, Stdio};
+use std::process::{ChildStderr, ChildStdout, Command, Stdio};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::thread;
@@ -82,10 +82,33 @@ pub(super) fn run(mut command: Command, watch: &Watch) -> std::io::Result<Finish
     // The id of a process we spawned always fits: Linux pids are < 2^22.
     let pgid = child.id() as i32;
 
-    let stdout = child.stdout.take();
-    let stderr = child.stderr.take();
-    let on_line = watch.on_line.clone();
-    let out_reader = thread::spawn(move || {
+    let out_reader = read_lines(child.stdout.take(), watch.on_line.clone());
+    let err_reader = read_all(child.stderr.take());
+    let (ending, max_rss_kb) = match wait_for(pgid, watch) {
+        Ok(ended) => ended,
+        Err(e) => {
+            let _ = child.wait();
+            return Err(e);
+        }
+    };
+    // The readers end when every holder of the pipes' write ends is gone:
+    // the child, and after a group kill its descendants too.
+    let stdout = out_reader.join().unwrap_or_default();
+    let stderr = err_reader.join().unwrap_or_default();
+    Ok(Finished {
+        ending,
+        stdout,
+        stderr,
+        wall: start.elapsed(),
+        pgid,
+        max_rss_kb,
+    })
+}
+
+/// Reads `stdout` line by line on a thread, passing each line to
+/// `on_line`; the thread returns the whole text.
+fn read_lines(stdout: Option<ChildStdout>, on_line: Option<LineFn>) -> thread::JoinHandle<String> {
+    thread::spawn(move || {
         let mut text = String::new();
         if let Some(out) = stdout {
             let mut reader = BufReader::new(out);
@@ -103,23 +126,31 @@ pub(super) fn run(mut command: Command, watch: &Watch) -> std::io::Result<Finish
             }
         }
         text
-    });
-    let err_reader = thread::spawn(move || {
+    })
+}
+
+/// Reads `stderr` to its end on a thread.
+fn read_all(stderr: Option<ChildStderr>) -> thread::JoinHandle<String> {
+    thread::spawn(move || {
         let mut bytes = Vec::new();
         if let Some(mut err) = stderr {
             let _ = err.read_to_end(&mut bytes);
         }
         String::from_utf8_lossy(&bytes).into_owned()
-    });
+    })
+}
 
+/// Waits for the process group `pgid` to end, killing it when `watch`
+/// is cancelled or its deadline passes; how it ended and its peak memory.
+/// The group is killed on an error too.
+fn wait_for(pgid: i32, watch: &Watch) -> std::io::Result<(Ending, Option<u64>)> {
     let mut pause = Duration::from_micros(200);
-    let (ending, max_rss_kb) = loop {
+    loop {
         match reap(pgid) {
-            Ok(Some((ending, rss))) => break (ending, rss),
+            Ok(Some(ended)) => return Ok(ended),
             Ok(None) => {}
             Err(e) => {
                 kill_group(pgid);
-                let _ = child.wait();
                 return Err(e);
             }
         }
@@ -131,32 +162,18 @@ pub(super) fn run(mut command: Command, watch: &Watch) -> std::io::Result<Finish
         if cancelled || expired {
             kill_group(pgid);
             let rss = reap_blocking(pgid);
-            break (
-                if cancelled {
-                    Ending::Cancelled
-                } else {
-                    Ending::TimedOut
-                },
-                rss,
-            );
+            let ending = if cancelled {
+                Ending::Cancelled
+            } else {
+                Ending::TimedOut
+            };
+            return Ok((ending, rss));
         }
         // Short pauses first, so that quick runs are not charged for the
         // polling; a long run is checked every POLL.
         thread::sleep(pause);
         pause = (pause * 2).min(POLL);
-    };
-    // The readers end when every holder of the pipes' write ends is gone:
-    // the child, and after a group kill its descendants too.
-    let stdout = out_reader.join().unwrap_or_default();
-    let stderr = err_reader.join().unwrap_or_default();
-    Ok(Finished {
-        ending,
-        stdout,
-        stderr,
-        wall: start.elapsed(),
-        pgid,
-        max_rss_kb,
-    })
+    }
 }
 
 /// Reaps the child `pid` if it has ended, with its resource usage.
