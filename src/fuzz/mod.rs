@@ -230,48 +230,90 @@ pub fn campaign(
         let done = done.clone();
         std::thread::spawn(move || {
             FUZZING.with(|f| f.set(true));
-            let mut rng = StdRng::seed_from_u64(seed);
-            let mut report = Report::default();
-            let mut seen: Vec<String> = Vec::new();
-            while report.inputs < iterations && limit.is_none_or(|l| start.elapsed() < l) {
-                let input = target.input(&mut rng);
-                if let Ok(mut slot) = current.input.lock() {
-                    slot.clone_from(&input);
-                }
-                let now = start.elapsed().as_micros() as u64;
-                current.since_us.store(now.max(1), Ordering::SeqCst);
-                let result = std::panic::catch_unwind(AssertUnwindSafe(|| target.run(&input)));
-                current.since_us.store(0, Ordering::SeqCst);
-                report.inputs += 1;
-                let failure = match result {
-                    Ok(Ok(())) => None,
-                    Ok(Err(violation)) => Some(violation),
-                    Err(_) => Some(format!(
-                        "panic: {}",
-                        LAST_PANIC
-                            .with(|p| p.borrow_mut().take())
-                            .unwrap_or_default()
-                    )),
-                };
-                if let Some(why) = failure {
-                    report.failures += 1;
-                    let path = save(&dir, &name_owned, report.inputs, &target.artefact(&input));
-                    // Each distinct failure once; the inputs all go to files.
-                    let key: String = why.chars().take(160).collect();
-                    if !seen.contains(&key) {
-                        eprintln!(
-                            "{name_owned}: input {}: {why} (saved to {path})",
-                            report.inputs
-                        );
-                        seen.push(key);
-                    }
-                }
-            }
-            report.elapsed = start.elapsed();
+            let budget = Budget {
+                iterations,
+                limit,
+                seed,
+                start,
+            };
+            let report = run_inputs(&mut *target, &budget, &current, &dir, &name_owned);
             done.store(true, Ordering::SeqCst);
             report
         })
     };
+    watch_for_hangs(&done, &current, start, failures_dir, name);
+    worker
+        .join()
+        .map_err(|_| anyhow::anyhow!("the fuzzing worker died"))
+}
+
+/// How many inputs a campaign runs, for how long, from which seed.
+struct Budget {
+    iterations: u64,
+    limit: Option<Duration>,
+    seed: u64,
+    start: Instant,
+}
+
+/// Runs inputs of `target` within `budget`, publishing the current one in
+/// `current` for the hang watch; each failing input is saved to `dir`,
+/// and each distinct failure is reported once.
+fn run_inputs(
+    target: &mut (dyn Target + Send),
+    budget: &Budget,
+    current: &Current,
+    dir: &Path,
+    name: &str,
+) -> Report {
+    let start = budget.start;
+    let mut rng = StdRng::seed_from_u64(budget.seed);
+    let mut report = Report::default();
+    let mut seen: Vec<String> = Vec::new();
+    while report.inputs < budget.iterations && budget.limit.is_none_or(|l| start.elapsed() < l) {
+        let input = target.input(&mut rng);
+        if let Ok(mut slot) = current.input.lock() {
+            slot.clone_from(&input);
+        }
+        let now = start.elapsed().as_micros() as u64;
+        current.since_us.store(now.max(1), Ordering::SeqCst);
+        let result = std::panic::catch_unwind(AssertUnwindSafe(|| target.run(&input)));
+        current.since_us.store(0, Ordering::SeqCst);
+        report.inputs += 1;
+        let failure = match result {
+            Ok(Ok(())) => None,
+            Ok(Err(violation)) => Some(violation),
+            Err(_) => Some(format!(
+                "panic: {}",
+                LAST_PANIC
+                    .with(|p| p.borrow_mut().take())
+                    .unwrap_or_default()
+            )),
+        };
+        if let Some(why) = failure {
+            report.failures += 1;
+            let path = save(dir, name, report.inputs, &target.artefact(&input));
+            // Each distinct failure once; the inputs all go to files.
+            let key: String = why.chars().take(160).collect();
+            if !seen.contains(&key) {
+                eprintln!("{name}: input {}: {why} (saved to {path})", report.inputs);
+                seen.push(key);
+            }
+        }
+    }
+    report.elapsed = start.elapsed();
+    report
+}
+
+/// Until `done`, checks that no input has run longer than `HANG`; a hang
+/// saves the input and ends the process with status 1, since the worker
+/// thread cannot be stopped.
+fn watch_for_hangs(
+    done: &AtomicBool,
+    current: &Current,
+    start: Instant,
+    failures_dir: &Path,
+    name: &str,
+) {
     while !done.load(Ordering::SeqCst) {
         std::thread::sleep(Duration::from_millis(50));
         let since = current.since_us.load(Ordering::SeqCst);
@@ -290,9 +332,6 @@ pub fn campaign(
             }
         }
     }
-    worker
-        .join()
-        .map_err(|_| anyhow::anyhow!("the fuzzing worker died"))
 }
 
 /// Saves a failing input as `DIR/NAME-INDEX.bin`; returns the path (or why
