@@ -208,90 +208,108 @@ impl FactLayers {
         // not been counted down yet; first the state's facts.
         let mut fresh = reached;
         loop {
-            for (wi, &word) in fresh.iter().enumerate() {
-                let mut bits = word;
-                while bits != 0 {
-                    let f = wi * 64 + bits.trailing_zeros() as usize;
-                    bits &= bits - 1;
-                    debug_assert!(f + 1 < pre_of_start.len());
-                    // SAFETY: `f < 64 * W` and `pre_of_start` has
-                    // `64 * MAX_WORDS + 1 > 64 * W` entries, each at most
-                    // `pre_of.len()`, in increasing order (built in `new`).
-                    let list = unsafe {
-                        let lo = *pre_of_start.get_unchecked(f) as usize;
-                        let hi = *pre_of_start.get_unchecked(f + 1) as usize;
-                        pre_of.get_unchecked(lo..hi)
-                    };
-                    for &o in list {
-                        let o = o as usize;
-                        debug_assert!(o < unsat.len() && (o + 1) * W <= eff_mask.len());
-                        // SAFETY: every entry of `pre_of` is an operator
-                        // index, below `unsat.len()` (the number of
-                        // operators), built in `new`.
-                        let u = unsafe { unsat.get_unchecked_mut(o) };
-                        *u -= 1;
-                        if *u == 0 {
-                            if UNIT {
-                                // SAFETY: `eff_mask` has `W` words per
-                                // operator and `o` is an operator.
-                                or_into(&mut next, unsafe {
-                                    eff_mask.get_unchecked(o * W..o * W + W)
-                                });
-                            } else {
-                                offer(ring, o, cur);
-                            }
-                        }
-                    }
+            count_down(&fresh, pre_of_start, pre_of, unsat, |o| {
+                if UNIT {
+                    debug_assert!((o + 1) * W <= eff_mask.len());
+                    // SAFETY: `eff_mask` has `W` words per operator and
+                    // `o` is an operator.
+                    or_into(&mut next, unsafe {
+                        eff_mask.get_unchecked(o * W..o * W + W)
+                    });
+                } else {
+                    offer(ring, o, cur);
                 }
-            }
+            });
             if UNIT {
                 // The facts first reached by the operators just fired,
                 // one layer up.
-                let mut any = 0;
-                for i in 0..W {
-                    fresh[i] = next[i] & !reached[i];
-                    any |= fresh[i];
-                    reached[i] |= fresh[i];
-                }
-                if any == 0 {
+                if !settle_layer(&mut fresh, &mut reached, &next) {
                     return INF; // nothing left to settle: a dead end
                 }
                 next = [0; W];
                 key += 1;
-                if covers(&reached, &goal) {
-                    return key;
+            } else {
+                // The next facts to settle: the current layer again
+                // (zero-cost operators may have added to it), else the
+                // next non-empty one.
+                let mut empty_layers = 0;
+                loop {
+                    let layer = &mut ring[cur * W..cur * W + W];
+                    let any = settle_layer(&mut fresh, &mut reached, layer);
+                    layer.fill(0);
+                    if any {
+                        break;
+                    }
+                    empty_layers += 1;
+                    if empty_layers >= self.span {
+                        return INF; // nothing left to settle: a dead end
+                    }
+                    cur = (cur + 1) & mask;
+                    key += 1;
                 }
-                continue;
-            }
-            // The next facts to settle: the current layer again (zero-cost
-            // operators may have added to it), else the next non-empty one.
-            let mut empty_layers = 0;
-            loop {
-                let layer = &mut ring[cur * W..cur * W + W];
-                let mut any = 0;
-                for i in 0..W {
-                    fresh[i] = layer[i] & !reached[i];
-                    any |= fresh[i];
-                    layer[i] = 0;
-                }
-                if any != 0 {
-                    break;
-                }
-                empty_layers += 1;
-                if empty_layers >= self.span {
-                    return INF; // nothing left to settle: a dead end
-                }
-                cur = (cur + 1) & mask;
-                key += 1;
-            }
-            for i in 0..W {
-                reached[i] |= fresh[i];
             }
             if covers(&reached, &goal) {
                 return key;
             }
         }
     }
+}
+
+/// Counts down the unsatisfied preconditions of the operators of every
+/// fact in `fresh`, calling `fire` with each operator whose last one it was.
+#[inline(always)]
+fn count_down<const W: usize>(
+    fresh: &[u64; W],
+    pre_of_start: &[u32],
+    pre_of: &[u32],
+    unsat: &mut [u32],
+    mut fire: impl FnMut(usize),
+) {
+    for (wi, &word) in fresh.iter().enumerate() {
+        let mut bits = word;
+        while bits != 0 {
+            let f = wi * 64 + bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            debug_assert!(f + 1 < pre_of_start.len());
+            // SAFETY: `f < 64 * W` and `pre_of_start` has
+            // `64 * MAX_WORDS + 1 > 64 * W` entries, each at most
+            // `pre_of.len()`, in increasing order (built in `new`).
+            let list = unsafe {
+                let lo = *pre_of_start.get_unchecked(f) as usize;
+                let hi = *pre_of_start.get_unchecked(f + 1) as usize;
+                pre_of.get_unchecked(lo..hi)
+            };
+            for &o in list {
+                let o = o as usize;
+                debug_assert!(o < unsat.len());
+                // SAFETY: every entry of `pre_of` is an operator index,
+                // below `unsat.len()` (the number of operators), built in
+                // `new`.
+                let u = unsafe { unsat.get_unchecked_mut(o) };
+                *u -= 1;
+                if *u == 0 {
+                    fire(o);
+                }
+            }
+        }
+    }
+}
+
+/// `fresh` becomes the facts of `layer` not yet `reached`, and they are
+/// reached; whether there were any.
+#[inline(always)]
+fn settle_layer<const W: usize>(
+    fresh: &mut [u64; W],
+    reached: &mut [u64; W],
+    layer: &[u64],
+) -> bool {
+    let mut any = 0;
+    for i in 0..W {
+        fresh[i] = layer[i] & !reached[i];
+        any |= fresh[i];
+        reached[i] |= fresh[i];
+    }
+    any != 0
 }
 
 /// `acc |= bits`, word by word.
