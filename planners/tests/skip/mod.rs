@@ -41,3 +41,20 @@ pub fn fast_downward(test: &str) -> Option<FastDownward> {
         }
     }
 }
+
+/// Whether the program `tool` is on `PATH`; otherwise prints a `SKIPPED:`
+/// line for `test` with the package that provides it, or panics when the
+/// environment variable `require` is `1` (CI sets it, so that there the
+/// test runs instead of skipping).
+pub fn tool(test: &str, tool: &str, package: &str, require: &str) -> bool {
+    let found = std::env::var_os("PATH")
+        .is_some_and(|path| std::env::split_paths(&path).any(|dir| dir.join(tool).is_file()));
+    if found {
+        return true;
+    }
+    if std::env::var(require).is_ok_and(|v| v == "1") {
+        panic!("{require}=1 but {tool} is not installed (apt-get install {package})");
+    }
+    eprintln!("SKIPPED: {test}: {tool} is not installed (apt-get install {package})");
+    false
+}

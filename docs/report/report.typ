@@ -1,0 +1,374 @@
+// The technical report of armplan. Built by docs/report/build.sh; every
+// number comes from docs/report/data/ (see lib.typ), never from this text.
+#import "lib.typ": *
+
+#set document(title: "armplan: a planning system for robot arms")
+#set page(paper: "a4", margin: (x: 1.7cm, y: 1.6cm), numbering: "1 / 1")
+#set text(font: "Libertinus Serif", size: 9.5pt, lang: "en")
+#set par(justify: true, leading: 0.5em, spacing: 0.7em)
+#set heading(numbering: "1.1")
+#show heading.where(level: 1): set text(size: 12pt)
+#show heading.where(level: 2): set text(size: 10pt)
+#show heading: set block(above: 0.9em, below: 0.5em)
+#show raw: set text(font: "DejaVu Sans Mono", size: 0.92em)
+#show figure.caption: set text(size: 8pt)
+#set figure(gap: 0.4em)
+#show figure: set block(above: 0.6em, below: 0.6em)
+
+#let domain = read("/domain.pddl")
+#let shot(name) = image("figures/shot-" + name + ".png")
+#let row(table-name, key) = csv(data + "tables/" + table-name + ".csv").find(r => r.first() == key)
+
+#align(center)[
+  #text(size: 16pt, weight: "bold")[armplan: a planning system for robot arms] \
+  #v(2pt)
+  #text(size: 9pt)[Technical report of the Automated Block Manipulation project (AI Planning, project 1).
+  Measured on #meta.date_utc at commit #raw(meta.commit) (#meta.tree tree), on a
+  #meta.cores\-core #meta.cpu with #meta.memory_gb GB (#meta.os), Rust #meta.rustc, #meta.fast_downward.
+  Rebuilt with #raw("docs/report/build.sh").]
+]
+
+= Introduction
+
+The assignment asks for a simulated workshop in which robot arms grasp,
+move and stack blocks on several tables, a PDDL model of it, a generator of
+`problem.pddl` from the simulation's state, a call to Fast Downward, and the
+animated execution of the plan it returns. This is the Blocks World, one of
+the oldest planning domains: its states are towers of blocks, its actions
+pick up, put down, stack and unstack, and optimal planning in it is
+NP-hard. The workshop adds arms with limited reach, several tables,
+blocks of different sizes, fragile blocks, forbidden zones and action
+costs.
+
+armplan is written in Rust rather than the suggested Python. It has its own
+planner (PDDL parser, grounder, search and heuristics), with Fast Downward
+as a second backend behind the same interface, so that every result can be
+cross-checked. The objectives were: one PDDL domain that both the simulation
+and the planners obey; plans that are checked before they run; parallel
+execution with several arms; and numbers that can be reproduced. Every
+number in this report was written by the build script into a data file and
+read from there.
+
+= System architecture
+
+#figure(
+  kind: image,
+  architecture(),
+  caption: [The workspace, drawn from `cargo metadata` and the `mod`
+  declarations of each crate's root: the crates (top depends on below),
+  their top-level modules and lines of Rust.],
+) <arch>
+
+The code is three crates (@arch). `planners` is a classical planner that
+knows nothing of robots. `workshop` is the robot-arm model: the world and
+its rules, goals, scenario files, PDDL export and import, the planning call,
+the schedule and the executor; it never prints and never depends on a
+window or command-line crate. `armplan` is the binary: one file per
+subcommand under `cli/`, the macroquad window under `gui/`, and the
+comparison harness. The compiler enforces these boundaries, since a crate
+cannot name a crate it does not depend on. A `tidy` test checks the rest
+(module docs everywhere, only the binary prints).
+
+*Data flow.* A scenario file (TOML) or the window's state gives a `World`
+(zones, towers, grippers) and a `Goal`. The goal is validated first. The
+world and goal become a problem AST of the compiled-in `domain.pddl`, printed
+as `problem.pddl`. A backend (the native engine, or Fast Downward as a
+subprocess) solves it behind the `Planner` trait. The plan is checked by an
+independent validator, replayed in the simulation, lifted to a partial
+order and scheduled in parallel time steps. The executor applies it step by
+step; the world emits `Event`s, which the window animates.
+
+*Planning lifecycle.* (1) Validate the goal and explain a refusal in words.
+(2) Export the problem. (3) Parse, check and ground it; a goal fact that
+relaxed reachability cannot reach is reported by name before any search.
+(4) Search under time and memory limits, with progress and cancellation;
+"no plan", "limit reached" and "cancelled" are outcomes, not errors.
+(5) Validate the plan and its cost. (6) Schedule, then execute; a step that
+fails leaves the world unchanged.
+
+= PDDL modelling
+
+The domain keeps the assignment's three types: `arm`, `block` and
+`location` (a zone or table). Block shape and colour are not types: no
+action depends on them, so they stay in the simulation. Sizes, fragility,
+reach and forbidden zones are static facts, so the grounder removes them
+and they cost nothing during search. The predicates, quoted from
+`domain.pddl`:
+
+#listing-text(pddl-block(domain, "(:predicates"))
+
+The first six predicates are the fluents of the assignment's sample
+domain. Two changes make the model correct with several arms: a held block
+is not `clear`, and `at` holds for every block of a tower, not only its
+bottom. The four actions all take the arm first and the zone last:
+
+#grid(columns: 2, gutter: 6pt,
+  listing-text(pddl-block(domain, "(:action pick-up"), size: 6.5pt, breakable: false),
+  listing-text(pddl-block(domain, "(:action stack"), size: 6.5pt, breakable: false),
+  listing-text(pddl-block(domain, "(:action put-down"), size: 6.5pt, breakable: false),
+  listing-text(pddl-block(domain, "(:action unstack"), size: 6.5pt, breakable: false),
+)
+
+*Constraints.* An arm holds at most one block (`arm-empty` and `holding`
+are exclusive). A block is picked up only when clear, so towers are taken
+apart from the top. Reach (`can-reach`), forbidden zones (`can-place`,
+checked for the whole tower's zone), sizes (`fits-on`, a block goes only
+on a block at least as large) and fragility (`not (fragile ?bottom)`) are
+preconditions. Costs are per block (`move-cost`): with unit costs, plan
+cost equals plan length. Collisions are not in PDDL: two arms in one zone
+at the same time is a scheduling question, so the state space does not
+grow with time. Zones have room for any number of towers; that keeps every
+arrangement reachable.
+
+*States and transitions.* The generated problem of the appendix
+(@appendix) starts with `block_a` on `block_b` on `table1` and `block_d` on
+`block_e` on `table2`. Its first plan step is
+#raw(read(data + "raw/plan.txt").split("\n").first()). `unstack` needs
+the arm empty, the zone in reach, and the block clear and on the one
+below; afterwards the arm holds the block, the block below is clear, and
+the moved block is in no zone and not clear, so no other arm can stack onto
+it. The simulation checks the same preconditions in the same order; a
+property test checks that simulation and validator accept exactly the same
+operations after random walks.
+
+= Implementation
+
+*Design choices.* Typed ids (`BlockId`, `FactId`, `OpId`) are indices
+into vectors. The world is a list of towers per zone plus one gripper per
+arm; an operation is checked, then applied, and returns events. The planner
+is a pipeline with one module per stage: text, S-expressions, AST, checked
+AST, ground STRIPS task, search. Problems are built as ASTs and printed,
+never concatenated as strings, and `parse(print(ast)) = ast` is tested.
+
+*State and constraint management.* The grounder instantiates actions by
+relaxed reachability (a Datalog fixpoint), removes static facts, and
+derives mutex groups by invariant synthesis. Search states are bit sets,
+stored once in a hash-deduplicated arena; per-state data are flat vectors.
+A goal is validated before planning: `block_c on block_b` with `block_b`
+fragile is refused with that reason (@edge).
+
+*Fast Downward integration.* The adapter writes the domain and problem
+into a temporary folder, runs `fast-downward.py` with the same search
+string, reads `sas_plan` and its statistics, and validates the plan like
+any other. Both backends accept Fast Downward's syntax, e.g.
+`astar(lmcut())`, so a user switches backends without learning a new
+language.
+
+*Plan parsing and execution.* Plan files are ours, Fast Downward's
+`sas_plan`, or the assignment's form with three-argument `stack`. Each step
+is checked by the simulation before anything runs. The plan is lifted to
+its interference partial order; an exact scheduler then finds the
+shortest parallel schedule, with at most one action per arm and per zone
+in a time step, and may hand a move to another arm that reaches the same
+zones.
+
+*Difficulties and solutions.* (1) The assignment's sample domain does not
+delete `clear` when a block is picked up; with two arms, Fast Downward's
+optimal plan then stacks a block onto one another arm is carrying. Our
+domain deletes it, and the simulation refuses such a plan at the faulty
+step (@edge). (2) Comparing with Fast Downward needs equal tie-breaking:
+the grounder numbers facts and operators in Fast Downward's variable order,
+so both backends expand the same states (@backends). (3) Optimal search
+does not scale to the large warehouse; `armplan run` and the window
+switch to greedy search above ten blocks. (4) Bad input must never crash:
+the S-expression reader is iterative with a depth cap, every error names
+file, line and column, and a fuzzing campaign runs in CI.
+
+= The graphical interface
+
+The window uses macroquad, a small immediate-mode Rust library on OpenGL.
+It draws zones as tables, blocks as squares or capped cylinders (width by
+size, a mark on fragile ones), and each arm on a ceiling rail with a
+gripper that closes around the block it holds. Planning runs on its own
+thread, so a frame never blocks. The animation plays events of the
+simulation one parallel time step at a time; the world only changes by
+whole steps, so Pause, Step and Reset never leave a block in mid-air.
+Static parts are drawn once off-screen and copied each frame.
+
+// Numbered marks over a screenshot, at fractions of its width and height.
+#let marked(name, marks, width: 100%) = box(width: width, {
+  shot(name)
+  for (i, (x, y)) in marks.enumerate() {
+    place(top + left, dx: x * 100%, dy: y * 100%,
+      circle(radius: 6pt, fill: rgb("#d62728"), stroke: white + 0.8pt,
+        align(center + horizon, text(fill: white, size: 7pt, weight: "bold", str(i + 1)))))
+  }
+})
+
+#figure(
+  marked("step", ((0.005, 0.05), (0.33, 0.03), (0.005, 0.52), (0.005, 0.70), (0.69, 0.09), (0.69, 0.29), (0.69, 0.45), (0.69, 0.78)), width: 86%),
+  caption: [The default scenario during the first time step (`armplan gui
+  --screenshot --after plan,step`). (1) The toolbar: the assignment's
+  buttons, each with its key. (2) The arms on their rail, with state
+  badges; arm1's gripper is closed on the block it carries. (3) The
+  workspace: tables with their towers, and under each table a chip for
+  every arm that reaches it. (4) The goal view: the target tower, with the
+  number of goal relations still to reach. (5) The planner selector:
+  backend and configuration. (6) Messages. (7) Every arm's and block's
+  state. (8) The plan, with the executing step highlighted, and its length,
+  cost, makespan and planner statistics.],
+  kind: image,
+) <gui>
+
+The toolbar holds the assignment's buttons (Extract Initial State, Define
+Goal, Plan, Execute Plan, Reset) and Load Scenario, Load Plan, Step and
+Pause, each with a key. The panel on the right shows the planner selector,
+progress with a Cancel button, messages (errors in red), every arm's and
+block's state and the last action. Define Goal lets the user drag blocks
+in the goal view; a drop the goal cannot allow (onto a fragile or smaller
+block, into a forbidden zone) is refused with its reason.
+
+= Tests and results
+
+The test suite runs unit tests on hand-checked tasks, golden files,
+property tests, the binary's subcommands, and the real window under Xvfb.
+Here we report the measurements of the build. @scen lists the
+#numbers.scenarios bundled scenarios and the plans found by the native
+planner: A\* with LM-cut (optimal) and lazy greedy best-first search with
+FF and preferred operators (GBFS, satisficing).
+
+#figure(
+  data-table("scenarios", text-cols: (0, 4)),
+  caption: [The scenarios and the cost and length of the plans found.
+  A status in place of a number: no plan within the time limit.],
+) <scen>
+
+*Optimality.* LM-cut is admissible, so A\* plans are optimal; GBFS plans
+are longer on most scenarios. In `action-costs` the cheapest plan is not
+the shortest, and both backends find the cheaper one.
+
+#figure(
+  data-table("optimal", groups: (("", 1), ("cost", 2), ("expanded", 2), ("search time (s)", 2), ("total time (s)", 2), ("peak memory (MB)", 2))),
+  caption: [A\* with LM-cut, native (N) against Fast Downward (FD), per scenario.],
+) <optimal>
+
+#figure(
+  data-table("backends", groups: (("", 1), ("tasks", 5), ("search time (s), sum", 2), ("total time (s), geo. mean", 2), ("peak memory (MB), geo. mean", 2))),
+  caption: [Native against Fast Downward for each configuration, over the
+  scenarios both solved: how many with equal costs and equal expansion
+  counts, the sum of search times, and geometric means of total time and
+  peak memory.],
+) <backends>
+
+*Planner time and memory.* @optimal and @backends compare the backends.
+Fast Downward's total time is dominated by starting Python and its
+translator, so total times favour the native planner; search times are
+closer. Both backends find plans of the same cost and expand the same
+number of states, which is the strongest evidence that the native search
+is a faithful implementation.
+
+#figure(
+  data-table("heuristics", groups: (("", 1), ("expanded states", 4), ("total time (s)", 4))),
+  caption: [Extension 8: the assignment's configurations on the native
+  planner. Blind, h-max and LM-cut are A\*; the last is GBFS.],
+) <heur>
+
+*Heuristic comparison.* @heur shows the expected order. Blind search
+expands the most states; h-max, admissible but weak, fewer; LM-cut far
+fewer, at a higher cost per state. GBFS with FF expands fewest, but its
+plans are not optimal. On the large warehouse the optimal configurations
+reach the time limit.
+
+#figure(
+  grid(columns: 2, gutter: 6pt,
+    scaling-plot("time_s", [time (s)]),
+    scaling-plot("expanded", [expanded])),
+  caption: [Scaling on scenarios from `armplan generate` (3 zones, mean
+  over #numbers.scaling.seeds seeds): total time and expanded states against
+  the number of blocks. Missing points: no seed solved in the time limit.
+  #scaling-legend()],
+) <scaling>
+
+*Scaling.* @scaling and @scal-table show that optimal search grows
+exponentially with the number of blocks: each block multiplies the states
+LM-cut must expand. More arms make the state space larger still (each arm
+can hold a block), though they shorten the parallel schedule. Greedy search
+stays fast over the whole series.
+
+#figure(
+  data-table("scaling"),
+  caption: [The scaling series: solved seeds, mean total time (s) and mean
+  expanded states of the solved ones.],
+) <scal-table>
+
+== Edge cases and failures <edge>
+
+Each output below is the binary's, captured by the build.
+
+#columns(2, gutter: 8pt)[
+  *A refused goal* names the relation at fault, before any search:
+  #listing(data + "raw/edge-refused-goal.txt", size: 6.5pt)
+  *A bad input* gets its file, line and column:
+  #listing(data + "raw/edge-bad-bytes.txt", size: 6.5pt)
+  #listing(data + "raw/edge-bad-scenario.txt", size: 6.5pt)
+  #colbreak()
+  *A time limit* is an outcome, with exit code 1:
+  #listing(data + "raw/edge-time-limit.txt", size: 6.5pt)
+  *The sample domain's two-arm plan* is refused at the step that stacks
+  onto a carried block:
+  #listing(data + "raw/edge-refused-plan.txt", size: 6.5pt)
+]
+
+= Extensions
+
+All the assignment's extensions but one are implemented. *Several arms*
+(1): arms with their own reach, parallel time steps, one arm per zone per
+step. In @scen, the five-block example costs fewer actions with two arms
+than with one, because the second arm saves put-downs. *Block sizes* (2),
+*action costs* (3), *forbidden zones* (4) and *fragile blocks* (6) are
+static facts: the grounder removes them, so they prune operators rather
+than slow the search. *Interactive mode* (7): goals by drag and drop. *The
+heuristic comparison* (8) is @heur. *Multiple grippers* (5) are not
+implemented: an arm holds one block.
+
+Beyond the assignment: the native planner with LM-cut, FF, h-max, h-add
+and landmarks; an exact parallel scheduler; plan files in three formats;
+`armplan compare` with plots; a random generator of solvable scenarios;
+and a fuzzing campaign.
+
+= Conclusion
+
+armplan meets the assignment's requirements: a simulation with a window,
+one PDDL domain, problem generation, Fast Downward and a native planner
+behind one interface, and checked, animated, parallel execution. The
+measurements show that both backends agree on costs and expansions.
+Building it taught us the details that make PDDL models correct with
+several agents, the tie-breaking that makes two planners comparable, and
+that numbers in a report must come from a script.
+
+*Limitations.* Optimal search does not finish on the largest scenario.
+Collisions are handled only by the scheduler, and the cost objective may
+miss a plan with a shorter schedule. Zones have unlimited room. An arm has
+one gripper. Block shapes and colours are not in PDDL, so an imported
+problem gets default ones. Some Fast Downward configurations (e.g.
+`seq-sat-lama-2011`) are not built natively.
+
+*Possible improvements.* Temporal planning, so that collisions and
+durations enter the model; zone capacities; multi-gripper arms; and
+makespan-optimal search for larger tasks.
+
+= Appendices <appendix>
+
+*A generated `problem.pddl`*, by `armplan extract` from the default scenario:
+
+#columns(2, gutter: 8pt, listing(data + "raw/problem.pddl", size: 6.3pt))
+
+*The plan obtained* by `armplan plan domain.pddl problem.pddl --search
+'astar(lmcut())'`, and its parallel schedule by `armplan run`:
+
+#grid(columns: (1fr, 1.6fr), gutter: 8pt,
+  listing(data + "raw/plan.txt", size: 6.3pt),
+  listing(data + "raw/run.txt", size: 5.6pt))
+
+#figure(
+  grid(columns: 2, gutter: 4pt, shot("start"), shot("done"), shot("hanoi"), shot("forbidden")),
+  caption: [More screenshots. Top: the default scenario before planning
+  and after execution, every goal relation checked. Bottom: Tower of Hanoi
+  after planning (sizes drawn as widths), and forbidden zones before
+  planning (each arm's chips under the tables show its reach).],
+)
+
+#figure(
+  shot("warehouse"),
+  caption: [The large warehouse after execution with three arms.],
+)
