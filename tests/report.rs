@@ -35,7 +35,12 @@ fn report_dir() -> PathBuf {
 
 /// The PDF's text, one string per page, or `None` when the test skips.
 fn pdf_pages(test: &str) -> Option<Vec<String>> {
-    if !skip::tool(test, "pdftotext", "poppler-utils", "ARMPLAN_REQUIRE_PDFTOTEXT") {
+    if !skip::tool(
+        test,
+        "pdftotext",
+        "poppler-utils",
+        "ARMPLAN_REQUIRE_PDFTOTEXT",
+    ) {
         return None;
     }
     let out = Command::new("pdftotext")
@@ -43,7 +48,11 @@ fn pdf_pages(test: &str) -> Option<Vec<String>> {
         .arg("-")
         .output()
         .expect("pdftotext runs");
-    assert!(out.status.success(), "pdftotext failed: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "pdftotext failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = String::from_utf8(out.stdout).expect("pdftotext writes UTF-8");
     // pdftotext ends every page with a form feed.
     let mut pages: Vec<String> = text.split('\u{c}').map(str::to_string).collect();
@@ -144,20 +153,35 @@ fn tables_are_drawn_only_from_data_files() {
                 .map(move |_| p.as_path())
         })
         .collect();
-    assert_eq!(calls.len(), 1, "table( is called outside data-table: {calls:?}");
+    assert_eq!(
+        calls.len(),
+        1,
+        "table( is called outside data-table: {calls:?}"
+    );
     assert!(calls[0].ends_with("lib.typ"));
-    let used: Vec<String> = sources.iter().flat_map(|(_, t)| tables_in_source(t)).collect();
+    let used: Vec<String> = sources
+        .iter()
+        .flat_map(|(_, t)| tables_in_source(t))
+        .collect();
     let mut files: Vec<String> = std::fs::read_dir(dir.join("data/tables"))
         .expect("docs/report/data/tables exists")
         .map(|e| e.expect("readable entry").path())
         .filter(|p| p.extension().is_some_and(|e| e == "csv"))
-        .map(|p| p.file_stem().unwrap_or_default().to_string_lossy().into_owned())
+        .map(|p| {
+            p.file_stem()
+                .unwrap_or_default()
+                .to_string_lossy()
+                .into_owned()
+        })
         .collect();
     files.sort();
     let mut shown = used.clone();
     shown.sort();
     shown.dedup();
-    assert_eq!(shown, files, "every table file is shown, and every shown table has its file");
+    assert_eq!(
+        shown, files,
+        "every table file is shown, and every shown table has its file"
+    );
 }
 
 #[test]

@@ -36,7 +36,7 @@ compare_scenarios=("$repo"/scenarios/*.toml)
 configs=('astar(blind())' 'astar(hmax())' 'astar(lmcut())' 'lazy_greedy([ff()], preferred=[ff()])')
 compare_limit=20
 # The scaling series: `armplan generate` over blocks x arms x seeds.
-scaling_blocks=(4 6 8 10 12 14)
+scaling_blocks=(4 6 8 10 12 14 16 18)
 scaling_arms=(1 2 3)
 scaling_seeds=(1 2 3)
 scaling_zones=3

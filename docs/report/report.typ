@@ -18,6 +18,17 @@
 #let domain = read("/domain.pddl")
 #let shot(name) = image("figures/shot-" + name + ".png")
 #let row(table-name, key) = csv(data + "tables/" + table-name + ".csv").find(r => r.first() == key)
+// Scenarios whose two plans (A* LM-cut, GBFS) were both found, and those
+// of them where GBFS's plan costs more.
+#let scen-rows = csv(data + "tables/scenarios.csv").slice(1).filter(r => r.at(5).match(regex("^[0-9]+$")) != none and r.at(7).match(regex("^[0-9]+$")) != none)
+#let both-solved = scen-rows.len()
+// The configurations of the heuristic table that solved a scenario.
+#let solvers(key) = {
+  let header = csv(data + "tables/heuristics.csv").first()
+  let r = row("heuristics", key)
+  range(1, 5).filter(i => r.at(i).match(regex("^[0-9]+$")) != none).map(i => header.at(i)).join(", ")
+}
+#let gbfs-longer = scen-rows.filter(r => int(r.at(7)) > int(r.at(5))).len()
 
 #align(center)[
   #text(size: 16pt, weight: "bold")[armplan: a planning system for robot arms] \
@@ -196,9 +207,9 @@ Static parts are drawn once off-screen and copied each frame.
 })
 
 #figure(
-  marked("step", ((0.005, 0.05), (0.33, 0.03), (0.005, 0.52), (0.005, 0.70), (0.69, 0.09), (0.69, 0.29), (0.69, 0.45), (0.69, 0.78)), width: 86%),
-  caption: [The default scenario during the first time step (`armplan gui
-  --screenshot --after plan,step`). (1) The toolbar: the assignment's
+  marked("step", ((0.675, 0.0), (0.36, 0.15), (0.005, 0.52), (0.06, 0.665), (0.955, 0.06), (0.955, 0.24), (0.955, 0.41), (0.955, 0.71)), width: 86%),
+  caption: [The default scenario during the first time step, made with
+  `armplan gui --after plan,step`. (1) The toolbar: the assignment's
   buttons, each with its key. (2) The arms on their rail, with state
   badges; arm1's gripper is closed on the block it carries. (3) The
   workspace: tables with their towers, and under each table a chip for
@@ -228,14 +239,16 @@ planner: A\* with LM-cut (optimal) and lazy greedy best-first search with
 FF and preferred operators (GBFS, satisficing).
 
 #figure(
-  data-table("scenarios", text-cols: (0, 4)),
+  data-table("scenarios", text-cols: (0, 4), groups: (("", 5), ([A\* LM-cut], 2), ([GBFS FF], 2))),
   caption: [The scenarios and the cost and length of the plans found.
   A status in place of a number: no plan within the time limit.],
 ) <scen>
 
-*Optimality.* LM-cut is admissible, so A\* plans are optimal; GBFS plans
-are longer on most scenarios. In `action-costs` the cheapest plan is not
-the shortest, and both backends find the cheaper one.
+*Optimality.* LM-cut is admissible, so the A\* plans are optimal. GBFS
+plans are valid but often longer: #gbfs-longer of the #both-solved
+scenarios both solved have a costlier GBFS plan. In `action-costs` the
+cheapest plan (cost #row("scenarios", "action-costs").at(5), #row("scenarios", "action-costs").at(6) actions)
+is not the shortest one; A\* finds the cheaper.
 
 #figure(
   data-table("optimal", groups: (("", 1), ("cost", 2), ("expanded", 2), ("search time (s)", 2), ("total time (s)", 2), ("peak memory (MB)", 2))),
@@ -252,10 +265,15 @@ the shortest, and both backends find the cheaper one.
 
 *Planner time and memory.* @optimal and @backends compare the backends.
 Fast Downward's total time is dominated by starting Python and its
-translator, so total times favour the native planner; search times are
-closer. Both backends find plans of the same cost and expand the same
-number of states, which is the strongest evidence that the native search
-is a faithful implementation.
+translator (its search times are a small part of it), so total times
+favour the native planner; search times are close. With LM-cut, both
+backends found plans of equal cost on #row("backends", "LM-cut").at(4) of
+the #row("backends", "LM-cut").at(3) scenarios both solved, and expanded
+the same number of states on #row("backends", "LM-cut").at(5): equal
+expansion counts are the strongest evidence that the native search is a
+faithful implementation of the same algorithm. Times were measured once
+per cell on a shared machine (load #meta.load when measuring started), so
+they are indicative only; expansion counts do not depend on load.
 
 #figure(
   data-table("heuristics", groups: (("", 1), ("expanded states", 4), ("total time (s)", 4))),
@@ -263,11 +281,13 @@ is a faithful implementation.
   planner. Blind, h-max and LM-cut are A\*; the last is GBFS.],
 ) <heur>
 
-*Heuristic comparison.* @heur shows the expected order. Blind search
-expands the most states; h-max, admissible but weak, fewer; LM-cut far
-fewer, at a higher cost per state. GBFS with FF expands fewest, but its
-plans are not optimal. On the large warehouse the optimal configurations
-reach the time limit.
+*Heuristic comparison.* @heur shows the expected order among the optimal
+configurations: blind search expands the most states; h-max, admissible
+but weak, fewer; LM-cut far fewer, at a higher cost per state, so on tiny
+tasks it is not faster. GBFS with FF usually expands fewer states still,
+but not always, and its plans are not optimal. On the large warehouse
+(#row("scenarios", "large-warehouse").at(1) blocks), within
+#meta.compare_limit_s s, a plan was found by: #solvers("large-warehouse").
 
 #figure(
   grid(columns: 2, gutter: 6pt,
@@ -279,11 +299,14 @@ reach the time limit.
   #scaling-legend()],
 ) <scaling>
 
-*Scaling.* @scaling and @scal-table show that optimal search grows
-exponentially with the number of blocks: each block multiplies the states
-LM-cut must expand. More arms make the state space larger still (each arm
-can hold a block), though they shorten the parallel schedule. Greedy search
-stays fast over the whole series.
+*Scaling.* @scaling and @scal-table: the cost of optimal search depends
+on the instance as much as on its size. Generated goals are partial
+(some blocks have no goal place), so a large instance can be easy, and
+seeds of one size differ by orders of magnitude. The trend is still clear:
+LM-cut's expansions grow quickly with blocks and with arms (each arm
+multiplies the states, since it may hold any block), and from some size on
+seeds reach the #meta.scaling_limit_s s limit. GBFS stays fast over the
+whole series.
 
 #figure(
   data-table("scaling"),
@@ -313,8 +336,12 @@ Each output below is the binary's, captured by the build.
 
 All the assignment's extensions but one are implemented. *Several arms*
 (1): arms with their own reach, parallel time steps, one arm per zone per
-step. In @scen, the five-block example costs fewer actions with two arms
-than with one, because the second arm saves put-downs. *Block sizes* (2),
+step. In @scen, the assignment's five-block example costs
+#row("scenarios", "five-blocks-two-arms").at(5) with two arms and
+#row("scenarios", "five-blocks-three-tables").at(5) with one: the second
+arm saves put-downs. LM-cut expanded
+#row("heuristics", "five-blocks-two-arms").at(3) states with two arms and
+#row("heuristics", "five-blocks-three-tables").at(3) with one. *Block sizes* (2),
 *action costs* (3), *forbidden zones* (4) and *fragile blocks* (6) are
 static facts: the grounder removes them, so they prune operators rather
 than slow the search. *Interactive mode* (7): goals by drag and drop. *The

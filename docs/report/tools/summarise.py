@@ -127,7 +127,7 @@ def main():
                     cell(o, "cost"), cell(o, "length"), cell(s, "cost"), cell(s, "length")])
     write_csv(os.path.join(tables, "scenarios.csv"),
               ["scenario", "blocks", "zones", "arms", "constraints",
-               "optimal cost", "length", "GBFS cost", "length"], out)
+               "cost", "length", "cost", "length"], out)
 
     # Extension 8: expansions and time of each configuration (native).
     out = []
