@@ -4,9 +4,10 @@
 #   docs/report/build.sh                         measure, then compile
 #   docs/report/build.sh --from-data [--out PDF]  compile from the committed data only
 #
-# Measuring writes every number the report shows into docs/report/data/
-# (raw outputs of the release binary, then display-ready tables made from
-# them by tools/summarise.py) and the figures into docs/report/figures/;
+# Measuring writes every number the report shows into docs/report/data/raw/
+# (outputs of the release binary) and the figures into docs/report/figures/;
+# both modes then make the display-ready tables (data/tables/, by
+# tools/summarise.py, from data/raw/ only) and compile;
 # report.typ only includes those files, so the committed PDF, data and
 # figures always belong together. Fast Downward comes from FAST_DOWNWARD or
 # planners/install-fast-downward.sh, Typst from install-typst.sh.
@@ -104,7 +105,6 @@ measure() {
     "${compare_scenarios[@]}" > "$data/raw/compare.md" 2> "$tmp/compare.err") ||
     { cat "$tmp/compare.err" >&2; exit 1; }
   cp "$tmp/compare-time-native-vs-fast-downward.png" "$figures/compare-time.png"
-  cp "$tmp/compare-coverage.png" "$figures/compare-coverage.png"
 
   say "scaling series"
   local series=()
@@ -158,8 +158,6 @@ measure() {
     xvfb-run -a -s "-screen 0 1280x800x24" "$armplan" "${args[@]}" > /dev/null
   done
 
-  say "tables"
-  python3 "$here/tools/summarise.py" "$data"
 }
 
 compile() {
@@ -173,4 +171,7 @@ compile() {
 if [ "$from_data" = 0 ]; then
   measure
 fi
+# The tables are a function of the raw measurements, remade every time.
+say "tables"
+python3 "$here/tools/summarise.py" "$data"
 compile

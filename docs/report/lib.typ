@@ -99,7 +99,7 @@
   let arms = rows.map(r => r.arms).dedup()
   let colour = (rgb("#1f77b4"), rgb("#d62728"), rgb("#2ca02c"), rgb("#9467bd"))
   let dash = ("solid", "dashed", "dotted")
-  box(width: w + 1.4cm, height: h + 1.2cm, inset: (left: 1.1cm, bottom: 0.8cm, top: 0.2cm), {
+  box(width: w + 1.4cm, height: h + 1.5cm, inset: (left: 1.1cm, bottom: 0.8cm, top: 0.5cm), {
     place(line(start: (0pt, h), end: (w, h), stroke: 0.5pt))
     place(line(start: (0pt, 0pt), end: (0pt, h), stroke: 0.5pt))
     for e in range(lo, hi + 1) {
@@ -111,7 +111,7 @@
       place(dx: px(x) - 0.5cm, dy: h + 2pt, box(width: 1cm, align(center, text(size: 6.5pt, str(x)))))
     }
     place(dx: w / 2 - 1cm, dy: h + 0.4cm, box(width: 2cm, align(center, text(size: 7pt)[blocks])))
-    place(dx: -1.05cm, dy: -0.25cm, text(size: 7pt, label))
+    place(dx: -1.05cm, dy: -0.45cm, text(size: 7pt, label))
     for (ci, c) in configs.enumerate() {
       for (ai, a) in arms.enumerate() {
         let pts = rows.filter(r => r.configuration == c and r.arms == a)

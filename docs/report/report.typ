@@ -256,14 +256,21 @@ is not the shortest one; A\* finds the cheaper.
 ) <optimal>
 
 #figure(
-  data-table("backends", groups: (("", 1), ("tasks", 5), ("search time (s), sum", 2), ("total time (s), geo. mean", 2), ("peak memory (MB), geo. mean", 2))),
+  data-table("backends", groups: (("", 1), ("scenarios", 5), ("search (s)", 2), ("total (s)", 2), ("memory (MB)", 2))),
   caption: [Native against Fast Downward for each configuration, over the
   scenarios both solved: how many with equal costs and equal expansion
   counts, the sum of search times, and geometric means of total time and
   peak memory.],
 ) <backends>
 
-*Planner time and memory.* @optimal and @backends compare the backends.
+#figure(
+  image("figures/compare-time.png", width: 50%),
+  caption: [Total time per scenario and configuration, native (x) against
+  Fast Downward (y), as `armplan compare --plot` draws it. Points above the
+  diagonal: the native planner was faster.],
+) <scatter>
+
+*Planner time and memory.* @optimal, @backends and @scatter compare the backends.
 Fast Downward's total time is dominated by starting Python and its
 translator (its search times are a small part of it), so total times
 favour the native planner; search times are close. With LM-cut, both
@@ -293,10 +300,10 @@ but not always, and its plans are not optimal. On the large warehouse
   grid(columns: 2, gutter: 6pt,
     scaling-plot("time_s", [time (s)]),
     scaling-plot("expanded", [expanded])),
-  caption: [Scaling on scenarios from `armplan generate` (3 zones, mean
-  over #numbers.scaling.seeds seeds): total time and expanded states against
-  the number of blocks. Missing points: no seed solved in the time limit.
-  #scaling-legend()],
+  caption: [Scaling on scenarios from `armplan generate`
+  (#meta.scaling_zones zones, median over #numbers.scaling.seeds seeds):
+  total time and expanded states against the number of blocks. A missing
+  point: the median seed reached the time limit. #scaling-legend()],
 ) <scaling>
 
 *Scaling.* @scaling and @scal-table: the cost of optimal search depends
@@ -309,9 +316,10 @@ seeds reach the #meta.scaling_limit_s s limit. GBFS stays fast over the
 whole series.
 
 #figure(
-  data-table("scaling"),
-  caption: [The scaling series: solved seeds, mean total time (s) and mean
-  expanded states of the solved ones.],
+  data-table("scaling", groups: (("", 1), ([A\* LM-cut: solved seeds], 3), ([median time (s)], 3), ([median expanded], 3), ([GBFS FF: solved], 3), ([median time (s)], 3))),
+  caption: [The scaling series, per number of blocks and of arms. Medians
+  count an unsolved seed as the slowest; "limit": the median seed reached
+  the #meta.scaling_limit_s s limit.],
 ) <scal-table>
 
 == Edge cases and failures <edge>
@@ -365,8 +373,11 @@ that numbers in a report must come from a script.
 
 *Limitations.* Optimal search does not finish on the largest scenario.
 Collisions are handled only by the scheduler, and the cost objective may
-miss a plan with a shorter schedule. Zones have unlimited room. An arm has
-one gripper. Block shapes and colours are not in PDDL, so an imported
+miss a plan with a shorter schedule (`armplan run --objective makespan`
+searches for one where its search finishes). Zones have unlimited room, so
+the Tower of Hanoi scenario is easier than the three-peg puzzle. An arm has
+one gripper. The window shows the schedule as a plan list, not yet as a
+chart. Block shapes and colours are not in PDDL, so an imported
 problem gets default ones. Some Fast Downward configurations (e.g.
 `seq-sat-lama-2011`) are not built natively.
 
@@ -388,14 +399,10 @@ makespan-optimal search for larger tasks.
   listing(data + "raw/run.txt", size: 5.6pt))
 
 #figure(
-  grid(columns: 2, gutter: 4pt, shot("start"), shot("done"), shot("hanoi"), shot("forbidden")),
+  grid(columns: 3, gutter: 4pt, shot("start"), shot("done"), shot("hanoi"), shot("forbidden"), shot("warehouse")),
   caption: [More screenshots. Top: the default scenario before planning
-  and after execution, every goal relation checked. Bottom: Tower of Hanoi
-  after planning (sizes drawn as widths), and forbidden zones before
-  planning (each arm's chips under the tables show its reach).],
-)
-
-#figure(
-  shot("warehouse"),
-  caption: [The large warehouse after execution with three arms.],
+  and after execution (every goal relation checked); Tower of Hanoi after
+  planning (sizes drawn as widths). Bottom: forbidden zones before planning
+  (each arm's chips under the tables show its reach); the large warehouse
+  after execution with three arms.],
 )

@@ -23,7 +23,7 @@ SHORT = {
     "astar(blind())": "blind",
     "astar(hmax())": "h-max",
     "astar(lmcut())": "LM-cut",
-    SAT: "lazy GBFS FF",
+    SAT: "GBFS FF",
 }
 
 
@@ -184,28 +184,31 @@ def main():
     blocks = sorted({k[0] for k in series})
     arms = sorted({k[1] for k in series})
     scfg = list(dict.fromkeys(r["configuration"] for r in srows))
+    # One row per number of blocks; per configuration, the solved seeds,
+    # then median time and expansions, one column per number of arms.
+    # Medians are over every seed, an unsolved one counting as infinitely
+    # slow: "limit" when the median seed hit the time limit.
     out = []
     plot = []
     for b in blocks:
-        for a in arms:
-            line = [b, a]
-            for c in scfg:
+        line = [b]
+        solved_cols, time_cols, exp_cols = {}, {}, {}
+        for c in scfg:
+            solved_cols[c], time_cols[c], exp_cols[c] = [], [], []
+            for a in arms:
                 rs = series.get((b, a, c), [])
                 ok = [r for r in rs if r["status"] == "yes"]
-                line.append(f"{len(ok)}/{len(rs)}")
-                # Medians over every seed, an unsolved one counting as
-                # infinitely slow: "limit" when half of them or more hit it.
                 t = median([float(r["total_time_s"]) if r["status"] == "yes" else math.inf for r in rs])
                 e = median([int(r["expanded"]) if r["status"] == "yes" else math.inf for r in rs])
-                if math.isinf(t):
-                    line += ["limit", "limit"]
-                else:
-                    line += [secs(t), f"{e:.0f}"]
+                solved_cols[c].append(f"{len(ok)}/{len(rs)}")
+                time_cols[c].append("limit" if math.isinf(t) else secs(t))
+                exp_cols[c].append("limit" if math.isinf(e) else f"{e:.0f}")
+                if not math.isinf(t):
                     plot.append([SHORT.get(c, c), b, a, f"{t:.6f}", f"{e:.1f}"])
-            out.append(line)
-    header = ["blocks", "arms"]
-    for c in scfg:
-        header += [f"{SHORT.get(c, c)} solved", "time", "expanded"]
+        opt, sat = scfg[0], scfg[-1]
+        line += solved_cols[opt] + time_cols[opt] + exp_cols[opt] + solved_cols[sat] + time_cols[sat]
+        out.append(line)
+    header = ["blocks"] + [f"{a} arm" + ("s" if a > 1 else "") for a in arms] * 5
     write_csv(os.path.join(tables, "scaling.csv"), header, out)
     # The plot's points (not a table: drawn, not printed).
     write_csv(os.path.join(data, "scaling-points.csv"),
