@@ -46,13 +46,20 @@
 // The text of a data file, as a listing.
 #let listing(path, size: 7pt) = listing-text(read(path), size: size)
 
-// A block of domain.pddl: from the line that starts with `start` up to the
-// first blank line, with the comment lines just above it.
+// A block of domain.pddl: from the line that starts with `start` to the
+// line that closes its parenthesis (`;` comments ignored), with the
+// comment lines just above it.
 #let pddl-block(source, start) = {
   let lines = source.split("\n")
   let i = lines.position(l => l.trim().starts-with(start))
+  let depth = 0
   let j = i
-  while j + 1 < lines.len() and lines.at(j + 1).trim() != "" { j += 1 }
+  for (n, l) in lines.slice(i).enumerate() {
+    let code = l.split(";").first()
+    depth += code.clusters().filter(c => c == "(").len() - code.clusters().filter(c => c == ")").len()
+    j = i + n
+    if depth <= 0 { break }
+  }
   let k = i
   while k > 0 and lines.at(k - 1).trim().starts-with(";") { k -= 1 }
   lines.slice(k, j + 1).map(l => l.slice(calc.min(2, l.len()))).join("\n")

@@ -106,7 +106,19 @@ reach and forbidden zones are static facts, so the grounder removes them
 and they cost nothing during search. The predicates, quoted from
 `domain.pddl`:
 
-#listing-text(pddl-block(domain, "(:predicates"))
+#{
+  // The fluents and the static facts side by side, split where the
+  // domain's own comment separates them.
+  let preds = pddl-block(domain, "(:predicates")
+  let at = preds.position("; --- static")
+  if at == none {
+    listing-text(preds, size: 6.5pt)
+  } else {
+    grid(columns: 2, gutter: 6pt,
+      listing-text(preds.slice(0, at), size: 6.5pt),
+      listing-text(preds.slice(at), size: 6.5pt))
+  }
+}
 
 The first six predicates are the fluents of the assignment's sample
 domain. Two changes make the model correct with several arms: a held block
@@ -207,7 +219,7 @@ Static parts are drawn once off-screen and copied each frame.
 })
 
 #figure(
-  marked("step", ((0.675, 0.0), (0.36, 0.15), (0.005, 0.52), (0.06, 0.665), (0.955, 0.06), (0.955, 0.24), (0.955, 0.41), (0.955, 0.71)), width: 86%),
+  marked("step", ((0.70, 0.045), (0.36, 0.15), (0.005, 0.52), (0.005, 0.73), (0.955, 0.06), (0.955, 0.24), (0.955, 0.41), (0.955, 0.71)), width: 86%),
   caption: [The default scenario during the first time step, made with
   `armplan gui --after plan,step`. (1) The toolbar: the assignment's
   buttons, each with its key. (2) The arms on their rail, with state
