@@ -285,7 +285,7 @@ is not the shortest one; A\* finds the cheaper.
 *Planner time and memory.* @optimal, @backends and @scatter compare the backends.
 Fast Downward's total time is dominated by starting Python and its
 translator (its search times are a small part of it), so total times
-favour the native planner; search times are close. With LM-cut, both
+favour the native planner; search times are of the same order. With LM-cut, both
 backends found plans of equal cost on #row("backends", "LM-cut").at(4) of
 the #row("backends", "LM-cut").at(3) scenarios both solved, and expanded
 the same number of states on #row("backends", "LM-cut").at(5): equal
@@ -319,8 +319,9 @@ but not always, and its plans are not optimal. On the large warehouse
 ) <scaling>
 
 *Scaling.* @scaling and @scal-table: the cost of optimal search depends
-on the instance as much as on its size. Generated goals are partial
-(some blocks have no goal place), so a large instance can be easy, and
+on the instance as much as on its size. A generated goal is a random
+subset of the relations of a random legal arrangement, so a large instance
+can be easy, and
 seeds of one size differ by orders of magnitude. The trend is still clear:
 LM-cut's expansions grow quickly with blocks and with arms (each arm
 multiplies the states, since it may hold any block), and from some size on
