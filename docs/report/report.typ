@@ -16,6 +16,8 @@
 #show figure: set block(above: 0.6em, below: 0.6em)
 
 #let domain = read("/domain.pddl")
+// The ground task's size, from `armplan plan`'s log of the appendix problem.
+#let ground = read(data + "raw/plan-log.txt").match(regex("Ground task: ([0-9]+) facts, ([0-9]+) operators")).captures
 #let shot(name) = image("figures/shot-" + name + ".png")
 #let row(table-name, key) = csv(data + "tables/" + table-name + ".csv").find(r => r.first() == key)
 // Scenarios whose two plans (A* LM-cut, GBFS) were both found, and those
@@ -150,7 +152,9 @@ arrangement reachable.
 the arm empty, the zone in reach, and the block clear and on the one
 below; afterwards the arm holds the block, the block below is clear, and
 the moved block is in no zone and not clear, so no other arm can stack onto
-it. The simulation checks the same preconditions in the same order; a
+it. Grounded, this problem has #ground.at(0) facts and #ground.at(1)
+operators: the static facts are gone, and operators whose preconditions
+cannot be reached even with deletes ignored are never built. The simulation checks the same preconditions in the same order; a
 property test checks that simulation and validator accept exactly the same
 operations after random walks.
 
@@ -342,6 +346,7 @@ Each output below is the binary's, captured by the build.
 #columns(2, gutter: 8pt)[
   *A refused goal* names the relation at fault, before any search:
   #listing(data + "raw/edge-refused-goal.txt", size: 6.5pt)
+  #listing(data + "raw/edge-unreachable-goal.txt", size: 6.5pt)
   *A bad input* gets its file, line and column:
   #listing(data + "raw/edge-bad-bytes.txt", size: 6.5pt)
   #listing(data + "raw/edge-bad-scenario.txt", size: 6.5pt)
@@ -412,10 +417,10 @@ makespan-optimal search for larger tasks.
   listing(data + "raw/run.txt", size: 5.6pt))
 
 #figure(
-  grid(columns: 3, gutter: 4pt, shot("start"), shot("done"), shot("hanoi"), shot("forbidden"), shot("warehouse")),
+  grid(columns: 2, gutter: 4pt, shot("start"), shot("done"), shot("hanoi"), shot("forbidden"), shot("warehouse")),
   caption: [More screenshots. Top: the default scenario before planning
-  and after execution (every goal relation checked); Tower of Hanoi after
-  planning (sizes drawn as widths). Bottom: forbidden zones before planning
-  (each arm's chips under the tables show its reach); the large warehouse
-  after execution with three arms.],
+  and after execution (every goal relation checked). Middle: Tower of Hanoi
+  after planning (sizes drawn as widths); forbidden zones before planning
+  (each arm's chips under the tables show its reach). Bottom: the large
+  warehouse after execution with three arms.],
 )
