@@ -351,7 +351,9 @@ Each output below is the binary's, captured by the build.
   #listing(data + "raw/edge-bad-bytes.txt", size: 6.5pt)
   #listing(data + "raw/edge-bad-scenario.txt", size: 6.5pt)
   #colbreak()
-  *A time limit* is an outcome, with exit code 1:
+  *A time limit* is an outcome (exit code
+  #read(data + "raw/edge-time-limit.txt").match(regex("exit code ([0-9]+)")).captures.first(),
+  not an error):
   #listing(data + "raw/edge-time-limit.txt", size: 6.5pt)
   *The sample domain's two-arm plan* is refused at the step that stacks
   onto a carried block:
