@@ -29,7 +29,7 @@ use planners::{Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Stats,
 use std::time::{Duration, Instant};
 
 use crate::execution::exact::schedule_exact;
-use crate::execution::executor::{resolve, to_plan_step, translate, ExecutionError, PlanExecutor};
+use crate::execution::executor::{plan_steps, resolve, translate, ExecutionError, PlanExecutor};
 use crate::execution::schedule::{PartialOrder, Schedule};
 use crate::goal::{Goal, GoalError};
 use crate::makespan::MakespanOutcome;
@@ -206,7 +206,7 @@ pub fn plan(
     limits: &Limits,
 ) -> Result<Planned, PlanningError> {
     goal.validate(world)?;
-    let domain = crate::pddl::export::domain();
+    let domain = crate::pddl::export::domain_for(world.workspace());
     let problem = crate::pddl::export::problem(world, goal, name);
     let outcome = planner.solve(
         PlanningInput {
@@ -263,11 +263,7 @@ pub fn plan_for_makespan(
             expanded,
         } => {
             let plan = Plan {
-                steps: parallel
-                    .operations()
-                    .iter()
-                    .map(|op| to_plan_step(world.workspace(), op))
-                    .collect(),
+                steps: plan_steps(world, &parallel.operations()),
                 cost: parallel.cost,
                 general_cost: true,
             };
@@ -366,7 +362,9 @@ pub fn validate_plan(problem: &Problem, plan: &Plan, backend: &str) -> Result<()
         backend: backend.to_string(),
         reason,
     };
-    match planners::validate_and_check_cost(crate::pddl::export::domain(), problem, plan) {
+    let domain = crate::pddl::export::domain_named(problem.domain_name.as_str())
+        .unwrap_or_else(crate::pddl::export::domain);
+    match planners::validate_and_check_cost(domain, problem, plan) {
         Ok(()) => Ok(()),
         Err(PlanRejection::Invalid(Validation::StepFailed(f))) => {
             Err(reject(format!("step {} {}: {}", f.index, f.step, f.reason)))
@@ -439,17 +437,17 @@ pub fn given_plan(
             error,
         })?;
     let resolved = Plan {
-        steps: operations
-            .iter()
-            .map(|op| to_plan_step(world.workspace(), op))
-            .collect(),
+        steps: plan_steps(world, &operations),
         cost: events.iter().map(|e| e.cost).sum(),
         general_cost: true,
     };
     let problem = crate::pddl::export::problem(world, goal, name);
     use planners::{validate, Validation};
-    if let Validation::StepFailed(f) = validate(crate::pddl::export::domain(), &problem, &resolved)
-    {
+    if let Validation::StepFailed(f) = validate(
+        crate::pddl::export::domain_for(world.workspace()),
+        &problem,
+        &resolved,
+    ) {
         return Err(PlanningError::PlanRejected {
             backend: source.to_string(),
             reason: format!("step {} {}: {}", f.index, f.step, f.reason),
@@ -484,17 +482,14 @@ fn scheduled(
         debug_assert!(replayed && again.same_arrangement(&final_world));
         if !(replayed && again.same_arrangement(&final_world)) {
             operations = operations_as_planned.clone();
-            schedule = Schedule::of(&operations).1;
+            schedule = Schedule::of_in(world.workspace(), &operations).1;
         } else {
             final_world = again;
         }
     }
-    let order = PartialOrder::new(&operations);
+    let order = PartialOrder::in_workspace(world.workspace(), &operations);
     let executed = Plan {
-        steps: operations
-            .iter()
-            .map(|op| to_plan_step(world.workspace(), op))
-            .collect(),
+        steps: plan_steps(world, &operations),
         cost: plan.cost,
         general_cost: plan.general_cost,
     };

@@ -107,8 +107,8 @@ fn is_gripper_fact(f: &Fact) -> bool {
 }
 
 /// Whether `later` must act after `earlier` because of a fact about blocks.
-fn block_interference(earlier: &Operation, later: &Operation) -> bool {
-    interference_over(earlier, later, |f| !is_gripper_fact(f)).is_some()
+fn block_interference(ws: &Workspace, earlier: &Operation, later: &Operation) -> bool {
+    interference_over(Some(ws), earlier, later, |f| !is_gripper_fact(f)).is_some()
 }
 
 impl Problem {
@@ -151,7 +151,7 @@ impl Problem {
         }
         for j in 0..n {
             for i in 0..j {
-                if block_interference(&ops[i], &ops[j]) {
+                if block_interference(ws, &ops[i], &ops[j]) {
                     preds[j] |= 1 << i;
                 }
             }
@@ -583,7 +583,7 @@ mod tests {
             }
             let mut w = world.clone();
             if plan.iter().all(|op| w.apply(op).is_ok()) {
-                let order = PartialOrder::new(&plan);
+                let order = PartialOrder::in_workspace(world.workspace(), &plan);
                 let mut times = vec![0; plan.len()];
                 best = best.min(shortest(&plan, &order, &mut times, 0, best));
             }

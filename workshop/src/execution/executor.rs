@@ -45,6 +45,39 @@ pub enum StepError {
     },
     #[error("there is no {kind} named `{name}`")]
     UnknownObject { kind: &'static str, name: String },
+    /// A table action of the wrong form for its zone: `pick-up`/`put-down`
+    /// on a zone with slots, or `pick-up-slotted`/`put-down-slotted` on one
+    /// without.
+    #[error("{zone} {}; use `{expected}`", if *.slotted { "has slots" } else { "has no slots" })]
+    SlotForm {
+        zone: String,
+        slotted: bool,
+        expected: &'static str,
+    },
+    /// The free-slot counts of a slotted step are not those of the state.
+    #[error("{zone} has {free} free slots, so this step's counts must be {before} {after}")]
+    WrongCount {
+        zone: String,
+        free: u32,
+        before: String,
+        after: String,
+    },
+}
+
+/// The action names of `domains/slots.pddl` for table actions on a zone
+/// with slots; their arguments are those of `pick-up`/`put-down` followed
+/// by the zone's free-slot counts before and after.
+pub const PICK_UP_SLOTTED: &str = "pick-up-slotted";
+/// See [`PICK_UP_SLOTTED`].
+pub const PUT_DOWN_SLOTTED: &str = "put-down-slotted";
+
+/// The kind of a step's action and whether it is a slotted table action.
+fn action_kind(name: &str) -> Option<(ActionKind, bool)> {
+    match name {
+        PICK_UP_SLOTTED => Some((ActionKind::PickUp, true)),
+        PUT_DOWN_SLOTTED => Some((ActionKind::PutDown, true)),
+        _ => ActionKind::from_pddl_name(name).map(|k| (k, false)),
+    }
 }
 
 /// Why a step could not be executed.
@@ -90,18 +123,21 @@ fn operation(
     step: &PlanStep,
     world: Option<&World>,
 ) -> Result<Operation, StepError> {
-    let kind =
-        ActionKind::from_pddl_name(&step.action).ok_or_else(|| StepError::UnknownAction {
-            action: step.action.clone(),
-        })?;
+    let (kind, slotted) = action_kind(&step.action).ok_or_else(|| StepError::UnknownAction {
+        action: step.action.clone(),
+    })?;
     let towers = matches!(kind, ActionKind::Stack | ActionKind::Unstack);
     let zoneless = towers && world.is_some() && step.args.len() == 3;
-    if step.args.len() != kind.arity() && !zoneless {
+    let arity = kind.arity() + if slotted { 2 } else { 0 };
+    if step.args.len() != arity && !zoneless {
         return Err(StepError::Arity {
             action: step.action.clone(),
-            expected: kind.arity(),
+            expected: arity,
             found: step.args.len(),
         });
+    }
+    if slotted {
+        return slotted_operation(ws, step, kind, world);
     }
     let unknown = |kind: &'static str, name: &str| StepError::UnknownObject {
         kind,
@@ -115,16 +151,27 @@ fn operation(
         ws.zone_id(zone_arg)
             .ok_or_else(|| unknown("location", zone_arg))
     };
+    let table_zone = |expected: &'static str| {
+        let zone = named_zone()?;
+        match ws.slots(zone) {
+            None => Ok(zone),
+            Some(_) => Err(StepError::SlotForm {
+                zone: ws.zone_name(zone),
+                slotted: true,
+                expected,
+            }),
+        }
+    };
     Ok(match kind {
         ActionKind::PickUp => Operation::PickUp {
             arm,
             block,
-            zone: named_zone()?,
+            zone: table_zone(PICK_UP_SLOTTED)?,
         },
         ActionKind::PutDown => Operation::PutDown {
             arm,
             block,
-            zone: named_zone()?,
+            zone: table_zone(PUT_DOWN_SLOTTED)?,
         },
         ActionKind::Stack | ActionKind::Unstack => {
             let bottom = ws.block_id(&a[2]).ok_or_else(|| unknown("block", &a[2]))?;
@@ -150,6 +197,63 @@ fn operation(
                 }
             }
         }
+    })
+}
+
+/// A `pick-up-slotted` or `put-down-slotted` step: arm, block, zone, the
+/// free-slot counts before and after. The counts are checked against
+/// `world` when it is given (they are part of the state, not of the
+/// operation).
+fn slotted_operation(
+    ws: &Workspace,
+    step: &PlanStep,
+    kind: ActionKind,
+    world: Option<&World>,
+) -> Result<Operation, StepError> {
+    let unknown = |kind: &'static str, name: &str| StepError::UnknownObject {
+        kind,
+        name: name.to_string(),
+    };
+    let a = &step.args;
+    let arm = ws.arm_id(&a[0]).ok_or_else(|| unknown("arm", &a[0]))?;
+    let block = ws.block_id(&a[1]).ok_or_else(|| unknown("block", &a[1]))?;
+    let zone = ws
+        .zone_id(&a[2])
+        .ok_or_else(|| unknown("location", &a[2]))?;
+    let count = |name: &str| {
+        name.strip_prefix("count")
+            .and_then(|d| d.parse::<u32>().ok())
+            .filter(|&n| n <= ws.max_slots() && crate::world::is_count_name(name))
+            .ok_or_else(|| unknown("count", name))
+    };
+    let (before, after) = (count(&a[3])?, count(&a[4])?);
+    if ws.slots(zone).is_none() {
+        return Err(StepError::SlotForm {
+            zone: ws.zone_name(zone),
+            slotted: false,
+            expected: kind.pddl_name(),
+        });
+    }
+    if let Some(free) = world.and_then(|w| w.free_slots(zone)) {
+        let expected = match kind {
+            ActionKind::PickUp => (free, free + 1),
+            _ => (free, free.wrapping_sub(1)),
+        };
+        // An empty zone's put-down is refused by the simulation with its
+        // reason (no free slot); only counts that disagree with the state
+        // are a translation error.
+        if (before, after) != expected && !(kind == ActionKind::PutDown && free == 0) {
+            return Err(StepError::WrongCount {
+                zone: ws.zone_name(zone),
+                free,
+                before: crate::pddl::export::count_name(expected.0),
+                after: crate::pddl::export::count_name(expected.1),
+            });
+        }
+    }
+    Ok(match kind {
+        ActionKind::PickUp => Operation::PickUp { arm, block, zone },
+        _ => Operation::PutDown { arm, block, zone },
     })
 }
 
@@ -196,7 +300,42 @@ pub fn resolve(world: &World, plan: &Plan) -> Result<Vec<Operation>, Box<Executi
     Ok(ops)
 }
 
-/// The plan step of an operation: `(unstack arm1 block_a block_b table1)`.
+/// The plan step of `op` applied in `world`: [`to_plan_step`]'s, except
+/// that a pick-up or put-down on a zone with slots is `pick-up-slotted` or
+/// `put-down-slotted` with the zone's free-slot counts before and after.
+pub fn to_plan_step_in(world: &World, op: &Operation) -> PlanStep {
+    let ws = world.workspace();
+    let mut step = to_plan_step(ws, op);
+    let table = matches!(op, Operation::PickUp { .. } | Operation::PutDown { .. });
+    if let Some(free) = world.free_slots(op.zone()).filter(|_| table) {
+        let (action, after) = match op.kind() {
+            ActionKind::PickUp => (PICK_UP_SLOTTED, free + 1),
+            _ => (PUT_DOWN_SLOTTED, free.saturating_sub(1)),
+        };
+        step.action = action.to_string();
+        step.args.push(crate::pddl::export::count_name(free));
+        step.args.push(crate::pddl::export::count_name(after));
+    }
+    step
+}
+
+/// The plan steps of `ops` executed from `world` ([`to_plan_step_in`] on
+/// the state before each step). Steps after one the simulation refuses
+/// keep the counts of the state before the refused step.
+pub fn plan_steps(world: &World, ops: &[Operation]) -> Vec<PlanStep> {
+    let mut w = world.clone();
+    ops.iter()
+        .map(|op| {
+            let step = to_plan_step_in(&w, op);
+            let _ = w.apply(op);
+            step
+        })
+        .collect()
+}
+
+/// The plan step of an operation: `(unstack arm1 block_a block_b table1)`,
+/// in the form of `domain.pddl` (for zones with slots see
+/// [`to_plan_step_in`]).
 pub fn to_plan_step(ws: &Workspace, op: &Operation) -> PlanStep {
     let mut args = vec![ws.arm_name(op.arm()), ws.block_name(op.block())];
     args.extend(op.other_block().map(|b| ws.block_name(b)));

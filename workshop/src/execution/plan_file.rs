@@ -21,7 +21,12 @@ use crate::world::World;
 /// apply is [`crate::execution::executor::resolve`]'s job.
 pub fn read_plan(text: &str, file: &str, world: &World) -> Result<Plan, Box<Diagnostic>> {
     let problem = crate::pddl::export::problem(world, &Goal::default(), "plan-file");
-    let ours = parse_plan(text, file, crate::pddl::export::domain(), &problem);
+    let ours = parse_plan(
+        text,
+        file,
+        crate::pddl::export::domain_for(world.workspace()),
+        &problem,
+    );
     let Err(ours) = ours else { return ours };
     match parse_plan(text, file, crate::pddl::assignment::domain(), &problem) {
         Ok(plan) => Ok(plan),

@@ -125,19 +125,48 @@ pub fn effects(op: &Operation) -> (Vec<Fact>, Vec<Fact>, Vec<Fact>) {
     }
 }
 
-/// Why `later` must stay after `earlier`, if it must.
-pub fn interference(earlier: &Operation, later: &Operation) -> Option<Reason> {
-    interference_over(earlier, later, |_| true)
+/// [`effects`] in `ws`: a pick-up or put-down on a zone with slots also
+/// reads and changes the zone's free-slot count ([`Fact::FreeSlots`]), so
+/// two of them on one slotted zone always keep their plan order (the count
+/// each one needs is the one the plan gives it).
+pub fn effects_in(ws: &Workspace, op: &Operation) -> (Vec<Fact>, Vec<Fact>, Vec<Fact>) {
+    let (mut pre, mut add, mut del) = effects(op);
+    let table = matches!(op, Operation::PickUp { .. } | Operation::PutDown { .. });
+    if table && ws.slots(op.zone()).is_some() {
+        let count = Fact::FreeSlots(op.zone());
+        pre.push(count);
+        add.push(count);
+        del.push(count);
+    }
+    (pre, add, del)
 }
 
-/// [`interference`] counting only the facts that `keep` accepts.
+/// Why `later` must stay after `earlier`, if it must, in a workspace
+/// without slotted zones (the model of `domain.pddl`); see
+/// [`interference_in`] for any workspace.
+pub fn interference(earlier: &Operation, later: &Operation) -> Option<Reason> {
+    interference_over(None, earlier, later, |_| true)
+}
+
+/// Why `later` must stay after `earlier` in `ws`, if it must.
+pub fn interference_in(ws: &Workspace, earlier: &Operation, later: &Operation) -> Option<Reason> {
+    interference_over(Some(ws), earlier, later, |_| true)
+}
+
+/// [`interference`] (in `ws`, when given) counting only the facts that
+/// `keep` accepts.
 pub(crate) fn interference_over(
+    ws: Option<&Workspace>,
     earlier: &Operation,
     later: &Operation,
     keep: impl Fn(&Fact) -> bool,
 ) -> Option<Reason> {
-    let (pre_i, add_i, del_i) = effects(earlier);
-    let (pre_j, add_j, del_j) = effects(later);
+    let of = |op| match ws {
+        Some(ws) => effects_in(ws, op),
+        None => effects(op),
+    };
+    let (pre_i, add_i, del_i) = of(earlier);
+    let (pre_j, add_j, del_j) = of(later);
     let common = |a: &[Fact], b: &[Fact]| a.iter().find(|f| keep(f) && b.contains(f)).copied();
     common(&add_i, &pre_j)
         .map(Reason::Supports)
@@ -155,7 +184,19 @@ pub struct PartialOrder {
 }
 
 impl PartialOrder {
+    /// The order of `ops` in a workspace without slotted zones; see
+    /// [`PartialOrder::in_workspace`].
     pub fn new(ops: &[Operation]) -> PartialOrder {
+        PartialOrder::build(None, ops)
+    }
+
+    /// The order of `ops` in `ws` (slotted zones order their pick-ups and
+    /// put-downs, [`effects_in`]).
+    pub fn in_workspace(ws: &Workspace, ops: &[Operation]) -> PartialOrder {
+        PartialOrder::build(Some(ws), ops)
+    }
+
+    fn build(ws: Option<&Workspace>, ops: &[Operation]) -> PartialOrder {
         let n = ops.len();
         let mut graph = DiGraph::with_capacity(n, n);
         for i in 0..n {
@@ -168,7 +209,7 @@ impl PartialOrder {
         for i in (0..n).rev() {
             let mut reach = vec![false; n];
             for j in i + 1..n {
-                let Some(reason) = interference(&ops[i], &ops[j]) else {
+                let Some(reason) = interference_over(ws, &ops[i], &ops[j], |_| true) else {
                     continue;
                 };
                 if reach[j] {
@@ -259,9 +300,17 @@ impl Schedule {
         }
     }
 
-    /// Builds the partial order and the schedule of `ops`.
+    /// Builds the partial order and the schedule of `ops` in a workspace
+    /// without slotted zones; see [`Schedule::of_in`].
     pub fn of(ops: &[Operation]) -> (PartialOrder, Schedule) {
         let order = PartialOrder::new(ops);
+        let schedule = Schedule::new(ops, &order);
+        (order, schedule)
+    }
+
+    /// Builds the partial order and the schedule of `ops` in `ws`.
+    pub fn of_in(ws: &Workspace, ops: &[Operation]) -> (PartialOrder, Schedule) {
+        let order = PartialOrder::in_workspace(ws, ops);
         let schedule = Schedule::new(ops, &order);
         (order, schedule)
     }
@@ -269,10 +318,10 @@ impl Schedule {
     /// The schedule of `ops`, or of [`reassign_arms`]`(ws, ops)` when that
     /// is shorter: returns the operations actually scheduled.
     pub fn best_of(ws: &Workspace, ops: &[Operation]) -> (Vec<Operation>, PartialOrder, Schedule) {
-        let (order, schedule) = Schedule::of(ops);
+        let (order, schedule) = Schedule::of_in(ws, ops);
         let moved = reassign_arms(ws, ops);
         if moved.as_slice() != ops {
-            let (order2, schedule2) = Schedule::of(&moved);
+            let (order2, schedule2) = Schedule::of_in(ws, &moved);
             if schedule2.makespan() < schedule.makespan() {
                 return (moved, order2, schedule2);
             }
@@ -416,6 +465,7 @@ pub(crate) fn with_arm(op: &Operation, arm: ArmId) -> Operation {
 /// The earliest time step for `op` (plan step `i`) after every earlier
 /// interfering step, in which neither its arm nor its zone is busy.
 fn earliest(
+    ws: &Workspace,
     ops: &[Operation],
     time_of: &[usize],
     steps: &[Vec<usize>],
@@ -423,7 +473,7 @@ fn earliest(
     op: &Operation,
 ) -> usize {
     let mut t = (0..i)
-        .filter(|&k| interference(&ops[k], op).is_some())
+        .filter(|&k| interference_in(ws, &ops[k], op).is_some())
         .map(|k| time_of[k] + 1)
         .max()
         .unwrap_or(0);
@@ -462,7 +512,7 @@ pub fn reassign_arms(ws: &Workspace, ops: &[Operation]) -> Vec<Operation> {
                 })
             };
             let original = moves[m].arm;
-            let mut best = (earliest(&ops, &time_of, &steps, i, &ops[i]), original);
+            let mut best = (earliest(ws, &ops, &time_of, &steps, i, &ops[i]), original);
             for arm in ws.arms() {
                 if arm.id == original
                     || !arm.can_reach(zones.0)
@@ -471,7 +521,7 @@ pub fn reassign_arms(ws: &Workspace, ops: &[Operation]) -> Vec<Operation> {
                 {
                     continue;
                 }
-                let t = earliest(&ops, &time_of, &steps, i, &with_arm(&ops[i], arm.id));
+                let t = earliest(ws, &ops, &time_of, &steps, i, &with_arm(&ops[i], arm.id));
                 if t < best.0 {
                     best = (t, arm.id);
                 }
@@ -482,7 +532,7 @@ pub fn reassign_arms(ws: &Workspace, ops: &[Operation]) -> Vec<Operation> {
                 ops[p] = with_arm(&ops[p], best.1);
             }
         }
-        let t = earliest(&ops, &time_of, &steps, i, &ops[i]);
+        let t = earliest(ws, &ops, &time_of, &steps, i, &ops[i]);
         if t == steps.len() {
             steps.push(Vec::new());
         }
@@ -630,10 +680,7 @@ mod tests {
         use crate::world::RobotArm;
         use crate::world::Zone;
         let zones = (1..=4)
-            .map(|i| Zone {
-                id: ZoneId(0),
-                name: format!("t{i}"),
-            })
+            .map(|i| Zone::new(ZoneId(0), format!("t{i}")))
             .collect();
         let arm = |name: &str, reach: Vec<ZoneId>| RobotArm {
             id: ArmId(0),

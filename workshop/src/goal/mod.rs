@@ -230,6 +230,13 @@ pub enum GoalError {
         /// The tower's blocks, bottom to top.
         blocks: Vec<String>,
     },
+    #[error("goal relation `{relation}`: {zone} has {slots} {} but the goal puts {towers} towers on it", if *.slots == 1 { "slot" } else { "slots" })]
+    TooManyTowers {
+        relation: String,
+        zone: String,
+        slots: u32,
+        towers: u32,
+    },
     #[error("goal relation `{relation}`: {arm} reaches no zone that {block} can be brought to")]
     CannotGrasp {
         relation: String,
@@ -409,10 +416,7 @@ mod tests {
     fn world() -> World {
         let zones = ["t1", "t2", "t3", "t4"]
             .iter()
-            .map(|n| Zone {
-                id: ZoneId(0),
-                name: n.to_string(),
-            })
+            .map(|n| Zone::new(ZoneId(0), n.to_string()))
             .collect();
         let arms = vec![
             RobotArm {

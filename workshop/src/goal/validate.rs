@@ -13,6 +13,7 @@
 //! 6. a cycle of `on` relations;
 //! 7. a goal tower in two zones;
 //! 8. sizes and fragility on every `on`;
+//!    then no zone with slots asked to hold more towers than it has slots;
 //! 9. every block of a tower with a goal zone allowed in it and carriable
 //!    to it;
 //! 10. a tower without a goal zone still has a zone all its blocks can
@@ -38,6 +39,7 @@ impl Goal {
         c.no_cycle()?;
         c.one_zone_per_tower()?;
         c.sizes_and_fragility()?;
+        c.towers_fit_in_slots()?;
         c.zones_allowed_and_reachable()?;
         c.zoneless_towers_have_a_zone()?;
         c.held_blocks_graspable()
@@ -277,6 +279,30 @@ impl<'a> Checks<'a> {
                         block: b.name.clone(),
                     });
                 }
+            }
+        }
+        Ok(())
+    }
+
+    /// A zone with slots holds at most that many goal towers: chains whose
+    /// bottom block the goal puts on the table of that zone.
+    fn towers_fit_in_slots(&self) -> Result<(), GoalError> {
+        let mut towers = vec![0u32; self.ws.zones().len()];
+        for r in self.rels {
+            let Relation::OnTable { block, .. } = *r else {
+                continue;
+            };
+            let Some((zone, _)) = self.tower_zone[block.index()] else {
+                continue;
+            };
+            towers[zone.index()] += 1;
+            if let Some(slots) = self.ws.slots(zone).filter(|&n| towers[zone.index()] > n) {
+                return Err(GoalError::TooManyTowers {
+                    relation: self.d(r),
+                    zone: self.ws.zone_name(zone),
+                    slots,
+                    towers: towers[zone.index()],
+                });
             }
         }
         Ok(())

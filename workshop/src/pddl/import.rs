@@ -102,7 +102,11 @@ pub fn import(text: &str, file: &str) -> Result<Imported, ImportError> {
     {
         (crate::pddl::assignment::domain(), Dialect::Assignment)
     } else {
-        (crate::pddl::export::domain(), Dialect::Workshop)
+        let named = crate::pddl::export::domain_named(problem.domain_name.as_str());
+        (
+            named.unwrap_or_else(crate::pddl::export::domain),
+            Dialect::Workshop,
+        )
     };
     planners::pddl::check_problem(domain, &problem, text, file)?;
     let scenario = import_problem_as(&problem, dialect)?;
@@ -130,7 +134,7 @@ fn atom_text(predicate: &str, args: &[&str]) -> String {
 /// Imports a problem already checked against `domain` (the robot-arm
 /// domain; any other domain's problems are refused by name).
 pub fn import_problem(domain: &Domain, problem: &Problem) -> Result<Scenario, ImportError> {
-    if domain.name.as_str() != crate::pddl::export::DOMAIN_NAME {
+    if crate::pddl::export::domain_named(domain.name.as_str()).is_none() {
         return invalid(format!(
             "the domain is `{}`, not the robot-arm domain `{}`",
             domain.name,
@@ -147,7 +151,7 @@ fn import_problem_as(problem: &Problem, dialect: Dialect) -> Result<Scenario, Im
     init.check_places(&objects, dialect)?;
     let stacks = init.towers(&objects, dialect)?;
     init.check_clear(&objects, dialect)?;
-    let ws = Arc::new(workspace(&objects, &init)?);
+    let ws = Arc::new(workspace(&objects, &init, &stacks)?);
     let world = World::new(ws, stacks, init.holding.clone())
         .map_err(|e| ImportError::Invalid(format!("the initial state is not possible: {e}")))?;
     let goal = read_goal(&objects, &problem.goal)?;
@@ -173,6 +177,9 @@ struct Objects {
     zone_ix: HashMap<String, ZoneId>,
     arm_ix: HashMap<String, ArmId>,
     block_ix: HashMap<String, BlockId>,
+    /// The count objects of `domains/slots.pddl` (`count0`, `count1`...),
+    /// by name, with the number each one names.
+    counts: HashMap<String, u32>,
 }
 
 impl Objects {
@@ -180,15 +187,30 @@ impl Objects {
         let mut zones = Vec::new();
         let mut arm_names = Vec::new();
         let mut block_names = Vec::new();
+        let mut counts = HashMap::new();
         for o in &problem.objects {
             let ty = o.ty.names().first().map_or("object", |n| n.as_str());
             match ty {
                 "arm" => arm_names.push(o.name.text.clone()),
                 "block" => block_names.push(o.name.text.clone()),
-                "location" => zones.push(Zone {
-                    id: ZoneId(zones.len() as u32),
-                    name: o.name.text.clone(),
-                }),
+                "location" => {
+                    zones.push(Zone::new(ZoneId(zones.len() as u32), o.name.text.clone()))
+                }
+                "count" => {
+                    let n = o
+                        .name
+                        .text
+                        .strip_prefix("count")
+                        .and_then(|d| d.parse::<u32>().ok())
+                        .filter(|_| crate::world::is_count_name(&o.name.text));
+                    let Some(n) = n else {
+                        return invalid(format!(
+                            "count object `{}` must be called count0, count1, ...: the name gives its number",
+                            o.name
+                        ));
+                    };
+                    counts.insert(o.name.text.clone(), n);
+                }
                 other => {
                     return invalid(format!(
                         "object `{}` has type `{other}`; objects must be arms, blocks or locations",
@@ -208,7 +230,15 @@ impl Objects {
             zones,
             arm_names,
             block_names,
+            counts,
         })
+    }
+
+    fn count(&self, n: &str) -> Result<u32, ImportError> {
+        self.counts
+            .get(n)
+            .copied()
+            .ok_or_else(|| ImportError::Invalid(format!("`{n}` is not a count")))
     }
 
     // check_problem has verified types and arities, so these lookups only
@@ -255,6 +285,12 @@ struct InitFacts {
     fits: BTreeSet<(BlockId, BlockId)>,
     fragile: Vec<bool>,
     cost: Vec<Option<u64>>,
+    /// `(free-slots z n)`, per zone.
+    free_slots: Vec<Option<u32>>,
+    /// `(unlimited z)`, per zone.
+    unlimited: Vec<bool>,
+    /// `(next m n)` pairs.
+    next: BTreeSet<(u32, u32)>,
 }
 
 impl InitFacts {
@@ -282,6 +318,9 @@ impl InitFacts {
             fits: BTreeSet::new(),
             fragile: vec![false; nb],
             cost: vec![None; nb],
+            free_slots: vec![None; nz],
+            unlimited: vec![false; nz],
+            next: BTreeSet::new(),
         };
         if dialect == Dialect::Assignment {
             init.assume_assignment_statics(nz);
@@ -417,6 +456,29 @@ impl InitFacts {
             "fragile" => {
                 want(1)?;
                 self.fragile[o.block(xs[0])?.index()] = true;
+            }
+            "free-slots" => {
+                want(2)?;
+                let (z, n) = (o.zone(xs[0])?, o.count(xs[1])?);
+                if let Some(prev) = self.free_slots[z.index()].filter(|&p| p != n) {
+                    return invalid(format!("{text}: {} already has {prev} free slots", xs[0]));
+                }
+                self.free_slots[z.index()] = Some(n);
+            }
+            "unlimited" => {
+                want(1)?;
+                self.unlimited[o.zone(xs[0])?.index()] = true;
+            }
+            "next" => {
+                want(2)?;
+                let (m, n) = (o.count(xs[0])?, o.count(xs[1])?);
+                if n != m + 1 {
+                    return invalid(format!(
+                        "{text}: `next` must link each count to the one after it (count{m} to count{})",
+                        m + 1
+                    ));
+                }
+                self.next.insert((m, n));
             }
             other => return invalid(format!("unknown predicate `{other}` in {text}")),
         }
@@ -580,9 +642,14 @@ impl InitFacts {
 
 /// The workspace: zones, arms with their reach, blocks with the properties
 /// the static facts give.
-fn workspace(o: &Objects, init: &InitFacts) -> Result<Workspace, ImportError> {
+fn workspace(
+    o: &Objects,
+    init: &InitFacts,
+    stacks: &[Vec<Vec<BlockId>>],
+) -> Result<Workspace, ImportError> {
     let sizes = sizes_from_fits(&o.block_names, &init.fits)?;
     let nz = o.zones.len();
+    let zones = zones_with_slots(o, init, stacks)?;
     let mut blocks = Vec::new();
     for (i, name) in o.block_names.iter().enumerate() {
         let mut b = Block::new(BlockId(i as u32), name.clone());
@@ -610,7 +677,49 @@ fn workspace(o: &Objects, init: &InitFacts) -> Result<Workspace, ImportError> {
             reach: init.reach[i].clone(),
         })
         .collect();
-    Ok(Workspace::new(o.zones.clone(), arms, blocks)?)
+    Ok(Workspace::new(zones, arms, blocks)?)
+}
+
+/// The zones with their slots: in a problem of `domains/slots.pddl` a zone
+/// is `(unlimited z)` or has `(free-slots z n)`, and then its slots are the
+/// free ones plus its towers. The counts must be linked by `next` from
+/// `count0` up to the largest one a zone can reach.
+fn zones_with_slots(
+    o: &Objects,
+    init: &InitFacts,
+    stacks: &[Vec<Vec<BlockId>>],
+) -> Result<Vec<Zone>, ImportError> {
+    let slotted_domain = !o.counts.is_empty() || init.free_slots.iter().any(Option::is_some);
+    let mut zones = o.zones.clone();
+    if !slotted_domain && !init.unlimited.iter().any(|&u| u) {
+        return Ok(zones);
+    }
+    for (i, z) in zones.iter_mut().enumerate() {
+        match (init.unlimited[i], init.free_slots[i]) {
+            (true, Some(_)) => {
+                return invalid(format!(
+                    "{} is both (unlimited {}) and has free slots; give one",
+                    z.name, z.name
+                ))
+            }
+            (false, None) => {
+                return invalid(format!(
+                    "{} has neither (unlimited {}) nor (free-slots {} N)",
+                    z.name, z.name, z.name
+                ))
+            }
+            (true, None) => z.slots = None,
+            (false, Some(free)) => z.slots = Some(free + stacks[i].len() as u32),
+        }
+    }
+    let top = zones.iter().filter_map(|z| z.slots).max().unwrap_or(0);
+    if let Some(m) = (0..top).find(|m| !init.next.contains(&(*m, m + 1))) {
+        return invalid(format!(
+            "(next count{m} count{}) is missing; the counts must be linked up to count{top}",
+            m + 1
+        ));
+    }
+    Ok(zones)
 }
 
 /// The goal: a conjunction of fluent atoms, as relations

@@ -140,10 +140,7 @@ fn arrange(
 /// windows of reach, blocks with random properties.
 fn random_workspace(p: &GenParams, rng: &mut StdRng) -> Arc<Workspace> {
     let zones: Vec<Zone> = (0..p.zones)
-        .map(|i| Zone {
-            id: ZoneId(i as u32),
-            name: format!("table{}", i + 1),
-        })
+        .map(|i| Zone::new(ZoneId(i as u32), format!("table{}", i + 1)))
         .collect();
     // The narrowest windows that still overlap, sometimes one zone wider.
     let min_width = if p.arms == 1 {

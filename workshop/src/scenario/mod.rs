@@ -9,6 +9,7 @@
 //! [[zones]]
 //! name = "table1"
 //! stacks = [["block_c", "block_b", "block_a"]]   # towers, bottom to top
+//! # slots = 1               # at most this many towers; omitted: any number
 //!
 //! [[arms]]
 //! name = "arm1"
@@ -160,6 +161,8 @@ struct ScenarioFile {
 #[serde(deny_unknown_fields)]
 struct ZoneFile {
     name: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    slots: Option<u32>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     stacks: Vec<Vec<String>>,
 }
@@ -258,6 +261,7 @@ impl ScenarioFile {
             .map(|(i, z)| Zone {
                 id: ZoneId(i as u32),
                 name: z.name.clone(),
+                slots: z.slots,
             })
             .collect()
     }
@@ -365,6 +369,14 @@ impl ScenarioFile {
                         .collect::<Result<Vec<_>, _>>()?,
                 );
             }
+            if let Some(slots) = z.slots.filter(|&n| towers.len() > n as usize) {
+                return Err(invalid(format!(
+                    "zone {} starts with {} towers but has {slots} {}; a zone with `slots = N` holds at most N towers",
+                    z.name,
+                    towers.len(),
+                    if slots == 1 { "slot" } else { "slots" }
+                )));
+            }
             stacks.push(towers);
         }
         let held = self
@@ -416,6 +428,7 @@ impl ScenarioFile {
             .iter()
             .map(|z| ZoneFile {
                 name: z.name.clone(),
+                slots: z.slots,
                 stacks: s
                     .world
                     .stacks(z.id)

@@ -22,5 +22,7 @@ pub mod zone;
 pub use arm::{ActionKind, ArmId, Operation, RobotArm};
 pub use block::{Block, BlockId, Colour, Shape};
 pub use state::{ActionError, Event, Fact, InvariantError, Position, Spot, World};
-pub use workspace::{is_valid_name, Workspace, WorkspaceError, MAX_ZONES, RESERVED_NAMES};
+pub use workspace::{
+    is_count_name, is_valid_name, Workspace, WorkspaceError, MAX_ZONES, RESERVED_NAMES,
+};
 pub use zone::{Zone, ZoneId};

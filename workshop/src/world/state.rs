@@ -20,7 +20,8 @@
 //!
 //! Invariants ([`World::check_invariants`], run after every operation in
 //! debug builds and tests): each block is in exactly one place (one tower
-//! position or one gripper); no tower is empty; the derived facts are
+//! position or one gripper); no tower is empty; a zone with slots has at
+//! most that many towers; the derived facts are
 //! consistent (each arm is either empty or holds one block; each block is
 //! exactly one of on the table, on a block, held; `clear` holds exactly for
 //! blocks that nothing is on and no gripper holds; every block in a tower has
@@ -126,6 +127,11 @@ pub enum Fact {
     On(BlockId, BlockId),
     Clear(BlockId),
     At(BlockId, ZoneId),
+    /// The free-slot count of a zone with slots, `(free-slots z countN)`
+    /// for its current N. The count follows from the zone's towers, so the
+    /// fact names only the zone; [`World::facts`] leaves it out, and the
+    /// schedule uses it to order the table actions of one slotted zone.
+    FreeSlots(ZoneId),
 }
 
 impl Fact {
@@ -138,6 +144,7 @@ impl Fact {
             Fact::On(x, y) => format!("(on {} {})", ws.block_name(x), ws.block_name(y)),
             Fact::Clear(b) => format!("(clear {})", ws.block_name(b)),
             Fact::At(b, z) => format!("(at {} {})", ws.block_name(b), ws.zone_name(z)),
+            Fact::FreeSlots(z) => format!("(free-slots {} ?n)", ws.zone_name(z)),
         }
     }
 }
@@ -196,6 +203,9 @@ pub enum ActionError {
     Fragile { block: String },
     #[error("{block} cannot be stacked on itself")]
     OnItself { block: String },
+    /// A put-down on a zone whose slots all hold a tower.
+    #[error("{zone} has no free slot: its {slots} {} taken", if *.slots == 1 { "slot is" } else { "slots are" })]
+    NoFreeSlot { zone: String, slots: u32 },
 }
 
 impl ActionError {
@@ -219,6 +229,9 @@ impl ActionError {
             ActionError::TooLarge { top, bottom, .. } => format!("(fits-on {top} {bottom})"),
             ActionError::Fragile { block } => format!("(not (fragile {block}))"),
             ActionError::OnItself { block } => format!("(clear {block})"),
+            // put-down-slotted needs (free-slots ?l ?n) with ?n = ?m + 1:
+            // at least one free slot.
+            ActionError::NoFreeSlot { zone, .. } => format!("(free-slots {zone} count1)"),
         })
     }
 }
@@ -266,14 +279,34 @@ impl World {
 
     /// Every block on the table of the first zone, one tower each, and every
     /// gripper empty. Handy for tests and as a GUI starting point.
+    ///
+    /// When the first zone has fewer slots than there are blocks, the
+    /// blocks that find no free slot there go to the next zones with room,
+    /// and when no zone has room left, onto the last tower of the first
+    /// zone (an initial arrangement is not held to sizes).
     pub fn all_on_first_zone(workspace: Arc<Workspace>) -> World {
-        let towers = workspace.blocks().iter().map(|b| vec![b.id]).collect();
-        let mut stacks = vec![Vec::new(); workspace.zones().len()];
-        stacks[0] = towers;
+        let mut stacks: Vec<Vec<Vec<BlockId>>> = vec![Vec::new(); workspace.zones().len()];
+        for b in workspace.blocks() {
+            let room = (0..stacks.len()).find(|&z| {
+                workspace
+                    .slots(ZoneId(z as u32))
+                    .is_none_or(|n| stacks[z].len() < n as usize)
+            });
+            match room {
+                Some(z) => stacks[z].push(vec![b.id]),
+                // Every zone is full, so the first one has a tower.
+                None => {
+                    if let Some(t) = stacks[0].last_mut() {
+                        t.push(b.id)
+                    }
+                }
+            }
+        }
         let held = vec![None; workspace.arms().len()];
-        // Every block appears once and the workspace has at least one zone
-        // (a `Workspace` invariant), so this arrangement is valid.
-        World::new(workspace, stacks, held).expect("one lone tower per block is a valid state")
+        // Every block appears once, the workspace has at least one zone and
+        // every slot count is at least 1 (`Workspace` invariants), so this
+        // arrangement is valid.
+        World::new(workspace, stacks, held).expect("the arrangement is a valid state")
     }
 
     pub fn workspace(&self) -> &Workspace {
@@ -354,6 +387,13 @@ impl World {
             Position::On(b) => Some(b),
             _ => None,
         }
+    }
+
+    /// The number of free slots of `zone` (its slots minus its towers);
+    /// `None` for a zone with room for any number of towers.
+    pub fn free_slots(&self, zone: ZoneId) -> Option<u32> {
+        let slots = self.workspace.slots(zone)?;
+        Some(slots.saturating_sub(self.stacks(zone).len() as u32))
     }
 
     /// PDDL `clear`: nothing is on `block` and no gripper holds it.
@@ -529,6 +569,14 @@ impl World {
         self.require_holding(arm, block)?;
         self.require_reach(arm, zone)?;
         self.require_can_place(block, zone)?;
+        if let Some(slots) = self.workspace.slots(zone) {
+            if self.free_slots(zone) == Some(0) {
+                return Err(ActionError::NoFreeSlot {
+                    zone: self.workspace.zone_name(zone),
+                    slots,
+                });
+            }
+        }
         let to = Spot::Zone {
             zone,
             stack: self.stacks[zone.index()].len(),
@@ -657,6 +705,16 @@ impl World {
         // Each block in exactly one place, and the index agrees.
         let mut seen = vec![0usize; n];
         for (z, towers) in self.stacks.iter().enumerate() {
+            if let Some(slots) = ws.slots(ZoneId(z as u32)) {
+                if towers.len() > slots as usize {
+                    return fail(format!(
+                        "{} has {} towers but only {slots} {}",
+                        ws.zone_name(ZoneId(z as u32)),
+                        towers.len(),
+                        if slots == 1 { "slot" } else { "slots" }
+                    ));
+                }
+            }
             for (s, tower) in towers.iter().enumerate() {
                 if tower.is_empty() {
                     return fail(format!(
@@ -923,6 +981,8 @@ impl FactTally {
                     t.under[y.index()] += 1;
                 }
                 Fact::Clear(b) => t.clear[b.index()] = true,
+                // Not among the facts (see its documentation).
+                Fact::FreeSlots(_) => {}
                 Fact::At(b, z) => {
                     if t.zone[b.index()].replace(z).is_some() {
                         return Err(InvariantError(format!(
@@ -1021,10 +1081,7 @@ mod tests {
     fn world() -> World {
         let zones = ["t1", "t2", "t3"]
             .iter()
-            .map(|n| Zone {
-                id: ZoneId(0),
-                name: n.to_string(),
-            })
+            .map(|n| Zone::new(ZoneId(0), n.to_string()))
             .collect();
         let arms = vec![
             RobotArm {
@@ -1306,10 +1363,7 @@ mod tests {
     fn fragile_blocks_support_nothing() {
         // A workspace where the fragile block is the largest, so only the
         // fragile rule refuses.
-        let zones = vec![Zone {
-            id: ZoneId(0),
-            name: "t".into(),
-        }];
+        let zones = vec![Zone::new(ZoneId(0), "t".into())];
         let arms = vec![RobotArm {
             id: ArmId(0),
             name: "arm1".into(),

@@ -16,7 +16,10 @@
 //!   namespace);
 //! - there are 1 to [`MAX_ZONES`] zones and at least one arm;
 //! - reach and forbidden lists are sorted, duplicate-free and name existing
-//!   zones; sizes are at least 1.
+//!   zones; sizes are at least 1;
+//! - a zone's [`Zone::slots`] is at least 1, and when some zone has slots,
+//!   no object is called `count` followed by digits (those are the
+//!   free-slot numbers of the PDDL problem, see `domains/slots.pddl`).
 
 use crate::world::{ArmId, RobotArm};
 use crate::world::{Block, BlockId};
@@ -44,6 +47,19 @@ pub enum WorkspaceError {
     UnknownZone(String),
     #[error("block {0} has size 0; sizes start at 1")]
     ZeroSize(String),
+    #[error("zone {0} has `slots = 0`; a zone needs at least 1 slot (omit `slots` for room for any number of towers)")]
+    ZeroSlots(String),
+    #[error(
+        "`{0}` is reserved for the free-slot counts of zones with slots and cannot name an object"
+    )]
+    CountName(String),
+}
+
+/// Whether `name` is one of the count objects `count0`, `count1`... of
+/// problems with slotted zones.
+pub fn is_count_name(name: &str) -> bool {
+    name.strip_prefix("count")
+        .is_some_and(|d| !d.is_empty() && d.bytes().all(|c| c.is_ascii_digit()))
 }
 
 /// Whether `name` can be a PDDL object name of ours: starts with a lower-case
@@ -100,6 +116,18 @@ impl Workspace {
             if !seen.insert(name.clone()) {
                 return Err(WorkspaceError::DuplicateName(name.clone()));
             }
+        }
+        let slotted = zones.iter().any(|z| z.slots.is_some());
+        let names = zones
+            .iter()
+            .map(|z| &z.name)
+            .chain(arms.iter().map(|a| &a.name))
+            .chain(blocks.iter().map(|b| &b.name));
+        if let Some(name) = names.filter(|_| slotted).find(|n| is_count_name(n)) {
+            return Err(WorkspaceError::CountName(name.clone()));
+        }
+        if let Some(z) = zones.iter().find(|z| z.slots == Some(0)) {
+            return Err(WorkspaceError::ZeroSlots(z.name.clone()));
         }
         let zone_count = zones.len();
         for (i, z) in zones.iter_mut().enumerate() {
@@ -191,6 +219,24 @@ impl Workspace {
             .map_or_else(|| id.to_string(), |b| b.name.clone())
     }
 
+    /// Whether some zone has a limited number of slots; the problem is then
+    /// one of `domains/slots.pddl`.
+    pub fn has_slots(&self) -> bool {
+        self.zones.iter().any(|z| z.slots.is_some())
+    }
+
+    /// The number of towers `zone` has room for; `None`: any number (and
+    /// for unknown ids).
+    pub fn slots(&self, zone: ZoneId) -> Option<u32> {
+        self.zone(zone).and_then(|z| z.slots)
+    }
+
+    /// The largest number of slots of any zone (0 without slots): the
+    /// count objects run from `count0` to `count{max_slots}`.
+    pub fn max_slots(&self) -> u32 {
+        self.zones.iter().filter_map(|z| z.slots).max().unwrap_or(0)
+    }
+
     /// PDDL `can-reach`. False for unknown ids.
     pub fn can_reach(&self, arm: ArmId, zone: ZoneId) -> bool {
         self.arm(arm).is_some_and(|a| a.can_reach(zone))
@@ -257,10 +303,7 @@ mod tests {
     use super::*;
 
     fn zone(name: &str) -> Zone {
-        Zone {
-            id: ZoneId(0),
-            name: name.into(),
-        }
+        Zone::new(ZoneId(0), name.into())
     }
 
     fn arm(name: &str, reach: &[u32]) -> RobotArm {

@@ -2,7 +2,8 @@
 //!
 //! A [`Zone`] is one zone where towers of blocks stand: `table1`,
 //! `depot_zone`. Its PDDL type is `location`. A zone has room for any number
-//! of towers; which arm reaches it and which block may be put in it are
+//! of towers unless it has [`Zone::slots`]: then at most that many towers
+//! stand on its table (a Tower of Hanoi peg is a zone with one slot). Which arm reaches it and which block may be put in it are
 //! properties of the arm ([`crate::world::RobotArm::reach`]) and of the
 //! block ([`crate::world::Block::forbidden`]), because that is how the PDDL
 //! domain states them (`can-reach`, `can-place`).
@@ -34,4 +35,18 @@ pub struct Zone {
     pub id: ZoneId,
     /// A valid PDDL name, lower-case (see [`crate::world::is_valid_name`]).
     pub name: String,
+    /// At most this many towers stand on the zone's table; `None`: any
+    /// number. Never `Some(0)` in a [`crate::world::Workspace`].
+    pub slots: Option<u32>,
+}
+
+impl Zone {
+    /// A zone with room for any number of towers.
+    pub fn new(id: ZoneId, name: impl Into<String>) -> Zone {
+        Zone {
+            id,
+            name: name.into(),
+            slots: None,
+        }
+    }
 }
