@@ -145,7 +145,8 @@ fn search_tasks() -> Vec<(String, Domain, Problem)> {
             .unwrap_or_else(|e| panic!("{}: {e}", f.display()));
         let name = f.file_stem().unwrap().to_string_lossy().into_owned();
         let problem = workshop::pddl::export::problem(&s.world, &s.goal, &s.name);
-        tasks.push((name, workshop::pddl::export::domain().clone(), problem));
+        let domain = workshop::pddl::export::domain_for(s.workspace()).clone();
+        tasks.push((name, domain, problem));
     }
     if let Some(dir) = ipc_dir() {
         for (domain, n) in SEARCH_TASKS {

@@ -20,16 +20,14 @@
 ;
 ; Why a count and not slot objects. The other STRIPS encoding gives each
 ; zone N slot objects, (slot-free ?s), (slot-of ?s ?l) and (in-slot ?b ?s),
-; and lets put-down choose a free slot. Its states then record which slot
-; each tower stands in, although slots of one zone are interchangeable: the
-; same arrangement appears up to N! times. With a count, a state records
-; only how many slots are free, which is all the rules need. Measured with
-; `armplan plan --search 'astar(blind())'` on the four-disk Tower of Hanoi
-; (three zones of one slot each), the count encoding expands as many states
-; as the puzzle has (and the slot-object encoding the same, since with one
-; slot per zone no two slots are interchangeable); on the same disks with two
-; zones of two slots and one of one the slot objects multiply the states:
-; see tests/data/slot_encodings/README.md for both runs and their commands.
+; and lets put-down choose a free slot. Its states then also record which
+; slot each tower stands in, although the slots of one zone are
+; interchangeable: one arrangement appears up to N! times. With a count, a
+; state records only how many slots are free, which is all the rules need.
+; With one slot per zone (the Tower of Hanoi) both encodings have the same
+; states; with more, blind search expands several times as many states on
+; slot objects (tests/data/slot_encodings/README.md has the runs and the
+; commands that redo them).
 ;
 ; Unlimited zones keep pick-up and put-down with the arguments of
 ; domain.pddl; slotted zones use pick-up-slotted and put-down-slotted, which

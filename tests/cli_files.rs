@@ -47,7 +47,9 @@ fn write_everything(name: &str, umask: &str) -> PathBuf {
         "-o",
         "generated.toml",
     ]);
-    let domain = concat!(env!("CARGO_MANIFEST_DIR"), "/domain.pddl");
+    // The scenario has slotted zones, so its problem is one of the slots
+    // domain.
+    let domain = concat!(env!("CARGO_MANIFEST_DIR"), "/domains/slots.pddl");
     run(&[
         "plan",
         domain,

@@ -101,7 +101,7 @@ fn load_scenario(path: &Path) -> Task {
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     Task {
         name: path.file_stem().unwrap().to_string_lossy().into_owned(),
-        domain: workshop::pddl::export::domain().clone(),
+        domain: workshop::pddl::export::domain_for(scenario.workspace()).clone(),
         problem: workshop::pddl::export::problem(&scenario.world, &scenario.goal, &scenario.name),
     }
 }

@@ -43,8 +43,10 @@ const OPTIMAL: &[(&str, u64)] = &[
     ("five-blocks-three-tables", 14),
     // With two arms, one holds d while the other moves e: 5 moves.
     ("five-blocks-two-arms", 10),
-    // Disks 1-3 move twice, disk 4 once: 7 moves (see the file).
-    ("tower-of-hanoi", 14),
+    // The puzzle: one tower per table, 2^4 - 1 moves (see the file).
+    ("tower-of-hanoi", 30),
+    // 2^5 - 1 moves.
+    ("tower-of-hanoi-5", 62),
     // Six blocks, each moved once.
     ("two-arms-two-towers", 12),
     // Three blocks, each moved twice (arm1 to table2, arm2 to table3).
@@ -148,7 +150,7 @@ fn every_scenario_is_planned_executed_and_reaches_its_goal() {
         assert!(s.goal.holds(&sol.final_world), "{}", s.name);
         // The independent validator accepts the plan as returned and as
         // executed (moves possibly handed to other arms), at the same cost.
-        let domain = workshop::pddl::export::domain();
+        let domain = workshop::pddl::export::domain_for(s.workspace());
         for p in [&sol.planner_plan, &sol.plan] {
             assert_eq!(
                 planners::validate(domain, &planned.problem, p),

@@ -92,7 +92,7 @@ fn stem(path: &Path) -> String {
 pub fn load_scenario(path: &Path) -> anyhow::Result<Task> {
     let start = Instant::now();
     let scenario = workshop::scenario::Scenario::load(path)?;
-    let domain = workshop::pddl::export::domain().clone();
+    let domain = workshop::pddl::export::domain_for(scenario.workspace()).clone();
     let problem = workshop::pddl::export::problem(&scenario.world, &scenario.goal, &scenario.name);
     Ok(Task {
         name: stem(path),

@@ -377,7 +377,7 @@ impl Target for ScenarioToml {
             .check_invariants()
             .map_err(|e| format!("an accepted scenario breaks an invariant: {e}"))?;
         let problem = workshop::pddl::export::problem_text(&s.world, &s.goal, &s.name);
-        let domain = workshop::pddl::export::domain();
+        let domain = workshop::pddl::export::domain_for(s.workspace());
         let p = planners::pddl::parse_problem(&problem, "exported")
             .and_then(|p| planners::pddl::check_problem(domain, &p, &problem, "exported"))
             .map_err(|e| format!("an accepted scenario exports PDDL that does not parse: {e}"));
