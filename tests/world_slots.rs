@@ -4,14 +4,19 @@
 //! `tests/data/slot_encodings/`.
 
 use planners::{Limits, NativePlanner, Outcome, Plan, PlanStep, SearchConfig};
-use workshop::execution::executor::{plan_steps, resolve};
+use proptest::prelude::*;
+use rand::rngs::StdRng;
+use rand::seq::SliceRandom;
+use rand::{Rng, SeedableRng};
+use workshop::execution::executor::{plan_steps, resolve, to_plan_step_in};
 use workshop::execution::plan_file::read_plan;
 use workshop::execution::schedule::{PartialOrder, Schedule};
 use workshop::pddl::export::{problem, problem_text, slots_domain};
 use workshop::pddl::import::import_text;
 use workshop::planning::plan;
+use workshop::scenario::generate::{generate, GenParams};
 use workshop::scenario::Scenario;
-use workshop::world::{ActionError, ArmId, BlockId, Operation, ZoneId};
+use workshop::world::{ActionError, ArmId, BlockId, Operation, Workspace, World, ZoneId};
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
@@ -350,4 +355,117 @@ fn the_free_slot_count_never_expands_more_than_slot_objects() {
     assert_eq!(rows[0].0 .0, 30);
     assert_eq!(rows[0].0 .1, rows[0].1 .1);
     assert!(rows[1].0 .1 < rows[1].1 .1, "{rows:?}");
+}
+
+/// `s` with slots on its zones: zone `i` gets `extra[i]` more slots than
+/// it has towers, or none when `extra[i]` is `None`.
+fn with_slots(s: &Scenario, extra: &[Option<u32>]) -> World {
+    let ws = s.workspace();
+    let zones = ws
+        .zones()
+        .iter()
+        .map(|z| {
+            let mut z = z.clone();
+            z.slots = extra[z.id.index()].map(|e| e + s.world.stacks(z.id).len() as u32);
+            // A zone without towers and no extra slot still needs one.
+            z.slots = z.slots.map(|n| n.max(1));
+            z
+        })
+        .collect();
+    let ws = std::sync::Arc::new(
+        Workspace::new(zones, ws.arms().to_vec(), ws.blocks().to_vec()).unwrap(),
+    );
+    let held = ws.arms().iter().map(|a| s.world.held(a.id)).collect();
+    World::new(ws, s.world.all_stacks().to_vec(), held).unwrap()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(128))]
+
+    /// domains/slots.pddl and the simulation are the same rules on slotted
+    /// workshops: after a random walk of applicable operations, a random
+    /// operation is accepted by the simulation exactly when the validator
+    /// applies its step, and a refusal names one of the validator's false
+    /// preconditions; every state of the walk keeps the slot invariant.
+    #[test]
+    fn the_simulation_and_the_slots_domain_agree(
+        blocks in 1usize..8,
+        arms in 1usize..3,
+        zones in 1usize..5,
+        seed in any::<u64>(),
+        extra in proptest::collection::vec(proptest::option::of(0u32..2), 5),
+        len in 0usize..14,
+    ) {
+        let s = generate(&GenParams { blocks, arms, zones, seed }).unwrap();
+        let mut extra = extra;
+        // At least one slotted zone, so that the slots domain is used.
+        extra[0] = Some(extra[0].unwrap_or(0));
+        let start = with_slots(&s, &extra);
+        let ws = start.workspace();
+        let mut rng = StdRng::seed_from_u64(seed);
+        let mut w = start.clone();
+        let mut walk = Vec::new();
+        for _ in 0..len {
+            let ops = w.applicable();
+            let Some(op) = ops.choose(&mut rng) else { break };
+            w.apply(op).unwrap();
+            w.check_invariants().unwrap();
+            walk.push(*op);
+        }
+        let problem = problem(&start, &s.goal, &s.name);
+        for _ in 0..8 {
+            let op = random_op(&w, &mut rng);
+            let mut plan_ops = walk.clone();
+            let mut steps = plan_steps(&start, &plan_ops);
+            steps.push(to_plan_step_in(&w, &op));
+            plan_ops.push(op);
+            let plan = Plan { cost: 0, steps, general_cost: true };
+            let verdict = planners::validate(slots_domain(), &problem, &plan);
+            let refused_by_pddl = match &verdict {
+                planners::Validation::StepFailed(f) => {
+                    prop_assert_eq!(f.index, walk.len() + 1, "{:?}", verdict);
+                    match &f.reason {
+                        planners::FailureReason::PreconditionFalse { unsatisfied } => Some(unsatisfied.clone()),
+                        other => panic!("{other:?}"),
+                    }
+                }
+                _ => None,
+            };
+            let before = w.clone();
+            match (w.clone().apply(&op), refused_by_pddl) {
+                (Ok(_), None) => {}
+                (Err(e), Some(false_pres)) => {
+                    let named = e.precondition(op.kind()).unwrap();
+                    prop_assert!(false_pres.contains(&named), "{} not in {:?} ({})", named, false_pres, e);
+                }
+                (sim, pddl) => panic!("disagreement on {op:?} in {ws:?}: simulation {sim:?}, validator {pddl:?}"),
+            }
+            prop_assert_eq!(&w, &before);
+        }
+    }
+}
+
+/// A random well-typed operation of `w`'s workspace (ids in range).
+fn random_op(w: &World, rng: &mut StdRng) -> Operation {
+    let ws = w.workspace();
+    let arm = ArmId(rng.gen_range(0..ws.arms().len()) as u32);
+    let block = BlockId(rng.gen_range(0..ws.blocks().len()) as u32);
+    let other = BlockId(rng.gen_range(0..ws.blocks().len()) as u32);
+    let zone = ZoneId(rng.gen_range(0..ws.zones().len()) as u32);
+    match rng.gen_range(0..4) {
+        0 => Operation::PickUp { arm, block, zone },
+        1 => Operation::PutDown { arm, block, zone },
+        2 => Operation::Stack {
+            arm,
+            top: block,
+            bottom: other,
+            zone,
+        },
+        _ => Operation::Unstack {
+            arm,
+            top: block,
+            bottom: other,
+            zone,
+        },
+    }
 }

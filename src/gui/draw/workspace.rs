@@ -175,6 +175,16 @@ pub(super) fn draw_workspace_still(
             INK,
             true,
         );
+        if let Some(slots) = zone.slots {
+            draw_slots(
+                t,
+                label_y,
+                name_w,
+                font,
+                slots,
+                app.world.stacks(zone.id).len(),
+            );
+        }
         let chip = font * 0.72;
         let reaching: Vec<(usize, &str)> = ws
             .arms()
@@ -214,6 +224,22 @@ pub(super) fn draw_workspace_still(
         if !live.get(b.id.index()).copied().unwrap_or(true) {
             draw_block(fonts, b, pose.blocks[b.id.index()], 1.0, None);
         }
+    }
+}
+
+/// A slotted zone's slots as a row of boxes after its name, one per slot:
+/// filled for a slot a tower stands in, hollow for a free one.
+fn draw_slots(table: Rect, label_y: f32, name_w: f32, font: f32, slots: u32, towers: usize) {
+    let side = font * 0.7;
+    let gap = side * 0.3;
+    let x0 = table.centre().x + name_w / 2.0 + font * 0.45;
+    let y = label_y - font * 0.72;
+    for k in 0..slots as usize {
+        let r = Rect::new(x0 + k as f32 * (side + gap), y, side, side);
+        if k < towers {
+            fill(r, WOOD.shade(-0.3));
+        }
+        outline(r, 2.0, WOOD.shade(-0.5));
     }
 }
 

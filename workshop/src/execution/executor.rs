@@ -308,12 +308,21 @@ pub fn to_plan_step_in(world: &World, op: &Operation) -> PlanStep {
     let mut step = to_plan_step(ws, op);
     let table = matches!(op, Operation::PickUp { .. } | Operation::PutDown { .. });
     if let Some(free) = world.free_slots(op.zone()).filter(|_| table) {
-        let (action, after) = match op.kind() {
-            ActionKind::PickUp => (PICK_UP_SLOTTED, free + 1),
-            _ => (PUT_DOWN_SLOTTED, free.saturating_sub(1)),
+        // A put-down on a full zone is written as the step that would need
+        // one free slot (count1 to count0), whose false precondition is
+        // the one the simulation names ((free-slots z count1)); a pick-up
+        // from an empty zone (which the simulation refuses: no block there)
+        // as the one that would need a tower there.
+        let slots = ws.slots(op.zone()).unwrap_or(1).max(1);
+        let (action, before, after) = match op.kind() {
+            ActionKind::PickUp => {
+                let before = free.min(slots - 1);
+                (PICK_UP_SLOTTED, before, before + 1)
+            }
+            _ => (PUT_DOWN_SLOTTED, free.max(1), free.max(1) - 1),
         };
         step.action = action.to_string();
-        step.args.push(crate::pddl::export::count_name(free));
+        step.args.push(crate::pddl::export::count_name(before));
         step.args.push(crate::pddl::export::count_name(after));
     }
     step
