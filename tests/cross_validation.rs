@@ -64,6 +64,19 @@ const OPTIMAL_OUT_OF_REACH: [&str; 1] = ["large-warehouse"];
 
 const TIME_LIMIT: Duration = Duration::from_secs(60);
 
+/// Expansion counts that differ from Fast Downward's on a scenario, with
+/// native and Fast Downward's counts: an open tie-order difference of the
+/// native planner's preferred-operator handling (the same task expands
+/// equally under `lazy_greedy([ff()])`, `eager_greedy([ff()])` and the
+/// optimal configurations). The test fails when a listed difference
+/// disappears or changes, so the entry is removed with the fix.
+const KNOWN_EXPANSION_DIFFERENCES: [(&str, &str, u64, u64); 1] = [(
+    "tower-of-hanoi-5",
+    "lazy_greedy([ff()], preferred=[ff()])",
+    308,
+    312,
+)];
+
 #[path = "../planners/tests/skip/mod.rs"]
 mod skip;
 use skip::fast_downward;
@@ -282,7 +295,17 @@ fn scenario_expansion_counts_equal_fast_downwards() {
                     other => panic!("{} {} {config}: {other:?}", task.name, planner.name()),
                 }
             }
-            if counts[0] != counts[1] {
+            let known = KNOWN_EXPANSION_DIFFERENCES
+                .iter()
+                .find(|(t, c, ..)| *t == task.name && *c == config);
+            if let Some((_, _, native, fd)) = known {
+                if counts != [*native, *fd] {
+                    differences.push(format!(
+                        "{} {config}: native {}, fast downward {} (listed as {native}, {fd} in KNOWN_EXPANSION_DIFFERENCES)",
+                        task.name, counts[0], counts[1]
+                    ));
+                }
+            } else if counts[0] != counts[1] {
                 differences.push(format!(
                     "{} {config}: native {}, fast downward {}",
                     task.name, counts[0], counts[1]

@@ -1363,7 +1363,7 @@ mod tests {
     fn fragile_blocks_support_nothing() {
         // A workspace where the fragile block is the largest, so only the
         // fragile rule refuses.
-        let zones = vec![Zone::new(ZoneId(0), "t".into())];
+        let zones = vec![Zone::new(ZoneId(0), "t")];
         let arms = vec![RobotArm {
             id: ArmId(0),
             name: "arm1".into(),

@@ -303,7 +303,7 @@ mod tests {
     use super::*;
 
     fn zone(name: &str) -> Zone {
-        Zone::new(ZoneId(0), name.into())
+        Zone::new(ZoneId(0), name)
     }
 
     fn arm(name: &str, reach: &[u32]) -> RobotArm {
