@@ -36,6 +36,24 @@ pub struct Args {
     /// Window size, WIDTHxHEIGHT
     #[arg(long, value_name = "WxH", default_value = "1280x800")]
     pub size: Option<String>,
+    /// Play a script of UI events (clicks, keys, drags, waits; see
+    /// docs/video/README.md), then close the window
+    #[arg(long, value_name = "FILE")]
+    pub script: Option<PathBuf>,
+    /// Film the window while the script plays: OUT.gif (built in), or
+    /// OUT.webm / OUT.mp4 / OUT.mkv (needs ffmpeg on PATH)
+    #[arg(long, value_name = "OUT", requires = "script")]
+    pub record: Option<PathBuf>,
+    /// Frames per second of the recording
+    #[arg(long, value_name = "N", default_value_t = 10)]
+    pub record_fps: u32,
+    /// Scale the recording down by this factor (1 to 8)
+    #[arg(long, value_name = "K", default_value_t = 1)]
+    pub record_scale: u32,
+    /// Read commands from stdin: `state` (prints the app's state and
+    /// whether the world's invariants hold), `screenshot PATH`, `quit`
+    #[arg(long, hide = true)]
+    pub control_stdin: bool,
 }
 
 fn parse_size(s: &str) -> anyhow::Result<(u32, u32)> {
@@ -84,6 +102,21 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     opts.test_events = args.test_events;
     opts.search = args.search;
     opts.backend = args.backend;
+    if let Some(path) = &args.script {
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("cannot read the script {}", path.display()))?;
+        let lines =
+            gui::script::parse(&text).map_err(|e| anyhow::anyhow!("{}:{e}", path.display()))?;
+        anyhow::ensure!(
+            opts.screenshot.is_none() && opts.bench_frames.is_none() && !opts.after_plan,
+            "--script plays on its own: it does not combine with --screenshot, --bench-frames or --after"
+        );
+        opts.script = Some(lines);
+    }
+    opts.record = args.record;
+    opts.record_fps = args.record_fps;
+    opts.record_scale = args.record_scale;
+    opts.control_stdin = args.control_stdin;
     let scripted = opts.screenshot.clone();
     let execute = opts.after_execute;
     let report = gui::run(opts).context("cannot run the workshop window")?;
@@ -95,6 +128,21 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     }
     for e in &report.errors {
         eprintln!("armplan gui: {e}");
+    }
+    match &report.recording {
+        Some(Ok(r)) => println!(
+            "recorded {}: {} frames, {:.1} s, {}x{}",
+            r.path.display(),
+            r.frames,
+            r.seconds,
+            r.width,
+            r.height
+        ),
+        Some(Err(e)) => anyhow::bail!("{e}"),
+        None => {}
+    }
+    if let Some(e) = &report.script_error {
+        anyhow::bail!("{e}");
     }
     if scripted.is_some() && execute && !report.goal_reached {
         eprintln!("armplan gui: the goal was not reached");

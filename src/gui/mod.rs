@@ -15,9 +15,12 @@
 //! This file is the frame loop: input → `App::handle` → `App::update(dt)` →
 //! `draw(&state)`, capped at [`MAX_FPS`] because under Xvfb there is no
 //! vsync to pace it. It also runs the scripted modes of `armplan gui`:
-//! `--screenshot` (optionally after planning and executing), `--bench-frames`
-//! and `--test-events` (events and notices printed to stdout, one per line,
-//! for tests that drive the window with xdotool).
+//! `--screenshot` (optionally after planning and executing), `--bench-frames`,
+//! `--test-events` (events and notices printed to stdout, one per line,
+//! for tests that drive the window with xdotool), `--control-stdin`
+//! (commands read from stdin: `state`, `screenshot PATH`, `quit`), and
+//! `--script FILE` (a [`script`] of UI events played in the window, filmed
+//! by [`record`] with `--record OUT`).
 
 pub mod animation;
 pub mod app;
@@ -27,18 +30,22 @@ pub mod geom;
 pub mod goal_edit;
 pub mod layout;
 pub mod planning;
+pub mod record;
+pub mod script;
 pub mod ui;
 
 use std::cell::RefCell;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::rc::Rc;
+use std::sync::mpsc::{self, Receiver};
 use std::time::{Duration, Instant};
 
 use macroquad::prelude::{
-    get_char_pressed, is_key_pressed, is_mouse_button_down, is_mouse_button_pressed,
-    is_mouse_button_released, load_ttf_font_from_bytes, mouse_position, mouse_wheel, next_frame,
-    screen_height, screen_width, KeyCode, MouseButton,
+    draw_rectangle, draw_text_ex, draw_triangle, get_char_pressed, is_key_pressed,
+    is_mouse_button_down, is_mouse_button_pressed, is_mouse_button_released,
+    load_ttf_font_from_bytes, measure_text, mouse_position, mouse_wheel, next_frame, screen_height,
+    screen_width, vec2, Color, KeyCode, MouseButton, TextParams,
 };
 
 use crate::repo::SCENARIO_DIR;
@@ -69,6 +76,18 @@ pub struct GuiOptions {
     pub height: u32,
     pub search: Option<String>,
     pub backend: Option<String>,
+    /// A script of UI events to play; the window closes when it ends.
+    pub script: Option<Vec<script::Line>>,
+    /// Films the window into this file (`.gif`, or `.webm`/`.mp4`/`.mkv`
+    /// through ffmpeg) while the script plays.
+    pub record: Option<PathBuf>,
+    /// Frames per second of the recording; the window's clock advances by
+    /// one frame's time per recorded frame, however long a frame takes.
+    pub record_fps: u32,
+    /// The recording is the window scaled down by this factor.
+    pub record_scale: u32,
+    /// Reads commands from stdin (`state`, `screenshot PATH`, `quit`).
+    pub control_stdin: bool,
 }
 
 impl Default for GuiOptions {
@@ -85,6 +104,11 @@ impl Default for GuiOptions {
             height: 800,
             search: None,
             backend: None,
+            script: None,
+            record: None,
+            record_fps: 10,
+            record_scale: 1,
+            control_stdin: false,
         }
     }
 }
@@ -99,6 +123,10 @@ pub struct GuiReport {
     pub screenshot: Option<Result<PathBuf, String>>,
     /// The error notices shown during the run.
     pub errors: Vec<String>,
+    /// The recording written, or why it could not be.
+    pub recording: Option<Result<record::Recording, String>>,
+    /// Why the script stopped before its end.
+    pub script_error: Option<String>,
 }
 
 /// Builds the app for `opts` (no window yet): a scenario that fails to load
@@ -225,9 +253,17 @@ async fn frame_loop(mut app: App, opts: GuiOptions, report: Rc<RefCell<GuiReport
     let mut last = Instant::now();
     let mut bench_start = Instant::now();
     let mut bench_count = 0u32;
+    let mut player = opts.script.clone().map(|lines| {
+        script::Player::new(lines, Pt::new(screen_width() / 2.0, screen_height() / 2.0))
+    });
+    let mut recorder: Option<record::Recorder> = None;
+    let control = opts.control_stdin.then(control_lines);
     loop {
         let frame_start = Instant::now();
-        let dt = (frame_start - last).as_secs_f32().min(0.1);
+        let dt = match &opts.record {
+            Some(_) => 1.0 / opts.record_fps.max(1) as f32,
+            None => (frame_start - last).as_secs_f32().min(0.1),
+        };
         last = frame_start;
         let layout = Layout::new(screen_width(), screen_height());
         let ui = Ui::build(&app, &layout);
@@ -266,7 +302,22 @@ async fn frame_loop(mut app: App, opts: GuiOptions, report: Rc<RefCell<GuiReport
         let (mx, my) = mouse_position();
         let mouse = Pt::new(mx, my);
         let mut events = Vec::new();
-        if !scripted {
+        let mut script_ended = false;
+        if let Some(p) = &mut player {
+            match p.frame(&app, &ui, dt) {
+                Ok(f) => {
+                    events.extend(f.events);
+                    if let Some(path) = f.open {
+                        app.load_path(&path);
+                    }
+                }
+                Err(e) => {
+                    report.borrow_mut().script_error = Some(e);
+                    script_ended = true;
+                }
+            }
+            script_ended |= p.done();
+        } else if !scripted {
             if is_mouse_button_pressed(MouseButton::Left) {
                 slider_drag = ui.menu.is_none()
                     && ui.hit(mouse).is_none()
@@ -364,8 +415,40 @@ async fn frame_loop(mut app: App, opts: GuiOptions, report: Rc<RefCell<GuiReport
 
         // Draw.
         let ui = Ui::build(&app, &layout);
+        let pointer = player.as_ref().map_or(mouse, |p| p.pointer);
         // No clear: the cached chrome layer covers the whole window.
-        draw::draw_frame(&fonts, &app, &ui, mouse, &mut cache);
+        draw::draw_frame(&fonts, &app, &ui, pointer, &mut cache);
+        if let Some(p) = &player {
+            draw_overlay(&fonts, p.caption.as_deref(), p.pointer, p.pressed);
+        }
+        if let Some(path) = &opts.record {
+            let (w, h) = (screen_width() as u32, screen_height() as u32);
+            let pushed = match &mut recorder {
+                Some(r) => r.push(&screen_rgba(), w, h),
+                None => record::Recorder::new(path, w, h, opts.record_fps, opts.record_scale)
+                    .and_then(|mut r| {
+                        r.push(&screen_rgba(), w, h)?;
+                        recorder = Some(r);
+                        Ok(())
+                    }),
+            };
+            if let Err(e) = pushed {
+                report.borrow_mut().recording = Some(Err(e));
+                break;
+            }
+        }
+        if let Some(rx) = &control {
+            let mut quit = false;
+            while let Ok(line) = rx.try_recv() {
+                quit |= control_command(&app, line.trim());
+            }
+            if quit {
+                break;
+            }
+        }
+        if script_ended {
+            break;
+        }
 
         if script == Script::Done {
             if let Some(path) = &opts.screenshot {
@@ -392,25 +475,153 @@ async fn frame_loop(mut app: App, opts: GuiOptions, report: Rc<RefCell<GuiReport
 
         next_frame().await;
         let bench = matches!(script, Script::Bench { .. });
-        if !bench {
+        if !bench && opts.record.is_none() {
             let budget = Duration::from_secs_f64(1.0 / MAX_FPS);
             if let Some(rest) = budget.checked_sub(frame_start.elapsed()) {
                 std::thread::sleep(rest);
             }
         }
     }
+    if let Some(r) = recorder {
+        let mut rep = report.borrow_mut();
+        if rep.recording.is_none() {
+            rep.recording = Some(r.finish());
+        }
+    }
 }
 
-/// Saves what was drawn this frame as a PNG.
-fn save_screenshot(path: &Path) -> Result<PathBuf, String> {
-    let mut image = macroquad::texture::get_screen_data();
-    // The framebuffer's alpha is not meaningful; a screenshot is opaque.
-    for px in image.bytes.chunks_exact_mut(4) {
+/// What was drawn this frame, as opaque RGBA rows from the top (the
+/// framebuffer's rows run from the bottom, and its alpha means nothing).
+fn screen_rgba() -> Vec<u8> {
+    let image = macroquad::texture::get_screen_data();
+    let row = usize::from(image.width) * 4;
+    let mut out = Vec::with_capacity(image.bytes.len());
+    for r in image.bytes.chunks_exact(row).rev() {
+        out.extend_from_slice(r);
+    }
+    for px in out.chunks_exact_mut(4) {
         px[3] = 255;
     }
-    // `export_png` panics on an unwritable path: check it first.
-    std::fs::File::create(path).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    let p = path.to_string_lossy().into_owned();
-    image.export_png(&p);
+    out
+}
+
+/// Saves what was drawn this frame as a PNG, atomically (a temporary file
+/// beside it, then a rename), so a reader never sees half an image.
+fn save_screenshot(path: &Path) -> Result<PathBuf, String> {
+    let (w, h) = (screen_width() as u32, screen_height() as u32);
+    let rgba = screen_rgba();
+    let png = encode_png(&rgba, w, h).map_err(|e| format!("cannot encode the screenshot: {e}"))?;
+    workshop::pddl::export::write_atomically(path, png)
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     Ok(path.to_path_buf())
+}
+
+fn encode_png(rgba: &[u8], w: u32, h: u32) -> Result<Vec<u8>, png::EncodingError> {
+    let mut bytes = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut bytes, w, h);
+        enc.set_color(png::ColorType::Rgba);
+        enc.set_depth(png::BitDepth::Eight);
+        let mut writer = enc.write_header()?;
+        writer.write_image_data(rgba)?;
+    }
+    Ok(bytes)
+}
+
+/// The lines of stdin, read on their own thread (`--control-stdin`).
+fn control_lines() -> Receiver<String> {
+    let (tx, rx) = mpsc::channel();
+    std::thread::spawn(move || {
+        let stdin = std::io::stdin();
+        let mut line = String::new();
+        while stdin.read_line(&mut line).is_ok_and(|n| n > 0) {
+            if tx.send(std::mem::take(&mut line)).is_err() {
+                break;
+            }
+        }
+    });
+    rx
+}
+
+/// Answers one `--control-stdin` command on stdout; true for `quit`.
+fn control_command(app: &App, line: &str) -> bool {
+    let (cmd, arg) = line.split_once(' ').unwrap_or((line, ""));
+    match cmd {
+        "state" => say(&state_line(app)),
+        "screenshot" if !arg.is_empty() => match save_screenshot(Path::new(arg.trim())) {
+            Ok(p) => say(&format!("screenshot: {}", p.display())),
+            Err(e) => say(&format!("screenshot failed: {e}")),
+        },
+        "quit" => return true,
+        "" => {}
+        other => say(&format!(
+            "unknown command `{other}`; use state, screenshot PATH or quit"
+        )),
+    }
+    false
+}
+
+/// One line on the app's state, for tests that drive the window.
+fn state_line(app: &App) -> String {
+    let invariants = match app.world.check_invariants() {
+        Ok(()) => "ok".to_string(),
+        Err(e) => format!("broken ({e})"),
+    };
+    format!(
+        "state: invariants {invariants}; planning {}; executing {}; plan {}; goal {}; define goal {}; notices {}",
+        app.is_planning(),
+        app.is_executing(),
+        app.plan.as_ref().map_or(0, |p| p.plan.steps.len()),
+        if app.goal.holds(&app.world) { "reached" } else { "open" },
+        app.define_goal,
+        app.notices.len()
+    )
+}
+
+/// The script's caption along the bottom of the window, and the pointer
+/// (an arrow, filled while the button is held), which a recording would
+/// not show otherwise.
+fn draw_overlay(fonts: &draw::Fonts, caption: Option<&str>, pointer: Pt, pressed: bool) {
+    if let Some(text) = caption {
+        let (w, h) = (screen_width(), screen_height());
+        let size = (h * 0.03).clamp(14.0, 30.0);
+        let dims = measure_text(text, Some(&fonts.bold), size as u16, 1.0);
+        let pad = size * 0.6;
+        let bw = (dims.width + 2.0 * pad).min(w);
+        let bh = size + 2.0 * pad * 0.8;
+        let (x, y) = ((w - bw) / 2.0, h - bh - size * 0.8);
+        draw_rectangle(x, y, bw, bh, Color::new(0.08, 0.09, 0.11, 0.86));
+        draw_text_ex(
+            text,
+            x + pad,
+            y + bh / 2.0 + dims.offset_y / 2.0,
+            TextParams {
+                font: Some(&fonts.bold),
+                font_size: size as u16,
+                color: Color::new(1.0, 1.0, 1.0, 1.0),
+                ..Default::default()
+            },
+        );
+    }
+    let (x, y) = (pointer.x, pointer.y);
+    let s = 18.0;
+    let outline = Color::new(1.0, 1.0, 1.0, 1.0);
+    let fill = if pressed {
+        Color::new(0.85, 0.2, 0.15, 1.0)
+    } else {
+        Color::new(0.1, 0.1, 0.1, 1.0)
+    };
+    let tip = vec2(x, y);
+    draw_triangle(
+        tip,
+        vec2(x - 2.0, y + s + 3.0),
+        vec2(x + s * 0.75, y + s * 0.7),
+        outline,
+    );
+    draw_triangle(
+        vec2(x + 0.5, y + 2.5),
+        vec2(x - 0.2, y + s),
+        vec2(x + s * 0.6, y + s * 0.68),
+        fill,
+    );
 }

@@ -1,7 +1,8 @@
 //! Visible skips, shared by the integration tests that need the IPC tasks
 //! (`ARMPLAN_IPC_DIR`) or an installed Fast Downward: each prints a
-//! `SKIPPED:` line naming the test, and a missing Fast Downward fails the
-//! test when `ARMPLAN_REQUIRE_FD=1`, so CI cannot skip it. The planner's
+//! `SKIPPED:` line naming the test; a missing Fast Downward fails the
+//! test when `ARMPLAN_REQUIRE_FD=1`, missing IPC tasks when
+//! `ARMPLAN_REQUIRE_IPC=1`, so CI cannot skip them. The planner's
 //! tests and the application's (`tests/`, through `#[path]`) use this one
 //! module.
 
@@ -12,11 +13,14 @@ use std::path::{Path, PathBuf};
 use planners::fast_downward::FastDownward;
 
 /// The IPC task folder named by `ARMPLAN_IPC_DIR`, or `None` after printing
-/// a `SKIPPED:` line for `test`.
+/// a `SKIPPED:` line for `test`. Panics when `ARMPLAN_REQUIRE_IPC=1`.
 pub fn ipc_dir(test: &str) -> Option<PathBuf> {
     match std::env::var_os("ARMPLAN_IPC_DIR").filter(|d| !d.is_empty()) {
         Some(d) => Some(PathBuf::from(d)),
         None => {
+            if std::env::var("ARMPLAN_REQUIRE_IPC").is_ok_and(|v| v == "1") {
+                panic!("ARMPLAN_REQUIRE_IPC=1 but ARMPLAN_IPC_DIR is not set ({test})");
+            }
             eprintln!("SKIPPED: {test}: ARMPLAN_IPC_DIR is not set");
             None
         }
