@@ -27,6 +27,8 @@ const ACTIONS: usize = 2000;
 const SEED: u64 = 18;
 /// Actions per xdotool call (one process start each).
 const BATCH: usize = 10;
+/// Seconds between two actions: about two frames of the window.
+const GAP: &str = "0.03";
 const WIDTH: u32 = 1280;
 const HEIGHT: u32 = 800;
 
@@ -68,6 +70,8 @@ struct Window {
     seen: Vec<String>,
     /// Every line that reports a panic.
     panics: Vec<String>,
+    /// The UI events the window reported handling.
+    events: usize,
     buttons: BTreeMap<String, (i32, i32, i32, i32)>,
 }
 
@@ -92,6 +96,9 @@ impl Window {
                         .insert(parts[0].to_string(), (n[0], n[1], n[2], n[3]));
                 }
             }
+        }
+        if l.starts_with("event: ") {
+            self.events += 1;
         }
         if l.contains("panicked") {
             self.panics.push(l.clone());
@@ -169,38 +176,28 @@ fn xdotool(display: &str, args: &[String]) {
     );
 }
 
-/// The xdotool commands of one random action.
+/// The xdotool commands of one random action. A click is a press and a
+/// release with no delay (the window may see both in one frame, as it
+/// would a fast click); a drag has a moment between its moves; each action
+/// is followed by [`GAP`], so that the next one falls in a later frame
+/// (presses within one frame would merge).
 fn action(rng: &mut StdRng, w: &Window, win: &str) -> Vec<String> {
-    let mv = |x: i32, y: i32| -> Vec<String> {
-        vec![
-            "mousemove".into(),
-            "--window".into(),
-            win.into(),
-            x.to_string(),
-            y.to_string(),
-        ]
-    };
     let anywhere = |rng: &mut StdRng| {
         (
             rng.gen_range(0..WIDTH as i32),
             rng.gen_range(0..HEIGHT as i32),
         )
     };
-    let mut cmds: Vec<String> = Vec::new();
-    match rng.gen_range(0..100) {
+    let mv = |(x, y): (i32, i32)| format!("mousemove --window {win} {x} {y}");
+    let text = match rng.gen_range(0..100) {
         // A click on a widget (buttons, menu entries seen so far).
         0..=39 if !w.buttons.is_empty() => {
             let i = rng.gen_range(0..w.buttons.len());
             let (_, &(x, y, bw, bh)) = w.buttons.iter().nth(i).expect("a button");
-            cmds.extend(mv(x + bw / 2, y + bh / 2));
-            cmds.extend(["click".into(), "1".into()]);
+            format!("{} click --delay 0 1", mv((x + bw / 2, y + bh / 2)))
         }
         // A click anywhere.
-        0..=59 => {
-            let (x, y) = anywhere(rng);
-            cmds.extend(mv(x, y));
-            cmds.extend(["click".into(), "1".into()]);
-        }
+        0..=59 => format!("{} click --delay 0 1", mv(anywhere(rng))),
         // A drag from anywhere to anywhere, mostly starting in the goal
         // view (the lower part of the window), where blocks are dragged.
         60..=74 => {
@@ -209,28 +206,22 @@ fn action(rng: &mut StdRng, w: &Window, win: &str) -> Vec<String> {
                 y0 = rng.gen_range(HEIGHT as i32 * 6 / 10..HEIGHT as i32);
             }
             let (x1, y1) = anywhere(rng);
-            cmds.extend(mv(x0, y0));
-            cmds.extend([
-                "mousedown".into(),
-                "1".into(),
-                "sleep".into(),
-                "0.03".into(),
-            ]);
-            cmds.extend(mv((x0 + x1) / 2, (y0 + y1) / 2));
-            cmds.extend(["sleep".into(), "0.03".into()]);
-            cmds.extend(mv(x1, y1));
-            cmds.extend(["mouseup".into(), "1".into()]);
+            format!(
+                "{} mousedown 1 sleep 0.02 {} sleep 0.02 {} mouseup 1",
+                mv((x0, y0)),
+                mv(((x0 + x1) / 2, (y0 + y1) / 2)),
+                mv((x1, y1))
+            )
         }
         // A key.
-        75..=96 => {
-            let k = KEYS[rng.gen_range(0..KEYS.len())];
-            cmds.extend(["key".into(), k.into()]);
-        }
+        75..=96 => format!("key --delay 0 {}", KEYS[rng.gen_range(0..KEYS.len())]),
         // A pause: planning and execution go on.
-        _ => cmds.extend(["sleep".into(), "0.25".into()]),
-    }
-    cmds.extend(["sleep".into(), "0.015".into()]);
-    cmds
+        _ => "sleep 0.2".to_string(),
+    };
+    format!("{text} sleep {GAP}")
+        .split_whitespace()
+        .map(str::to_string)
+        .collect()
 }
 
 #[test]
@@ -272,6 +263,7 @@ fn two_thousand_random_inputs_leave_the_window_answering() {
         lines: rx,
         seen: Vec::new(),
         panics: Vec::new(),
+        events: 0,
         buttons: BTreeMap::new(),
     };
     w.wait_for("ready", 60);
@@ -286,6 +278,7 @@ fn two_thousand_random_inputs_leave_the_window_answering() {
         .expect("a window id")
         .to_string();
 
+    let started = Instant::now();
     let mut rng = StdRng::seed_from_u64(SEED);
     let mut busy_probes = 0;
     let mut done = 0;
@@ -314,6 +307,12 @@ fn two_thousand_random_inputs_leave_the_window_answering() {
         if done % 100 == 0 {
             w.probe();
         }
+        if done % 500 == 0 {
+            eprintln!(
+                "monkey: {done} actions in {:.1} s",
+                started.elapsed().as_secs_f64()
+            );
+        }
     }
 
     // Still answering: a state line and a real screenshot.
@@ -336,6 +335,18 @@ fn two_thousand_random_inputs_leave_the_window_answering() {
         "no probe found the window planning or executing"
     );
     assert!(w.panics.is_empty(), "a thread panicked: {:?}", w.panics);
+    eprintln!(
+        "monkey: the window handled {} UI events; {busy_probes} of {} probes found it planning or executing",
+        w.events,
+        ACTIONS / 200
+    );
+    // Most actions are clicks on widgets and keys with a shortcut, each an
+    // event; clicks on empty space and some keys are none.
+    assert!(
+        w.events > ACTIONS / 4,
+        "only {} UI events for {ACTIONS} actions: the input does not reach the window",
+        w.events
+    );
     writeln!(w.stdin, "quit").expect("stdin");
     w.stdin.flush().expect("flush");
     let deadline = Instant::now() + Duration::from_secs(20);

@@ -383,6 +383,15 @@ fn log_range(values: impl Iterator<Item = f64>, floor: f64) -> (f64, f64) {
     (lo, hi)
 }
 
+/// Where a log axis that should start at the power of ten `lo` starts: a
+/// hair below it. plotters labels the powers of ten from
+/// `10^ceil(log10(start))`, and `log10` of a power of ten computed in
+/// floating point can land just above the integer (`log10(0.001)` gives
+/// -2.9999999999999996), which would leave the lowest decade unlabelled.
+fn axis_start(lo: f64) -> f64 {
+    lo * (1.0 - 1e-9)
+}
+
 /// Axis numbers: `0.001`, `20`, `1e6`.
 fn format_number(v: f64) -> String {
     if v >= 1e5 {
@@ -480,7 +489,10 @@ fn draw_scatter<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &Scatter) 
         .margin(16)
         .x_label_area_size(64)
         .y_label_area_size(64)
-        .build_cartesian_2d((lo..hi).log_scale(), (lo..hi).log_scale())?;
+        .build_cartesian_2d(
+            (axis_start(lo)..hi).log_scale(),
+            (axis_start(lo)..hi).log_scale(),
+        )?;
     chart
         .configure_mesh()
         .x_desc(format!("{}: {}", s.x, s.quantity.axis()))
@@ -561,7 +573,10 @@ fn draw_coverage<DB: DrawingBackend>(
         .margin(16)
         .x_label_area_size(56)
         .y_label_area_size(64)
-        .build_cartesian_2d((lo..hi).log_scale(), 0.0..(tasks.max(1) as f64 * 1.05))?;
+        .build_cartesian_2d(
+            (axis_start(lo)..hi).log_scale(),
+            0.0..(tasks.max(1) as f64 * 1.05),
+        )?;
     chart
         .configure_mesh()
         .x_desc("time limit (s)")
@@ -729,6 +744,25 @@ mod tests {
 
     fn hex(c: RGBColor) -> String {
         format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2)
+    }
+
+    /// The time axes start at 0.001 s here (the fastest run took 0.01 s):
+    /// that lowest decade has its label, once.
+    #[test]
+    fn the_lowest_tick_of_a_log_axis_is_labelled() {
+        let rows = vec![
+            row("a", "native", Status::Solved, 10),
+            row("a", "fd", Status::Solved, 200),
+        ];
+        let time = scatters(&rows).remove(0);
+        let (svg, _) = render(&time).unwrap();
+        let texts = texts(&svg);
+        let lowest = texts.iter().filter(|t| *t == "0.001").count();
+        assert_eq!(lowest, 2, "one on each axis: {texts:?}");
+        for decade in [1000.0, 0.001, 1e-6] {
+            let start = axis_start(decade);
+            assert!(start < decade && start > decade * 0.999);
+        }
     }
 
     /// Three tasks: both solve `a`, only fd solves `b`, only native `c`.

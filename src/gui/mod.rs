@@ -419,7 +419,7 @@ async fn frame_loop(mut app: App, opts: GuiOptions, report: Rc<RefCell<GuiReport
         // No clear: the cached chrome layer covers the whole window.
         draw::draw_frame(&fonts, &app, &ui, pointer, &mut cache);
         if let Some(p) = &player {
-            draw_overlay(&fonts, p.caption.as_deref(), p.pointer, p.pressed);
+            draw_overlay(&fonts, &ui, p.caption.as_deref(), p.pointer, p.pressed);
         }
         if let Some(path) = &opts.record {
             let (w, h) = (screen_width() as u32, screen_height() as u32);
@@ -578,18 +578,20 @@ fn state_line(app: &App) -> String {
     )
 }
 
-/// The script's caption along the bottom of the window, and the pointer
-/// (an arrow, filled while the button is held), which a recording would
-/// not show otherwise.
-fn draw_overlay(fonts: &draw::Fonts, caption: Option<&str>, pointer: Pt, pressed: bool) {
+/// The script's caption, and the pointer (an arrow, filled while the
+/// button is held), which a recording would not show otherwise. The
+/// caption sits in the upper part of the workspace, below the arms'
+/// rail: the goal view below, where blocks are dragged, stays visible.
+fn draw_overlay(fonts: &draw::Fonts, ui: &Ui, caption: Option<&str>, pointer: Pt, pressed: bool) {
     if let Some(text) = caption {
-        let (w, h) = (screen_width(), screen_height());
-        let size = (h * 0.03).clamp(14.0, 30.0);
+        let area = ui.scene.area;
+        let size = (screen_height() * 0.028).clamp(14.0, 28.0);
         let dims = measure_text(text, Some(&fonts.bold), size as u16, 1.0);
         let pad = size * 0.6;
-        let bw = (dims.width + 2.0 * pad).min(w);
+        let bw = (dims.width + 2.0 * pad).min(screen_width());
         let bh = size + 2.0 * pad * 0.8;
-        let (x, y) = ((w - bw) / 2.0, h - bh - size * 0.8);
+        let x = (area.x + (area.w - bw) / 2.0).max(0.0);
+        let y = area.y + area.h * 0.3;
         draw_rectangle(x, y, bw, bh, Color::new(0.08, 0.09, 0.11, 0.86));
         draw_text_ex(
             text,

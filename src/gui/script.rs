@@ -77,7 +77,7 @@ pub struct Line {
 
 /// A script error: where, and what.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
-#[error("line {line}, column {column}: {message}")]
+#[error("{line}:{column}: {message}")]
 pub struct ScriptError {
     pub line: usize,
     pub column: usize,
