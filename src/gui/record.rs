@@ -104,7 +104,7 @@ impl Recorder {
             ));
         }
         // Video encoders want even sizes.
-        let even = |n: u32| if video { n / scale & !1 } else { n / scale };
+        let even = |n: u32| if video { (n / scale) & !1 } else { n / scale };
         let out_size = (even(width).max(2), even(height).max(2));
         if out_size.0 > u32::from(u16::MAX) || out_size.1 > u32::from(u16::MAX) {
             return Err("the window is too large to record".into());
@@ -354,7 +354,7 @@ impl GifSink {
 /// `None` when they are equal.
 fn changed(a: &[u8], b: &[u8], (w, h): (u32, u32)) -> Option<(u32, u32, u32, u32)> {
     let (w, h) = (w as usize, h as usize);
-    let row = |y: usize| &a[y * w * 4..(y + 1) * w * 4] != &b[y * w * 4..(y + 1) * w * 4];
+    let row = |y: usize| a[y * w * 4..(y + 1) * w * 4] != b[y * w * 4..(y + 1) * w * 4];
     let top = (0..h).find(|&y| row(y))?;
     let bottom = (0..h).rev().find(|&y| row(y)).unwrap_or(top);
     let col = |x: usize| {
