@@ -34,11 +34,11 @@ film() { # script output [options...]
 }
 
 if [ "$what" = all ] || [ "$what" = gif ]; then
-  film docs/video/readme.script docs/demo.gif --record-scale 2 --record-fps 10
+  film docs/video/readme.script docs/demo.gif --record-fps 10
 fi
 if [ "$what" = all ] || [ "$what" = video ]; then
   if command -v ffmpeg >/dev/null; then
-    film docs/video/demo.script docs/video/demo.webm --record-fps 25
+    film docs/video/demo.script docs/video/demo.webm --record-fps 20
   else
     echo "build.sh: ffmpeg not found: writing the demo as a GIF" >&2
     film docs/video/demo.script docs/video/demo.gif --record-scale 2 --record-fps 10

@@ -199,6 +199,8 @@ fn ffmpeg(path: &Path, (w, h): (u32, u32), fps: u32) -> Result<Sink, String> {
         .file_name()
         .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
     let tmp = dir.join(format!(".{name}.{}.tmp.{ext}", std::process::id()));
+    // VP9 with the realtime deadline: the default one encodes only a few
+    // frames per second of a 1280x800 window on a small machine.
     let codec: &[&str] = if ext.eq_ignore_ascii_case("webm") {
         &[
             "-c:v",
@@ -209,6 +211,10 @@ fn ffmpeg(path: &Path, (w, h): (u32, u32), fps: u32) -> Result<Sink, String> {
             "36",
             "-row-mt",
             "1",
+            "-deadline",
+            "realtime",
+            "-cpu-used",
+            "8",
         ]
     } else {
         &["-c:v", "libx264", "-preset", "veryfast", "-crf", "23"]
