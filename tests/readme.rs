@@ -322,3 +322,24 @@ fn figures_are_redacted_and_counts_kept() {
         "parsing time: [..], 8 time steps"
     );
 }
+
+/// The README embeds `docs/demo.gif` (made by `docs/video/build.sh gif`):
+/// it is there, is a GIF of several frames, and stays within 5 MB.
+#[test]
+fn the_readme_gif_is_committed_and_small() {
+    let text = std::fs::read_to_string(root().join("README.md")).expect("README.md");
+    assert!(
+        text.contains("](docs/demo.gif)"),
+        "README.md no longer embeds docs/demo.gif"
+    );
+    let path = root().join("docs/demo.gif");
+    let size = std::fs::metadata(&path).expect("docs/demo.gif").len();
+    assert!(size <= 5 * 1024 * 1024, "docs/demo.gif is {size} bytes");
+    let file = std::fs::File::open(&path).expect("docs/demo.gif");
+    let mut d = gif::DecodeOptions::new().read_info(file).expect("a gif");
+    let mut frames = 0;
+    while d.read_next_frame().expect("a frame").is_some() {
+        frames += 1;
+    }
+    assert!(frames > 10, "{frames} frames");
+}
