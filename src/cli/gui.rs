@@ -7,6 +7,8 @@ use std::process::ExitCode;
 
 use anyhow::Context;
 
+use crate::gui::app::View;
+use crate::gui::planning::Objective;
 use crate::gui::{self, GuiOptions};
 
 #[derive(clap::Args, Debug, Default)]
@@ -36,6 +38,13 @@ pub struct Args {
     /// Window size, WIDTHxHEIGHT
     #[arg(long, value_name = "WxH", default_value = "1280x800")]
     pub size: Option<String>,
+    /// What the area under the workspace shows at the start: goal,
+    /// schedule (the Gantt chart and the timeline) or compare
+    #[arg(long, value_name = "VIEW")]
+    pub view: Option<String>,
+    /// What Plan minimises: cost (the default) or makespan
+    #[arg(long, value_name = "OBJECTIVE")]
+    pub objective: Option<String>,
 }
 
 fn parse_size(s: &str) -> anyhow::Result<(u32, u32)> {
@@ -77,6 +86,21 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     }
     if let Some(s) = &args.size {
         (opts.width, opts.height) = parse_size(s)?;
+    }
+    if let Some(v) = &args.view {
+        opts.view = match v.trim() {
+            "goal" => View::Goal,
+            "schedule" => View::Schedule,
+            "compare" => View::Compare,
+            other => anyhow::bail!("unknown --view `{other}`; use goal, schedule or compare"),
+        };
+    }
+    if let Some(o) = &args.objective {
+        opts.objective = match o.trim() {
+            "cost" => Objective::Cost,
+            "makespan" => Objective::Makespan,
+            other => anyhow::bail!("unknown --objective `{other}`; use cost or makespan"),
+        };
     }
     opts.scenario = args.scenario;
     opts.screenshot = args.screenshot;

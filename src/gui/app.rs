@@ -38,9 +38,12 @@ use workshop::world::World;
 use super::animation::Animation;
 use super::goal_edit::{self, DropTarget};
 use super::layout;
-use super::planning::{self, Backend, Backends, PlanRequest, PlanResult, PlanningJob, CONFIGS};
+use super::comparison::{CompareJob, CompareRow};
+use super::planning::{
+    self, Backend, Backends, Objective, PlanRequest, PlanResult, PlanningJob, CONFIGS,
+};
 use workshop::execution::plan_file::read_plan;
-use workshop::planning::{given_plan, PlanningError};
+use workshop::planning::{given_plan, PlanningError, Solution};
 
 /// How long one time step lasts at speed 1, in seconds.
 pub const STEP_SECONDS: f32 = 1.6;
@@ -80,6 +83,31 @@ pub enum ButtonId {
     SpeedUp,
     /// Closes an open menu.
     CloseMenu,
+    /// Shows one of the views that share the goal view's place.
+    View(View),
+    /// Switches the objective between cost and makespan.
+    Objective,
+    /// Runs the comparison on the current state.
+    Compare,
+    /// Stops the running comparison.
+    CancelCompare,
+    /// Loads the plan of a row of the comparison table.
+    CompareRow(usize),
+    /// A bar of the Gantt chart (or a row of the plan list): selects that
+    /// plan step.
+    Bar(usize),
+}
+
+/// What the bottom of the main area shows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum View {
+    /// The goal arrangement (and its editor).
+    #[default]
+    Goal,
+    /// The plan's schedule: the Gantt chart and the timeline.
+    Schedule,
+    /// The comparison of configurations.
+    Compare,
 }
 
 /// Something the user did.
@@ -95,6 +123,10 @@ pub enum UiEvent {
     /// Submits the typed configuration string.
     SubmitTyped,
     SetSpeed(f32),
+    /// Jumps to the boundary after this many time steps of the plan.
+    Seek(usize),
+    /// Scrolls the plan list so that this row is the first shown.
+    ScrollPlanTo(usize),
     /// Loads a scenario file that is not in the list.
     #[cfg(test)]
     LoadFile(PathBuf),
@@ -201,6 +233,54 @@ pub struct PlanInfo {
     /// The world the plan was made for.
     pub from: World,
     pub cost: Cost,
+    /// A proved lower bound on the makespan of any schedule of the plan
+    /// (of any plan, when the makespan search found it).
+    pub makespan_bound: usize,
+    /// Whether the makespan is proved shortest: for this plan, or for the
+    /// task when the makespan search found it.
+    pub makespan_optimal: bool,
+    /// The plan came from the makespan search.
+    pub makespan_search: bool,
+}
+
+impl PlanInfo {
+    /// The plan of a checked `solution` made for `from`.
+    pub fn of(
+        solution: Solution,
+        stats: Stats,
+        backend: Backend,
+        config: String,
+        from: &World,
+    ) -> PlanInfo {
+        PlanInfo {
+            executor: solution.executor(from),
+            cost: solution.plan.cost,
+            makespan_bound: solution.makespan_lower_bound,
+            makespan_optimal: solution.makespan_optimal,
+            makespan_search: false,
+            plan: solution.plan,
+            schedule: solution.schedule,
+            stats,
+            backend,
+            config,
+            from: from.clone(),
+        }
+    }
+
+    /// "makespan 8 (optimal)", "makespan 31 (≥ 27)".
+    pub fn makespan_text(&self) -> String {
+        let m = self.schedule.makespan();
+        if self.makespan_optimal {
+            let whose = if self.makespan_search {
+                "optimal"
+            } else {
+                "shortest for this plan"
+            };
+            format!("makespan {m} ({whose})")
+        } else {
+            format!("makespan {m} (≥ {})", self.makespan_bound)
+        }
+    }
 }
 
 /// A plan being executed.
@@ -259,6 +339,19 @@ pub struct App {
     pub last_extract: Option<PathBuf>,
     pub time_limit: Duration,
     capacity: f32,
+    /// What the bottom of the main area shows.
+    pub view: View,
+    /// The first row of the plan list, when the user scrolled it; `None`
+    /// follows the executing step.
+    pub plan_scroll: Option<usize>,
+    /// The plan step picked on the Gantt chart or in the plan list.
+    pub selected: Option<usize>,
+    pub objective: Objective,
+    pub(super) compare: Option<CompareJob>,
+    /// The comparison's rows so far.
+    pub compare_rows: Vec<CompareRow>,
+    /// The world and goal the comparison ran on.
+    pub(super) compared_on: Option<(World, Goal)>,
 }
 
 impl App {
@@ -295,6 +388,13 @@ impl App {
             last_extract: None,
             time_limit: Duration::from_secs(300),
             capacity: 0.0,
+            view: View::Goal,
+            plan_scroll: None,
+            selected: None,
+            objective: Objective::Cost,
+            compare: None,
+            compare_rows: Vec::new(),
+            compared_on: None,
         };
         app.after_load();
         app
@@ -351,7 +451,7 @@ impl App {
         self.capacity
     }
 
-    fn grow_capacity(&mut self) {
+    pub(super) fn grow_capacity(&mut self) {
         let ws = self.world.workspace();
         let goal_towers = self.goal.towers();
         let goal_cap = layout::towers_capacity(ws, goal_towers.iter().map(|t| t.blocks.as_slice()));
@@ -362,14 +462,14 @@ impl App {
         self.capacity = self.capacity.max(cap);
     }
 
-    fn info(&mut self, text: String) {
+    pub(super) fn info(&mut self, text: String) {
         self.notices.push(Notice {
             level: Level::Info,
             text,
         });
     }
 
-    fn error(&mut self, text: String) {
+    pub(super) fn error(&mut self, text: String) {
         self.notices.push(Notice {
             level: Level::Error,
             text,
@@ -378,6 +478,19 @@ impl App {
 
     pub fn is_planning(&self) -> bool {
         self.job.is_some()
+    }
+
+    pub fn is_comparing(&self) -> bool {
+        self.compare.is_some()
+    }
+
+    /// The running comparison: the configuration being run (an index of
+    /// [`super::comparison::COMPARE_CONFIGS`]), the elapsed time and
+    /// whether it is being cancelled.
+    pub fn comparison_progress(&self) -> Option<(usize, Duration, bool)> {
+        self.compare
+            .as_ref()
+            .map(|j| (self.compare_rows.len(), j.elapsed(), j.is_cancelled()))
     }
 
     /// Progress of the running planner: the last report and the elapsed
@@ -497,6 +610,14 @@ impl App {
             UiEvent::SubmitTyped => self.submit_typed(),
             UiEvent::Press(b) => self.press(b),
             UiEvent::SetSpeed(s) => self.speed = s.clamp(MIN_SPEED, MAX_SPEED),
+            UiEvent::Seek(t) => {
+                self.selected = None;
+                self.seek(t);
+            }
+            UiEvent::ScrollPlanTo(first) => {
+                let n = self.plan.as_ref().map_or(0, |p| p.plan.len());
+                self.plan_scroll = Some(first.min(n.saturating_sub(1)));
+            }
             #[cfg(test)]
             UiEvent::LoadFile(path) => self.load_path(&path),
             UiEvent::Drag(b) => {
@@ -584,6 +705,23 @@ impl App {
             ButtonId::SpeedDown => self.speed = (self.speed / 1.5).clamp(MIN_SPEED, MAX_SPEED),
             ButtonId::SpeedUp => self.speed = (self.speed * 1.5).clamp(MIN_SPEED, MAX_SPEED),
             ButtonId::CloseMenu => {}
+            ButtonId::View(v) => {
+                if self.define_goal && v != View::Goal {
+                    self.toggle_define_goal();
+                }
+                self.view = v;
+            }
+            ButtonId::Objective => {
+                self.objective = match self.objective {
+                    Objective::Cost => Objective::Makespan,
+                    Objective::Makespan => Objective::Cost,
+                };
+                self.info(format!("objective: {}", self.objective.name()));
+            }
+            ButtonId::Compare => self.start_comparison(),
+            ButtonId::CancelCompare => self.cancel_comparison(),
+            ButtonId::CompareRow(i) => self.load_compared(i),
+            ButtonId::Bar(i) => self.select_step(i),
         }
     }
 
@@ -629,24 +767,23 @@ impl App {
         };
         match given_plan(&self.world, &self.goal, &self.scenario.name, &plan, &file) {
             Ok(sol) => {
-                let executor = sol.executor(&self.world);
-                let cost = sol.plan.cost;
+                let info = PlanInfo::of(
+                    sol,
+                    Stats::default(),
+                    self.backend,
+                    format!("plan file {file}"),
+                    &self.world,
+                );
                 self.info(format!(
-                    "plan loaded from {file}: {} steps, cost {cost}, makespan {}",
-                    sol.plan.len(),
-                    sol.schedule.makespan()
+                    "plan loaded from {file}: {} steps, cost {}, makespan {}",
+                    info.plan.len(),
+                    info.cost,
+                    info.schedule.makespan()
                 ));
-                self.plan = Some(PlanInfo {
-                    plan: sol.plan,
-                    executor,
-                    schedule: sol.schedule,
-                    stats: Stats::default(),
-                    backend: self.backend,
-                    config: format!("plan file {file}"),
-                    from: self.world.clone(),
-                    cost,
-                });
+                self.plan = Some(info);
                 self.exec = None;
+                self.selected = None;
+                self.plan_scroll = None;
             }
             Err(PlanningError::InvalidPlan { error, .. }) => {
                 self.error(format!("plan refused: {error}; nothing was executed"))
@@ -676,6 +813,11 @@ impl App {
     /// Replaces the scenario (stops planning and execution).
     pub fn replace_scenario(&mut self, sc: Scenario, source: String) {
         self.job = None;
+        self.compare = None;
+        self.compare_rows.clear();
+        self.compared_on = None;
+        self.selected = None;
+        self.plan_scroll = None;
         self.plan = None;
         self.exec = None;
         self.drag = None;
@@ -713,6 +855,7 @@ impl App {
             self.stop_execution("execution stopped to edit the goal");
         }
         self.define_goal = true;
+        self.view = View::Goal;
         self.info(
             "define the goal: drag blocks in the goal view onto a table, another block or the tray"
                 .into(),
@@ -728,6 +871,8 @@ impl App {
 
     fn invalidate_plan(&mut self) {
         self.job = None;
+        self.selected = None;
+        self.plan_scroll = None;
         self.plan = None;
         self.exec = None;
     }
@@ -785,12 +930,17 @@ impl App {
                 config,
                 config_text: config_text.to_string(),
                 time_limit: Some(self.time_limit),
+                objective: self.objective,
             },
         ));
-        self.info(format!(
-            "planning with {} {config_text}",
-            self.backend.name()
-        ));
+        self.info(match self.objective {
+            Objective::Cost => format!("planning with {} {config_text}", self.backend.name()),
+            Objective::Makespan => format!(
+                "planning for makespan (then {} {config_text} if it does not finish in {} s)",
+                self.backend.name(),
+                (self.time_limit / planning::MAKESPAN_SHARE).as_secs()
+            ),
+        });
     }
 
     fn cancel_planning(&mut self) {
@@ -805,8 +955,16 @@ impl App {
 
     fn take_result(&mut self, r: PlanResult) {
         let PlanResult {
-            request, outcome, ..
+            request,
+            outcome,
+            makespan,
         } = r;
+        if let Some((search, false)) = makespan {
+            self.info(format!(
+                "the makespan search stopped at its limit (every plan needs at least {} time steps); the cost search's plan follows",
+                search.lower_bound
+            ));
+        }
         let (outcome, solution) = match outcome {
             Ok(planned) => (planned.outcome, planned.solution),
             Err(PlanningError::Planner(e)) => {
@@ -825,28 +983,29 @@ impl App {
                     self.error("the planner's plan was not checked".into());
                     return;
                 };
-                let executor = solution.executor(&request.world);
-                let plan = solution.plan;
-                let schedule = solution.schedule;
-                let cost = plan.cost;
+                let config = match makespan {
+                    Some((_, true)) => "makespan search".to_string(),
+                    _ => request.config_text,
+                };
+                let mut info =
+                    PlanInfo::of(solution, stats, request.backend, config, &request.world);
+                if let Some((search, true)) = makespan {
+                    info.makespan_search = true;
+                    info.makespan_optimal = search.optimal;
+                    info.makespan_bound = info.makespan_bound.max(search.lower_bound);
+                }
                 self.info(format!(
-                    "plan found: {} steps, cost {cost}, makespan {} ({:.2} s, {} expanded)",
-                    plan.len(),
-                    schedule.makespan(),
-                    stats.total_time.as_secs_f64(),
-                    stats.expanded
+                    "plan found: {} steps, cost {}, {} ({:.2} s, {} expanded)",
+                    info.plan.len(),
+                    info.cost,
+                    info.makespan_text(),
+                    info.stats.total_time.as_secs_f64(),
+                    info.stats.expanded
                 ));
-                self.plan = Some(PlanInfo {
-                    plan,
-                    executor,
-                    schedule,
-                    stats,
-                    backend: request.backend,
-                    config: request.config_text,
-                    from: request.world,
-                    cost,
-                });
+                self.plan = Some(info);
                 self.exec = None;
+                self.selected = None;
+                self.plan_scroll = None;
             }
             Outcome::Unsolvable { reason, .. } => self.error(format!("no plan: {reason}")),
             Outcome::NoPlanFound { .. } => self
@@ -951,6 +1110,7 @@ impl App {
     /// animation, applies the next time step when the previous one has
     /// been shown.
     pub fn update(&mut self, dt: f32) {
+        self.poll_comparison();
         if let Some(job) = &self.job {
             if let Some(r) = job.poll() {
                 self.job = None;
@@ -1032,6 +1192,8 @@ impl App {
         let text: Vec<String> = events.iter().map(|ev| ev.describe(ws)).collect();
         e.current = steps.clone();
         e.next += 1;
+        self.selected = None;
+        self.plan_scroll = None;
         e.anim = animate.then(|| Animation::new(before, world.clone(), events));
         if animate {
             e.pending_action = Some(text.join("; "));
@@ -1488,6 +1650,9 @@ relations = ["arm1 holds a"]
             config: "test".into(),
             from: app.world.clone(),
             cost: 0,
+            makespan_bound: 0,
+            makespan_optimal: false,
+            makespan_search: false,
         });
         app.handle(UiEvent::Press(ButtonId::Execute));
         let l = Layout::new(1280.0, 800.0);

@@ -10,23 +10,32 @@
 //! - [`animation`]: pure interpolation between the worlds before and after
 //!   a time step;
 //! - [`ui`]: the widgets of a frame and input mapping (pure);
+//! - [`gantt`]: the Gantt chart's and the timeline's geometry (pure);
+//! - [`timeline`]: jumps through the plan's time, and the comparison, as
+//!   operations of the app;
+//! - [`comparison`]: the background comparison of configurations;
 //! - [`draw`]: macroquad drawing of all of the above.
 //!
 //! This file is the frame loop: input → `App::handle` → `App::update(dt)` →
 //! `draw(&state)`, capped at [`MAX_FPS`] because under Xvfb there is no
 //! vsync to pace it. It also runs the scripted modes of `armplan gui`:
 //! `--screenshot` (optionally after planning and executing), `--bench-frames`
-//! and `--test-events` (events and notices printed to stdout, one per line,
-//! for tests that drive the window with xdotool).
+//! and `--test-events` (events, notices, the widgets' rectangles whenever
+//! they change, and the arrangement whenever the world changes at rest,
+//! printed to stdout one per line, for tests that drive the window with
+//! xdotool).
 
 pub mod animation;
 pub mod app;
 pub mod canvas;
+pub mod comparison;
 pub mod draw;
+pub mod gantt;
 pub mod geom;
 pub mod goal_edit;
 pub mod layout;
 pub mod planning;
+pub mod timeline;
 pub mod ui;
 
 use std::cell::RefCell;
@@ -69,6 +78,9 @@ pub struct GuiOptions {
     pub height: u32,
     pub search: Option<String>,
     pub backend: Option<String>,
+    /// The view under the workspace at the start.
+    pub view: app::View,
+    pub objective: planning::Objective,
 }
 
 impl Default for GuiOptions {
@@ -85,6 +97,8 @@ impl Default for GuiOptions {
             height: 800,
             search: None,
             backend: None,
+            view: app::View::Goal,
+            objective: planning::Objective::Cost,
         }
     }
 }
@@ -136,6 +150,8 @@ pub fn build_app(opts: &GuiOptions, backends: Backends) -> anyhow::Result<App> {
     if let Some(s) = &opts.search {
         app.choose_config(s).map_err(anyhow::Error::msg)?;
     }
+    app.view = opts.view;
+    app.objective = opts.objective;
     Ok(app)
 }
 
@@ -178,6 +194,10 @@ fn keys_pressed() -> Vec<Key> {
         (KeyCode::Backspace, Key::Backspace),
         (KeyCode::Up, Key::Up),
         (KeyCode::Down, Key::Down),
+        (KeyCode::Left, Key::Left),
+        (KeyCode::Right, Key::Right),
+        (KeyCode::PageUp, Key::PageUp),
+        (KeyCode::PageDown, Key::PageDown),
     ] {
         if is_key_pressed(code) {
             keys.push(key);
@@ -203,105 +223,131 @@ enum Script {
     Done,
 }
 
-async fn frame_loop(mut app: App, opts: GuiOptions, report: Rc<RefCell<GuiReport>>) {
-    let regular = load_ttf_font_from_bytes(dejavu::sans::regular());
-    let bold = load_ttf_font_from_bytes(dejavu::sans::bold());
-    let fonts = match (regular, bold) {
-        (Ok(regular), Ok(bold)) => draw::Fonts::new(regular, bold),
-        // The embedded font always parses; fall back to macroquad's own
-        // rather than failing if it ever does not.
-        _ => draw::Fonts::new(
-            macroquad::text::get_default_font(),
-            macroquad::text::get_default_font(),
-        ),
-    };
-    let mut cache = canvas::LayerCache::new();
-    let scripted = opts.screenshot.is_some() || opts.bench_frames.is_some();
-    let mut script = Script::Start;
-    let mut slider_drag = false;
-    let mut printed = 0;
-    let mut announced = false;
-    let mut announced_menu = None;
-    let mut last = Instant::now();
-    let mut bench_start = Instant::now();
-    let mut bench_count = 0u32;
-    loop {
-        let frame_start = Instant::now();
-        let dt = (frame_start - last).as_secs_f32().min(0.1);
-        last = frame_start;
-        let layout = Layout::new(screen_width(), screen_height());
-        let ui = Ui::build(&app, &layout);
-        if opts.test_events && !announced {
-            for w in &ui.widgets {
-                let r = w.rect;
-                say(&format!(
-                    "button {:?} {} {} {} {}",
-                    w.id,
-                    r.x.round(),
-                    r.y.round(),
-                    r.w.round(),
-                    r.h.round()
-                ));
+/// What a pointer drag is moving.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Drag {
+    None,
+    Speed,
+    Timeline,
+}
+
+/// The frame loop's own state, besides the app.
+struct Frames {
+    opts: GuiOptions,
+    report: Rc<RefCell<GuiReport>>,
+    scripted: bool,
+    script: Script,
+    drag: Drag,
+    /// Notices already printed / reported.
+    printed: usize,
+    /// `--test-events`: the widgets last announced, the menu announced,
+    /// and the world last announced.
+    announced: Vec<(app::ButtonId, [i32; 4])>,
+    announced_ready: bool,
+    announced_menu: Option<app::Menu>,
+    announced_world: Option<workshop::world::World>,
+    bench_start: Instant,
+    bench_count: u32,
+}
+
+fn rect_key(r: geom::Rect) -> [i32; 4] {
+    [r.x, r.y, r.w, r.h].map(|v| v.round() as i32)
+}
+
+impl Frames {
+    /// `--test-events`: the widgets (whenever they change), `ready` once,
+    /// a menu's entries when it opens, and the arrangement whenever the
+    /// world changes at rest.
+    fn announce(&mut self, app: &App, ui: &Ui, layout: &Layout) {
+        if !self.opts.test_events {
+            return;
+        }
+        let now: Vec<(app::ButtonId, [i32; 4])> =
+            ui.widgets.iter().map(|w| (w.id, rect_key(w.rect))).collect();
+        if now != self.announced {
+            for (id, [x, y, w, h]) in &now {
+                say(&format!("button {id:?} {x} {y} {w} {h}"));
             }
+            if let Some(g) = &ui.gantt {
+                let [x, y, w, h] = rect_key(g.timeline);
+                say(&format!("timeline {x} {y} {w} {h} {}", g.makespan));
+            }
+            self.announced = now;
+        }
+        if !self.announced_ready {
             say(&format!("ready {} {}", layout.window.w, layout.window.h));
-            announced = true;
+            self.announced_ready = true;
         }
-        // A menu's entries, once each time it opens.
-        if opts.test_events && app.menu != announced_menu {
+        if app.menu != self.announced_menu {
             for w in ui.menu.iter().flat_map(|m| &m.entries) {
-                let r = w.rect;
-                say(&format!(
-                    "button {:?} {} {} {} {}",
-                    w.id,
-                    r.x.round(),
-                    r.y.round(),
-                    r.w.round(),
-                    r.h.round()
-                ));
+                let [x, y, ww, h] = rect_key(w.rect);
+                say(&format!("button {:?} {x} {y} {ww} {h}", w.id));
             }
-            announced_menu = app.menu;
+            self.announced_menu = app.menu;
         }
+        if app.animation().is_none() && self.announced_world.as_ref() != Some(&app.world) {
+            say(&format!(
+                "world t={}: {}",
+                app.time_step(),
+                timeline::arrangement(&app.world)
+            ));
+            self.announced_world = Some(app.world.clone());
+        }
+    }
 
-        // Input.
-        let (mx, my) = mouse_position();
-        let mouse = Pt::new(mx, my);
+    /// The user's input of this frame, as events.
+    fn input(&mut self, app: &App, ui: &Ui, mouse: Pt) -> Vec<UiEvent> {
         let mut events = Vec::new();
-        if !scripted {
-            if is_mouse_button_pressed(MouseButton::Left) {
-                slider_drag = ui.menu.is_none()
-                    && ui.hit(mouse).is_none()
-                    && ui.slider.inset(-6.0).contains(mouse);
-                events.extend(ui.pointer_down(&app, mouse));
-            } else if slider_drag && is_mouse_button_down(MouseButton::Left) {
-                events.push(UiEvent::SetSpeed(ui.speed_at(mouse.x)));
-            }
-            if is_mouse_button_released(MouseButton::Left) {
-                slider_drag = false;
-                events.extend(ui.pointer_up(&app, mouse));
-            }
-            for k in keys_pressed() {
-                events.extend(ui::shortcut(&app, k));
-            }
-            let (_, wheel) = mouse_wheel();
-            if app.menu.is_some() && wheel != 0.0 {
-                events.push(UiEvent::ScrollMenu(if wheel > 0.0 { -1 } else { 1 }));
+        if self.scripted {
+            return events;
+        }
+        if is_mouse_button_pressed(MouseButton::Left) {
+            let free = ui.menu.is_none() && ui.hit(mouse).is_none();
+            self.drag = if free && ui.slider.inset(-6.0).contains(mouse) {
+                Drag::Speed
+            } else if free && ui.timeline_at(mouse).is_some() {
+                Drag::Timeline
+            } else {
+                Drag::None
+            };
+            events.extend(ui.pointer_down(app, mouse));
+        } else if is_mouse_button_down(MouseButton::Left) {
+            match self.drag {
+                Drag::Speed => events.push(UiEvent::SetSpeed(ui.speed_at(mouse.x))),
+                Drag::Timeline => {
+                    // Only a change of time step replays the world.
+                    let t = ui.gantt.as_ref().map(|g| g.time_at(mouse.x));
+                    if t.is_some_and(|t| t != app.time_step() || app.animation().is_some()) {
+                        events.extend(t.map(UiEvent::Seek));
+                    }
+                }
+                Drag::None => {}
             }
         }
-        for ev in events {
-            if opts.test_events && !matches!(ev, UiEvent::SetSpeed(_)) {
-                say(&format!("event: {ev:?}"));
-            }
-            app.handle(ev);
+        if is_mouse_button_released(MouseButton::Left) {
+            self.drag = Drag::None;
+            events.extend(ui.pointer_up(app, mouse));
         }
+        for k in keys_pressed() {
+            events.extend(ui.key(app, k));
+        }
+        let (_, wheel) = mouse_wheel();
+        if wheel != 0.0 {
+            events.extend(ui.wheel(app, mouse, wheel < 0.0));
+        }
+        events
+    }
 
-        // Scripted modes.
-        match script {
-            Script::Start if scripted => {
+    /// Advances `--screenshot` / `--bench-frames`.
+    fn script_step(&mut self, app: &mut App) {
+        let opts = &self.opts;
+        self.script = match self.script {
+            Script::Start if self.scripted => {
                 if opts.after_plan {
                     app.handle(UiEvent::Press(app::ButtonId::Plan));
-                    script = Script::Planning;
+                    Script::Planning
                 } else {
-                    script = Script::Settle(2);
+                    Script::Settle(2)
                 }
             }
             Script::Planning if !app.is_planning() => {
@@ -317,82 +363,135 @@ async fn frame_loop(mut app: App, opts: GuiOptions, report: Rc<RefCell<GuiReport
                         app.finish_execution();
                     }
                 }
-                script = Script::Settle(2);
+                Script::Settle(2)
             }
-            Script::Settle(0) => {
-                script = if opts.bench_frames.is_some() {
-                    Script::Bench { warmup: 10 }
-                } else {
-                    Script::Done
-                };
-            }
-            Script::Settle(n) => script = Script::Settle(n - 1),
+            Script::Settle(0) if opts.bench_frames.is_some() => Script::Bench { warmup: 10 },
+            Script::Settle(0) => Script::Done,
+            Script::Settle(n) => Script::Settle(n - 1),
             Script::Bench { warmup: 0 } => {
-                if bench_count == 0 {
-                    bench_start = Instant::now();
+                if self.bench_count == 0 {
+                    self.bench_start = Instant::now();
                 }
-                bench_count += 1;
+                self.bench_count += 1;
+                Script::Bench { warmup: 0 }
             }
-            Script::Bench { warmup } => script = Script::Bench { warmup: warmup - 1 },
-            _ => {}
-        }
+            Script::Bench { warmup } => Script::Bench { warmup: warmup - 1 },
+            other => other,
+        };
+    }
 
-        // A screenshot is deterministic: time stands still while it is taken.
-        let frozen = opts.screenshot.is_some() && opts.bench_frames.is_none();
+    /// Prints (in test mode) and reports the new notices.
+    fn notices(&mut self, app: &App) {
+        let mut r = self.report.borrow_mut();
+        for n in &app.notices[self.printed..] {
+            let level = match n.level {
+                Level::Info => "info",
+                Level::Error => "error",
+            };
+            if self.opts.test_events {
+                say(&format!("notice: {level}: {}", n.text));
+            }
+            if n.level == Level::Error {
+                r.errors.push(n.text.clone());
+            }
+        }
+        r.goal_reached = app.goal.holds(&app.world);
+        self.printed = app.notices.len();
+    }
+
+    /// Ends the scripted modes: the screenshot, or the benchmark's figure.
+    /// Returns whether the loop is over.
+    fn finish(&mut self, cache: &canvas::LayerCache) -> bool {
+        if self.script == Script::Done {
+            if let Some(path) = &self.opts.screenshot {
+                self.report.borrow_mut().screenshot = Some(save_screenshot(path));
+            }
+            return true;
+        }
+        let (Some(n), Script::Bench { warmup: 0 }) = (self.opts.bench_frames, self.script) else {
+            return false;
+        };
+        if self.bench_count <= n {
+            return false;
+        }
+        let secs = self.bench_start.elapsed().as_secs_f64();
+        let fps = f64::from(n) / secs.max(1e-9);
+        say(&format!(
+            "bench: {n} frames in {secs:.3} s: {fps:.1} frames/s \
+             (static layer redrawn {} times)",
+            cache.redraws
+        ));
+        let mut r = self.report.borrow_mut();
+        r.fps = Some(fps);
+        if let Some(path) = &self.opts.screenshot {
+            r.screenshot = Some(save_screenshot(path));
+        }
+        true
+    }
+}
+
+fn load_fonts() -> draw::Fonts {
+    let regular = load_ttf_font_from_bytes(dejavu::sans::regular());
+    let bold = load_ttf_font_from_bytes(dejavu::sans::bold());
+    match (regular, bold) {
+        (Ok(regular), Ok(bold)) => draw::Fonts::new(regular, bold),
+        // The embedded font always parses; fall back to macroquad's own
+        // rather than failing if it ever does not.
+        _ => draw::Fonts::new(
+            macroquad::text::get_default_font(),
+            macroquad::text::get_default_font(),
+        ),
+    }
+}
+
+async fn frame_loop(mut app: App, opts: GuiOptions, report: Rc<RefCell<GuiReport>>) {
+    let fonts = load_fonts();
+    let mut cache = canvas::LayerCache::new();
+    let scripted = opts.screenshot.is_some() || opts.bench_frames.is_some();
+    // A screenshot is deterministic: time stands still while it is taken.
+    let frozen = opts.screenshot.is_some() && opts.bench_frames.is_none();
+    let mut frames = Frames {
+        opts,
+        report,
+        scripted,
+        script: Script::Start,
+        drag: Drag::None,
+        printed: 0,
+        announced: Vec::new(),
+        announced_ready: false,
+        announced_menu: None,
+        announced_world: None,
+        bench_start: Instant::now(),
+        bench_count: 0,
+    };
+    let mut last = Instant::now();
+    loop {
+        let frame_start = Instant::now();
+        let dt = (frame_start - last).as_secs_f32().min(0.1);
+        last = frame_start;
+        let layout = Layout::new(screen_width(), screen_height());
+        let ui = Ui::build(&app, &layout);
+        frames.announce(&app, &ui, &layout);
+        let (mx, my) = mouse_position();
+        let mouse = Pt::new(mx, my);
+        for ev in frames.input(&app, &ui, mouse) {
+            if frames.opts.test_events && !matches!(ev, UiEvent::SetSpeed(_)) {
+                say(&format!("event: {ev:?}"));
+            }
+            app.handle(ev);
+        }
+        frames.script_step(&mut app);
         app.update(if frozen { 0.0 } else { dt });
-        if opts.test_events || scripted {
-            for n in &app.notices[printed..] {
-                let level = match n.level {
-                    Level::Info => "info",
-                    Level::Error => "error",
-                };
-                if opts.test_events {
-                    say(&format!("notice: {level}: {}", n.text));
-                }
-            }
-        }
-        {
-            let mut r = report.borrow_mut();
-            for n in &app.notices[printed..] {
-                if n.level == Level::Error {
-                    r.errors.push(n.text.clone());
-                }
-            }
-            r.goal_reached = app.goal.holds(&app.world);
-        }
-        printed = app.notices.len();
+        frames.notices(&app);
 
-        // Draw.
         let ui = Ui::build(&app, &layout);
         // No clear: the cached chrome layer covers the whole window.
         draw::draw_frame(&fonts, &app, &ui, mouse, &mut cache);
-
-        if script == Script::Done {
-            if let Some(path) = &opts.screenshot {
-                report.borrow_mut().screenshot = Some(save_screenshot(path));
-            }
+        if frames.finish(&cache) {
             break;
         }
-        if let (Some(n), Script::Bench { warmup: 0 }) = (opts.bench_frames, script) {
-            if bench_count > n {
-                let secs = bench_start.elapsed().as_secs_f64();
-                let fps = f64::from(n) / secs.max(1e-9);
-                say(&format!(
-                    "bench: {n} frames in {secs:.3} s: {fps:.1} frames/s \
-                     (static layer redrawn {} times)",
-                    cache.redraws
-                ));
-                report.borrow_mut().fps = Some(fps);
-                if let Some(path) = &opts.screenshot {
-                    report.borrow_mut().screenshot = Some(save_screenshot(path));
-                }
-                break;
-            }
-        }
-
         next_frame().await;
-        let bench = matches!(script, Script::Bench { .. });
-        if !bench {
+        if !matches!(frames.script, Script::Bench { .. }) {
             let budget = Duration::from_secs_f64(1.0 / MAX_FPS);
             if let Some(rest) = budget.checked_sub(frame_start.elapsed()) {
                 std::thread::sleep(rest);

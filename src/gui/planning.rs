@@ -26,7 +26,7 @@ use planners::{Limits, Planner, Progress};
 
 use workshop::goal::Goal;
 use workshop::pddl::export;
-use workshop::planning::{self, Planned, PlanningError};
+use workshop::planning::{self, MakespanSearch, Planned, PlanningError};
 use workshop::world::World;
 
 pub use crate::backend::Backend;
@@ -94,6 +94,33 @@ impl Backends {
     }
 }
 
+/// What a plan minimises, as `armplan run --objective` chooses.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Objective {
+    /// The sum of move costs (the configuration's search), then the
+    /// shortest schedule of that plan.
+    #[default]
+    Cost,
+    /// The number of parallel time steps (the makespan search), with the
+    /// cost search as the fallback when it does not finish in
+    /// [`MAKESPAN_SHARE`] of the time limit.
+    Makespan,
+}
+
+impl Objective {
+    pub fn name(self) -> &'static str {
+        match self {
+            Objective::Cost => "cost",
+            Objective::Makespan => "makespan",
+        }
+    }
+}
+
+/// The part of the time limit the makespan search may take before the cost
+/// search takes over (`armplan run` gives it half; the window, where a
+/// person waits, a tenth).
+pub const MAKESPAN_SHARE: u32 = 10;
+
 /// What to plan.
 #[derive(Clone, Debug)]
 pub struct PlanRequest {
@@ -106,6 +133,7 @@ pub struct PlanRequest {
     /// The text of the configuration as selected, for display.
     pub config_text: String,
     pub time_limit: Option<Duration>,
+    pub objective: Objective,
 }
 
 /// What came back: as from [`workshop::planning::plan`], which the
@@ -115,6 +143,10 @@ pub struct PlanRequest {
 pub struct PlanResult {
     pub request: PlanRequest,
     pub outcome: Result<Planned, PlanningError>,
+    /// With [`Objective::Makespan`]: what the makespan search proved, and
+    /// whether its plan is the one returned (false: it stopped at its
+    /// limit and `outcome` is the cost search's).
+    pub makespan: Option<(MakespanSearch, bool)>,
 }
 
 /// One planner call running on its own thread.
@@ -146,17 +178,10 @@ impl PlanningJob {
         };
         let started = Instant::now();
         std::thread::spawn(move || {
-            let outcome = planning::plan(
-                &request.world,
-                &request.goal,
-                &request.name,
-                planner.as_ref(),
-                &request.config,
-                &limits,
-            );
+            let result = run_request(planner.as_ref(), request, &limits);
             // The receiver is gone when the job was dropped: nobody wants
             // the result any more.
-            let _ = tx.send(PlanResult { request, outcome });
+            let _ = tx.send(result);
         });
         PlanningJob {
             cancel,
@@ -202,6 +227,58 @@ impl Drop for PlanningJob {
     }
 }
 
+/// Plans `request` on the calling thread: the makespan search first when
+/// the objective asks for it, then (or else) the configuration's search.
+fn run_request(planner: &dyn Planner, request: PlanRequest, limits: &Limits) -> PlanResult {
+    let mut makespan = None;
+    if request.objective == Objective::Makespan {
+        let share = Limits {
+            time: request.time_limit.map(|t| t / MAKESPAN_SHARE),
+            ..limits.clone()
+        };
+        match planning::plan_for_makespan(&request.world, &request.goal, &request.name, &share) {
+            Ok((planned, search)) if planned.solution.is_some() => {
+                return PlanResult {
+                    request,
+                    outcome: Ok(planned),
+                    makespan: Some((search, true)),
+                };
+            }
+            Ok((planned, search)) => {
+                let cancelled = matches!(planned.outcome, planners::Outcome::Cancelled { .. });
+                if cancelled {
+                    return PlanResult {
+                        request,
+                        outcome: Ok(planned),
+                        makespan: Some((search, false)),
+                    };
+                }
+                makespan = Some((search, false));
+            }
+            Err(e) => {
+                return PlanResult {
+                    request,
+                    outcome: Err(e),
+                    makespan: None,
+                }
+            }
+        }
+    }
+    let outcome = planning::plan(
+        &request.world,
+        &request.goal,
+        &request.name,
+        planner,
+        &request.config,
+        limits,
+    );
+    PlanResult {
+        request,
+        outcome,
+        makespan,
+    }
+}
+
 /// Writes the problem of `world` and `goal` to `path` atomically, returning
 /// the absolute path written.
 pub fn extract_problem(
@@ -229,6 +306,7 @@ mod tests {
             config: workshop::planning::parse_config(config).unwrap(),
             config_text: config.to_string(),
             time_limit: Some(Duration::from_secs(60)),
+            objective: Objective::Cost,
         }
     }
 

@@ -15,11 +15,12 @@
 use workshop::world::BlockId;
 use workshop::world::ZoneId;
 
-use super::app::{App, ButtonId, Menu, UiEvent, MAX_SPEED, MENU_ROWS, MIN_SPEED};
+use super::app::{App, ButtonId, Menu, UiEvent, View, MAX_SPEED, MENU_ROWS, MIN_SPEED};
+use super::gantt::GanttView;
 use super::geom::{Pt, Rect};
 use super::goal_edit::{DropTarget, GoalDraft};
 use super::layout::{self, Layout, SceneGeometry};
-use super::planning::{Backend, CONFIGS};
+use super::planning::{Backend, Objective, CONFIGS};
 
 /// Average advance of a DejaVu Sans character, in em.
 pub const CHAR_EM: f32 = 0.56;
@@ -32,6 +33,11 @@ pub enum WidgetKind {
     /// Opens a menu; shows the current value.
     Dropdown,
     MenuEntry,
+    /// A bar of the Gantt chart, drawn by the chart.
+    Bar,
+    /// A row of a table (the plan list, the comparison), drawn by its
+    /// section.
+    Row,
 }
 
 /// One clickable thing.
@@ -84,6 +90,12 @@ pub struct Ui {
     pub planner_area: Rect,
     /// The panel below the planner widgets, for the text sections.
     pub info_area: Rect,
+    /// The text sections of the panel.
+    pub panel: PanelLayout,
+    /// The Gantt chart, in the Schedule view with a plan.
+    pub gantt: Option<GanttView>,
+    /// The comparison table, in the Compare view.
+    pub compare: Option<CompareView>,
 }
 
 fn text_w(label: &str, font: f32) -> f32 {
@@ -95,294 +107,35 @@ impl Ui {
         let l = layout.clone();
         let font = l.font;
         let mut widgets = Vec::new();
-
-        // Toolbar.
-        let executing = app.is_executing();
-        let has_plan = app.plan.is_some();
-        let pause_label = if app.is_paused() { "Resume" } else { "Pause" };
-        let tools: [(ButtonId, &str, &'static str, bool, bool); 9] = [
-            (ButtonId::Extract, "Extract Initial State", "E", true, false),
-            (
-                ButtonId::DefineGoal,
-                "Define Goal",
-                "G",
-                true,
-                app.define_goal,
-            ),
-            (ButtonId::Plan, "Plan", "P", true, app.is_planning()),
-            (
-                ButtonId::Execute,
-                "Execute Plan",
-                "X",
-                has_plan,
-                executing && !app.is_paused(),
-            ),
-            (
-                ButtonId::Pause,
-                pause_label,
-                "Space",
-                executing,
-                app.is_paused(),
-            ),
-            (ButtonId::Step, "Step", "S", has_plan, false),
-            (ButtonId::Reset, "Reset", "R", true, false),
-            (
-                ButtonId::Load,
-                "Load Scenario",
-                "L",
-                true,
-                app.menu == Some(Menu::Scenarios),
-            ),
-            (
-                ButtonId::LoadPlan,
-                "Load Plan",
-                "O",
-                true,
-                app.menu == Some(Menu::Plans),
-            ),
-        ];
-        let slider_w = (l.toolbar.w * 0.16).clamp(90.0, 220.0);
-        let gap = (font * 0.45).round();
-        let pad = font * 0.8;
-        // The right end holds "speed N×", the - button, the slider, the +
-        // button.
-        let speed_label_w = text_w("speed 8.00×", font * 0.8) + gap;
-        let right_w = speed_label_w + slider_w + font * 4.6 + gap * 2.0;
-        let avail = l.toolbar.w - right_w - gap * (tools.len() as f32 + 1.0);
-        let need: f32 = tools
-            .iter()
-            .map(|(_, label, key, ..)| {
-                text_w(label, font) + text_w(key, font * 0.8) + pad * 2.0 + font * 0.6
-            })
-            .sum();
-        let tf = if need > avail {
-            font * (avail / need).max(0.55)
-        } else {
-            font
-        };
-        let bh = (l.toolbar.h - gap * 2.0).max(tf * 1.6);
-        let mut x = l.toolbar.x + gap;
-        for (id, label, key, enabled, active) in tools {
-            let w = text_w(label, tf) + text_w(key, tf * 0.8) + pad * 2.0 * (tf / font) + tf * 0.6;
-            widgets.push(Widget {
-                id,
-                rect: Rect::new(
-                    x.round(),
-                    (l.toolbar.y + gap).round(),
-                    w.round(),
-                    bh.round(),
-                ),
-                label: label.to_string(),
-                key: Some(key),
-                enabled,
-                active,
-                kind: WidgetKind::Button,
-                font: tf,
-            });
-            x += w + gap;
-        }
-        let slider = Rect::new(
-            l.toolbar.right() - slider_w - gap - font * 1.6,
-            l.toolbar.y + l.toolbar.h * 0.5 - font * 0.35,
-            slider_w,
-            font * 0.7,
-        );
-        for (id, label, rect) in [
-            (
-                ButtonId::SpeedDown,
-                "-",
-                Rect::new(slider.x - font * 1.9, l.toolbar.y + gap, font * 1.5, bh),
-            ),
-            (
-                ButtonId::SpeedUp,
-                "+",
-                Rect::new(
-                    slider.right() + font * 0.4,
-                    l.toolbar.y + gap,
-                    font * 1.5,
-                    bh,
-                ),
-            ),
-        ] {
-            widgets.push(Widget {
-                id,
-                rect,
-                label: label.into(),
-                // The label is the key.
-                key: None,
-                enabled: true,
-                active: false,
-                kind: WidgetKind::Button,
-                font: tf,
-            });
-        }
-
-        // Planner section at the top of the panel.
-        let p = l.panel.inset(font * 0.6);
-        let row = (font * 1.9).round();
-        let (heading, rest) = p.split_top(font * 1.6);
-        let (backend_row, rest) = rest.split_top(row + gap);
-        let half = (backend_row.w - gap) / 2.0;
-        for (i, be) in crate::gui::planning::OFFERED.into_iter().enumerate() {
-            let missing = app.backends().unavailable(be).is_some();
-            widgets.push(Widget {
-                id: ButtonId::Backend(be),
-                rect: Rect::new(
-                    backend_row.x + i as f32 * (half + gap),
-                    backend_row.y,
-                    half,
-                    row,
-                ),
-                label: be.name().to_string(),
-                key: None,
-                enabled: !missing,
-                active: app.backend == be,
-                kind: WidgetKind::Choice,
-                font: font * 0.9,
-            });
-        }
-        let (config_row, rest) = rest.split_top(row + gap);
-        widgets.push(Widget {
-            id: ButtonId::Configs,
-            rect: Rect::new(config_row.x, config_row.y, config_row.w, row),
-            label: app.config_text().to_string(),
-            key: Some("K"),
-            enabled: true,
-            active: app.menu == Some(Menu::Configs),
-            kind: WidgetKind::Dropdown,
-            font: font * 0.9,
-        });
-        let (status_row, info_area) = rest.split_top(row + gap);
-        if app.is_planning() {
-            let w = text_w("Cancel", font) + font * 2.8;
-            widgets.push(Widget {
-                id: ButtonId::Cancel,
-                rect: Rect::new(status_row.right() - w, status_row.y, w, row),
-                label: "Cancel".into(),
-                key: Some("C"),
-                enabled: !app.planning_progress().is_some_and(|p| p.2),
-                active: false,
-                kind: WidgetKind::Button,
-                font: font * 0.9,
-            });
-        }
-
-        // Goal header buttons (Define Goal mode).
-        if app.define_goal {
-            let mut x = l.goal_header.right() - gap;
-            for (id, label) in [
-                (ButtonId::DefineGoal, "Done"),
-                (ButtonId::GoalFromState, "Use current state"),
-                (ButtonId::ClearGoal, "Clear goal"),
-            ] {
-                let w = text_w(label, font * 0.9) + font * 1.6;
-                x -= w;
-                widgets.push(Widget {
-                    id,
-                    rect: Rect::new(
-                        x,
-                        l.goal_header.y + gap * 0.8,
-                        w,
-                        l.goal_header.h - gap * 1.6,
-                    ),
-                    label: label.into(),
+        let slider = toolbar(app, &l, &mut widgets);
+        let (planner_area, info_area) = planner_widgets(app, &l, &mut widgets);
+        goal_header(app, &l, &mut widgets);
+        let menu = app.menu.map(|m| menu_view(app, &l, &widgets, m));
+        let panel = panel_layout(app, info_area, font);
+        plan_rows(app, &panel, &mut widgets);
+        let gantt = match (&app.plan, app.view) {
+            (Some(plan), View::Schedule) => {
+                let g = GanttView::new(
+                    l.goal_scene.inset(font * 0.6),
+                    plan,
+                    app.world.workspace().arms().len(),
+                    font * 0.85,
+                );
+                widgets.extend(g.bars.iter().map(|b| Widget {
+                    id: ButtonId::Bar(b.step),
+                    rect: b.rect,
+                    label: String::new(),
                     key: None,
                     enabled: true,
-                    active: false,
-                    kind: WidgetKind::Button,
-                    font: font * 0.9,
-                });
-                x -= gap;
-            }
-        }
-
-        // An open menu, under the widget that opened it.
-        let menu = app.menu.map(|m| {
-            let (title, mut labels, anchor): (&str, Vec<String>, Rect) = match m {
-                Menu::Scenarios => (
-                    "Load scenario",
-                    app.scenarios.iter().map(|s| s.name.clone()).collect(),
-                    widget_rect(&widgets, ButtonId::Load),
-                ),
-                Menu::Configs => (
-                    "Search configuration",
-                    CONFIGS
-                        .iter()
-                        .map(|c| c.to_string())
-                        .chain([match &app.typing {
-                            Some(t) => format!("› {t}▏ (Enter)"),
-                            None => "type a configuration…".to_string(),
-                        }])
-                        .collect(),
-                    widget_rect(&widgets, ButtonId::Configs),
-                ),
-                Menu::Plans => (
-                    if app.plan_files.is_empty() {
-                        "Load plan: no *.plan or sas_plan files next to the scenario or here"
-                    } else {
-                        "Load plan"
-                    },
-                    app.plan_files.iter().map(|s| s.name.clone()).collect(),
-                    widget_rect(&widgets, ButtonId::LoadPlan),
-                ),
-            };
-            // Long menus show MENU_ROWS entries from `menu_scroll`, and say
-            // which.
-            let total = labels.len();
-            let first = app.menu_scroll.min(total.saturating_sub(MENU_ROWS));
-            let title = if total > MENU_ROWS {
-                format!(
-                    "{title} ({}–{} of {total}, ↑↓ or wheel)",
-                    first + 1,
-                    (first + MENU_ROWS).min(total)
-                )
-            } else {
-                title.to_string()
-            };
-            let title = title.as_str();
-            labels = labels.into_iter().skip(first).take(MENU_ROWS).collect();
-            let eh = (font * 1.7).round();
-            let w = labels
-                .iter()
-                .map(|s| text_w(s, font) + font * 3.5)
-                .fold(text_w(title, font) + font * 2.0, f32::max)
-                .min(l.window.w - 8.0);
-            let h = eh * (labels.len() as f32 + 1.0) + gap * 2.0;
-            let x = anchor.x.min(l.window.w - w - 4.0).max(4.0);
-            let y = (anchor.bottom() + 2.0).min((l.window.h - h).max(0.0));
-            let rect = Rect::new(x, y, w, h);
-            let entries = labels
-                .into_iter()
-                .enumerate()
-                .map(|(row, label)| (row, first + row, label))
-                .map(|(row, i, label)| Widget {
-                    id: menu_entry(m, i),
-                    rect: Rect::new(
-                        x + gap,
-                        y + gap + eh * (row as f32 + 1.0),
-                        w - 2.0 * gap,
-                        eh,
-                    ),
-                    active: match m {
-                        Menu::Scenarios => app.scenarios[i].name == app.scenario.name,
-                        Menu::Configs if i == CONFIGS.len() => app.typing.is_some(),
-                        Menu::Configs => i == app.config && app.custom_config.is_none(),
-                        Menu::Plans => false,
-                    },
-                    label,
-                    key: None,
-                    enabled: true,
-                    kind: WidgetKind::MenuEntry,
+                    active: app.selected == Some(b.step),
+                    kind: WidgetKind::Bar,
                     font,
-                })
-                .collect();
-            MenuView {
-                rect,
-                title: title.into(),
-                entries,
+                }));
+                Some(g)
             }
-        });
-
+            _ => None,
+        };
+        let compare = (app.view == View::Compare).then(|| compare_view(app, &l, &mut widgets));
         let ws = app.world.workspace();
         let scene = SceneGeometry::new(
             l.workspace,
@@ -400,8 +153,11 @@ impl Ui {
             menu,
             scene,
             goal,
-            planner_area: heading.union_rows(&status_row),
+            planner_area,
             info_area,
+            panel,
+            gantt,
+            compare,
         }
     }
 
@@ -448,6 +204,9 @@ impl Ui {
         if self.slider.inset(-6.0).contains(p) {
             return Some(UiEvent::SetSpeed(self.speed_at(p.x)));
         }
+        if let Some(t) = self.timeline_at(p) {
+            return Some(UiEvent::Seek(t));
+        }
         if app.define_goal {
             let hit = self
                 .goal
@@ -461,6 +220,44 @@ impl Ui {
             }
         }
         None
+    }
+
+    /// The time step boundary of a click or drag at `p` on the timeline.
+    pub fn timeline_at(&self, p: Pt) -> Option<usize> {
+        let g = self.gantt.as_ref()?;
+        g.timeline_hit().contains(p).then(|| g.time_at(p.x))
+    }
+
+    /// The mouse wheel at `p` (`down` when turned towards the user): the
+    /// open menu, or the plan list under the pointer, scrolls.
+    pub fn wheel(&self, app: &App, p: Pt, down: bool) -> Option<UiEvent> {
+        let d: i32 = if down { 1 } else { -1 };
+        if app.menu.is_some() {
+            return Some(UiEvent::ScrollMenu(d));
+        }
+        (self.panel.list.contains(p) && app.plan.is_some())
+            .then(|| self.scroll_plan(3 * d as i64))
+    }
+
+    fn scroll_plan(&self, rows: i64) -> UiEvent {
+        UiEvent::ScrollPlanTo((self.panel.first as i64 + rows).max(0) as usize)
+    }
+
+    /// A key, with the keys whose meaning depends on the frame's layout
+    /// (page up/down scroll the plan list by what it shows; left/right
+    /// move the timeline by one time step); the rest as [`shortcut`].
+    pub fn key(&self, app: &App, key: Key) -> Option<UiEvent> {
+        if app.typing.is_some() || app.menu.is_some() {
+            return shortcut(app, key);
+        }
+        let page = self.panel.rows.max(1) as i64;
+        match (key, &app.plan) {
+            (Key::PageDown, Some(_)) => Some(self.scroll_plan(page)),
+            (Key::PageUp, Some(_)) => Some(self.scroll_plan(-page)),
+            (Key::Right, Some(_)) => Some(UiEvent::Seek(app.time_step() + 1)),
+            (Key::Left, Some(_)) => Some(UiEvent::Seek(app.time_step().saturating_sub(1))),
+            _ => shortcut(app, key),
+        }
     }
 
     /// A mouse release at `p`: drops a dragged block.
@@ -512,6 +309,462 @@ fn widget_rect(widgets: &[Widget], id: ButtonId) -> Rect {
         .map_or(Rect::new(0.0, 0.0, 0.0, 0.0), |w| w.rect)
 }
 
+/// A plain button.
+fn button(id: ButtonId, rect: Rect, label: &str, key: Option<&'static str>, font: f32) -> Widget {
+    Widget {
+        id,
+        rect,
+        label: label.to_string(),
+        key,
+        enabled: true,
+        active: false,
+        kind: WidgetKind::Button,
+        font,
+    }
+}
+
+/// The toolbar's buttons and the speed controls; returns the slider's
+/// track.
+fn toolbar(app: &App, l: &Layout, widgets: &mut Vec<Widget>) -> Rect {
+    let font = l.font;
+    let executing = app.is_executing();
+    let has_plan = app.plan.is_some();
+    let pause_label = if app.is_paused() { "Resume" } else { "Pause" };
+    let tools: [(ButtonId, &str, &'static str, bool, bool); 9] = [
+        (ButtonId::Extract, "Extract Initial State", "E", true, false),
+        (ButtonId::DefineGoal, "Define Goal", "G", true, app.define_goal),
+        (ButtonId::Plan, "Plan", "P", true, app.is_planning()),
+        (
+            ButtonId::Execute,
+            "Execute Plan",
+            "X",
+            has_plan,
+            executing && !app.is_paused(),
+        ),
+        (ButtonId::Pause, pause_label, "Space", executing, app.is_paused()),
+        (ButtonId::Step, "Step", "S", has_plan, false),
+        (ButtonId::Reset, "Reset", "R", true, false),
+        (
+            ButtonId::Load,
+            "Load Scenario",
+            "L",
+            true,
+            app.menu == Some(Menu::Scenarios),
+        ),
+        (
+            ButtonId::LoadPlan,
+            "Load Plan",
+            "O",
+            true,
+            app.menu == Some(Menu::Plans),
+        ),
+    ];
+    let slider_w = (l.toolbar.w * 0.16).clamp(90.0, 220.0);
+    let gap = (font * 0.45).round();
+    let pad = font * 0.8;
+    // The right end holds "speed N×", the - button, the slider, the +
+    // button.
+    let speed_label_w = text_w("speed 8.00×", font * 0.8) + gap;
+    let right_w = speed_label_w + slider_w + font * 4.6 + gap * 2.0;
+    let avail = l.toolbar.w - right_w - gap * (tools.len() as f32 + 1.0);
+    let need: f32 = tools
+        .iter()
+        .map(|(_, label, key, ..)| {
+            text_w(label, font) + text_w(key, font * 0.8) + pad * 2.0 + font * 0.6
+        })
+        .sum();
+    let tf = if need > avail {
+        font * (avail / need).max(0.55)
+    } else {
+        font
+    };
+    let bh = (l.toolbar.h - gap * 2.0).max(tf * 1.6);
+    let mut x = l.toolbar.x + gap;
+    for (id, label, key, enabled, active) in tools {
+        let w = text_w(label, tf) + text_w(key, tf * 0.8) + pad * 2.0 * (tf / font) + tf * 0.6;
+        let rect = Rect::new(
+            x.round(),
+            (l.toolbar.y + gap).round(),
+            w.round(),
+            bh.round(),
+        );
+        widgets.push(Widget {
+            enabled,
+            active,
+            ..button(id, rect, label, Some(key), tf)
+        });
+        x += w + gap;
+    }
+    let slider = Rect::new(
+        l.toolbar.right() - slider_w - gap - font * 1.6,
+        l.toolbar.y + l.toolbar.h * 0.5 - font * 0.35,
+        slider_w,
+        font * 0.7,
+    );
+    let minus = Rect::new(slider.x - font * 1.9, l.toolbar.y + gap, font * 1.5, bh);
+    let plus = Rect::new(
+        slider.right() + font * 0.4,
+        l.toolbar.y + gap,
+        font * 1.5,
+        bh,
+    );
+    // The label is the key.
+    widgets.push(button(ButtonId::SpeedDown, minus, "-", None, tf));
+    widgets.push(button(ButtonId::SpeedUp, plus, "+", None, tf));
+    slider
+}
+
+/// The planner section at the top of the panel: backends, configuration
+/// and objective, and Cancel while planning. Returns the section's area
+/// (heading to status row) and the panel's area below it.
+fn planner_widgets(app: &App, l: &Layout, widgets: &mut Vec<Widget>) -> (Rect, Rect) {
+    let font = l.font;
+    let gap = (font * 0.45).round();
+    let p = l.panel.inset(font * 0.6);
+    let row = (font * 1.9).round();
+    let (heading, rest) = p.split_top(font * 1.6);
+    let (backend_row, rest) = rest.split_top(row + gap);
+    let half = (backend_row.w - gap) / 2.0;
+    for (i, be) in crate::gui::planning::OFFERED.into_iter().enumerate() {
+        let missing = app.backends().unavailable(be).is_some();
+        let rect = Rect::new(
+            backend_row.x + i as f32 * (half + gap),
+            backend_row.y,
+            half,
+            row,
+        );
+        widgets.push(Widget {
+            enabled: !missing,
+            active: app.backend == be,
+            kind: WidgetKind::Choice,
+            ..button(ButtonId::Backend(be), rect, be.name(), None, font * 0.9)
+        });
+    }
+    let (config_row, rest) = rest.split_top(row + gap);
+    let objective_w = (text_w("makespan", font * 0.9) + text_w("M", font * 0.72) + font * 2.4)
+        .min(config_row.w * 0.4)
+        .round();
+    widgets.push(Widget {
+        active: app.menu == Some(Menu::Configs),
+        kind: WidgetKind::Dropdown,
+        ..button(
+            ButtonId::Configs,
+            Rect::new(config_row.x, config_row.y, config_row.w - objective_w - gap, row),
+            app.config_text(),
+            Some("K"),
+            font * 0.9,
+        )
+    });
+    widgets.push(Widget {
+        active: app.objective == Objective::Makespan,
+        kind: WidgetKind::Choice,
+        ..button(
+            ButtonId::Objective,
+            Rect::new(config_row.right() - objective_w, config_row.y, objective_w, row),
+            app.objective.name(),
+            Some("M"),
+            font * 0.9,
+        )
+    });
+    let (status_row, info_area) = rest.split_top(row + gap);
+    if app.is_planning() {
+        let w = text_w("Cancel", font) + font * 2.8;
+        widgets.push(Widget {
+            enabled: !app.planning_progress().is_some_and(|p| p.2),
+            ..button(
+                ButtonId::Cancel,
+                Rect::new(status_row.right() - w, status_row.y, w, row),
+                "Cancel",
+                Some("C"),
+                font * 0.9,
+            )
+        });
+    }
+    (heading.union_rows(&status_row), info_area)
+}
+
+/// The goal view's header: the view tabs on the left; on the right the
+/// Define Goal buttons, or the comparison's Compare / Cancel.
+fn goal_header(app: &App, l: &Layout, widgets: &mut Vec<Widget>) {
+    let font = l.font;
+    let gap = (font * 0.45).round();
+    let h = l.goal_header;
+    let y = h.y + gap * 0.8;
+    let bh = h.h - gap * 1.6;
+    let mut x = h.x + gap;
+    for (v, label, key) in [
+        (View::Goal, "Goal", None),
+        (View::Schedule, "Schedule", Some("T")),
+        (View::Compare, "Compare", Some("V")),
+    ] {
+        let w = text_w(label, font * 0.9) + key.map_or(0.0, |k| text_w(k, font * 0.72)) + font * 2.2;
+        widgets.push(Widget {
+            active: app.view == v,
+            kind: WidgetKind::Choice,
+            ..button(ButtonId::View(v), Rect::new(x, y, w, bh), label, key, font * 0.9)
+        });
+        x += w + gap * 0.5;
+    }
+    let right: Vec<(ButtonId, &str, Option<&'static str>, bool)> = if app.define_goal {
+        vec![
+            (ButtonId::DefineGoal, "Done", None, true),
+            (ButtonId::GoalFromState, "Use current state", None, true),
+            (ButtonId::ClearGoal, "Clear goal", None, true),
+        ]
+    } else if app.view == View::Compare {
+        match app.comparison_progress() {
+            Some((_, _, cancelling)) => vec![(ButtonId::CancelCompare, "Cancel", None, !cancelling)],
+            None => vec![(ButtonId::Compare, "Run comparison", None, true)],
+        }
+    } else {
+        Vec::new()
+    };
+    let mut x = h.right() - gap;
+    for (id, label, key, enabled) in right {
+        let w = text_w(label, font * 0.9) + font * 1.6;
+        x -= w;
+        widgets.push(Widget {
+            enabled,
+            ..button(id, Rect::new(x, y, w, bh), label, key, font * 0.9)
+        });
+        x -= gap;
+    }
+}
+
+/// Menu `m`, open under the widget that opened it.
+fn menu_view(app: &App, l: &Layout, widgets: &[Widget], m: Menu) -> MenuView {
+    let font = l.font;
+    let gap = (font * 0.45).round();
+    let (title, mut labels, anchor): (&str, Vec<String>, Rect) = match m {
+        Menu::Scenarios => (
+            "Load scenario",
+            app.scenarios.iter().map(|s| s.name.clone()).collect(),
+            widget_rect(widgets, ButtonId::Load),
+        ),
+        Menu::Configs => (
+            "Search configuration",
+            CONFIGS
+                .iter()
+                .map(|c| c.to_string())
+                .chain([match &app.typing {
+                    Some(t) => format!("› {t}▏ (Enter)"),
+                    None => "type a configuration…".to_string(),
+                }])
+                .collect(),
+            widget_rect(widgets, ButtonId::Configs),
+        ),
+        Menu::Plans => (
+            if app.plan_files.is_empty() {
+                "Load plan: no *.plan or sas_plan files next to the scenario or here"
+            } else {
+                "Load plan"
+            },
+            app.plan_files.iter().map(|s| s.name.clone()).collect(),
+            widget_rect(widgets, ButtonId::LoadPlan),
+        ),
+    };
+    // Long menus show MENU_ROWS entries from `menu_scroll`, and say which.
+    let total = labels.len();
+    let first = app.menu_scroll.min(total.saturating_sub(MENU_ROWS));
+    let title = if total > MENU_ROWS {
+        format!(
+            "{title} ({}–{} of {total}, ↑↓ or wheel)",
+            first + 1,
+            (first + MENU_ROWS).min(total)
+        )
+    } else {
+        title.to_string()
+    };
+    labels = labels.into_iter().skip(first).take(MENU_ROWS).collect();
+    let eh = (font * 1.7).round();
+    let w = labels
+        .iter()
+        .map(|s| text_w(s, font) + font * 3.5)
+        .fold(text_w(&title, font) + font * 2.0, f32::max)
+        .min(l.window.w - 8.0);
+    let h = eh * (labels.len() as f32 + 1.0) + gap * 2.0;
+    let x = anchor.x.min(l.window.w - w - 4.0).max(4.0);
+    let y = (anchor.bottom() + 2.0).min((l.window.h - h).max(0.0));
+    let entries = labels
+        .into_iter()
+        .enumerate()
+        .map(|(row, label)| {
+            let i = first + row;
+            let rect = Rect::new(
+                x + gap,
+                y + gap + eh * (row as f32 + 1.0),
+                w - 2.0 * gap,
+                eh,
+            );
+            Widget {
+                active: match m {
+                    Menu::Scenarios => app.scenarios[i].name == app.scenario.name,
+                    Menu::Configs if i == CONFIGS.len() => app.typing.is_some(),
+                    Menu::Configs => i == app.config && app.custom_config.is_none(),
+                    Menu::Plans => false,
+                },
+                kind: WidgetKind::MenuEntry,
+                ..button(menu_entry(m, i), rect, &label, None, font)
+            }
+        })
+        .collect();
+    MenuView {
+        rect: Rect::new(x, y, w, h),
+        title,
+        entries,
+    }
+}
+
+/// The most lines the Last action section shows.
+pub const LAST_LINES: usize = 2;
+/// The fewest plan rows the panel keeps room for, shrinking Messages.
+pub const PLAN_ROWS: usize = 6;
+
+/// The information panel's text sections, top to bottom, each rectangle
+/// with its heading. The sizes depend only on counts (arms, blocks, plan
+/// steps) and the font, so that hit testing and scrolling know where the
+/// plan's rows are without measuring text.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PanelLayout {
+    pub messages: Rect,
+    pub msg_lines: usize,
+    pub arms: Rect,
+    pub blocks: Rect,
+    pub block_cols: usize,
+    pub block_rows: usize,
+    pub last: Rect,
+    /// The Plan heading and statistics.
+    pub plan: Rect,
+    /// The plan's rows.
+    pub list: Rect,
+    /// How many rows fit the list, and the first one shown.
+    pub rows: usize,
+    pub first: usize,
+    /// The height of a text line (and of a plan row).
+    pub line_h: f32,
+    /// The font of the text lines.
+    pub small: f32,
+}
+
+/// The height of a section heading.
+pub fn heading_h(font: f32) -> f32 {
+    font * 2.25
+}
+
+fn panel_layout(app: &App, area: Rect, f: f32) -> PanelLayout {
+    let small = f * 0.82;
+    let lh = small * 1.38;
+    let hh = heading_h(f);
+    let ws = app.world.workspace();
+    let n_blocks = ws.blocks().len();
+    let block_cols = if n_blocks > 6 { 2 } else { 1 };
+    let block_rows = n_blocks.div_ceil(block_cols);
+    let blh = small * 0.95 * 1.32;
+    let arms_h = hh + ws.arms().len() as f32 * lh;
+    let blocks_h = hh + block_rows as f32 * blh;
+    let last_h = hh + (LAST_LINES + usize::from(app.last_extract.is_some())) as f32 * lh;
+    let (plan_h, list_min) = match &app.plan {
+        Some(_) => (hh + 3.0 * lh + small * 0.3, PLAN_ROWS as f32 * lh),
+        None => (hh + lh, 0.0),
+    };
+    let top = area.y + f * 0.2;
+    let room = area.bottom() - top - hh - arms_h - blocks_h - last_h - plan_h - list_min;
+    let msg_lines = (room / lh).floor().clamp(1.0, 5.0) as usize;
+    let (messages, rest) = Rect::new(area.x, top, area.w, area.bottom() - top)
+        .split_top(hh + msg_lines as f32 * lh);
+    let (arms, rest) = rest.split_top(arms_h);
+    let (blocks, rest) = rest.split_top(blocks_h);
+    let (last, rest) = rest.split_top(last_h);
+    let (plan, list) = rest.split_top(plan_h);
+    let rows = ((list.h / lh).floor().max(1.0)) as usize;
+    PanelLayout {
+        messages,
+        msg_lines,
+        arms,
+        blocks,
+        block_cols,
+        block_rows,
+        last,
+        plan,
+        list,
+        rows,
+        first: first_plan_row(app, rows),
+        line_h: lh,
+        small,
+    }
+}
+
+/// The first plan row shown: where the user scrolled to, or else so that
+/// the selected or executing step is in view, a third down the list.
+fn first_plan_row(app: &App, rows: usize) -> usize {
+    let total = app.plan.as_ref().map_or(0, |p| p.plan.len());
+    let last_first = total.saturating_sub(rows);
+    if let Some(s) = app.plan_scroll {
+        return s.min(last_first);
+    }
+    let focus = app
+        .selected
+        .or_else(|| app.current_steps().first().copied())
+        .unwrap_or(app.steps_done().min(total.saturating_sub(1)));
+    focus.saturating_sub(rows / 3).min(last_first)
+}
+
+/// The shown plan rows as widgets: a click selects the step.
+fn plan_rows(app: &App, p: &PanelLayout, widgets: &mut Vec<Widget>) {
+    let total = app.plan.as_ref().map_or(0, |plan| plan.plan.len());
+    for (row, i) in (p.first..total).take(p.rows).enumerate() {
+        let rect = Rect::new(
+            p.list.x - 4.0,
+            p.list.y + row as f32 * p.line_h + 1.0,
+            p.list.w + 8.0,
+            p.line_h - 1.0,
+        );
+        widgets.push(Widget {
+            active: app.selected == Some(i),
+            kind: WidgetKind::Row,
+            ..button(ButtonId::Bar(i), rect, "", None, p.small)
+        });
+    }
+}
+
+/// The comparison table: a row per configuration run so far.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CompareView {
+    pub area: Rect,
+    /// The header row, then one per row of [`App::compare_rows`].
+    pub header: Rect,
+    pub rows: Vec<Rect>,
+    /// The x of each column's left edge (configuration, result, time,
+    /// expanded, cost, makespan) and the table's right edge.
+    pub columns: [f32; 7],
+}
+
+fn compare_view(app: &App, l: &Layout, widgets: &mut Vec<Widget>) -> CompareView {
+    let area = l.goal_scene.inset(l.font * 0.6);
+    let rh = (l.font * 1.7).round().min(area.h / 7.0).max(8.0);
+    let header = Rect::new(area.x, area.y, area.w, rh);
+    let rows: Vec<Rect> = (0..crate::gui::comparison::COMPARE_CONFIGS.len())
+        .map(|i| Rect::new(area.x, area.y + rh * (i as f32 + 1.0), area.w, rh))
+        .collect();
+    let fr = [0.0, 0.24, 0.38, 0.53, 0.69, 0.83, 1.0];
+    let columns = fr.map(|f| area.x + area.w * f);
+    for (i, r) in app.compare_rows.iter().enumerate() {
+        if let Some(rect) = rows.get(i) {
+            widgets.push(Widget {
+                enabled: r.solution.is_some(),
+                kind: WidgetKind::Row,
+                ..button(ButtonId::CompareRow(i), *rect, &r.config, None, l.font)
+            });
+        }
+    }
+    CompareView {
+        area,
+        header,
+        rows,
+        columns,
+    }
+}
+
 /// Lays out the goal towers, the "any table" column and the tray.
 fn goal_view(app: &App, l: &Layout) -> GoalView {
     let ws = app.world.workspace();
@@ -545,13 +798,9 @@ fn goal_view(app: &App, l: &Layout) -> GoalView {
                 } else {
                     app.world.below(b) == Some(t.blocks[level - 1])
                 };
-                // A block is in its goal relation when it and everything
-                // under it in the goal tower are.
-                let under_ok = level == 0
-                    || blocks
-                        .last()
-                        .is_some_and(|(_, _, ok): &(BlockId, Rect, bool)| *ok);
-                blocks.push((b, r, rel_holds && under_ok));
+                // The mark is the block's own relation, whether or not the
+                // blocks under it are in place yet (as the README says).
+                blocks.push((b, r, rel_holds));
             }
         }
     }
@@ -611,6 +860,10 @@ pub enum Key {
     Backspace,
     Up,
     Down,
+    Left,
+    Right,
+    PageUp,
+    PageDown,
 }
 
 /// The button of entry `i` (counted from the top, scrolled or not) of
@@ -636,7 +889,7 @@ pub fn shortcut(app: &App, key: Key) -> Option<UiEvent> {
             Key::Backspace => Some(UiEvent::Backspace),
             Key::Enter => Some(UiEvent::SubmitTyped),
             Key::Escape => press(ButtonId::CloseMenu),
-            Key::Up | Key::Down => None,
+            Key::Up | Key::Down | Key::Left | Key::Right | Key::PageUp | Key::PageDown => None,
         };
     }
     if let Some(m) = app.menu {
@@ -651,7 +904,13 @@ pub fn shortcut(app: &App, key: Key) -> Option<UiEvent> {
         }
     }
     match key {
-        Key::Up | Key::Down | Key::Backspace => None,
+        Key::Up
+        | Key::Down
+        | Key::Left
+        | Key::Right
+        | Key::PageUp
+        | Key::PageDown
+        | Key::Backspace => None,
         Key::Escape => {
             if app.drag.is_some() {
                 Some(UiEvent::CancelDrag)
@@ -672,6 +931,13 @@ pub fn shortcut(app: &App, key: Key) -> Option<UiEvent> {
             'o' => press(ButtonId::LoadPlan),
             'c' => press(ButtonId::Cancel),
             'k' => press(ButtonId::Configs),
+            'm' => press(ButtonId::Objective),
+            't' => press(ButtonId::View(if app.view == View::Schedule {
+                View::Goal
+            } else {
+                View::Schedule
+            })),
+            'v' => press(ButtonId::Compare),
             'b' => press(ButtonId::Backend(match app.backend {
                 Backend::Native => Backend::FastDownward,
                 Backend::FastDownward | Backend::Portfolio => Backend::Native,

@@ -3,12 +3,10 @@
 
 use super::*;
 
-/// The goal view: header, goal towers on small tables, the tray.
+/// The area under the workspace: its background, the status after the
+/// view tabs, then the view chosen (goal, schedule or comparison).
 pub(super) fn draw_goal(fonts: &Fonts, app: &App, ui: &Ui) {
     let l = &ui.layout;
-    let ws = app.world.workspace();
-    let gv = &ui.goal;
-    let geo = &gv.geo;
     fill(l.goal, GOAL_BG);
     line(
         Pt::new(l.goal.x, l.goal.y),
@@ -17,24 +15,59 @@ pub(super) fn draw_goal(fonts: &Fonts, app: &App, ui: &Ui) {
         LINE,
     );
     let f = l.font;
-    let shown = app.shown_world();
-    let satisfied = app.goal.holds(&shown);
-    let title = if app.define_goal {
-        "Goal — drag blocks to define it"
-    } else {
-        "Goal"
+    let (status, colour) = match app.view {
+        View::Goal => goal_status(app),
+        View::Schedule => schedule_status(app),
+        View::Compare => compare_status(app),
     };
-    let tw = fonts.text(
-        title,
-        l.goal_header.x + f * 0.8,
-        l.goal_header.centre().y + f * 0.36,
-        f,
-        INK,
-        true,
+    // After the last tab.
+    let tabs_end = ui
+        .widgets
+        .iter()
+        .filter(|w| matches!(w.id, ButtonId::View(_)))
+        .map(|w| w.rect.right())
+        .fold(l.goal_header.x, f32::max);
+    let right_end = ui
+        .widgets
+        .iter()
+        .filter(|w| l.goal_header.contains(w.rect.centre()) && !matches!(w.id, ButtonId::View(_)))
+        .map(|w| w.rect.x)
+        .fold(l.goal_header.right(), f32::min);
+    let t = fonts.fit(&status, f * 0.85, right_end - tabs_end - f * 1.6, false);
+    fonts.text(
+        &t,
+        tabs_end + f * 0.8,
+        l.goal_header.centre().y + f * 0.3,
+        f * 0.85,
+        colour,
+        false,
     );
-    let status = if app.goal.is_empty() {
+    match (app.view, &ui.gantt, &ui.compare) {
+        (View::Schedule, Some(g), _) => draw_schedule(fonts, app, g),
+        (View::Schedule, None, _) => {
+            fonts.text(
+                "no plan yet: press Plan (P), then the schedule shows here",
+                l.goal_scene.x + f,
+                l.goal_scene.y + f * 2.0,
+                f * 0.9,
+                MUTED,
+                false,
+            );
+        }
+        (View::Compare, _, Some(cv)) => draw_compare(fonts, app, ui, cv),
+        _ => draw_goal_scene(fonts, app, ui),
+    }
+    fonts.flush();
+}
+
+/// The goal view's status: reached, or how many relations are to go.
+fn goal_status(app: &App) -> (String, Rgba) {
+    let shown = app.shown_world();
+    if app.define_goal {
+        ("drag blocks to define the goal".to_string(), ACCENT)
+    } else if app.goal.is_empty() {
         ("empty: any arrangement".to_string(), MUTED)
-    } else if satisfied {
+    } else if app.goal.holds(&shown) {
         ("reached".to_string(), OK)
     } else {
         let n = app.goal.unsatisfied(&shown).len();
@@ -42,15 +75,16 @@ pub(super) fn draw_goal(fonts: &Fonts, app: &App, ui: &Ui) {
             format!("{n} of {} relations to go", app.goal.relations.len()),
             MUTED,
         )
-    };
-    fonts.text(
-        &status.0,
-        l.goal_header.x + f * 1.6 + tw,
-        l.goal_header.centre().y + f * 0.3,
-        f * 0.85,
-        status.1,
-        false,
-    );
+    }
+}
+
+/// The goal towers on small tables and the tray.
+fn draw_goal_scene(fonts: &Fonts, app: &App, ui: &Ui) {
+    let l = &ui.layout;
+    let ws = app.world.workspace();
+    let gv = &ui.goal;
+    let geo = &gv.geo;
+    let f = l.font;
     if app.define_goal {
         outline(l.goal_scene.inset(2.0), 2.0, ACCENT.with_alpha(0.6));
     }

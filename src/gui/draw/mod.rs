@@ -25,18 +25,20 @@ use workshop::world::Position;
 use workshop::world::{ArmId, Block, BlockId, Shape, World};
 
 use super::animation::{still, ArmPose, ScenePose};
-use super::app::{App, Level};
+use super::app::{App, ButtonId, Level, View};
 use super::geom::{Pt, Rect, Rgba};
 use super::layout::SceneGeometry;
 use super::ui::{Ui, Widget, WidgetKind};
 
 mod goal_view;
 mod panel;
+mod schedule;
 mod toolbar;
 mod workspace;
 
 use goal_view::*;
 use panel::*;
+use schedule::*;
 /// The panel's line texts, for the frame-state property test.
 #[cfg(test)]
 pub(crate) use panel::{arm_state, block_line};
@@ -293,6 +295,7 @@ pub fn draw_frame(fonts: &Fonts, app: &App, ui: &Ui, mouse: Pt, cache: &mut canv
     });
     draw_workspace_live(fonts, app, &ui.scene, &pose, &live);
     fonts.flush();
+    draw_schedule_live(app, ui);
     draw_drag(fonts, app, ui, mouse);
     fonts.flush();
     draw_tooltip(fonts, app, ui, mouse);

@@ -4,6 +4,7 @@
 //! [`block_line`].
 
 use super::*;
+use crate::gui::ui::{heading_h, LAST_LINES};
 
 /// An arm's state in the panel: `holding block_a` or `free`.
 pub fn arm_state(world: &World, arm: ArmId) -> String {
@@ -67,9 +68,14 @@ fn draw_planner_status(fonts: &Fonts, app: &App, ui: &Ui) {
             fonts.text(&text, pa.x, status_y, small, ACCENT, true);
         }
         None => {
+            let done = app.exec.as_ref().is_some_and(|e| e.done);
             let (text, col) = match (&app.plan, app.is_executing()) {
                 (_, true) if app.is_paused() => ("paused".to_string(), Rgba::rgb8(239, 108, 0)),
                 (_, true) => ("executing…".to_string(), ACCENT),
+                (Some(_), false) if done && app.goal.holds(&app.world) => {
+                    ("goal reached".to_string(), OK)
+                }
+                (Some(_), false) if done => ("plan executed, goal not reached".to_string(), ERROR),
                 (Some(_), false) => ("plan ready".to_string(), OK),
                 (None, false) => ("no plan yet".to_string(), MUTED),
             };
@@ -110,7 +116,21 @@ fn message_lines(fonts: &Fonts, app: &App, small: f32, w: f32, max: usize) -> Ve
     msg_lines
 }
 
-/// Text sections of the information panel, top to bottom.
+/// A section heading at the top of `r`; returns the y below it.
+fn heading(fonts: &Fonts, r: Rect, f: f32, t: &str) -> f32 {
+    let y = r.y + f * 0.5;
+    fonts.text(t, r.x, y + f, f * 0.95, INK, true);
+    line(
+        Pt::new(r.x, y + f * 1.35),
+        Pt::new(r.right(), y + f * 1.35),
+        1.0,
+        LINE,
+    );
+    r.y + heading_h(f)
+}
+
+/// Text sections of the information panel, top to bottom, in the places
+/// [`crate::gui::ui::PanelLayout`] gives them.
 pub(super) fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
     let l = &ui.layout;
     // The panel is the clear colour too; a rule separates it.
@@ -120,68 +140,30 @@ pub(super) fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
         1.0,
         LINE,
     );
-    let f = l.font;
-    let small = f * 0.82;
     // What the picture shows at this instant, not the model's state after
     // the step being animated.
     let shown = app.shown_world();
     draw_planner_status(fonts, app, ui);
-
-    let area = ui.info_area;
-    let mut y = area.y + f * 0.2;
-    let lh = small * 1.38;
-    let x = area.x;
-    let w = area.w;
-    let heading = |y: &mut f32, t: &str| {
-        *y += f * 0.5;
-        fonts.text(t, x, *y + f, f * 0.95, INK, true);
-        line(
-            Pt::new(x, *y + f * 1.35),
-            Pt::new(x + w, *y + f * 1.35),
-            1.0,
-            LINE,
-        );
-        *y += f * 1.75;
-    };
-    let ws = app.world.workspace();
-
-    // The sections below Messages have fixed heights; Messages gets what
-    // is left after them and after at least `PLAN_ROWS` rows of the plan,
-    // so the executing step stays visible on the large scenarios.
-    const PLAN_ROWS: f32 = 6.0;
-    let heading_h = f * 2.25;
-    let n_blocks = ws.blocks().len();
-    let cols = if n_blocks > 6 { 2 } else { 1 };
-    let rows = n_blocks.div_ceil(cols);
-    let bl = small * 0.95;
-    let blh = bl * 1.32;
-    let last_text = app.last_action.as_deref().unwrap_or("none yet");
-    let last_lines: Vec<String> = fonts
-        .wrap(last_text, small, w, false)
-        .into_iter()
-        .take(3)
-        .collect();
-    let below = 4.0 * heading_h
-        + ws.arms().len() as f32 * lh
-        + rows as f32 * blh
-        + (last_lines.len() + usize::from(app.last_extract.is_some())) as f32 * lh
-        + if app.plan.is_some() {
-            (3.0 + PLAN_ROWS) * lh + small * 0.3
-        } else {
-            lh
-        };
-    let msg_room = ((area.bottom() - y - heading_h - below) / lh).floor();
-    let max_msg_lines = msg_room.clamp(1.0, 7.0) as usize;
-
-    // Messages: the last few, errors in red.
-    heading(&mut y, "Messages");
-    let msg_lines = message_lines(fonts, app, small, w, max_msg_lines);
-    for (t, col) in &msg_lines {
-        fonts.text(t, x, y + small, small, *col, *col == ERROR);
-        y += lh;
+    let p = &ui.panel;
+    let f = l.font;
+    let y = heading(fonts, p.messages, f, "Messages");
+    let msg_lines = message_lines(fonts, app, p.small, p.messages.w, p.msg_lines);
+    for (k, (t, col)) in msg_lines.iter().enumerate() {
+        let baseline = y + k as f32 * p.line_h + p.small;
+        fonts.text(t, p.messages.x, baseline, p.small, *col, *col == ERROR);
     }
+    draw_arms(fonts, app, ui, &shown);
+    draw_blocks(fonts, app, ui, &shown);
+    draw_last_action(fonts, app, ui);
+    draw_plan(fonts, app, ui);
+}
 
-    heading(&mut y, "Arms");
+/// Every arm's state and reach.
+fn draw_arms(fonts: &Fonts, app: &App, ui: &Ui, shown: &World) {
+    let p = &ui.panel;
+    let (x, small) = (p.arms.x, p.small);
+    let mut y = heading(fonts, p.arms, ui.layout.font, "Arms");
+    let ws = app.world.workspace();
     for (i, arm) in ws.arms().iter().enumerate() {
         draw_circle(
             x + small * 0.4,
@@ -189,46 +171,67 @@ pub(super) fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
             small * 0.35,
             c(arm_colour(i)),
         );
-        let state = arm_state(&shown, arm.id);
+        let state = arm_state(shown, arm.id);
         let names: Vec<String> = arm.reach.iter().map(|z| ws.zone_name(*z)).collect();
         // Zones in a row as a range, so every arm's row fits the panel.
         let reach = reach_range(&arm.reach, &names).unwrap_or_else(|| names.join(", "));
         let text = format!("{}: {state}   (reaches {reach})", arm.name);
-        let room = w - small * 1.2;
-        let t = fonts.fit(&text, small, room, false);
+        let t = fonts.fit(&text, small, p.arms.w - small * 1.2, false);
         fonts.text(&t, x + small * 1.1, y + small, small, INK, false);
-        y += lh;
+        y += p.line_h;
     }
+}
 
-    heading(&mut y, "Blocks");
-    let cw = w / cols as f32;
-    for (i, b) in ws.blocks().iter().enumerate() {
-        let (r, col) = (i % rows, i / rows);
-        let bx = x + col as f32 * cw;
+/// Every block's position, in one or two columns.
+fn draw_blocks(fonts: &Fonts, app: &App, ui: &Ui, shown: &World) {
+    let p = &ui.panel;
+    let y = heading(fonts, p.blocks, ui.layout.font, "Blocks");
+    let bl = p.small * 0.95;
+    let blh = bl * 1.32;
+    let cw = p.blocks.w / p.block_cols as f32;
+    for (i, b) in app.world.workspace().blocks().iter().enumerate() {
+        let (r, col) = (i % p.block_rows, i / p.block_rows);
+        let bx = p.blocks.x + col as f32 * cw;
         let by = y + r as f32 * blh;
         let sw = bl * 0.8;
         fill(
             Rect::new(bx, by + bl * 0.15, sw, sw),
             Rgba::from_model(b.colour),
         );
-        let t = fonts.fit(&block_line(&shown, b.id), bl, cw - sw - bl * 0.8, false);
+        let t = fonts.fit(&block_line(shown, b.id), bl, cw - sw - bl * 0.8, false);
         fonts.text(&t, bx + sw + bl * 0.4, by + bl * 0.95, bl, INK, false);
     }
-    y += rows as f32 * blh;
+}
 
-    heading(&mut y, "Last action");
-    for t in &last_lines {
+/// The last action executed, and the last problem.pddl written.
+fn draw_last_action(fonts: &Fonts, app: &App, ui: &Ui) {
+    let p = &ui.panel;
+    let (x, w, small) = (p.last.x, p.last.w, p.small);
+    let mut y = heading(fonts, p.last, ui.layout.font, "Last action");
+    let text = app.last_action.as_deref().unwrap_or("none yet");
+    let mut lines = fonts.wrap(text, small, w, false);
+    if lines.len() > LAST_LINES {
+        lines.truncate(LAST_LINES);
+        if let Some(last) = lines.last_mut() {
+            *last = fonts.fit(&format!("{last} …"), small, w, false);
+        }
+    }
+    for t in &lines {
         fonts.text(t, x, y + small, small, INK, false);
-        y += lh;
+        y += p.line_h;
     }
-    if let Some(p) = &app.last_extract {
-        let t = fonts.fit(&format!("problem.pddl: {}", p.display()), small, w, false);
+    if let Some(path) = &app.last_extract {
+        let y = p.last.bottom() - p.line_h;
+        let t = fonts.fit(&format!("problem.pddl: {}", path.display()), small, w, false);
         fonts.text(&t, x, y + small, small, MUTED, false);
-        y += lh;
     }
+}
 
-    // Statistics and the plan share the rest.
-    heading(&mut y, "Plan");
+/// The plan's statistics and its rows, scrolled as the layout says.
+fn draw_plan(fonts: &Fonts, app: &App, ui: &Ui) {
+    let p = &ui.panel;
+    let (x, w, small, lh) = (p.plan.x, p.plan.w, p.small, p.line_h);
+    let mut y = heading(fonts, p.plan, ui.layout.font, "Plan");
     let Some(plan) = &app.plan else {
         fonts.text(
             "press Plan (P) to compute one",
@@ -241,19 +244,22 @@ pub(super) fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
         return;
     };
     let st = &plan.stats;
+    let total = plan.plan.len();
+    let shown_to = (p.first + p.rows).min(total);
     let stats = [
         format!("backend {} · {}", plan.backend.name(), plan.config),
         format!(
-            "length {} · cost {} · makespan {}",
-            plan.plan.len(),
+            "length {} · cost {} · {}",
+            total,
             plan.cost,
-            plan.schedule.makespan(),
+            plan.makespan_text(),
         ),
         format!(
-            "planned in {:.3} s · {} expanded · {} evaluated",
+            "planned in {:.3} s · {} expanded · rows {}–{} of {total} (wheel, PgUp/PgDn)",
             st.total_time.as_secs_f64(),
             st.expanded,
-            st.evaluated
+            (p.first + 1).min(total),
+            shown_to,
         ),
     ];
     for s in &stats {
@@ -261,30 +267,20 @@ pub(super) fn draw_panel(fonts: &Fonts, app: &App, ui: &Ui) {
         fonts.text(&t, x, y + small, small, MUTED, false);
         y += lh;
     }
-    y += small * 0.3;
     let current = app.current_steps();
-    let done = app.steps_done();
-    let avail = ((area.bottom() - y) / lh).floor().max(1.0) as usize;
-    let total = plan.plan.len();
-    let focus = current
-        .first()
-        .copied()
-        .unwrap_or(done.min(total.saturating_sub(1)));
-    let start = focus
-        .saturating_sub(avail / 3)
-        .min(total.saturating_sub(avail));
+    let next = app.exec.as_ref().map(|e| e.next);
     let schedule = &plan.schedule;
-    for (i, step) in plan.plan.steps.iter().enumerate().skip(start).take(avail) {
+    let mut y = p.list.y;
+    for (i, step) in plan.plan.steps.iter().enumerate().skip(p.first).take(p.rows) {
         let is_cur = current.contains(&i);
-        let is_done = app.exec.is_some()
-            && schedule.time_of[i] < app.exec.as_ref().map_or(0, |e| e.next)
-            && !is_cur;
+        let is_sel = app.selected == Some(i);
+        let is_done = next.is_some_and(|n| schedule.time_of[i] < n) && !is_cur;
         let r = Rect::new(x - 4.0, y + 1.0, w + 8.0, lh - 1.0);
-        if is_cur {
-            rounded(r, 4.0, ACCENT.with_alpha(0.16));
+        if is_cur || is_sel {
+            rounded(r, 4.0, ACCENT.with_alpha(if is_sel { 0.26 } else { 0.16 }));
             fill(Rect::new(r.x, r.y, 3.0, r.h), ACCENT);
         }
-        let col = if is_cur {
+        let col = if is_cur || is_sel {
             INK
         } else if is_done {
             MUTED.shade(0.3)

@@ -111,7 +111,12 @@ pub(super) fn draw_controls(fonts: &Fonts, app: &App, ui: &Ui, mouse: Pt) {
         1.0,
         LINE,
     );
-    for w in &ui.widgets {
+    // Bars and table rows are drawn by their views.
+    for w in ui
+        .widgets
+        .iter()
+        .filter(|w| !matches!(w.kind, WidgetKind::Bar | WidgetKind::Row))
+    {
         draw_widget(
             fonts,
             w,
