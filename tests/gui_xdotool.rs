@@ -2,7 +2,8 @@
 //! the mouse onto the Plan button and clicks, waits for the plan, then
 //! clicks Execute Plan and waits until the app reports the goal reached.
 //! The app runs with `--test-events`, which prints the button rectangles
-//! (window coordinates), every UI event and every notice to stdout.
+//! (window coordinates) whenever they change, every UI event, every notice
+//! and the arrangement whenever the world changes at rest to stdout.
 
 mod gui_support;
 
@@ -125,10 +126,16 @@ fn clicking_plan_then_execute_reaches_the_goal() {
 
 /// Starts the window on `scenario` and waits until it is ready.
 fn start(x: &Xvfb, scenario: &std::path::Path) -> (App, String) {
+    start_with(x, scenario, &[])
+}
+
+/// [`start`] with more arguments for `armplan gui`.
+fn start_with(x: &Xvfb, scenario: &std::path::Path, more: &[&str]) -> (App, String) {
     let mut child = Command::new(armplan())
         .env("DISPLAY", &x.display)
         .args(["gui", "--test-events", "--size", "1280x800", "--scenario"])
         .arg(scenario)
+        .args(more)
         .stdout(Stdio::piped())
         .stderr(Stdio::null())
         .spawn()
@@ -186,6 +193,112 @@ fn loading_a_plan_file_then_execute_reaches_the_goal() {
     click(&x.display, &window, app.button_centre("Execute"));
     app.wait_for("event: Press(Execute)", 20);
     app.wait_for("notice: info: goal reached", 120);
+    assert!(
+        !app.seen.iter().any(|l| l.starts_with("notice: error")),
+        "errors: {:?}",
+        app.seen
+    );
+}
+
+/// The arrangement line the window prints (`world t=N: ...`), written
+/// here independently from the model's accessors.
+fn arrangement(world: &workshop::world::World) -> String {
+    let ws = world.workspace();
+    let mut parts: Vec<String> = ws
+        .zones()
+        .iter()
+        .enumerate()
+        .map(|(z, zone)| {
+            let stacks: Vec<String> = world.all_stacks()[z]
+                .iter()
+                .map(|s| {
+                    let names: Vec<String> = s.iter().map(|&b| ws.block_name(b)).collect();
+                    names.join(" ")
+                })
+                .collect();
+            let shown = if stacks.is_empty() {
+                "-".to_string()
+            } else {
+                stacks.join(" | ")
+            };
+            format!("{}: {shown}", zone.name)
+        })
+        .collect();
+    for arm in ws.arms() {
+        if let Some(b) = world.held(arm.id) {
+            parts.push(format!("{} holds {}", arm.name, ws.block_name(b)));
+        }
+    }
+    parts.join("; ")
+}
+
+/// The Schedule view: a click on a Gantt bar selects that plan step and
+/// shows the world when its time step is done; a click on the timeline
+/// jumps back to an earlier time step. The expected worlds come from the
+/// same plan made here with the model library and replayed step by step.
+#[test]
+fn clicking_a_gantt_bar_and_the_timeline_shows_the_state_at_that_time() {
+    if !gui_tools_present(&["Xvfb", "xdotool"]) {
+        return;
+    }
+    let _serial = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let sc_path = scenario("five-blocks-two-arms");
+    let sc = workshop::scenario::Scenario::load(&sc_path).unwrap();
+    let planned = workshop::planning::plan(
+        &sc.world,
+        &sc.goal,
+        &sc.name,
+        &planners::NativePlanner,
+        &workshop::planning::parse_config("astar(lmcut())").unwrap(),
+        &planners::Limits::default(),
+    )
+    .unwrap();
+    let sol = planned.solution.unwrap();
+    let executor = sol.executor(&sc.world);
+    let world_at = |t: usize| {
+        let mut w = sc.world.clone();
+        for steps in &sol.schedule.time_steps[..t] {
+            for &i in steps {
+                executor.apply_index(&mut w, i).unwrap();
+            }
+        }
+        arrangement(&w)
+    };
+    let x = Xvfb::start(1280, 800);
+    let (mut app, window) = start_with(&x, &sc_path, &["--view", "schedule"]);
+    click(&x.display, &window, app.button_centre("Plan"));
+    app.wait_for("notice: info: plan found", 120);
+    app.wait_for("timeline ", 20);
+
+    // The bar of the plan's fourth step.
+    let k = 3;
+    let t = sol.schedule.time_of[k] + 1;
+    click(&x.display, &window, app.button_centre(&format!("Bar({k})")));
+    app.wait_for(&format!("event: Press(Bar({k}))"), 20);
+    let shown = app.wait_for("world t=", 20);
+    assert_eq!(shown, format!("world t={t}: {}", world_at(t)));
+
+    // The timeline, one time step from its start.
+    let line = app
+        .seen
+        .iter()
+        .rev()
+        .find(|l| l.starts_with("timeline "))
+        .cloned()
+        .unwrap();
+    let n: Vec<f32> = line
+        .split_whitespace()
+        .skip(1)
+        .map(|v| v.parse().unwrap())
+        .collect();
+    let (tx, ty, tw, th, makespan) = (n[0], n[1], n[2], n[3], n[4] as usize);
+    assert_eq!(makespan, sol.schedule.makespan());
+    let col = tw / makespan as f32;
+    let at = ((tx + col) as i32, (ty + th / 2.0) as i32);
+    click(&x.display, &window, at);
+    app.wait_for("event: Seek(1)", 20);
+    let shown = app.wait_for("world t=", 20);
+    assert_eq!(shown, format!("world t=1: {}", world_at(1)));
     assert!(
         !app.seen.iter().any(|l| l.starts_with("notice: error")),
         "errors: {:?}",

@@ -20,7 +20,8 @@ pub struct Args {
     #[arg(long, value_name = "OUT.png")]
     pub screenshot: Option<PathBuf>,
     /// Before the screenshot or benchmark: `plan`, `plan,execute` (to the
-    /// end), or `plan,step` (stop in the middle of the first step)
+    /// end), or `plan,step` (stop in the middle of the first step); with
+    /// `compare` too, the comparison runs to its end after them
     #[arg(long, value_name = "STEPS", value_delimiter = ',')]
     pub after: Vec<String>,
     /// Draw N frames as fast as possible and print the frames per second
@@ -79,8 +80,11 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 opts.after_plan = true;
                 opts.after_step = true;
             }
+            "compare" => opts.after_compare = true,
             other => {
-                anyhow::bail!("unknown --after step `{other}`; use plan, plan,execute or plan,step")
+                anyhow::bail!(
+                    "unknown --after step `{other}`; use plan, plan,execute, plan,step or compare"
+                )
             }
         }
     }

@@ -83,6 +83,10 @@ pub struct Row {
     /// `total_time` divided by the baseline's on the same task, when the
     /// baseline solved it and this row did too.
     pub ratio: Option<f64>,
+    /// For a plan of a scenario: the makespan of the exact scheduler's
+    /// schedule and the lower bound it proved (equal when it is optimal).
+    pub makespan: Option<usize>,
+    pub makespan_bound: Option<usize>,
 }
 
 /// A backend in the grid, under the name the report uses.
@@ -128,6 +132,8 @@ pub fn run_cell(
         total_time: wall,
         peak_memory_kb: None,
         ratio: None,
+        makespan: None,
+        makespan_bound: None,
     };
     let outcome = match result {
         Ok(o) => o,
@@ -145,6 +151,10 @@ pub fn run_cell(
             Ok(()) => {
                 row.cost = Some(plan.cost);
                 row.length = Some(plan.len());
+                if let Some((m, bound)) = task.world.as_ref().and_then(|w| makespan_of(w, plan)) {
+                    row.makespan = Some(m);
+                    row.makespan_bound = Some(bound);
+                }
                 Status::Solved
             }
             Err(why) => Status::Error(format!("invalid plan: {why}")),
@@ -155,6 +165,17 @@ pub fn run_cell(
         Outcome::Cancelled { .. } => Status::Cancelled,
     };
     row
+}
+
+/// The exact scheduler's makespan of `plan` on `world`'s arms and the
+/// lower bound it proved, within the time [`armplan run`] gives it; `None`
+/// when the plan does not translate to the world's operations. Not charged
+/// to the row's times: it is the same work whichever backend planned.
+fn makespan_of(world: &workshop::world::World, plan: &planners::Plan) -> Option<(usize, usize)> {
+    let ops = workshop::execution::executor::resolve(world, plan).ok()?;
+    let deadline = Instant::now() + workshop::planning::SCHEDULE_TIME;
+    let s = workshop::execution::exact::schedule_exact(world.workspace(), &ops, Some(deadline));
+    Some((s.schedule.makespan(), s.lower_bound))
 }
 
 /// Runs one cell `repeat` times (at least once) and keeps the fastest run
@@ -345,6 +366,8 @@ mod tests {
             total_time: Duration::from_millis(total_ms),
             peak_memory_kb: Some(2048),
             ratio: None,
+            makespan: None,
+            makespan_bound: None,
         }
     }
 
@@ -418,6 +441,7 @@ mod tests {
             domain,
             problem,
             load_time: Duration::ZERO,
+            world: None,
         }
     }
 
@@ -436,6 +460,27 @@ mod tests {
             }),
         };
         (backend, calls)
+    }
+
+    #[test]
+    fn scenario_rows_carry_the_exact_makespan_and_its_bound() {
+        let path = std::path::Path::new(crate::repo::SCENARIO_DIR).join("five-blocks-two-arms.toml");
+        let task = tasks::load_scenario(&path).unwrap();
+        let native = Backend {
+            name: "native".into(),
+            planner: std::sync::Arc::new(planners::NativePlanner),
+        };
+        let config = workshop::planning::parse_config("astar(lmcut())").unwrap();
+        let row = run_cell(&task, &native, &config, &Limits::default(), &validate_plan);
+        assert_eq!(row.status, Status::Solved);
+        assert_eq!(row.length, Some(10));
+        // The README's table: 10 steps, shortest schedule 8, proved.
+        assert_eq!(row.makespan, Some(8));
+        assert_eq!(row.makespan_bound, Some(8));
+        // A PDDL task has no arms to schedule on.
+        let pddl = run_cell(&one_step_task(), &native, &config, &Limits::default(), &validate_plan);
+        assert_eq!(pddl.status, Status::Solved);
+        assert_eq!((pddl.makespan, pddl.makespan_bound), (None, None));
     }
 
     #[test]

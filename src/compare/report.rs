@@ -60,19 +60,21 @@ pub fn markdown(rows: &[Row], baseline: &str) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "| task | backend | configuration | solved | cost | length | expanded | search time | total time | peak memory | time vs {baseline} |"
+        "| task | backend | configuration | solved | cost | length | makespan | makespan lower bound | expanded | search time | total time | peak memory | time vs {baseline} |"
     );
-    s.push_str("|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
+    s.push_str("|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for r in rows {
         let _ = writeln!(
             s,
-            "| {} | {} | `{}` | {} | {} | {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | `{}` | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             r.task,
             r.backend,
             r.config,
             r.status,
             opt(r.cost, |c| c.to_string()),
             opt(r.length, |l| l.to_string()),
+            opt(r.makespan, |m| m.to_string()),
+            opt(r.makespan_bound, |m| m.to_string()),
             opt(r.expanded, |e| e.to_string()),
             opt(r.search_time, seconds),
             seconds(r.total_time),
@@ -166,7 +168,7 @@ fn csv_field(s: &str) -> String {
 /// The CSV form: one header line, then one line per row.
 pub fn csv(rows: &[Row]) -> String {
     let mut s = String::from(
-        "task,backend,configuration,status,cost,length,expanded,search_time_s,total_time_s,peak_memory_kb,ratio,error\n",
+        "task,backend,configuration,status,cost,length,makespan,makespan_lower_bound,expanded,search_time_s,total_time_s,peak_memory_kb,ratio,error\n",
     );
     let num = |v: Option<String>| v.unwrap_or_default();
     for r in rows {
@@ -181,6 +183,8 @@ pub fn csv(rows: &[Row]) -> String {
             r.status.to_string(),
             num(r.cost.map(|c| c.to_string())),
             num(r.length.map(|l| l.to_string())),
+            num(r.makespan.map(|m| m.to_string())),
+            num(r.makespan_bound.map(|m| m.to_string())),
             num(r.expanded.map(|e| e.to_string())),
             num(r.search_time.map(|t| format!("{:.6}", t.as_secs_f64()))),
             format!("{:.6}", r.total_time.as_secs_f64()),
@@ -309,6 +313,8 @@ mod tests {
     fn markdown_has_one_line_per_row_and_dashes_for_missing_values() {
         let mut r = row("gripper/instance-1", "native", Status::Solved, 12);
         r.ratio = Some(0.25);
+        r.makespan = Some(3);
+        r.makespan_bound = Some(2);
         let mut unsolved = row("gripper/instance-2", "native", Status::NoPlan, 2000);
         unsolved.cost = None;
         unsolved.length = None;
@@ -318,11 +324,11 @@ mod tests {
         assert_eq!(lines.len(), 4);
         assert_eq!(
             lines[2],
-            "| gripper/instance-1 | native | `astar(lmcut())` | yes | 2 | 2 | 10 | 0.006 s | 0.012 s | 2.0 MB | 0.25× |"
+            "| gripper/instance-1 | native | `astar(lmcut())` | yes | 2 | 2 | 3 | 2 | 10 | 0.006 s | 0.012 s | 2.0 MB | 0.25× |"
         );
         assert_eq!(
             lines[3],
-            "| gripper/instance-2 | native | `astar(lmcut())` | no plan | — | — | 10 | 1.00 s | 2.00 s | — | — |"
+            "| gripper/instance-2 | native | `astar(lmcut())` | no plan | — | — | — | — | 10 | 1.00 s | 2.00 s | — | — |"
         );
     }
 
@@ -340,7 +346,7 @@ mod tests {
         let text = csv(&[r]);
         assert_eq!(
             text.lines().nth(1).unwrap(),
-            "t,native,\"lazy_greedy([ff()], preferred=[ff()])\",error,2,2,10,0.500000,1.000000,2048,,\"bad, very bad\""
+            "t,native,\"lazy_greedy([ff()], preferred=[ff()])\",error,2,2,,,10,0.500000,1.000000,2048,,\"bad, very bad\""
         );
     }
 

@@ -25,6 +25,9 @@ pub struct Task {
     pub problem: Problem,
     /// Reading and parsing the task's files.
     pub load_time: Duration,
+    /// A scenario's world, whose arms a plan's makespan is measured on;
+    /// `None` for PDDL tasks.
+    pub world: Option<workshop::world::World>,
 }
 
 /// Reads the task list, in order.
@@ -67,6 +70,7 @@ pub fn load(paths: &[PathBuf]) -> anyhow::Result<Vec<Task>> {
             domain: d.clone(),
             problem,
             load_time: *domain_time + start.elapsed(),
+            world: None,
         });
     }
     if let Some((_, prev, _, false)) = &domain {
@@ -99,6 +103,7 @@ pub fn load_scenario(path: &Path) -> anyhow::Result<Task> {
         domain,
         problem,
         load_time: start.elapsed(),
+        world: Some(scenario.world),
     })
 }
 

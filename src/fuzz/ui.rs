@@ -22,7 +22,7 @@ use crate::gui::app::{App, UiEvent};
 use crate::gui::geom::Pt;
 use crate::gui::layout::Layout;
 use crate::gui::planning::Backends;
-use crate::gui::ui::{self, Key, Ui};
+use crate::gui::ui::{Key, Ui};
 
 use super::Target;
 
@@ -32,7 +32,7 @@ pub const RESET_EVERY: usize = 256;
 pub const SLOW: Duration = Duration::from_secs(2);
 const ACTION: usize = 8;
 
-const KEYS: [Key; 24] = [
+const KEYS: [Key; 31] = [
     Key::Char('e'),
     Key::Char('g'),
     Key::Char('p'),
@@ -57,6 +57,13 @@ const KEYS: [Key; 24] = [
     Key::Escape,
     Key::Enter,
     Key::Char('='),
+    Key::Char('t'),
+    Key::Char('v'),
+    Key::Char('m'),
+    Key::Left,
+    Key::Right,
+    Key::PageUp,
+    Key::PageDown,
 ];
 
 pub struct Events {
@@ -158,7 +165,7 @@ impl Events {
                 let ui = Ui::build(app, &layout);
                 events.extend(ui.pointer_up(app, point(&a[3..7], self.size)));
             }
-            4 => events.extend(ui::shortcut(app, KEYS[a[1] as usize % KEYS.len()])),
+            4 => events.extend(ui.key(app, KEYS[a[1] as usize % KEYS.len()])),
             // The speed slider, dragged to a point.
             5 => events.push(UiEvent::SetSpeed(
                 ui.speed_at(ui.slider.x + ui.slider.w * a[1] as f32 / 255.0),

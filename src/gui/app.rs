@@ -995,7 +995,7 @@ impl App {
                     info.makespan_bound = info.makespan_bound.max(search.lower_bound);
                 }
                 self.info(format!(
-                    "plan found: {} steps, cost {}, {} ({:.2} s, {} expanded)",
+                    "plan found: {} steps, cost {}, {} in {:.2} s, {} expanded",
                     info.plan.len(),
                     info.cost,
                     info.makespan_text(),

@@ -72,6 +72,8 @@ pub struct GuiOptions {
     /// Stop the screenshot in the middle of the first step (an arm lifting
     /// a block).
     pub after_step: bool,
+    /// After planning (or at once), run the comparison to its end.
+    pub after_compare: bool,
     pub bench_frames: Option<u32>,
     pub test_events: bool,
     pub width: u32,
@@ -91,6 +93,7 @@ impl Default for GuiOptions {
             after_plan: false,
             after_execute: false,
             after_step: false,
+            after_compare: false,
             bench_frames: None,
             test_events: false,
             width: 1280,
@@ -218,6 +221,7 @@ fn say(line: &str) {
 enum Script {
     Start,
     Planning,
+    Comparing,
     Settle(u32),
     Bench { warmup: u32 },
     Done,
@@ -346,10 +350,14 @@ impl Frames {
                 if opts.after_plan {
                     app.handle(UiEvent::Press(app::ButtonId::Plan));
                     Script::Planning
+                } else if opts.after_compare {
+                    app.handle(UiEvent::Press(app::ButtonId::Compare));
+                    Script::Comparing
                 } else {
                     Script::Settle(2)
                 }
             }
+            Script::Comparing if !app.is_comparing() => Script::Settle(2),
             Script::Planning if !app.is_planning() => {
                 if opts.after_step && app.plan.is_some() {
                     app.handle(UiEvent::Press(app::ButtonId::Step));
@@ -363,7 +371,12 @@ impl Frames {
                         app.finish_execution();
                     }
                 }
-                Script::Settle(2)
+                if opts.after_compare {
+                    app.handle(UiEvent::Press(app::ButtonId::Compare));
+                    Script::Comparing
+                } else {
+                    Script::Settle(2)
+                }
             }
             Script::Settle(0) if opts.bench_frames.is_some() => Script::Bench { warmup: 10 },
             Script::Settle(0) => Script::Done,

@@ -514,14 +514,14 @@ fn goal_header(app: &App, l: &Layout, widgets: &mut Vec<Widget>) {
     } else if app.view == View::Compare {
         match app.comparison_progress() {
             Some((_, _, cancelling)) => vec![(ButtonId::CancelCompare, "Cancel", None, !cancelling)],
-            None => vec![(ButtonId::Compare, "Run comparison", None, true)],
+            None => vec![(ButtonId::Compare, "Run comparison", Some("V"), true)],
         }
     } else {
         Vec::new()
     };
     let mut x = h.right() - gap;
     for (id, label, key, enabled) in right {
-        let w = text_w(label, font * 0.9) + font * 1.6;
+        let w = text_w(label, font * 0.9) + key.map_or(0.0, |k| text_w(k, font * 0.72)) + font * 1.6;
         x -= w;
         widgets.push(Widget {
             enabled,
@@ -1082,14 +1082,99 @@ mod tests {
 
     #[test]
     fn goal_marks_follow_the_world() {
+        use workshop::goal::Relation;
         let app = app();
         let ui = Ui::build(&app, &Layout::new(1280.0, 800.0));
-        // Initially nothing is on table3, so no goal relation holds.
-        assert!(ui.goal.blocks.iter().all(|(_, _, ok)| !ok));
+        // Each mark is its block's own relation, as the goal says.
+        let own = |b: BlockId| {
+            app.goal.relations.iter().find(|r| match r {
+                Relation::On { top, .. } => *top == b,
+                Relation::OnTable { block, .. } => *block == b,
+                _ => false,
+            })
+        };
+        let mut some_hold = false;
+        for (b, _, ok) in &ui.goal.blocks {
+            let rel = own(*b).expect("every placed block has a relation here");
+            assert_eq!(*ok, rel.holds(&app.world), "{rel:?}");
+            some_hold |= *ok;
+        }
+        assert!(some_hold, "the default goal keeps a pair that is in place");
+        assert!(!ui.goal.blocks.iter().all(|(_, _, ok)| *ok));
         let mut app = app;
         app.goal = crate::gui::goal_edit::goal_from_world(&app.world);
         let ui = Ui::build(&app, &Layout::new(1280.0, 800.0));
         assert!(ui.goal.blocks.iter().all(|(_, _, ok)| *ok));
+    }
+
+    #[test]
+    fn a_goal_mark_needs_only_the_blocks_own_relation() {
+        use workshop::goal::{Goal, Relation};
+        let mut app = app();
+        let ws = app.world.workspace().clone();
+        // In the default scenario block_a is on block_b, which is on
+        // table1; the goal wants that pair on table3.
+        let a = ws.block_id("block_a").unwrap();
+        let b = ws.block_id("block_b").unwrap();
+        assert_eq!(app.world.below(a), Some(b));
+        let t3 = ws.zone_id("table3").unwrap();
+        app.goal = Goal::new(vec![
+            Relation::OnTable {
+                block: b,
+                zone: Some(t3),
+            },
+            Relation::On { top: a, bottom: b },
+        ]);
+        let ui = Ui::build(&app, &Layout::new(1280.0, 800.0));
+        let mark = |x| ui.goal.blocks.iter().find(|(k, ..)| *k == x).unwrap().2;
+        assert!(mark(a), "a is on b, as the goal says");
+        assert!(!mark(b), "b is not on table3 yet");
+    }
+
+    #[test]
+    fn the_plan_list_scrolls_and_follows_the_executing_step() {
+        let mut app = app();
+        app.handle(UiEvent::Press(ButtonId::Plan));
+        assert!(app.wait_for_planner(std::time::Duration::from_secs(120)));
+        let n = app.plan.as_ref().unwrap().plan.len();
+        // A short window, so that the list shows fewer rows than the plan.
+        let layout = Layout::new(1280.0, 560.0);
+        let ui = Ui::build(&app, &layout);
+        let rows = ui.panel.rows;
+        assert!(rows < n, "{rows} rows for {n} steps");
+        assert_eq!(ui.panel.first, 0);
+        let ev = ui.key(&app, Key::PageDown).unwrap();
+        assert_eq!(ev, UiEvent::ScrollPlanTo(rows));
+        app.handle(ev);
+        let ui = Ui::build(&app, &layout);
+        assert_eq!(ui.panel.first, rows.min(n - rows));
+        // The wheel over the list scrolls it back by three rows.
+        let up = ui.wheel(&app, ui.panel.list.centre(), false).unwrap();
+        app.handle(up);
+        let ui = Ui::build(&app, &layout);
+        assert_eq!(ui.panel.first, rows.min(n - rows).saturating_sub(3));
+        // A row is a widget: clicking it selects that step.
+        let shown: Vec<ButtonId> = ui
+            .widgets
+            .iter()
+            .filter(|w| w.kind == WidgetKind::Row)
+            .map(|w| w.id)
+            .collect();
+        assert_eq!(shown.len(), rows);
+        assert_eq!(shown[0], ButtonId::Bar(ui.panel.first));
+        // Executing follows the step being executed again.
+        app.handle(UiEvent::Press(ButtonId::Execute));
+        while app.steps_done() < n - 1 && app.is_executing() {
+            app.update(0.2);
+        }
+        assert_eq!(app.plan_scroll, None);
+        let ui = Ui::build(&app, &layout);
+        let focus = app.current_steps()[0];
+        assert!(
+            (ui.panel.first..ui.panel.first + rows).contains(&focus),
+            "step {focus} not in rows from {}",
+            ui.panel.first
+        );
     }
 
     #[test]
