@@ -464,7 +464,8 @@ mod tests {
 
     #[test]
     fn scenario_rows_carry_the_exact_makespan_and_its_bound() {
-        let path = std::path::Path::new(crate::repo::SCENARIO_DIR).join("five-blocks-two-arms.toml");
+        let path =
+            std::path::Path::new(crate::repo::SCENARIO_DIR).join("five-blocks-two-arms.toml");
         let task = tasks::load_scenario(&path).unwrap();
         let native = Backend {
             name: "native".into(),
@@ -478,7 +479,13 @@ mod tests {
         assert_eq!(row.makespan, Some(8));
         assert_eq!(row.makespan_bound, Some(8));
         // A PDDL task has no arms to schedule on.
-        let pddl = run_cell(&one_step_task(), &native, &config, &Limits::default(), &validate_plan);
+        let pddl = run_cell(
+            &one_step_task(),
+            &native,
+            &config,
+            &Limits::default(),
+            &validate_plan,
+        );
         assert_eq!(pddl.status, Status::Solved);
         assert_eq!((pddl.makespan, pddl.makespan_bound), (None, None));
     }

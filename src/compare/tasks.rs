@@ -25,8 +25,9 @@ pub struct Task {
     pub problem: Problem,
     /// Reading and parsing the task's files.
     pub load_time: Duration,
-    /// A scenario's world, whose arms a plan's makespan is measured on;
-    /// `None` for PDDL tasks.
+    /// The world whose arms a plan's makespan is measured on: a scenario's,
+    /// or that of a problem of the robot-arm domain; `None` for other PDDL
+    /// tasks.
     pub world: Option<workshop::world::World>,
 }
 
@@ -65,12 +66,19 @@ pub fn load(paths: &[PathBuf]) -> anyhow::Result<Vec<Task>> {
         let problem = planners::pddl::parse_problem(&text, &file)
             .and_then(|p| planners::pddl::check_problem(d, &p, &text, &file).map(|()| p))?;
         *used = true;
+        let load_time = *domain_time + start.elapsed();
+        // A problem of the robot-arm domain has arms to schedule on: its
+        // world is what `armplan import` reads from it.
+        let world = (d.name.text == workshop::pddl::export::DOMAIN_NAME)
+            .then(|| workshop::pddl::import::import(&text, &file).ok())
+            .flatten()
+            .map(|i| i.scenario.world);
         tasks.push(Task {
             name: format!("{}/{}", d.name, stem(path)),
             domain: d.clone(),
             problem,
-            load_time: *domain_time + start.elapsed(),
-            world: None,
+            load_time,
+            world,
         });
     }
     if let Some((_, prev, _, false)) = &domain {
@@ -160,6 +168,26 @@ mod tests {
             tasks[0].domain.name.text,
             workshop::pddl::export::DOMAIN_NAME
         );
+    }
+
+    #[test]
+    fn problems_of_the_robot_arm_domain_keep_their_world() {
+        let sc = workshop::scenario::Scenario::default_scenario();
+        let problem = workshop::pddl::export::problem_text(&sc.world, &sc.goal, "p");
+        let (_dir, paths) = files(&[
+            ("domain.pddl", workshop::pddl::export::DOMAIN_PDDL),
+            ("p.pddl", &problem),
+            ("toy.pddl", DOMAIN),
+            ("q.pddl", PROBLEM),
+        ]);
+        let tasks = load(&paths).unwrap();
+        let world = tasks[0].world.as_ref().expect("imported");
+        assert_eq!(
+            world.workspace().arms().len(),
+            sc.world.workspace().arms().len()
+        );
+        assert_eq!(world.all_stacks(), sc.world.all_stacks());
+        assert!(tasks[1].world.is_none(), "another domain has no arms");
     }
 
     #[test]

@@ -36,9 +36,9 @@ use workshop::world::BlockId;
 use workshop::world::World;
 
 use super::animation::Animation;
+use super::comparison::{CompareJob, CompareRow};
 use super::goal_edit::{self, DropTarget};
 use super::layout;
-use super::comparison::{CompareJob, CompareRow};
 use super::planning::{
     self, Backend, Backends, Objective, PlanRequest, PlanResult, PlanningJob, CONFIGS,
 };
@@ -705,6 +705,18 @@ impl App {
             ButtonId::SpeedDown => self.speed = (self.speed / 1.5).clamp(MIN_SPEED, MAX_SPEED),
             ButtonId::SpeedUp => self.speed = (self.speed * 1.5).clamp(MIN_SPEED, MAX_SPEED),
             ButtonId::CloseMenu => {}
+            ButtonId::View(_)
+            | ButtonId::Objective
+            | ButtonId::Compare
+            | ButtonId::CancelCompare
+            | ButtonId::CompareRow(_)
+            | ButtonId::Bar(_) => self.press_schedule(b),
+        }
+    }
+
+    /// The buttons of the views under the workspace and the objective.
+    fn press_schedule(&mut self, b: ButtonId) {
+        match b {
             ButtonId::View(v) => {
                 if self.define_goal && v != View::Goal {
                     self.toggle_define_goal();
@@ -722,6 +734,7 @@ impl App {
             ButtonId::CancelCompare => self.cancel_comparison(),
             ButtonId::CompareRow(i) => self.load_compared(i),
             ButtonId::Bar(i) => self.select_step(i),
+            _ => {}
         }
     }
 

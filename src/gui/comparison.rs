@@ -188,8 +188,8 @@ mod tests {
 
     #[test]
     fn the_comparison_runs_every_configuration_and_keeps_their_plans() {
-        let sc = Scenario::load(format!("{}/simple-stack.toml", crate::repo::SCENARIO_DIR))
-            .unwrap();
+        let sc =
+            Scenario::load(format!("{}/simple-stack.toml", crate::repo::SCENARIO_DIR)).unwrap();
         let job = CompareJob::start(
             Arc::new(NativePlanner),
             sc.world.clone(),

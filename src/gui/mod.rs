@@ -266,8 +266,11 @@ impl Frames {
         if !self.opts.test_events {
             return;
         }
-        let now: Vec<(app::ButtonId, [i32; 4])> =
-            ui.widgets.iter().map(|w| (w.id, rect_key(w.rect))).collect();
+        let now: Vec<(app::ButtonId, [i32; 4])> = ui
+            .widgets
+            .iter()
+            .map(|w| (w.id, rect_key(w.rect)))
+            .collect();
         if now != self.announced {
             for (id, [x, y, w, h]) in &now {
                 say(&format!("button {id:?} {x} {y} {w} {h}"));

@@ -235,8 +235,7 @@ impl Ui {
         if app.menu.is_some() {
             return Some(UiEvent::ScrollMenu(d));
         }
-        (self.panel.list.contains(p) && app.plan.is_some())
-            .then(|| self.scroll_plan(3 * d as i64))
+        (self.panel.list.contains(p) && app.plan.is_some()).then(|| self.scroll_plan(3 * d as i64))
     }
 
     fn scroll_plan(&self, rows: i64) -> UiEvent {
@@ -323,16 +322,23 @@ fn button(id: ButtonId, rect: Rect, label: &str, key: Option<&'static str>, font
     }
 }
 
-/// The toolbar's buttons and the speed controls; returns the slider's
-/// track.
-fn toolbar(app: &App, l: &Layout, widgets: &mut Vec<Widget>) -> Rect {
-    let font = l.font;
+/// A toolbar button: id, label, key, enabled, active.
+type Tool = (ButtonId, &'static str, &'static str, bool, bool);
+
+/// The toolbar's buttons, in order, with their state.
+fn tools(app: &App) -> [Tool; 9] {
     let executing = app.is_executing();
     let has_plan = app.plan.is_some();
     let pause_label = if app.is_paused() { "Resume" } else { "Pause" };
-    let tools: [(ButtonId, &str, &'static str, bool, bool); 9] = [
+    [
         (ButtonId::Extract, "Extract Initial State", "E", true, false),
-        (ButtonId::DefineGoal, "Define Goal", "G", true, app.define_goal),
+        (
+            ButtonId::DefineGoal,
+            "Define Goal",
+            "G",
+            true,
+            app.define_goal,
+        ),
         (ButtonId::Plan, "Plan", "P", true, app.is_planning()),
         (
             ButtonId::Execute,
@@ -341,7 +347,13 @@ fn toolbar(app: &App, l: &Layout, widgets: &mut Vec<Widget>) -> Rect {
             has_plan,
             executing && !app.is_paused(),
         ),
-        (ButtonId::Pause, pause_label, "Space", executing, app.is_paused()),
+        (
+            ButtonId::Pause,
+            pause_label,
+            "Space",
+            executing,
+            app.is_paused(),
+        ),
         (ButtonId::Step, "Step", "S", has_plan, false),
         (ButtonId::Reset, "Reset", "R", true, false),
         (
@@ -358,7 +370,14 @@ fn toolbar(app: &App, l: &Layout, widgets: &mut Vec<Widget>) -> Rect {
             true,
             app.menu == Some(Menu::Plans),
         ),
-    ];
+    ]
+}
+
+/// The toolbar's buttons and the speed controls; returns the slider's
+/// track.
+fn toolbar(app: &App, l: &Layout, widgets: &mut Vec<Widget>) -> Rect {
+    let font = l.font;
+    let tools = tools(app);
     let slider_w = (l.toolbar.w * 0.16).clamp(90.0, 220.0);
     let gap = (font * 0.45).round();
     let pad = font * 0.8;
@@ -449,7 +468,12 @@ fn planner_widgets(app: &App, l: &Layout, widgets: &mut Vec<Widget>) -> (Rect, R
         kind: WidgetKind::Dropdown,
         ..button(
             ButtonId::Configs,
-            Rect::new(config_row.x, config_row.y, config_row.w - objective_w - gap, row),
+            Rect::new(
+                config_row.x,
+                config_row.y,
+                config_row.w - objective_w - gap,
+                row,
+            ),
             app.config_text(),
             Some("K"),
             font * 0.9,
@@ -460,7 +484,12 @@ fn planner_widgets(app: &App, l: &Layout, widgets: &mut Vec<Widget>) -> (Rect, R
         kind: WidgetKind::Choice,
         ..button(
             ButtonId::Objective,
-            Rect::new(config_row.right() - objective_w, config_row.y, objective_w, row),
+            Rect::new(
+                config_row.right() - objective_w,
+                config_row.y,
+                objective_w,
+                row,
+            ),
             app.objective.name(),
             Some("M"),
             font * 0.9,
@@ -497,11 +526,18 @@ fn goal_header(app: &App, l: &Layout, widgets: &mut Vec<Widget>) {
         (View::Schedule, "Schedule", Some("T")),
         (View::Compare, "Compare", Some("V")),
     ] {
-        let w = text_w(label, font * 0.9) + key.map_or(0.0, |k| text_w(k, font * 0.72)) + font * 2.2;
+        let w =
+            text_w(label, font * 0.9) + key.map_or(0.0, |k| text_w(k, font * 0.72)) + font * 2.2;
         widgets.push(Widget {
             active: app.view == v,
             kind: WidgetKind::Choice,
-            ..button(ButtonId::View(v), Rect::new(x, y, w, bh), label, key, font * 0.9)
+            ..button(
+                ButtonId::View(v),
+                Rect::new(x, y, w, bh),
+                label,
+                key,
+                font * 0.9,
+            )
         });
         x += w + gap * 0.5;
     }
@@ -513,7 +549,9 @@ fn goal_header(app: &App, l: &Layout, widgets: &mut Vec<Widget>) {
         ]
     } else if app.view == View::Compare {
         match app.comparison_progress() {
-            Some((_, _, cancelling)) => vec![(ButtonId::CancelCompare, "Cancel", None, !cancelling)],
+            Some((_, _, cancelling)) => {
+                vec![(ButtonId::CancelCompare, "Cancel", None, !cancelling)]
+            }
             None => vec![(ButtonId::Compare, "Run comparison", Some("V"), true)],
         }
     } else {
@@ -521,7 +559,8 @@ fn goal_header(app: &App, l: &Layout, widgets: &mut Vec<Widget>) {
     };
     let mut x = h.right() - gap;
     for (id, label, key, enabled) in right {
-        let w = text_w(label, font * 0.9) + key.map_or(0.0, |k| text_w(k, font * 0.72)) + font * 1.6;
+        let w =
+            text_w(label, font * 0.9) + key.map_or(0.0, |k| text_w(k, font * 0.72)) + font * 1.6;
         x -= w;
         widgets.push(Widget {
             enabled,
@@ -531,11 +570,9 @@ fn goal_header(app: &App, l: &Layout, widgets: &mut Vec<Widget>) {
     }
 }
 
-/// Menu `m`, open under the widget that opened it.
-fn menu_view(app: &App, l: &Layout, widgets: &[Widget], m: Menu) -> MenuView {
-    let font = l.font;
-    let gap = (font * 0.45).round();
-    let (title, mut labels, anchor): (&str, Vec<String>, Rect) = match m {
+/// Menu `m`'s title, entry labels and the widget it opens under.
+fn menu_entries(app: &App, widgets: &[Widget], m: Menu) -> (&'static str, Vec<String>, Rect) {
+    match m {
         Menu::Scenarios => (
             "Load scenario",
             app.scenarios.iter().map(|s| s.name.clone()).collect(),
@@ -562,7 +599,14 @@ fn menu_view(app: &App, l: &Layout, widgets: &[Widget], m: Menu) -> MenuView {
             app.plan_files.iter().map(|s| s.name.clone()).collect(),
             widget_rect(widgets, ButtonId::LoadPlan),
         ),
-    };
+    }
+}
+
+/// Menu `m`, open under the widget that opened it.
+fn menu_view(app: &App, l: &Layout, widgets: &[Widget], m: Menu) -> MenuView {
+    let font = l.font;
+    let gap = (font * 0.45).round();
+    let (title, mut labels, anchor) = menu_entries(app, widgets, m);
     // Long menus show MENU_ROWS entries from `menu_scroll`, and say which.
     let total = labels.len();
     let first = app.menu_scroll.min(total.saturating_sub(MENU_ROWS));
@@ -670,8 +714,8 @@ fn panel_layout(app: &App, area: Rect, f: f32) -> PanelLayout {
     let top = area.y + f * 0.2;
     let room = area.bottom() - top - hh - arms_h - blocks_h - last_h - plan_h - list_min;
     let msg_lines = (room / lh).floor().clamp(1.0, 5.0) as usize;
-    let (messages, rest) = Rect::new(area.x, top, area.w, area.bottom() - top)
-        .split_top(hh + msg_lines as f32 * lh);
+    let (messages, rest) =
+        Rect::new(area.x, top, area.w, area.bottom() - top).split_top(hh + msg_lines as f32 * lh);
     let (arms, rest) = rest.split_top(arms_h);
     let (blocks, rest) = rest.split_top(blocks_h);
     let (last, rest) = rest.split_top(last_h);

@@ -38,10 +38,10 @@ mod workspace;
 
 use goal_view::*;
 use panel::*;
-use schedule::*;
 /// The panel's line texts, for the frame-state property test.
 #[cfg(test)]
 pub(crate) use panel::{arm_state, block_line};
+use schedule::*;
 use toolbar::*;
 use workspace::*;
 

@@ -222,7 +222,12 @@ fn draw_last_action(fonts: &Fonts, app: &App, ui: &Ui) {
     }
     if let Some(path) = &app.last_extract {
         let y = p.last.bottom() - p.line_h;
-        let t = fonts.fit(&format!("problem.pddl: {}", path.display()), small, w, false);
+        let t = fonts.fit(
+            &format!("problem.pddl: {}", path.display()),
+            small,
+            w,
+            false,
+        );
         fonts.text(&t, x, y + small, small, MUTED, false);
     }
 }
@@ -271,7 +276,14 @@ fn draw_plan(fonts: &Fonts, app: &App, ui: &Ui) {
     let next = app.exec.as_ref().map(|e| e.next);
     let schedule = &plan.schedule;
     let mut y = p.list.y;
-    for (i, step) in plan.plan.steps.iter().enumerate().skip(p.first).take(p.rows) {
+    for (i, step) in plan
+        .plan
+        .steps
+        .iter()
+        .enumerate()
+        .skip(p.first)
+        .take(p.rows)
+    {
         let is_cur = current.contains(&i);
         let is_sel = app.selected == Some(i);
         let is_done = next.is_some_and(|n| schedule.time_of[i] < n) && !is_cur;

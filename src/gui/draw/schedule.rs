@@ -52,7 +52,14 @@ pub(super) fn draw_schedule(fonts: &Fonts, app: &App, g: &GanttView) {
         let name = ws.arms().get(a).map_or("", |arm| arm.name.as_str());
         draw_circle(lane.x + f * 0.4, lane.centre().y, f * 0.3, c(arm_colour(a)));
         let t = fonts.fit(name, f, g.label_w - f * 1.1, false);
-        fonts.text(&t, lane.x + f * 0.9, lane.centre().y + f * 0.36, f, INK, false);
+        fonts.text(
+            &t,
+            lane.x + f * 0.9,
+            lane.centre().y + f * 0.36,
+            f,
+            INK,
+            false,
+        );
     }
     // Time-step numbers, as many as fit.
     let every = ((f * 2.2) / g.col_w).ceil().max(1.0) as usize;
@@ -60,7 +67,14 @@ pub(super) fn draw_schedule(fonts: &Fonts, app: &App, g: &GanttView) {
         let label = format!("{}", t + 1);
         let w = fonts.width(&label, f * 0.85, false);
         let x = g.x_of(t as f32 + 0.5) - w / 2.0;
-        fonts.text(&label, x, g.ticks.bottom() - f * 0.35, f * 0.85, MUTED, false);
+        fonts.text(
+            &label,
+            x,
+            g.ticks.bottom() - f * 0.35,
+            f * 0.85,
+            MUTED,
+            false,
+        );
     }
     for t in 0..=g.makespan {
         let x = g.x_of(t as f32);
@@ -75,7 +89,11 @@ pub(super) fn draw_schedule(fonts: &Fonts, app: &App, g: &GanttView) {
         let blk = ws.block(op.block());
         let colour = blk.map_or(STEEL, |k| Rgba::from_model(k.colour));
         let future = b.time >= now && !current.contains(&b.step);
-        let bg = if future { colour.with_alpha(0.55) } else { colour };
+        let bg = if future {
+            colour.with_alpha(0.55)
+        } else {
+            colour
+        };
         rounded(b.rect, 3.0, bg);
         if app.selected == Some(b.step) {
             outline(b.rect.inset(-2.0), 2.0, ACCENT);
@@ -198,26 +216,49 @@ pub(super) fn draw_compare(fonts: &Fonts, app: &App, ui: &Ui, cv: &CompareView) 
             if solved { OK } else { ERROR },
             false,
         );
-        let cells = [
-            (r.time.as_secs_f64(), max_t, format!("{:.2} s", r.time.as_secs_f64())),
-            (r.expanded as f64, max_e, r.expanded.to_string()),
-            (
-                r.cost.map_or(0.0, |c| c as f64),
-                max_c,
-                r.cost.map_or("–".into(), |c| c.to_string()),
-            ),
-            (
-                r.makespan.map_or(0.0, |m| m as f64),
-                max_m,
-                r.makespan.map_or("–".into(), |m| m.to_string()),
-            ),
-        ];
-        for (k, (v, m, text)) in cells.iter().enumerate() {
-            let x0 = cols[k + 2] + f * 0.3;
-            let w = (cols[k + 3] - cols[k + 2] - f * 0.6).max(1.0);
-            let bar = Rect::new(x0, rect.y + rect.h * 0.2, (w * (v / m) as f32).max(1.0), rect.h * 0.6);
-            rounded(bar, 3.0, arm_colour(k).with_alpha(0.35));
-            fonts.text(text, x0 + f * 0.2, y, f, INK, false);
-        }
+        draw_bars(fonts, r, *rect, &cols, [max_t, max_e, max_c, max_m], f);
+    }
+}
+
+/// A row's four numbers, each over a bar scaled to its column's largest.
+fn draw_bars(
+    fonts: &Fonts,
+    r: &crate::gui::comparison::CompareRow,
+    rect: Rect,
+    cols: &[f32; 7],
+    max: [f64; 4],
+    f: f32,
+) {
+    let y = rect.centre().y + f * 0.36;
+    let [max_t, max_e, max_c, max_m] = max;
+    let cells = [
+        (
+            r.time.as_secs_f64(),
+            max_t,
+            format!("{:.2} s", r.time.as_secs_f64()),
+        ),
+        (r.expanded as f64, max_e, r.expanded.to_string()),
+        (
+            r.cost.map_or(0.0, |c| c as f64),
+            max_c,
+            r.cost.map_or("–".into(), |c| c.to_string()),
+        ),
+        (
+            r.makespan.map_or(0.0, |m| m as f64),
+            max_m,
+            r.makespan.map_or("–".into(), |m| m.to_string()),
+        ),
+    ];
+    for (k, (v, m, text)) in cells.iter().enumerate() {
+        let x0 = cols[k + 2] + f * 0.3;
+        let w = (cols[k + 3] - cols[k + 2] - f * 0.6).max(1.0);
+        let bar = Rect::new(
+            x0,
+            rect.y + rect.h * 0.2,
+            (w * (v / m) as f32).max(1.0),
+            rect.h * 0.6,
+        );
+        rounded(bar, 3.0, arm_colour(k).with_alpha(0.35));
+        fonts.text(text, x0 + f * 0.2, y, f, INK, false);
     }
 }
