@@ -559,8 +559,9 @@ fn goal_header(app: &App, l: &Layout, widgets: &mut Vec<Widget>) {
     };
     let mut x = h.right() - gap;
     for (id, label, key, enabled) in right {
-        let w =
-            text_w(label, font * 0.9) + key.map_or(0.0, |k| text_w(k, font * 0.72)) + font * 1.6;
+        let w = text_w(label, font * 0.9)
+            + key.map_or(0.0, |k| text_w(k, font * 0.72))
+            + font * if key.is_some() { 2.6 } else { 1.6 };
         x -= w;
         widgets.push(Widget {
             enabled,
