@@ -316,6 +316,55 @@ mod tests {
     }
 
     #[test]
+    fn the_makespan_objective_plans_for_the_shortest_parallel_time() {
+        let sc = Scenario::load(format!("{SCENARIO_DIR}/two-arms-two-towers.toml")).unwrap();
+        let mut app = App::new(sc, "t".into(), vec![], Backends::native_only("-"));
+        app.handle(UiEvent::Press(ButtonId::Objective));
+        assert_eq!(app.objective, crate::gui::planning::Objective::Makespan);
+        app.handle(UiEvent::Press(ButtonId::Plan));
+        assert!(app.wait_for_planner(Duration::from_secs(120)));
+        let info = app.plan.as_ref().expect("a plan");
+        assert!(info.makespan_search && info.makespan_optimal);
+        // The README's table: makespan 6 for two-arms-two-towers.
+        assert_eq!(info.schedule.makespan(), 6);
+        assert_eq!(info.makespan_text(), "makespan 6 (optimal)");
+        app.finish_execution();
+        assert_eq!(app.notices.last().unwrap().text, "goal reached");
+    }
+
+    #[test]
+    fn a_compared_plan_loads_only_on_the_state_compared() {
+        let sc = Scenario::load(format!("{SCENARIO_DIR}/simple-stack.toml")).unwrap();
+        let mut app = App::new(sc, "t".into(), vec![], Backends::native_only("-"));
+        app.handle(UiEvent::Press(ButtonId::Compare));
+        assert_eq!(app.view, View::Compare);
+        for _ in 0..12_000 {
+            if !app.is_comparing() {
+                break;
+            }
+            app.update(0.0);
+            std::thread::sleep(Duration::from_millis(10));
+        }
+        assert!(!app.is_comparing(), "the comparison ends");
+        assert_eq!(app.compare_rows.len(), 5);
+        app.handle(UiEvent::Press(ButtonId::CompareRow(2)));
+        let info = app.plan.as_ref().expect("the row's plan is loaded");
+        assert_eq!(info.config, "astar(lmcut())");
+        assert_eq!(info.cost, 4);
+        // After a step the world is not the one compared: refused.
+        app.finish_execution();
+        app.plan = None;
+        app.handle(UiEvent::Press(ButtonId::CompareRow(0)));
+        assert!(app.plan.is_none());
+        assert!(app
+            .notices
+            .last()
+            .unwrap()
+            .text
+            .contains("press Compare again"));
+    }
+
+    #[test]
     fn the_arrangement_line_names_every_zone_and_held_block() {
         let sc = Scenario::load(format!("{SCENARIO_DIR}/simple-stack.toml")).unwrap();
         let line = arrangement(&sc.world);
