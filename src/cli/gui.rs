@@ -7,6 +7,8 @@ use std::process::ExitCode;
 
 use anyhow::Context;
 
+use crate::gui::app::View;
+use crate::gui::planning::Objective;
 use crate::gui::{self, GuiOptions};
 
 #[derive(clap::Args, Debug, Default)]
@@ -18,7 +20,8 @@ pub struct Args {
     #[arg(long, value_name = "OUT.png")]
     pub screenshot: Option<PathBuf>,
     /// Before the screenshot or benchmark: `plan`, `plan,execute` (to the
-    /// end), or `plan,step` (stop in the middle of the first step)
+    /// end), or `plan,step` (stop in the middle of the first step); with
+    /// `compare` too, the comparison runs to its end after them
     #[arg(long, value_name = "STEPS", value_delimiter = ',')]
     pub after: Vec<String>,
     /// Draw N frames as fast as possible and print the frames per second
@@ -54,6 +57,13 @@ pub struct Args {
     /// whether the world's invariants hold), `screenshot PATH`, `quit`
     #[arg(long, hide = true)]
     pub control_stdin: bool,
+    /// What the area under the workspace shows at the start: goal,
+    /// schedule (the Gantt chart and the timeline) or compare
+    #[arg(long, value_name = "VIEW")]
+    pub view: Option<String>,
+    /// What Plan minimises: cost (the default) or makespan
+    #[arg(long, value_name = "OBJECTIVE")]
+    pub objective: Option<String>,
 }
 
 fn parse_size(s: &str) -> anyhow::Result<(u32, u32)> {
@@ -88,13 +98,31 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 opts.after_plan = true;
                 opts.after_step = true;
             }
+            "compare" => opts.after_compare = true,
             other => {
-                anyhow::bail!("unknown --after step `{other}`; use plan, plan,execute or plan,step")
+                anyhow::bail!(
+                    "unknown --after step `{other}`; use plan, plan,execute, plan,step or compare"
+                )
             }
         }
     }
     if let Some(s) = &args.size {
         (opts.width, opts.height) = parse_size(s)?;
+    }
+    if let Some(v) = &args.view {
+        opts.view = match v.trim() {
+            "goal" => View::Goal,
+            "schedule" => View::Schedule,
+            "compare" => View::Compare,
+            other => anyhow::bail!("unknown --view `{other}`; use goal, schedule or compare"),
+        };
+    }
+    if let Some(o) = &args.objective {
+        opts.objective = match o.trim() {
+            "cost" => Objective::Cost,
+            "makespan" => Objective::Makespan,
+            other => anyhow::bail!("unknown --objective `{other}`; use cost or makespan"),
+        };
     }
     opts.scenario = args.scenario;
     opts.screenshot = args.screenshot;
