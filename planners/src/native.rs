@@ -139,6 +139,10 @@ pub(crate) fn solve_from(
         });
     }
 
+    // Fast Downward's --if-unit-cost: every operator costs 1.
+    let unit_cost = task.operators().iter().all(|o| o.cost == 1);
+    let chosen = config.for_task_costs(unit_cost);
+    let config = &chosen;
     // A single search is an iteration of one phase.
     let single = [config.clone()];
     let phases: &[SearchConfig] = if config.phases.is_empty() {

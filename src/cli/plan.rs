@@ -184,7 +184,24 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
 
     let cancel = Arc::new(AtomicBool::new(false));
     install_ctrl_c(cancel.clone());
-    let progress = std::io::stderr().is_terminal().then(progress_printer);
+    let resolved = crate::backend::or_native("plan", args.backend, args.fd_path.as_deref());
+    let printer = std::io::stderr().is_terminal().then(progress_printer);
+    let anytime = (config.is_anytime() && resolved.backend == Backend::Native)
+        .then(|| Arc::new(AnytimeWriter::new(&args.plan_file, printer.is_some())));
+    let progress = match (&anytime, &printer) {
+        (None, p) => p.clone(),
+        (Some(writer), p) => {
+            let writer = writer.clone();
+            let p = p.clone();
+            let f: planners::ProgressFn = Arc::new(move |progress: &Progress| {
+                writer.report(progress);
+                if let Some(p) = &p {
+                    p(progress);
+                }
+            });
+            Some(f)
+        }
+    };
     let limits = Limits {
         time: args.time_limit,
         memory_mb: args.memory_limit,
@@ -194,7 +211,6 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     println!("Search configuration: {config}");
     let domain_file = args.domain.display().to_string();
     let problem_file = args.problem.display().to_string();
-    let resolved = crate::backend::or_native("plan", args.backend, args.fd_path.as_deref());
     let result = match resolved.backend {
         Backend::Native => planners::solve_text(
             planners::PddlText {
@@ -218,7 +234,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 resolved.planner.solve(input, &config, &limits)
             }),
     };
-    if progress.is_some() {
+    if printer.is_some() {
         // End the progress line.
         eprint!("\r\x1b[K");
     }
@@ -226,9 +242,16 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         Ok(o) => o,
         Err(e) => return Ok(report_error(&e)),
     };
+    if let Some(e) = anytime.as_ref().and_then(|w| w.take_error()) {
+        eprintln!("armplan plan: {e:#}");
+        return Ok(ExitCode::from(exit::DRIVER_INPUT_ERROR));
+    }
     let mut out = String::new();
     let code = report_outcome(&mut out, &config, &outcome, start);
-    if let Some(plan) = outcome.plan() {
+    // An anytime search wrote each of its plans as it found them (the best
+    // one last), as Fast Downward does, and no unnumbered plan file.
+    let written = anytime.as_ref().is_some_and(|w| w.count() > 0);
+    if let Some(plan) = outcome.plan().filter(|_| !written) {
         if let Err(e) = write_atomically(&args.plan_file, &plan.to_sas_plan()) {
             print!("{out}");
             eprintln!("armplan plan: {e:#}");
@@ -393,13 +416,91 @@ fn install_ctrl_c(cancel: Arc<AtomicBool>) {
     });
 }
 
-/// Deletes a plan file left by an earlier run (Fast Downward's driver does
-/// the same), so that a failed run leaves no plan behind.
+/// Deletes the plan files left by an earlier run, `P` and `P.1`, `P.2`,
+/// ... up to the first missing number (Fast Downward's driver does the
+/// same), so that a failed run leaves no plan behind.
 fn remove_stale_plan(path: &Path) -> anyhow::Result<()> {
-    match std::fs::remove_file(path) {
-        Ok(()) => Ok(()),
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
-        Err(e) => Err(e).with_context(|| format!("cannot remove the old plan {}", path.display())),
+    let remove = |p: &Path| match std::fs::remove_file(p) {
+        Ok(()) => Ok(true),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(false),
+        Err(e) => Err(e).with_context(|| format!("cannot remove the old plan {}", p.display())),
+    };
+    remove(path)?;
+    for n in 1.. {
+        if !remove(&numbered(path, n))? {
+            break;
+        }
+    }
+    Ok(())
+}
+
+/// `P.n`, the name of the `n`-th plan of an anytime search.
+fn numbered(path: &Path, n: usize) -> PathBuf {
+    let mut name = path.as_os_str().to_os_string();
+    name.push(format!(".{n}"));
+    PathBuf::from(name)
+}
+
+/// Writes each improved plan of an anytime search to `P.1`, `P.2`, ... as
+/// the progress callback reports it, and prints a line for it on stdout.
+struct AnytimeWriter {
+    path: PathBuf,
+    /// Whether a progress line on stderr must be cleared first.
+    clear_line: bool,
+    state: Mutex<AnytimeState>,
+}
+
+#[derive(Default)]
+struct AnytimeState {
+    count: usize,
+    error: Option<anyhow::Error>,
+}
+
+impl AnytimeWriter {
+    fn new(path: &Path, clear_line: bool) -> AnytimeWriter {
+        AnytimeWriter {
+            path: path.to_path_buf(),
+            clear_line,
+            state: Mutex::new(AnytimeState::default()),
+        }
+    }
+
+    fn report(&self, progress: &Progress) {
+        let Some(plan) = &progress.plan else { return };
+        let Ok(mut state) = self.state.lock() else {
+            return;
+        };
+        if state.error.is_some() {
+            return;
+        }
+        let path = numbered(&self.path, state.count + 1);
+        if let Err(e) = write_atomically(&path, &plan.to_sas_plan()) {
+            state.error = Some(e);
+            return;
+        }
+        state.count += 1;
+        if self.clear_line {
+            eprint!("\r\x1b[K");
+        }
+        println!(
+            "New plan {}: cost {}, {} step(s), found after {:.3}s and {} expansion(s), written to {}",
+            state.count,
+            plan.cost,
+            plan.len(),
+            progress.elapsed.as_secs_f64(),
+            progress.expanded,
+            path.display()
+        );
+    }
+
+    /// How many plans were written.
+    fn count(&self) -> usize {
+        self.state.lock().map_or(0, |s| s.count)
+    }
+
+    /// The error that stopped the writing of plans, if any.
+    fn take_error(&self) -> Option<anyhow::Error> {
+        self.state.lock().ok().and_then(|mut s| s.error.take())
     }
 }
 

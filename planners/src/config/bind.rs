@@ -72,6 +72,7 @@ pub(super) fn search_config(
         alias: None,
         options: SearchOptions::default(),
         phases: Vec::new(),
+        non_unit: None,
     };
     for (param, value) in params.iter().zip(&bound) {
         if let Some(value) = value {

@@ -263,6 +263,11 @@ pub struct SearchConfig {
     /// [`SearchOptions::continue_on_fail`] are the iteration's. Empty for
     /// a single search.
     pub phases: Vec<SearchConfig>,
+    /// Fast Downward's `--if-unit-cost S1 --if-non-unit-cost S2`: when
+    /// set, this configuration (the fields above) runs on tasks whose
+    /// operators all cost 1, and `non_unit` on every other task. `None`
+    /// for a configuration that runs on every task.
+    pub non_unit: Option<Box<SearchConfig>>,
 }
 
 /// Engine options of Fast Downward's searches; `None` (and
@@ -297,6 +302,7 @@ impl SearchConfig {
             alias: None,
             options: SearchOptions::default(),
             phases: Vec::new(),
+            non_unit: None,
         }
     }
 
@@ -310,18 +316,71 @@ impl SearchConfig {
             alias: None,
             options: SearchOptions::default(),
             phases: Vec::new(),
+            non_unit: None,
         }
     }
 
     /// Whether this configuration guarantees optimal plans.
     pub fn is_optimal(&self) -> bool {
-        self.engine == Engine::AStar && self.heuristics.iter().all(|h| h.is_admissible())
+        let one = |c: &SearchConfig| {
+            c.engine == Engine::AStar && c.heuristics.iter().all(|h| h.is_admissible())
+        };
+        one(self) && self.non_unit.as_deref().is_none_or(one)
+    }
+
+    /// The configuration that runs on a task: `non_unit` when it is set and
+    /// `unit_cost` is false (some operator does not cost 1), else this one
+    /// without `non_unit`.
+    pub fn for_task_costs(&self, unit_cost: bool) -> SearchConfig {
+        let mut chosen = match (&self.non_unit, unit_cost) {
+            (Some(other), false) => (**other).clone(),
+            _ => self.clone(),
+        };
+        chosen.non_unit = None;
+        chosen.alias = self.alias.clone();
+        chosen
+    }
+
+    /// Whether the configuration is anytime: an iteration that can report
+    /// more than one plan, each cheaper than the one before.
+    pub fn is_anytime(&self) -> bool {
+        let one = |c: &SearchConfig| c.phases.len() > 1 || c.options.repeat_last;
+        one(self) || self.non_unit.as_deref().is_some_and(one)
+    }
+
+    /// The arguments that make Fast Downward's planner run this
+    /// configuration: `--search S`, or for a configuration with
+    /// [`SearchConfig::non_unit`] `--if-unit-cost --search S1
+    /// --if-non-unit-cost --search S2 --always`, as its driver expands the
+    /// aliases `seq-sat-lama-2011` and `lama`.
+    pub fn fast_downward_args(&self) -> Vec<String> {
+        match &self.non_unit {
+            None => vec!["--search".into(), self.to_string()],
+            Some(other) => {
+                let unit = self.for_task_costs(true);
+                vec![
+                    "--if-unit-cost".into(),
+                    "--search".into(),
+                    unit.to_string(),
+                    "--if-non-unit-cost".into(),
+                    "--search".into(),
+                    other.to_string(),
+                    "--always".into(),
+                ]
+            }
+        }
     }
 }
 
 impl fmt::Display for SearchConfig {
-    /// The canonical Fast Downward form (aliases are written expanded).
+    /// The canonical Fast Downward form (aliases are written expanded). A
+    /// configuration with [`SearchConfig::non_unit`] has no search string
+    /// in Fast Downward; it is written as the planner's command-line
+    /// arguments ([`SearchConfig::fast_downward_args`]).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.non_unit.is_some() {
+            return f.write_str(&self.fast_downward_args().join(" "));
+        }
         if !self.phases.is_empty() {
             // continue_on_fail only when set: the installed Fast Downward
             // does not know the option (newer versions do).
@@ -419,8 +478,9 @@ pub struct Alias {
 }
 
 /// The aliases every parse accepts: Fast Downward's own aliases that the
-/// native planner can run (`seq-opt-lmcut`, `lama-first`). Applications add
-/// theirs with [`SearchConfig::parse_with`].
+/// native planner can run (`seq-opt-lmcut`, `lama-first`; and those of
+/// [`COST_ALIASES`]). Applications add theirs with
+/// [`SearchConfig::parse_with`].
 pub const ALIASES: [Alias; 2] = [
     Alias {
         name: "seq-opt-lmcut",
@@ -438,10 +498,55 @@ pub const ALIASES: [Alias; 2] = [
 /// operators of both (the landmark heuristic gives none with `pref=false`).
 pub const LAMA_FIRST: &str = "let(hlm, eval_modify_costs(landmark_sum(lm_factory=lm_reasonable_orders_hps(lm_rhw()),pref=false),cost_type=one), let(hff, eval_modify_costs(ff(),cost_type=one), lazy_greedy([hff,hlm],preferred=[hff,hlm], cost_type=one,reopen_closed=false)))";
 
+/// A Fast Downward alias whose driver expansion depends on the task's
+/// costs (`--if-unit-cost S1 --if-non-unit-cost S2`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct CostAlias {
+    /// The alias.
+    pub name: &'static str,
+    /// The configuration for tasks whose operators all cost 1.
+    pub unit_cost: &'static str,
+    /// The configuration for every other task.
+    pub non_unit_cost: &'static str,
+}
+
+/// The aliases whose expansion depends on the task's costs:
+/// `seq-sat-lama-2011` and `lama`, as Fast Downward's driver defines them
+/// (`driver/aliases.py`, `_get_lama`); they differ only in `pref=` of the
+/// landmark heuristic.
+pub const COST_ALIASES: [CostAlias; 2] = [
+    CostAlias {
+        name: "seq-sat-lama-2011",
+        unit_cost: LAMA_2011_UNIT,
+        non_unit_cost: LAMA_2011_NON_UNIT,
+    },
+    CostAlias {
+        name: "lama",
+        unit_cost: LAMA_UNIT,
+        non_unit_cost: LAMA_NON_UNIT,
+    },
+];
+
+/// `seq-sat-lama-2011` on a unit-cost task: lazy greedy search with FF and
+/// the landmark-sum heuristic (both with preferred operators), then lazy
+/// weighted A* with w = 5, 3, 2, 1, the last repeated while it finds
+/// cheaper plans, each bounded by the best plan's cost.
+pub const LAMA_2011_UNIT: &str = "let(hlm, landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=true), let(hff, ff(), iterated([lazy_greedy([hff,hlm],preferred=[hff,hlm]), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=5), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=3), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=2), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=1)],repeat_last=true)))";
+
+/// `seq-sat-lama-2011` on a task with other costs: first lazy greedy on
+/// unit costs (as `lama-first`), then lazy greedy and lazy weighted A*
+/// (w = 5, 3, 2, 1, the last repeated) with heuristics on costs plus one
+/// and the search on the task's costs.
+pub const LAMA_2011_NON_UNIT: &str = "let(hlm1, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=true),cost_type=one), let(hff1, eval_modify_costs(ff(),cost_type=one), let(hlm2, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=true),cost_type=plusone), let(hff2, eval_modify_costs(ff(),cost_type=plusone), iterated([lazy_greedy([hff1,hlm1],preferred=[hff1,hlm1],cost_type=one,reopen_closed=false), lazy_greedy([hff2,hlm2],preferred=[hff2,hlm2],reopen_closed=false), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=5), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=3), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=2), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=1)],repeat_last=true)))))";
+
+/// Fast Downward's `lama`: [`LAMA_2011_UNIT`] with `pref=false`.
+pub const LAMA_UNIT: &str = "let(hlm, landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=false), let(hff, ff(), iterated([lazy_greedy([hff,hlm],preferred=[hff,hlm]), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=5), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=3), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=2), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=1)],repeat_last=true)))";
+
+/// Fast Downward's `lama`: [`LAMA_2011_NON_UNIT`] with `pref=false`.
+pub const LAMA_NON_UNIT: &str = "let(hlm1, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=false),cost_type=one), let(hff1, eval_modify_costs(ff(),cost_type=one), let(hlm2, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=false),cost_type=plusone), let(hff2, eval_modify_costs(ff(),cost_type=plusone), iterated([lazy_greedy([hff1,hlm1],preferred=[hff1,hlm1],cost_type=one,reopen_closed=false), lazy_greedy([hff2,hlm2],preferred=[hff2,hlm2],reopen_closed=false), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=5), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=3), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=2), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=1)],repeat_last=true)))))";
+
 /// Fast Downward aliases that need components the native planner lacks.
-const FAST_DOWNWARD_ONLY_ALIASES: [&str; 5] = [
-    "lama",
-    "seq-sat-lama-2011",
+const FAST_DOWNWARD_ONLY_ALIASES: [&str; 3] = [
     "seq-opt-bjolp",
     "seq-sat-fd-autotune-1",
     "seq-sat-fd-autotune-2",
@@ -456,8 +561,15 @@ impl SearchConfig {
     /// The configuration of an alias of [`ALIASES`] or of `extra` (which
     /// wins on equal names).
     pub fn alias_with(name: &str, extra: &[Alias]) -> Option<SearchConfig> {
-        let alias = extra.iter().chain(&ALIASES).find(|a| a.name == name)?;
-        let mut c = SearchConfig::parse(alias.expansion).ok()?;
+        let mut c = match extra.iter().chain(&ALIASES).find(|a| a.name == name) {
+            Some(alias) => SearchConfig::parse(alias.expansion).ok()?,
+            None => {
+                let alias = COST_ALIASES.iter().find(|a| a.name == name)?;
+                let mut c = SearchConfig::parse(alias.unit_cost).ok()?;
+                c.non_unit = Some(Box::new(SearchConfig::parse(alias.non_unit_cost).ok()?));
+                c
+            }
+        };
         c.alias = Some(name.to_string());
         Some(c)
     }
@@ -500,7 +612,12 @@ impl SearchConfig {
 
 /// The names of the aliases of `extra` and [`ALIASES`], comma-separated.
 fn alias_names(extra: &[Alias]) -> String {
-    let names: Vec<&str> = ALIASES.iter().chain(extra).map(|a| a.name).collect();
+    let names: Vec<&str> = ALIASES
+        .iter()
+        .chain(extra)
+        .map(|a| a.name)
+        .chain(COST_ALIASES.iter().map(|a| a.name))
+        .collect();
     names.join(", ")
 }
 

@@ -23,6 +23,7 @@ fn config(engine: Engine, h: &[HeuristicKind], pref: &[HeuristicKind], w: u32) -
         alias: None,
         options: Default::default(),
         phases: Vec::new(),
+        non_unit: None,
     }
 }
 

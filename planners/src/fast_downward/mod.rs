@@ -177,8 +177,7 @@ impl FastDownward {
         command
             .arg(domain)
             .arg(problem)
-            .arg("--search")
-            .arg(config.to_string());
+            .args(config.fast_downward_args());
 
         let started = Instant::now();
         let on_line = limits.progress.clone().map(|report| {

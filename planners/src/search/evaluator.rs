@@ -33,6 +33,14 @@ pub enum Want {
     Preferred,
     /// Both (an expanded state of lazy search).
     Both,
+    /// A state that lazy search reopens: the open-list evaluators, and
+    /// preferred operators from the path-dependent heuristics only. Fast
+    /// Downward's lazy search evaluates without asking for preferred
+    /// operators, so a heuristic whose value it has cached for the state
+    /// (every heuristic but the path-dependent ones, whose cache entry a
+    /// transition marks dirty) returns that value and no preferred
+    /// operators.
+    Reopened,
 }
 
 /// See the module documentation.
@@ -242,7 +250,9 @@ impl<'h> Evaluators<'h> {
         let mut dead = false;
         for i in 0..self.heuristics.len() {
             let open = self.is_open[i] && want != Want::Preferred;
-            let pref = self.is_preferred[i] && collect;
+            let pref = self.is_preferred[i]
+                && collect
+                && (want != Want::Reopened || self.heuristics[i].is_path_dependent());
             if !open && !pref {
                 continue;
             }

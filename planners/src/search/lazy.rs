@@ -141,7 +141,12 @@ impl Lazy {
                 );
             }
         }
-        let dead = evals.evaluate_at(current, state, self.want);
+        let want = if reopen && self.want == Want::Both {
+            Want::Reopened
+        } else {
+            self.want
+        };
+        let dead = evals.evaluate_at(current, state, want);
         core.stats.evaluated += 1;
         if self.edge.is_none() {
             core.stats.initial_h = evals.first_value();

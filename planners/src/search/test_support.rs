@@ -282,6 +282,7 @@ pub(crate) fn run_config(
         alias: None,
         options: Default::default(),
         phases: Vec::new(),
+        non_unit: None,
     };
     let spec = EngineSpec::for_config(&config);
     let mut evals = test_evaluators(t, open, preferred);
