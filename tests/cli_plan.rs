@@ -198,3 +198,65 @@ fn a_time_limit_of_zero_exits_with_23() {
     assert!(!dir.join("sas_plan").exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn an_anytime_search_writes_each_better_plan_to_a_numbered_file() {
+    // Greedy search on the goal count takes the one-road way to d (cost
+    // 10); A* bounded by 10 then finds the three-road way (cost 3), and
+    // its repetition bounded by 3 finds nothing.
+    let domain = "(define (domain roads-c)
+  (:requirements :strips :action-costs)
+  (:predicates (at ?x) (road ?x ?y))
+  (:functions (total-cost) (len ?x ?y))
+  (:action move :parameters (?x ?y)
+    :precondition (and (at ?x) (road ?x ?y))
+    :effect (and (at ?y) (not (at ?x)) (increase (total-cost) (len ?x ?y)))))";
+    let problem = "(define (problem p) (:domain roads-c) (:objects a b c d)
+  (:init (at a) (road a d) (road a b) (road b c) (road c d)
+    (= (len a d) 10) (= (len a b) 1) (= (len b c) 1) (= (len c d) 1) (= (total-cost) 0))
+  (:goal (at d))
+  (:metric minimize (total-cost)))";
+    let dir = scratch("anytime", problem);
+    std::fs::write(dir.join("domain.pddl"), domain).unwrap();
+    // Plan files of an earlier run go, as Fast Downward's driver removes
+    // them: sas_plan and the numbered ones up to the first gap.
+    for stale in ["sas_plan", "sas_plan.1", "sas_plan.2", "sas_plan.3"] {
+        std::fs::write(dir.join(stale), "stale").unwrap();
+    }
+    let search = "iterated([lazy_greedy([goalcount()]), astar(blind())], repeat_last=true)";
+    let o = plan(&dir, &["domain.pddl", "problem.pddl", "--search", search]);
+    assert_eq!(o.status.code(), Some(0), "{o:?}");
+    let out = stdout(&o);
+    assert!(
+        out.contains("New plan 1: cost 10, 1 step(s)") && out.contains("written to sas_plan.1"),
+        "{out}"
+    );
+    assert!(out.contains("New plan 2: cost 3, 3 step(s)"), "{out}");
+    assert!(out.contains("Plan cost: 3"), "{out}");
+    let read = |name: &str| std::fs::read_to_string(dir.join(name)).unwrap();
+    assert_eq!(
+        read("sas_plan.1"),
+        "(move a d)\n; cost = 10 (general cost)\n"
+    );
+    assert_eq!(
+        read("sas_plan.2"),
+        "(move a b)\n(move b c)\n(move c d)\n; cost = 3 (general cost)\n"
+    );
+    assert!(!dir.join("sas_plan.3").exists() && !dir.join("sas_plan").exists());
+    // --plan-file P numbers P.
+    let o = plan(
+        &dir,
+        &[
+            "domain.pddl",
+            "problem.pddl",
+            "--search",
+            search,
+            "--plan-file",
+            "best",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(0), "{o:?}");
+    assert!(stdout(&o).contains("written to best.2"));
+    assert_eq!(read("best.2"), read("sas_plan.2"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

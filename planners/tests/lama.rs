@@ -208,3 +208,150 @@ fn iterated_search_reports_each_better_plan_and_ends_with_the_best() {
     assert!(matches!(outcome, Outcome::Solved { .. }));
     assert!(reported.lock().unwrap().is_empty());
 }
+
+/// The plans the anytime search `config_text` reports on the task, as
+/// (cost, states expanded so far), each checked by the validator, and the
+/// call's outcome.
+fn anytime_plans(domain: &str, problem: &str, config_text: &str) -> (Vec<(u64, u64)>, Outcome) {
+    use std::sync::{Arc, Mutex};
+    let reported: Arc<Mutex<Vec<(planners::Plan, u64)>>> = Arc::default();
+    let sink = reported.clone();
+    let limits = Limits {
+        progress: Some(Arc::new(move |p: &planners::Progress| {
+            if let Some(plan) = &p.plan {
+                sink.lock().unwrap().push(((**plan).clone(), p.expanded));
+            }
+        })),
+        ..Limits::default()
+    };
+    let outcome = solve(domain, problem, config_text, &limits);
+    let (d, p) =
+        planners::pddl::parse_task(domain, "domain.pddl", problem, "problem.pddl").expect("parses");
+    let plans = reported.lock().unwrap().clone();
+    let mut costs = Vec::new();
+    for (plan, expanded) in plans {
+        match planners::validate(&d, &p, &plan) {
+            planners::Validation::Valid { cost, .. } => assert_eq!(cost, plan.cost),
+            v => panic!("{config_text}: invalid anytime plan: {v}"),
+        }
+        costs.push((plan.cost, expanded));
+    }
+    (costs, outcome)
+}
+
+#[test]
+fn seq_sat_lama_2011_improves_until_optimal_on_hand_tasks() {
+    // The last phase (lazy weighted A* with w = 1, bounded by the best
+    // cost) is repeated until it finds nothing cheaper, which proves the
+    // last plan optimal. The costs task has operators of cost 5, so the
+    // alias runs its non-unit-cost branch there.
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/pddl/good/costs");
+    let costs_domain = std::fs::read_to_string(format!("{dir}/domain.pddl")).unwrap();
+    let costs_problem = std::fs::read_to_string(format!("{dir}/problem.pddl")).unwrap();
+    let tasks = [
+        (BLOCKS, TOWER),
+        (BLOCKS, SUSSMAN),
+        (costs_domain.as_str(), costs_problem.as_str()),
+    ];
+    for (domain, problem) in tasks {
+        let optimum = search_support::cost(
+            &solve(domain, problem, "astar(lmcut())", &Limits::default()),
+            "astar",
+        );
+        for alias in ["seq-sat-lama-2011", "lama"] {
+            let (plans, outcome) = anytime_plans(domain, problem, alias);
+            let Outcome::Solved { plan, .. } = &outcome else {
+                panic!("{alias}: {outcome:?}")
+            };
+            assert!(!plans.is_empty(), "{alias}");
+            assert!(
+                plans.windows(2).all(|w| w[1].0 < w[0].0),
+                "{alias}: {plans:?}"
+            );
+            assert_eq!(plans.last().map(|p| p.0), Some(plan.cost), "{alias}");
+            assert_eq!(plan.cost, optimum, "{alias}: {plans:?}");
+        }
+    }
+    // On the costs task the first phase plans on unit costs, as
+    // lama-first does (cost 14, see unit_cost_search_reports_the_real_plan_cost).
+    let (plans, _) = anytime_plans(&costs_domain, &costs_problem, "seq-sat-lama-2011");
+    assert_eq!(plans[0].0, 14, "{plans:?}");
+}
+
+/// Fast Downward's anytime log as (plan cost, states expanded so far) per
+/// plan, and the states expanded in all: each phase prints "Plan cost: N"
+/// (when it found a plan) before its "Expanded N state(s).", and the
+/// cumulative statistics repeat the total at the end.
+fn fast_downward_anytime(stdout: &str) -> (Vec<(u64, u64)>, u64) {
+    let mut plans = Vec::new();
+    let mut expanded = 0;
+    let mut cost = None;
+    let mut in_cumulative = false;
+    for line in stdout.lines() {
+        // Lines start with "[t=..., ... KB] ".
+        let text = line.split_once("] ").map_or(line, |(_, rest)| rest);
+        if text.starts_with("Cumulative statistics") {
+            in_cumulative = true;
+        } else if let Some(c) = text.strip_prefix("Plan cost: ") {
+            cost = c.trim().parse().ok();
+        } else if let Some(n) = text.strip_prefix("Expanded ") {
+            let n: u64 = n.split(' ').next().and_then(|n| n.parse().ok()).unwrap();
+            if in_cumulative {
+                assert_eq!(n, expanded, "cumulative expansions");
+                break;
+            }
+            expanded += n;
+            if let Some(c) = cost.take() {
+                plans.push((c, expanded));
+            }
+        }
+    }
+    (plans, expanded)
+}
+
+#[test]
+fn seq_sat_lama_2011_finds_fast_downwards_plans_on_ipc_tasks() {
+    let name = "seq_sat_lama_2011_finds_fast_downwards_plans_on_ipc_tasks";
+    let Some(root) = skip::ipc_dir(name) else {
+        return;
+    };
+    let Some(fd) = fast_downward(name) else {
+        return;
+    };
+    // Tasks on which both planners run every phase to the end (the last
+    // one repeated until it finds nothing cheaper) within a second; two
+    // of them improve on the first plan.
+    let tasks: &[(&str, u32)] = &[("blocksworld", 6), ("blocksworld", 9), ("depots", 1)];
+    let c = config("seq-sat-lama-2011");
+    let mut differences = Vec::new();
+    for &(domain, instance) in tasks {
+        let dir = root.join(domain);
+        let domain_file = dir.join("domain.pddl");
+        let problem_file = dir.join(format!("instances/instance-{instance}.pddl"));
+        let domain_text = std::fs::read_to_string(&domain_file).unwrap();
+        let problem_text = std::fs::read_to_string(&problem_file).unwrap();
+        let (native, outcome) = anytime_plans(&domain_text, &problem_text, "seq-sat-lama-2011");
+        let Outcome::Solved { stats, .. } = &outcome else {
+            panic!("{domain} {instance}: {outcome:?}")
+        };
+        let work = tempfile::tempdir().unwrap();
+        let run = fd
+            .run_files(
+                work.path(),
+                &domain_file,
+                &problem_file,
+                &c,
+                &Limits::default(),
+                None,
+            )
+            .unwrap();
+        let (theirs, total) = fast_downward_anytime(&run.stdout);
+        if native != theirs || stats.expanded != total {
+            differences.push(format!(
+                "{domain} {instance}: native plans (cost, expanded) {native:?} of {} expansions, fast downward {theirs:?} of {total}",
+                stats.expanded
+            ));
+        }
+    }
+    assert!(differences.is_empty(), "{}", differences.join("\n"));
+}

@@ -208,7 +208,19 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         cancel: Some(cancel.clone()),
         progress: progress.clone(),
     };
-    println!("Search configuration: {config}");
+    match (&config.non_unit, &config.alias) {
+        // An alias with Fast Downward's --if-unit-cost branches: the
+        // grounded task decides which one runs.
+        (Some(other), Some(alias)) => {
+            println!("Search configuration: {alias}");
+            println!(
+                "  if every operator costs 1: {}",
+                config.for_task_costs(true)
+            );
+            println!("  otherwise: {other}");
+        }
+        _ => println!("Search configuration: {config}"),
+    }
     let domain_file = args.domain.display().to_string();
     let problem_file = args.problem.display().to_string();
     let result = match resolved.backend {

@@ -21,7 +21,9 @@ pub enum CostType {
     Normal,
     /// `one`: every operator costs 1.
     One,
-    /// `plusone`: every operator costs its cost plus 1.
+    /// `plusone`: every operator costs its cost plus 1, except on a task
+    /// whose operators all cost 1, where they keep cost 1 (as in Fast
+    /// Downward).
     PlusOne,
 }
 
@@ -348,6 +350,19 @@ impl SearchConfig {
         one(self) || self.non_unit.as_deref().is_some_and(one)
     }
 
+    /// The alias name when this configuration is one of Fast Downward's
+    /// own aliases ([`ALIASES`], [`COST_ALIASES`]): its adapter passes
+    /// `--alias NAME`, so that each Fast Downward version runs its own
+    /// definition (the installed one has no `continue_on_fail` option
+    /// and always continues after a failed phase, which newer versions
+    /// spell `continue_on_fail=true`).
+    pub fn fast_downward_alias(&self) -> Option<&str> {
+        let name = self.alias.as_deref()?;
+        let known =
+            ALIASES.iter().any(|a| a.name == name) || COST_ALIASES.iter().any(|a| a.name == name);
+        known.then_some(name)
+    }
+
     /// The arguments that make Fast Downward's planner run this
     /// configuration: `--search S`, or for a configuration with
     /// [`SearchConfig::non_unit`] `--if-unit-cost --search S1
@@ -530,20 +545,21 @@ pub const COST_ALIASES: [CostAlias; 2] = [
 /// `seq-sat-lama-2011` on a unit-cost task: lazy greedy search with FF and
 /// the landmark-sum heuristic (both with preferred operators), then lazy
 /// weighted A* with w = 5, 3, 2, 1, the last repeated while it finds
-/// cheaper plans, each bounded by the best plan's cost.
-pub const LAMA_2011_UNIT: &str = "let(hlm, landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=true), let(hff, ff(), iterated([lazy_greedy([hff,hlm],preferred=[hff,hlm]), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=5), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=3), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=2), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=1)],repeat_last=true)))";
+/// cheaper plans, each bounded by the best plan's cost; a phase that finds
+/// no cheaper plan does not end the iteration (`continue_on_fail=true`).
+pub const LAMA_2011_UNIT: &str = "let(hlm, landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=true), let(hff, ff(), iterated([lazy_greedy([hff,hlm],preferred=[hff,hlm]), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=5), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=3), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=2), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=1)],repeat_last=true,continue_on_fail=true)))";
 
 /// `seq-sat-lama-2011` on a task with other costs: first lazy greedy on
 /// unit costs (as `lama-first`), then lazy greedy and lazy weighted A*
 /// (w = 5, 3, 2, 1, the last repeated) with heuristics on costs plus one
 /// and the search on the task's costs.
-pub const LAMA_2011_NON_UNIT: &str = "let(hlm1, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=true),cost_type=one), let(hff1, eval_modify_costs(ff(),cost_type=one), let(hlm2, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=true),cost_type=plusone), let(hff2, eval_modify_costs(ff(),cost_type=plusone), iterated([lazy_greedy([hff1,hlm1],preferred=[hff1,hlm1],cost_type=one,reopen_closed=false), lazy_greedy([hff2,hlm2],preferred=[hff2,hlm2],reopen_closed=false), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=5), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=3), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=2), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=1)],repeat_last=true)))))";
+pub const LAMA_2011_NON_UNIT: &str = "let(hlm1, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=true),cost_type=one), let(hff1, eval_modify_costs(ff(),cost_type=one), let(hlm2, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=true),cost_type=plusone), let(hff2, eval_modify_costs(ff(),cost_type=plusone), iterated([lazy_greedy([hff1,hlm1],preferred=[hff1,hlm1],cost_type=one,reopen_closed=false), lazy_greedy([hff2,hlm2],preferred=[hff2,hlm2],reopen_closed=false), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=5), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=3), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=2), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=1)],repeat_last=true,continue_on_fail=true)))))";
 
 /// Fast Downward's `lama`: [`LAMA_2011_UNIT`] with `pref=false`.
-pub const LAMA_UNIT: &str = "let(hlm, landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=false), let(hff, ff(), iterated([lazy_greedy([hff,hlm],preferred=[hff,hlm]), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=5), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=3), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=2), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=1)],repeat_last=true)))";
+pub const LAMA_UNIT: &str = "let(hlm, landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=false), let(hff, ff(), iterated([lazy_greedy([hff,hlm],preferred=[hff,hlm]), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=5), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=3), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=2), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=1)],repeat_last=true,continue_on_fail=true)))";
 
 /// Fast Downward's `lama`: [`LAMA_2011_NON_UNIT`] with `pref=false`.
-pub const LAMA_NON_UNIT: &str = "let(hlm1, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=false),cost_type=one), let(hff1, eval_modify_costs(ff(),cost_type=one), let(hlm2, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=false),cost_type=plusone), let(hff2, eval_modify_costs(ff(),cost_type=plusone), iterated([lazy_greedy([hff1,hlm1],preferred=[hff1,hlm1],cost_type=one,reopen_closed=false), lazy_greedy([hff2,hlm2],preferred=[hff2,hlm2],reopen_closed=false), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=5), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=3), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=2), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=1)],repeat_last=true)))))";
+pub const LAMA_NON_UNIT: &str = "let(hlm1, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=false),cost_type=one), let(hff1, eval_modify_costs(ff(),cost_type=one), let(hlm2, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=false),cost_type=plusone), let(hff2, eval_modify_costs(ff(),cost_type=plusone), iterated([lazy_greedy([hff1,hlm1],preferred=[hff1,hlm1],cost_type=one,reopen_closed=false), lazy_greedy([hff2,hlm2],preferred=[hff2,hlm2],reopen_closed=false), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=5), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=3), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=2), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=1)],repeat_last=true,continue_on_fail=true)))))";
 
 /// Fast Downward aliases that need components the native planner lacks.
 const FAST_DOWNWARD_ONLY_ALIASES: [&str; 3] = [
@@ -601,7 +617,8 @@ impl SearchConfig {
             && trimmed
                 .chars()
                 .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
-            && trimmed.contains('-')
+            && (trimmed.contains('-')
+                || SearchConfig::alias_with(&trimmed.to_ascii_lowercase(), extra).is_some())
         {
             return parse_alias(input, trimmed, extra);
         }

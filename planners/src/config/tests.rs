@@ -128,7 +128,7 @@ fn aliases_expand_and_remember_their_name() {
         e.accepted.contains("seq-opt-lmcut, lama-first, app-sat"),
         "{e}"
     );
-    let e = err("seq-sat-lama-2011");
+    let e = err("seq-opt-bjolp");
     assert!(e.message.contains("Fast Downward backend"), "{e}");
     let e = err("seq-opt-foo");
     assert_eq!(e.message, "unknown alias `seq-opt-foo`");
@@ -327,4 +327,85 @@ fn hostile_input_is_an_error_not_a_crash() {
     assert!(SearchConfig::parse("astar(\"unterminated").is_err());
     assert!(SearchConfig::parse("eager_wastar([ff()], w=99999999999999999999999)").is_err());
     assert!(SearchConfig::parse("é(ß)").is_err());
+}
+
+#[test]
+fn seq_sat_lama_2011_has_fast_downwards_two_branches() {
+    let c = ok("seq-sat-lama-2011");
+    assert_eq!(c.alias.as_deref(), Some("seq-sat-lama-2011"));
+    assert_eq!(c.fast_downward_alias(), Some("seq-sat-lama-2011"));
+    assert!(c.is_anytime() && !c.is_optimal());
+    let hlm = |cost_type| LandmarkSum {
+        factory: LandmarkFactoryKind::RhwReasonable,
+        pref: true,
+        cost_type,
+    };
+    let hff = |cost_type| match cost_type {
+        CostType::Normal => Ff,
+        cost_type => CostAdapted {
+            of: PlainHeuristic::Ff,
+            cost_type,
+        },
+    };
+    // Unit costs: lazy greedy, then lazy weighted A* with w = 5, 3, 2, 1,
+    // all on the task's costs.
+    let unit = c.for_task_costs(true);
+    assert!(unit.non_unit.is_none());
+    let engines: Vec<(Engine, u32)> = unit.phases.iter().map(|p| (p.engine, p.weight)).collect();
+    assert_eq!(
+        engines,
+        [
+            (Engine::LazyGreedy, 1),
+            (Engine::LazyWAStar, 5),
+            (Engine::LazyWAStar, 3),
+            (Engine::LazyWAStar, 2),
+            (Engine::LazyWAStar, 1)
+        ]
+    );
+    for p in &unit.phases {
+        let hs = [hff(CostType::Normal), hlm(CostType::Normal)];
+        assert_eq!(
+            (p.heuristics.as_slice(), p.preferred.as_slice()),
+            (&hs[..], &hs[..])
+        );
+        assert_eq!(p.options, SearchOptions::default());
+    }
+    assert!(unit.options.repeat_last && unit.options.continue_on_fail);
+    // Other costs: a first greedy phase on unit costs, then the same
+    // phases with heuristics on costs plus one.
+    let other = c.for_task_costs(false);
+    assert_eq!(other.phases.len(), 6);
+    let first = &other.phases[0];
+    let ones = [hff(CostType::One), hlm(CostType::One)];
+    assert_eq!(first.heuristics, ones);
+    assert_eq!(first.options.cost_type, CostType::One);
+    let plus = [hff(CostType::PlusOne), hlm(CostType::PlusOne)];
+    for p in &other.phases[1..] {
+        assert_eq!(
+            (p.heuristics.as_slice(), p.preferred.as_slice()),
+            (&plus[..], &plus[..])
+        );
+        assert_eq!(p.options.cost_type, CostType::Normal);
+    }
+    assert_eq!(other.phases[1].engine, Engine::LazyGreedy);
+    assert_eq!(other.phases[5].weight, 1);
+    assert!(other.options.repeat_last && other.options.continue_on_fail);
+    // Fast Downward's command line: both branches, or the alias itself.
+    let args = c.fast_downward_args();
+    assert_eq!(args[0], "--if-unit-cost");
+    assert_eq!(args[3], "--if-non-unit-cost");
+    assert_eq!(ok(&args[2]).phases, unit.phases);
+    assert_eq!(ok(&args[5]).phases, other.phases);
+    // lama differs only in the landmark heuristic's preferred operators.
+    let lama = ok("lama").for_task_costs(true);
+    assert!(matches!(
+        lama.phases[0].heuristics[1],
+        LandmarkSum { pref: false, .. }
+    ));
+    // A configuration written out is not an alias of Fast Downward's.
+    assert_eq!(ok("astar(lmcut())").fast_downward_alias(), None);
+    assert_eq!(
+        ok("seq-opt-lmcut").fast_downward_alias(),
+        Some("seq-opt-lmcut")
+    );
 }

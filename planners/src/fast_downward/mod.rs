@@ -174,10 +174,13 @@ impl FastDownward {
                 .arg("--overall-memory-limit")
                 .arg(format!("{}M", mb.max(1)));
         }
-        command
-            .arg(domain)
-            .arg(problem)
-            .args(config.fast_downward_args());
+        match config.fast_downward_alias() {
+            Some(alias) => command.arg("--alias").arg(alias).arg(domain).arg(problem),
+            None => command
+                .arg(domain)
+                .arg(problem)
+                .args(config.fast_downward_args()),
+        };
 
         let started = Instant::now();
         let on_line = limits.progress.clone().map(|report| {

@@ -78,7 +78,13 @@ impl CostTasks {
             .chain(&config.preferred)
             .map(|h| h.cost_type())
             .chain([config.options.cost_type]);
+        // As in Fast Downward, `plusone` on a task whose operators all
+        // cost 1 leaves the costs at 1.
+        let unit_cost = task.operators().iter().all(|o| o.cost == 1);
         for ct in types {
+            if unit_cost && ct == CostType::PlusOne {
+                continue;
+            }
             let changes = task.operators().iter().any(|o| ct.adjust(o.cost) != o.cost);
             if changes && !adapted.iter().any(|(c, _)| *c == ct) {
                 let t = task.with_adjusted_costs(|c| ct.adjust(c));
@@ -314,5 +320,33 @@ impl<'h> Evaluators<'h> {
     /// Whether there are no heuristics.
     pub fn is_empty(&self) -> bool {
         self.heuristics.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::search::test_support::{chain, roads};
+
+    fn costs(task: &Task, ct: CostType) -> Vec<Cost> {
+        let config = SearchConfig::parse(&format!(
+            "astar(eval_modify_costs(hmax(), cost_type={}))",
+            ct.name()
+        ))
+        .expect("parses");
+        let tasks = CostTasks::for_config(task, &config);
+        let t = tasks.get(task, ct);
+        t.operators().iter().map(|o| o.cost).collect()
+    }
+
+    #[test]
+    fn plusone_keeps_unit_costs_at_one_as_fast_downward_does() {
+        let unit = chain(3);
+        assert_eq!(costs(&unit, CostType::PlusOne), [1, 1, 1, 1]);
+        assert_eq!(costs(&unit, CostType::One), [1, 1, 1, 1]);
+        let mixed = roads(&["a", "b"], &[("a", "b", 3), ("b", "a", 1)], "a", "b");
+        assert_eq!(costs(&mixed, CostType::PlusOne), [4, 2]);
+        assert_eq!(costs(&mixed, CostType::One), [1, 1]);
+        assert_eq!(costs(&mixed, CostType::Normal), [3, 1]);
     }
 }
