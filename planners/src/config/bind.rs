@@ -8,7 +8,7 @@ use super::options::ParamKind::{
 use super::options::{p, req, Param, ENGINES};
 use super::parser::{Arg, Expr};
 use super::{
-    alias_names, error, Alias, ConfigError, CostType, HeuristicKind, LandmarkFactoryKind,
+    alias_names, error, Alias, ConfigError, CostPartitioning, CostType, HeuristicKind, LandmarkFactoryKind,
     SearchConfig, SearchOptions,
 };
 
@@ -21,7 +21,7 @@ fn accepted_searches(extra: &[Alias]) -> String {
 
 fn accepted_heuristics(env: &[(String, HeuristicKind)]) -> String {
     let hs = HeuristicKind::ALL.map(|h| h.to_string()).join(", ")
-        + ", landmark_sum(lm_factory=F, pref=P), eval_modify_costs(H, cost_type=C)";
+        + ", landmark_sum(lm_factory=F, pref=P), landmark_cost_partitioning(lm_factory=F, cost_partitioning=M), eval_modify_costs(H, cost_type=C)";
     if env.is_empty() {
         format!("expected one of: {hs}")
     } else {
@@ -299,6 +299,9 @@ fn parameterized_heuristic(
         };
         return Ok(nested.with_cost_type(ct));
     }
+    if name == "landmark_cost_partitioning" {
+        return cost_partitioning_heuristic(input, name, col, args);
+    }
     const PARAMS: &[Param] = &[
         req("lm_factory", Eval),
         p("pref", Flag),
@@ -320,6 +323,67 @@ fn parameterized_heuristic(
     Ok(HeuristicKind::LandmarkSum {
         factory,
         pref,
+        cost_type: CostType::Normal,
+    })
+}
+
+/// `landmark_cost_partitioning(lm_factory, pref=false, prog_goal,
+/// prog_gn, prog_r, cache_estimates, description, verbosity,
+/// cost_partitioning=uniform, alm=true, lpsolver)`, in Fast Downward's
+/// parameter order; `lpsolver` is accepted with any of its values (the
+/// native planner has its own LP solver).
+fn cost_partitioning_heuristic(
+    input: &str,
+    name: &str,
+    col: usize,
+    args: &[Arg],
+) -> Result<HeuristicKind, ConfigError> {
+    const PARAMS: &[Param] = &[
+        req("lm_factory", Eval),
+        p("pref", Def("false")),
+        p("prog_goal", Def("true")),
+        p("prog_gn", Def("true")),
+        p("prog_r", Def("true")),
+        p("cache_estimates", Def("true")),
+        p("description", AnyStr),
+        p("verbosity", Verbosity),
+        p("cost_partitioning", Eval),
+        p("alm", Flag),
+        p("lpsolver", Eval),
+    ];
+    let bound = bind_args(input, name, col, PARAMS, args)?;
+    check_plain_params(input, name, PARAMS, &bound)?;
+    let factory = landmark_factory(input, bound[0].expect("required"))?;
+    let alm = match bound[9] {
+        Some(v) => flag(input, "alm", v)?,
+        None => true,
+    };
+    let method = match bound[8] {
+        None => CostPartitioning::Uniform { alm },
+        Some(Expr::Name(n, _)) if n == "uniform" => CostPartitioning::Uniform { alm },
+        Some(Expr::Name(n, _)) if n == "optimal" => CostPartitioning::Optimal,
+        Some(v) => {
+            return Err(error(
+                input,
+                v.col(),
+                "unknown cost partitioning",
+                "expected uniform or optimal",
+            ))
+        }
+    };
+    if let Some(v) = bound[10] {
+        if !matches!(v, Expr::Name(n, _) if n == "cplex" || n == "soplex") {
+            return Err(error(
+                input,
+                v.col(),
+                "unknown LP solver",
+                "expected cplex or soplex",
+            ));
+        }
+    }
+    Ok(HeuristicKind::LandmarkCostPartitioning {
+        factory,
+        method,
         cost_type: CostType::Normal,
     })
 }
@@ -567,7 +631,13 @@ fn heuristic(
 ) -> Result<HeuristicKind, ConfigError> {
     match expr {
         Expr::Call { name, col, args }
-            if ["landmark_sum", "lmcount", "eval_modify_costs"].contains(&name.as_str()) =>
+            if [
+                "landmark_sum",
+                "lmcount",
+                "eval_modify_costs",
+                "landmark_cost_partitioning",
+            ]
+            .contains(&name.as_str()) =>
         {
             parameterized_heuristic(input, name, *col, args, env)
         }

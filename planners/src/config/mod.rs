@@ -47,6 +47,19 @@ impl CostType {
     }
 }
 
+/// How `landmark_cost_partitioning` splits operator costs between
+/// landmarks (`cost_partitioning=`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum CostPartitioning {
+    /// `uniform`: equal shares, with action landmarks when `alm`.
+    Uniform {
+        /// `alm=`: whether action landmarks are used.
+        alm: bool,
+    },
+    /// `optimal`: the best split, by linear programming.
+    Optimal,
+}
+
 /// A heuristic without parameters, which `eval_modify_costs` can wrap.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum PlainHeuristic {
@@ -103,6 +116,17 @@ pub enum HeuristicKind {
         /// The costs the heuristic sees.
         cost_type: CostType,
     },
+    /// `landmark_cost_partitioning(lm_factory=F, cost_partitioning=M,
+    /// alm=A)`, inside `eval_modify_costs(..., cost_type=C)` unless
+    /// `cost_type` is normal.
+    LandmarkCostPartitioning {
+        /// The landmark factory `F`.
+        factory: LandmarkFactoryKind,
+        /// The split `M` (with `A`).
+        method: CostPartitioning,
+        /// The costs the heuristic sees.
+        cost_type: CostType,
+    },
     /// `eval_modify_costs(H, cost_type=C)` of a heuristic without
     /// parameters, `C` not normal.
     CostAdapted {
@@ -134,6 +158,7 @@ impl HeuristicKind {
             HeuristicKind::Ff => "ff",
             HeuristicKind::LmCut => "lmcut",
             HeuristicKind::LandmarkSum { .. } => "landmark_sum",
+            HeuristicKind::LandmarkCostPartitioning { .. } => "landmark_cost_partitioning",
             HeuristicKind::CostAdapted { of, .. } => of.kind().name(),
         }
     }
@@ -142,6 +167,7 @@ impl HeuristicKind {
     pub fn cost_type(self) -> CostType {
         match self {
             HeuristicKind::LandmarkSum { cost_type, .. }
+            | HeuristicKind::LandmarkCostPartitioning { cost_type, .. }
             | HeuristicKind::CostAdapted { cost_type, .. } => cost_type,
             _ => CostType::Normal,
         }
@@ -157,7 +183,8 @@ impl HeuristicKind {
             HeuristicKind::Ff => PlainHeuristic::Ff,
             HeuristicKind::LmCut => PlainHeuristic::LmCut,
             HeuristicKind::CostAdapted { of, .. } => of,
-            HeuristicKind::LandmarkSum { .. } => return None,
+            HeuristicKind::LandmarkSum { .. }
+            | HeuristicKind::LandmarkCostPartitioning { .. } => return None,
         })
     }
 
@@ -167,6 +194,13 @@ impl HeuristicKind {
             HeuristicKind::LandmarkSum { factory, pref, .. } => HeuristicKind::LandmarkSum {
                 factory,
                 pref,
+                cost_type,
+            },
+            HeuristicKind::LandmarkCostPartitioning {
+                factory, method, ..
+            } => HeuristicKind::LandmarkCostPartitioning {
+                factory,
+                method,
                 cost_type,
             },
             _ => match (self.plain(), cost_type) {
@@ -181,7 +215,13 @@ impl HeuristicKind {
     pub fn is_admissible(self) -> bool {
         matches!(
             self,
-            HeuristicKind::Blind | HeuristicKind::HMax | HeuristicKind::LmCut
+            HeuristicKind::Blind
+                | HeuristicKind::HMax
+                | HeuristicKind::LmCut
+                | HeuristicKind::LandmarkCostPartitioning {
+                    cost_type: CostType::Normal,
+                    ..
+                }
         )
     }
 }
@@ -192,6 +232,16 @@ impl fmt::Display for HeuristicKind {
             HeuristicKind::LandmarkSum { factory, pref, .. } => {
                 format!("landmark_sum(lm_factory={factory}, pref={pref})")
             }
+            HeuristicKind::LandmarkCostPartitioning {
+                factory, method, ..
+            } => match method {
+                CostPartitioning::Optimal => format!(
+                    "landmark_cost_partitioning(lm_factory={factory}, cost_partitioning=optimal)"
+                ),
+                CostPartitioning::Uniform { alm } => format!(
+                    "landmark_cost_partitioning(lm_factory={factory}, cost_partitioning=uniform, alm={alm})"
+                ),
+            },
             _ => format!("{}()", self.name()),
         };
         match self.cost_type() {

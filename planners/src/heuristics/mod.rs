@@ -17,8 +17,9 @@
 //! | `ff()` | `ff` | no | no | yes | yes (helpful actions) | Hoffmann & Nebel 2001 |
 //! | `lmcut()` | `lmcut` | yes | no | yes | no | Helmert & Domshlak 2009 |
 //! | `landmark_sum(F, pref)` | `landmark_sum` | no | no | yes | with `pref=true` | Richter, Helmert & Westphal 2008 |
+//! | `landmark_cost_partitioning(F, cost_partitioning)` | `landmark_cp` | yes | no | yes | no | Karpas & Domshlak 2009 |
 //!
-//! `landmark_sum` is path-dependent: it keeps per-state data that the
+//! `landmark_sum` and `landmark_cost_partitioning` are path-dependent: it keeps per-state data that the
 //! search feeds through [`Heuristic::notify_initial`] and
 //! [`Heuristic::notify_transition`], and reads it for the state named by
 //! [`Heuristic::set_state_id`]. `eval_modify_costs(H, cost_type=one)`
@@ -34,6 +35,7 @@ mod ff;
 mod goalcount;
 mod hadd;
 mod hmax;
+mod landmark_cp;
 mod landmark_sum;
 mod lmcut;
 mod relaxed;
@@ -48,6 +50,7 @@ pub use ff::Ff;
 pub use goalcount::GoalCount;
 pub use hadd::HAdd;
 pub use hmax::HMax;
+pub use landmark_cp::LandmarkCostPartitioning;
 pub use landmark_sum::LandmarkSum;
 pub use lmcut::LmCut;
 
@@ -157,6 +160,9 @@ pub fn create<'t>(
         HeuristicKind::LandmarkSum { factory, pref, .. } => {
             Box::new(LandmarkSum::new(task, factory, pref))
         }
+        HeuristicKind::LandmarkCostPartitioning {
+            factory, method, ..
+        } => Box::new(LandmarkCostPartitioning::new(task, factory, method)),
         HeuristicKind::CostAdapted { of, .. } => return create(of.kind(), task),
     })
 }
