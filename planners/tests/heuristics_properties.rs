@@ -7,13 +7,17 @@
 //! - h* (the optimal plan cost) by Dijkstra over the explicit state space.
 //!
 //! and the orderings between them: h-max ≤ LM-cut ≤ h+ ≤ h*, h+ ≤ FF ≤ h-add
-//! (h-max ≤ h* with conditional effects), FF's relaxed plan reaches the goal
+//! (h-max ≤ h* with conditional effects), landmark cost partitioning
+//! uniform ≤ optimal ≤ h* (each state taken as the initial state of its
+//! path-dependent accounting), FF's relaxed plan reaches the goal
 //! and costs FF's value, and preferred operators are applicable operators
 //! of that plan.
 
 use std::collections::{BinaryHeap, HashMap};
 
-use planners::heuristics::{Ff, HAdd, HMax, HValue, Heuristic, LmCut};
+use planners::config::{CostPartitioning, LandmarkFactoryKind};
+use planners::heuristics::{Ff, HAdd, HMax, HValue, Heuristic, LandmarkCostPartitioning, LmCut};
+use planners::state::StateId;
 use planners::state::{apply, State};
 use planners::task::{ConditionalEffect, Cost, Fact, FactId, OpId, Operator, Task, TaskParts};
 use proptest::prelude::*;
@@ -283,6 +287,53 @@ fn check_ff(
     Ok(())
 }
 
+/// Landmark cost partitioning (uniform with and without action
+/// landmarks, optimal) in the initial state and in each successor of it,
+/// reached through the path-dependent accounting as a search reaches it
+/// (the landmarks are the initial state's, so other states are outside
+/// the heuristic's definition): uniform <= optimal <= h*.
+fn check_landmark_cost_partitioning(task: &Task) -> Result<(), TestCaseError> {
+    let cp = |method| LandmarkCostPartitioning::new(task, LandmarkFactoryKind::Rhw, method);
+    let mut hs = [
+        cp(CostPartitioning::Uniform { alm: true }),
+        cp(CostPartitioning::Uniform { alm: false }),
+        cp(CostPartitioning::Optimal),
+    ];
+    let init = State::initial(task);
+    let mut values = |s: &State, reached: &dyn Fn(&mut LandmarkCostPartitioning)| {
+        hs.iter_mut()
+            .map(|h| {
+                reached(h);
+                value(h.evaluate(s.as_ref(), false))
+            })
+            .collect::<Vec<Cost>>()
+    };
+    let mut check = |s: &State, v: Vec<Cost>| {
+        let star = h_star(task, s);
+        prop_assert!(v[0] <= v[2] && v[1] <= v[2], "uniform {:?} > optimal", v);
+        prop_assert!(
+            v[2] <= star,
+            "optimal cost partitioning {} > h* {}",
+            v[2],
+            star
+        );
+        Ok(())
+    };
+    let v = values(&init, &|h| h.notify_initial(StateId(0), init.as_ref()));
+    check(&init, v)?;
+    for (k, o) in task.operators().iter().enumerate() {
+        if init.as_ref().contains_all(&o.pre) {
+            let t = apply(o, init.as_ref());
+            let (op, id) = (OpId(k as u32), StateId(k as u32 + 1));
+            let v = values(&t, &|h| {
+                h.notify_transition(StateId(0), init.as_ref(), op, id, t.as_ref())
+            });
+            check(&t, v)?;
+        }
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(300))]
 
@@ -292,6 +343,7 @@ proptest! {
         let mut hadd = HAdd::new(&task);
         let mut ff = Ff::new(&task);
         let mut lmcut = LmCut::new(&task).expect("no conditional effects");
+        check_landmark_cost_partitioning(&task)?;
         for s in states(&task) {
             let (max, add) = (value(hmax.evaluate(s.as_ref(), false)), value(hadd.evaluate(s.as_ref(), false)));
             prop_assert_eq!(max, fixpoint(&task, &s, false));

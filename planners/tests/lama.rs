@@ -355,3 +355,54 @@ fn seq_sat_lama_2011_finds_fast_downwards_plans_on_ipc_tasks() {
     }
     assert!(differences.is_empty(), "{}", differences.join("\n"));
 }
+
+#[test]
+fn landmark_cost_partitioning_expands_as_fast_downward_on_ipc_tasks() {
+    let name = "landmark_cost_partitioning_expands_as_fast_downward_on_ipc_tasks";
+    let Some(root) = skip::ipc_dir(name) else {
+        return;
+    };
+    let Some(fd) = fast_downward(name) else {
+        return;
+    };
+    // Uniform cost partitioning only: the installed Fast Downward has no
+    // LP solver for the optimal one.
+    let configs = [
+        "astar(landmark_cost_partitioning(lm_rhw()))",
+        "astar(landmark_cost_partitioning(lm_reasonable_orders_hps(lm_rhw()), alm=false))",
+    ];
+    let tasks: &[(&str, u32)] = &[("blocksworld", 6), ("depots", 1), ("logistics", 5)];
+    let mut differences = Vec::new();
+    for c in configs {
+        for &(domain, instance) in tasks {
+            let dir = root.join(domain);
+            let domain_text = std::fs::read_to_string(dir.join("domain.pddl")).unwrap();
+            let problem_text =
+                std::fs::read_to_string(dir.join(format!("instances/instance-{instance}.pddl")))
+                    .unwrap();
+            let native = solve(&domain_text, &problem_text, c, &Limits::default());
+            let (d, p) = planners::pddl::parse_task(
+                &domain_text,
+                "domain.pddl",
+                &problem_text,
+                "problem.pddl",
+            )
+            .unwrap();
+            let input = PlanningInput {
+                domain: &d,
+                problem: &p,
+            };
+            let theirs = fd.solve(input, &config(c), &Limits::default()).unwrap();
+            let n = solved_stats(&native, &format!("native {domain} {instance}"));
+            let f = solved_stats(&theirs, &format!("fast downward {domain} {instance}"));
+            // Expansions and plan costs; both are optimal, so costs agree
+            // whatever the tie-breaking.
+            if (n.0, n.3) != (f.0, f.3) {
+                differences.push(format!(
+                    "{c} on {domain} {instance}: native (expanded, evaluated, generated, cost) {n:?}, fast downward {f:?}"
+                ));
+            }
+        }
+    }
+    assert!(differences.is_empty(), "{}", differences.join("\n"));
+}

@@ -8,8 +8,8 @@ use super::options::ParamKind::{
 use super::options::{p, req, Param, ENGINES};
 use super::parser::{Arg, Expr};
 use super::{
-    alias_names, error, Alias, ConfigError, CostPartitioning, CostType, HeuristicKind, LandmarkFactoryKind,
-    SearchConfig, SearchOptions,
+    alias_names, error, Alias, ConfigError, CostPartitioning, CostType, HeuristicKind,
+    LandmarkFactoryKind, SearchConfig, SearchOptions,
 };
 
 fn accepted_searches(extra: &[Alias]) -> String {

@@ -183,8 +183,9 @@ impl HeuristicKind {
             HeuristicKind::Ff => PlainHeuristic::Ff,
             HeuristicKind::LmCut => PlainHeuristic::LmCut,
             HeuristicKind::CostAdapted { of, .. } => of,
-            HeuristicKind::LandmarkSum { .. }
-            | HeuristicKind::LandmarkCostPartitioning { .. } => return None,
+            HeuristicKind::LandmarkSum { .. } | HeuristicKind::LandmarkCostPartitioning { .. } => {
+                return None
+            }
         })
     }
 

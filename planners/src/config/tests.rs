@@ -313,7 +313,7 @@ fn errors_point_at_the_problem_and_list_what_is_accepted() {
     // The Display form names the column and the alternatives.
     assert_eq!(
         err("astar(foo())").to_string(),
-        "unknown heuristic `foo` at column 7 of `astar(foo())`; expected one of: blind(), goalcount(), hmax(), add(), ff(), lmcut(), landmark_sum(lm_factory=F, pref=P), eval_modify_costs(H, cost_type=C)"
+        "unknown heuristic `foo` at column 7 of `astar(foo())`; expected one of: blind(), goalcount(), hmax(), add(), ff(), lmcut(), landmark_sum(lm_factory=F, pref=P), landmark_cost_partitioning(lm_factory=F, cost_partitioning=M), eval_modify_costs(H, cost_type=C)"
     );
 }
 

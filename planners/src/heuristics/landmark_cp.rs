@@ -316,6 +316,33 @@ impl Heuristic for LandmarkCostPartitioning {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::landmarks::testing::{truck_and_package, two_ways};
+    use crate::state::State;
+
+    fn initial_h(task: &Task, method: CostPartitioning) -> HValue {
+        let mut h = LandmarkCostPartitioning::new(task, LandmarkFactoryKind::RhwReasonable, method);
+        let s = State::initial(task);
+        h.notify_initial(StateId(0), s.as_ref());
+        h.evaluate(s.as_ref(), false)
+    }
+
+    #[test]
+    fn hand_tasks_get_their_optimal_cost_from_the_initial_state() {
+        let methods = [
+            CostPartitioning::Uniform { alm: true },
+            CostPartitioning::Uniform { alm: false },
+            CostPartitioning::Optimal,
+        ];
+        for method in methods {
+            // Truck: (at p b), (in p t) and (at t b) are future, each with
+            // one first achiever (unload-b, load-a, drive-ab) of cost 1.
+            assert_eq!(initial_h(&truck_and_package(), method), HValue::Finite(3));
+            // Two ways: (g) (finish-1 or finish-2) and the disjunctive
+            // (x 1)|(x 2) (prepare-1 or prepare-2); each operator achieves
+            // one of them, so each landmark gets a whole cost of 1.
+            assert_eq!(initial_h(&two_ways(), method), HValue::Finite(2));
+        }
+    }
 
     #[test]
     fn the_simplex_solves_small_packing_programs() {
