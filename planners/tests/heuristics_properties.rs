@@ -308,7 +308,7 @@ fn check_landmark_cost_partitioning(task: &Task) -> Result<(), TestCaseError> {
             })
             .collect::<Vec<Cost>>()
     };
-    let mut check = |s: &State, v: Vec<Cost>| {
+    let check = |s: &State, v: Vec<Cost>| {
         let star = h_star(task, s);
         prop_assert!(v[0] <= v[2] && v[1] <= v[2], "uniform {:?} > optimal", v);
         prop_assert!(

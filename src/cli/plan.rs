@@ -25,6 +25,13 @@
 //! | 36 | input error of the command line: a file that cannot be read or written, a backend that is not available |
 //! | 130 | interrupted by Ctrl-C (128 + SIGINT, the shell convention; Fast Downward has no code of its own for it) |
 //!
+//! An anytime configuration (an `iterated` search that can report several
+//! plans, such as `seq-sat-lama-2011`) writes each better plan, as the
+//! native planner reports it, to `P.1`, `P.2`, ... for the plan file `P`,
+//! with a line on stdout, and no unnumbered plan file, as Fast Downward
+//! does; the exit code is 0 when at least one plan was found, also when
+//! the time limit ended the search.
+//!
 //! Besides `--search`, Fast Downward's driver options `--alias NAME` and
 //! `--evaluator NAME=H` (also spelled `--heuristic`) are accepted: the
 //! latter bind a heuristic for the search string, as `let(NAME, H, ...)`.
@@ -69,10 +76,10 @@ pub struct Args {
     /// The PDDL problem file
     pub problem: PathBuf,
     /// The search configuration in Fast Downward's syntax, e.g. 'astar(lmcut())'
-    /// or 'lazy_greedy([ff()], preferred=[ff()])', or an alias (seq-opt-lmcut, lama-first, armplan-sat)
+    /// or 'lazy_greedy([ff()], preferred=[ff()])', or an alias (seq-opt-lmcut, lama-first, seq-sat-lama-2011, lama, armplan-sat)
     #[arg(long, value_name = "CONFIG")]
     pub search: Option<String>,
-    /// A configuration alias, as Fast Downward's `--alias` (seq-opt-lmcut, lama-first, armplan-sat)
+    /// A configuration alias, as Fast Downward's `--alias` (seq-opt-lmcut, lama-first, seq-sat-lama-2011, lama, armplan-sat)
     #[arg(long, value_name = "NAME", conflicts_with = "search")]
     pub alias: Option<String>,
     /// Binds a heuristic for the search string, as Fast Downward's `--evaluator h=ff()`

@@ -649,13 +649,15 @@ impl SearchConfig {
     /// `lazy_wastar([H, ...], preferred=[...], w=N)`, `let(name, H, SEARCH)`,
     /// `iterated([SEARCH, ...], repeat_last=B, continue_on_fail=B)`, with
     /// `H` one of `blind()`, `goalcount()`, `hmax()`, `add()`, `ff()`,
-    /// `lmcut()`, `landmark_sum(lm_factory=F, pref=B)` (or `lmcount`) with
+    /// `lmcut()`, `landmark_sum(lm_factory=F, pref=B)` (or `lmcount`),
+    /// `landmark_cost_partitioning(lm_factory=F,
+    /// cost_partitioning=uniform|optimal, alm=B)`, with
     /// `F` `lm_rhw()` or `lm_reasonable_orders_hps(lm_rhw())`,
     /// `eval_modify_costs(H, cost_type=C)`, or a name bound by `let`; the
     /// searches also take `cost_type=`, `reopen_closed=`, `boost=` and
     /// `bound=`; arguments by position (in Fast Downward's order) or by
     /// keyword; names case-insensitive; whitespace anywhere between tokens.
-    /// The aliases are those of [`ALIASES`].
+    /// The aliases are those of [`ALIASES`] and [`COST_ALIASES`].
     pub fn parse(input: &str) -> Result<SearchConfig, ConfigError> {
         SearchConfig::parse_with(input, &[])
     }

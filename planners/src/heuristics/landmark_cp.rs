@@ -26,7 +26,9 @@
 //! Downward's guard against rounding errors); infinite when a future
 //! landmark has no achiever or the natural orderings have a cycle.
 //! Admissible and safe; not consistent (path-dependent). Gives no
-//! preferred operators (Fast Downward's `pref=false`, the default).
+//! preferred operators (Fast Downward's `pref=false`, the default). The
+//! uniform split does not allocate in `evaluate`; the optimal one builds
+//! its linear program per state, as Fast Downward does.
 //!
 //! The LP solver is ours rather than a crate's: the program is a packing
 //! problem (`A x <= b` with `b >= 0` and `x >= 0`), whose slack basis is
@@ -59,6 +61,9 @@ pub struct LandmarkCostPartitioning {
     action_lm: Vec<bool>,
     /// Per operator: its LP row in the current state, if it has one.
     row_of: Vec<Option<usize>>,
+    /// The future landmarks of the evaluated state, with whether each is
+    /// past.
+    future: Vec<(usize, bool)>,
 }
 
 impl LandmarkCostPartitioning {
@@ -88,84 +93,92 @@ impl LandmarkCostPartitioning {
             achieved: vec![0; n],
             action_lm: vec![false; n],
             row_of: vec![None; n],
+            future: Vec::new(),
         }
     }
 
-    /// The future landmarks of state `id` with their relevant achievers,
-    /// or `None` if one has none.
-    fn future(&self, id: StateId) -> Option<Vec<(usize, &[OpId])>> {
-        let mut out = Vec::new();
+    /// Collects the future landmarks of state `id` in `self.future` as
+    /// (landmark, past); false if one of them has no relevant achiever.
+    fn collect_future(&mut self, id: StateId) -> bool {
+        self.future.clear();
         for i in 0..self.first.len() {
             if self.statuses.is_future(id, i) {
-                let achievers = if self.statuses.is_past(id, i) {
-                    &self.possible[i]
-                } else {
-                    &self.first[i]
-                };
-                if achievers.is_empty() {
-                    return None;
+                let past = self.statuses.is_past(id, i);
+                if achievers(&self.first, &self.possible, i, past).is_empty() {
+                    return false;
                 }
-                out.push((i, achievers.as_slice()));
+                self.future.push((i, past));
             }
         }
-        Some(out)
+        true
     }
 
-    fn uniform(&mut self, future: &[(usize, &[OpId])], alm: bool) -> f64 {
-        self.achieved.iter_mut().for_each(|c| *c = 0);
-        self.action_lm.iter_mut().for_each(|m| *m = false);
+    /// Fast Downward's uniform cost partitioning over `self.future`.
+    fn uniform(&mut self, alm: bool) -> f64 {
+        let (first, possible) = (&self.first, &self.possible);
+        let achieved = &mut self.achieved;
+        let action_lm = &mut self.action_lm;
+        achieved.iter_mut().for_each(|c| *c = 0);
+        action_lm.iter_mut().for_each(|m| *m = false);
         let mut action_cost = 0.0;
-        for &(_, achievers) in future {
-            if alm && achievers.len() == 1 {
-                let o = achievers[0].index();
-                if !self.action_lm[o] {
-                    self.action_lm[o] = true;
+        for &(i, past) in &self.future {
+            let ops = achievers(first, possible, i, past);
+            if alm && ops.len() == 1 {
+                let o = ops[0].index();
+                if !action_lm[o] {
+                    action_lm[o] = true;
                     action_cost += self.costs[o] as f64;
                 }
             } else {
-                for o in achievers {
-                    self.achieved[o.index()] += 1;
+                for o in ops {
+                    achieved[o.index()] += 1;
                 }
             }
         }
-        let mut uncovered = Vec::new();
-        for &(i, achievers) in future {
-            if achievers.iter().any(|o| self.action_lm[o.index()]) {
-                for o in achievers {
-                    // A single achiever of an action landmark was never
-                    // counted; the subtraction mirrors Fast Downward's.
-                    let c = &mut self.achieved[o.index()];
+        // Landmarks covered by an action landmark count for nothing more;
+        // their achievers share their cost between fewer landmarks. (A
+        // single achiever of an action landmark was never counted; the
+        // wrapping subtraction mirrors Fast Downward's, and that count is
+        // never read.)
+        let mut cost = 0.0;
+        for &(i, past) in &self.future {
+            let ops = achievers(first, possible, i, past);
+            if ops.iter().any(|o| action_lm[o.index()]) {
+                for o in ops {
+                    let c = &mut achieved[o.index()];
                     *c = c.wrapping_sub(1);
                 }
-            } else {
-                uncovered.push((i, achievers));
             }
         }
-        let mut cost = 0.0;
-        for (_, achievers) in uncovered {
-            let share = achievers
+        for &(i, past) in &self.future {
+            let ops = achievers(first, possible, i, past);
+            if ops.iter().any(|o| action_lm[o.index()]) {
+                continue;
+            }
+            let share = ops
                 .iter()
-                .map(|o| self.costs[o.index()] as f64 / f64::from(self.achieved[o.index()]))
+                .map(|o| self.costs[o.index()] as f64 / f64::from(achieved[o.index()]))
                 .fold(f64::MAX, f64::min);
             cost += share;
         }
         action_cost + cost
     }
 
-    fn optimal(&mut self, future: &[(usize, &[OpId])]) -> f64 {
+    /// The optimal cost partitioning over `self.future` (allocates its LP).
+    fn optimal(&mut self) -> f64 {
         let mut rows: Vec<OpId> = Vec::new();
-        for &(_, achievers) in future {
-            for &o in achievers {
+        for &(i, past) in &self.future {
+            for &o in achievers(&self.first, &self.possible, i, past) {
                 if self.row_of[o.index()].is_none() {
                     self.row_of[o.index()] = Some(rows.len());
                     rows.push(o);
                 }
             }
         }
-        let n = future.len();
+        let n = self.future.len();
         let mut a = vec![vec![0.0; n]; rows.len()];
-        for (j, &(_, achievers)) in future.iter().enumerate() {
-            for o in achievers {
+        for (j, &(i, past)) in self.future.iter().enumerate() {
+            for o in achievers(&self.first, &self.possible, i, past) {
                 if let Some(r) = self.row_of[o.index()] {
                     a[r][j] = 1.0;
                 }
@@ -176,6 +189,21 @@ impl LandmarkCostPartitioning {
             self.row_of[o.index()] = None;
         }
         max_packing(a, b)
+    }
+}
+
+/// The relevant achievers of landmark `i`: its possible achievers if it is
+/// `past` (achieved before, required again), its first achievers if not.
+fn achievers<'a>(
+    first: &'a [Vec<OpId>],
+    possible: &'a [Vec<OpId>],
+    i: usize,
+    past: bool,
+) -> &'a [OpId] {
+    if past {
+        &possible[i]
+    } else {
+        &first[i]
     }
 }
 
@@ -265,15 +293,12 @@ impl Heuristic for LandmarkCostPartitioning {
             return HValue::DeadEnd;
         }
         let id = self.current.unwrap_or(StateId(0));
-        let Some(future) = self.future(id) else {
+        if !self.collect_future(id) {
             return HValue::DeadEnd;
-        };
-        let future: Vec<(usize, Vec<OpId>)> =
-            future.into_iter().map(|(i, a)| (i, a.to_vec())).collect();
-        let view: Vec<(usize, &[OpId])> = future.iter().map(|(i, a)| (*i, a.as_slice())).collect();
+        }
         let h = match self.method {
-            CostPartitioning::Uniform { alm } => self.uniform(&view, alm),
-            CostPartitioning::Optimal => self.optimal(&view),
+            CostPartitioning::Uniform { alm } => self.uniform(alm),
+            CostPartitioning::Optimal => self.optimal(),
         };
         if !h.is_finite() {
             return HValue::DeadEnd;
