@@ -21,7 +21,9 @@ pub enum CostType {
     Normal,
     /// `one`: every operator costs 1.
     One,
-    /// `plusone`: every operator costs its cost plus 1.
+    /// `plusone`: every operator costs its cost plus 1, except on a task
+    /// whose operators all cost 1, where they keep cost 1 (as in Fast
+    /// Downward).
     PlusOne,
 }
 
@@ -43,6 +45,19 @@ impl CostType {
             CostType::PlusOne => c.saturating_add(1),
         }
     }
+}
+
+/// How `landmark_cost_partitioning` splits operator costs between
+/// landmarks (`cost_partitioning=`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum CostPartitioning {
+    /// `uniform`: equal shares, with action landmarks when `alm`.
+    Uniform {
+        /// `alm=`: whether action landmarks are used.
+        alm: bool,
+    },
+    /// `optimal`: the best split, by linear programming.
+    Optimal,
 }
 
 /// A heuristic without parameters, which `eval_modify_costs` can wrap.
@@ -101,6 +116,17 @@ pub enum HeuristicKind {
         /// The costs the heuristic sees.
         cost_type: CostType,
     },
+    /// `landmark_cost_partitioning(lm_factory=F, cost_partitioning=M,
+    /// alm=A)`, inside `eval_modify_costs(..., cost_type=C)` unless
+    /// `cost_type` is normal.
+    LandmarkCostPartitioning {
+        /// The landmark factory `F`.
+        factory: LandmarkFactoryKind,
+        /// The split `M` (with `A`).
+        method: CostPartitioning,
+        /// The costs the heuristic sees.
+        cost_type: CostType,
+    },
     /// `eval_modify_costs(H, cost_type=C)` of a heuristic without
     /// parameters, `C` not normal.
     CostAdapted {
@@ -132,6 +158,7 @@ impl HeuristicKind {
             HeuristicKind::Ff => "ff",
             HeuristicKind::LmCut => "lmcut",
             HeuristicKind::LandmarkSum { .. } => "landmark_sum",
+            HeuristicKind::LandmarkCostPartitioning { .. } => "landmark_cost_partitioning",
             HeuristicKind::CostAdapted { of, .. } => of.kind().name(),
         }
     }
@@ -140,6 +167,7 @@ impl HeuristicKind {
     pub fn cost_type(self) -> CostType {
         match self {
             HeuristicKind::LandmarkSum { cost_type, .. }
+            | HeuristicKind::LandmarkCostPartitioning { cost_type, .. }
             | HeuristicKind::CostAdapted { cost_type, .. } => cost_type,
             _ => CostType::Normal,
         }
@@ -155,7 +183,9 @@ impl HeuristicKind {
             HeuristicKind::Ff => PlainHeuristic::Ff,
             HeuristicKind::LmCut => PlainHeuristic::LmCut,
             HeuristicKind::CostAdapted { of, .. } => of,
-            HeuristicKind::LandmarkSum { .. } => return None,
+            HeuristicKind::LandmarkSum { .. } | HeuristicKind::LandmarkCostPartitioning { .. } => {
+                return None
+            }
         })
     }
 
@@ -165,6 +195,13 @@ impl HeuristicKind {
             HeuristicKind::LandmarkSum { factory, pref, .. } => HeuristicKind::LandmarkSum {
                 factory,
                 pref,
+                cost_type,
+            },
+            HeuristicKind::LandmarkCostPartitioning {
+                factory, method, ..
+            } => HeuristicKind::LandmarkCostPartitioning {
+                factory,
+                method,
                 cost_type,
             },
             _ => match (self.plain(), cost_type) {
@@ -179,7 +216,13 @@ impl HeuristicKind {
     pub fn is_admissible(self) -> bool {
         matches!(
             self,
-            HeuristicKind::Blind | HeuristicKind::HMax | HeuristicKind::LmCut
+            HeuristicKind::Blind
+                | HeuristicKind::HMax
+                | HeuristicKind::LmCut
+                | HeuristicKind::LandmarkCostPartitioning {
+                    cost_type: CostType::Normal,
+                    ..
+                }
         )
     }
 }
@@ -190,6 +233,16 @@ impl fmt::Display for HeuristicKind {
             HeuristicKind::LandmarkSum { factory, pref, .. } => {
                 format!("landmark_sum(lm_factory={factory}, pref={pref})")
             }
+            HeuristicKind::LandmarkCostPartitioning {
+                factory, method, ..
+            } => match method {
+                CostPartitioning::Optimal => format!(
+                    "landmark_cost_partitioning(lm_factory={factory}, cost_partitioning=optimal)"
+                ),
+                CostPartitioning::Uniform { alm } => format!(
+                    "landmark_cost_partitioning(lm_factory={factory}, cost_partitioning=uniform, alm={alm})"
+                ),
+            },
             _ => format!("{}()", self.name()),
         };
         match self.cost_type() {
@@ -263,6 +316,11 @@ pub struct SearchConfig {
     /// [`SearchOptions::continue_on_fail`] are the iteration's. Empty for
     /// a single search.
     pub phases: Vec<SearchConfig>,
+    /// Fast Downward's `--if-unit-cost S1 --if-non-unit-cost S2`: when
+    /// set, this configuration (the fields above) runs on tasks whose
+    /// operators all cost 1, and `non_unit` on every other task. `None`
+    /// for a configuration that runs on every task.
+    pub non_unit: Option<Box<SearchConfig>>,
 }
 
 /// Engine options of Fast Downward's searches; `None` (and
@@ -297,6 +355,7 @@ impl SearchConfig {
             alias: None,
             options: SearchOptions::default(),
             phases: Vec::new(),
+            non_unit: None,
         }
     }
 
@@ -310,18 +369,84 @@ impl SearchConfig {
             alias: None,
             options: SearchOptions::default(),
             phases: Vec::new(),
+            non_unit: None,
         }
     }
 
     /// Whether this configuration guarantees optimal plans.
     pub fn is_optimal(&self) -> bool {
-        self.engine == Engine::AStar && self.heuristics.iter().all(|h| h.is_admissible())
+        let one = |c: &SearchConfig| {
+            c.engine == Engine::AStar && c.heuristics.iter().all(|h| h.is_admissible())
+        };
+        one(self) && self.non_unit.as_deref().is_none_or(one)
+    }
+
+    /// The configuration that runs on a task: `non_unit` when it is set and
+    /// `unit_cost` is false (some operator does not cost 1), else this one
+    /// without `non_unit`.
+    pub fn for_task_costs(&self, unit_cost: bool) -> SearchConfig {
+        let mut chosen = match (&self.non_unit, unit_cost) {
+            (Some(other), false) => (**other).clone(),
+            _ => self.clone(),
+        };
+        chosen.non_unit = None;
+        chosen.alias = self.alias.clone();
+        chosen
+    }
+
+    /// Whether the configuration is anytime: an iteration that can report
+    /// more than one plan, each cheaper than the one before.
+    pub fn is_anytime(&self) -> bool {
+        let one = |c: &SearchConfig| c.phases.len() > 1 || c.options.repeat_last;
+        one(self) || self.non_unit.as_deref().is_some_and(one)
+    }
+
+    /// The alias name when this configuration is one of Fast Downward's
+    /// own aliases ([`ALIASES`], [`COST_ALIASES`]): its adapter passes
+    /// `--alias NAME`, so that each Fast Downward version runs its own
+    /// definition (the installed one has no `continue_on_fail` option
+    /// and always continues after a failed phase, which newer versions
+    /// spell `continue_on_fail=true`).
+    pub fn fast_downward_alias(&self) -> Option<&str> {
+        let name = self.alias.as_deref()?;
+        let known =
+            ALIASES.iter().any(|a| a.name == name) || COST_ALIASES.iter().any(|a| a.name == name);
+        known.then_some(name)
+    }
+
+    /// The arguments that make Fast Downward's planner run this
+    /// configuration: `--search S`, or for a configuration with
+    /// [`SearchConfig::non_unit`] `--if-unit-cost --search S1
+    /// --if-non-unit-cost --search S2 --always`, as its driver expands the
+    /// aliases `seq-sat-lama-2011` and `lama`.
+    pub fn fast_downward_args(&self) -> Vec<String> {
+        match &self.non_unit {
+            None => vec!["--search".into(), self.to_string()],
+            Some(other) => {
+                let unit = self.for_task_costs(true);
+                vec![
+                    "--if-unit-cost".into(),
+                    "--search".into(),
+                    unit.to_string(),
+                    "--if-non-unit-cost".into(),
+                    "--search".into(),
+                    other.to_string(),
+                    "--always".into(),
+                ]
+            }
+        }
     }
 }
 
 impl fmt::Display for SearchConfig {
-    /// The canonical Fast Downward form (aliases are written expanded).
+    /// The canonical Fast Downward form (aliases are written expanded). A
+    /// configuration with [`SearchConfig::non_unit`] has no search string
+    /// in Fast Downward; it is written as the planner's command-line
+    /// arguments ([`SearchConfig::fast_downward_args`]).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.non_unit.is_some() {
+            return f.write_str(&self.fast_downward_args().join(" "));
+        }
         if !self.phases.is_empty() {
             // continue_on_fail only when set: the installed Fast Downward
             // does not know the option (newer versions do).
@@ -419,8 +544,9 @@ pub struct Alias {
 }
 
 /// The aliases every parse accepts: Fast Downward's own aliases that the
-/// native planner can run (`seq-opt-lmcut`, `lama-first`). Applications add
-/// theirs with [`SearchConfig::parse_with`].
+/// native planner can run (`seq-opt-lmcut`, `lama-first`; and those of
+/// [`COST_ALIASES`]). Applications add theirs with
+/// [`SearchConfig::parse_with`].
 pub const ALIASES: [Alias; 2] = [
     Alias {
         name: "seq-opt-lmcut",
@@ -438,10 +564,56 @@ pub const ALIASES: [Alias; 2] = [
 /// operators of both (the landmark heuristic gives none with `pref=false`).
 pub const LAMA_FIRST: &str = "let(hlm, eval_modify_costs(landmark_sum(lm_factory=lm_reasonable_orders_hps(lm_rhw()),pref=false),cost_type=one), let(hff, eval_modify_costs(ff(),cost_type=one), lazy_greedy([hff,hlm],preferred=[hff,hlm], cost_type=one,reopen_closed=false)))";
 
+/// A Fast Downward alias whose driver expansion depends on the task's
+/// costs (`--if-unit-cost S1 --if-non-unit-cost S2`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct CostAlias {
+    /// The alias.
+    pub name: &'static str,
+    /// The configuration for tasks whose operators all cost 1.
+    pub unit_cost: &'static str,
+    /// The configuration for every other task.
+    pub non_unit_cost: &'static str,
+}
+
+/// The aliases whose expansion depends on the task's costs:
+/// `seq-sat-lama-2011` and `lama`, as Fast Downward's driver defines them
+/// (`driver/aliases.py`, `_get_lama`); they differ only in `pref=` of the
+/// landmark heuristic.
+pub const COST_ALIASES: [CostAlias; 2] = [
+    CostAlias {
+        name: "seq-sat-lama-2011",
+        unit_cost: LAMA_2011_UNIT,
+        non_unit_cost: LAMA_2011_NON_UNIT,
+    },
+    CostAlias {
+        name: "lama",
+        unit_cost: LAMA_UNIT,
+        non_unit_cost: LAMA_NON_UNIT,
+    },
+];
+
+/// `seq-sat-lama-2011` on a unit-cost task: lazy greedy search with FF and
+/// the landmark-sum heuristic (both with preferred operators), then lazy
+/// weighted A* with w = 5, 3, 2, 1, the last repeated while it finds
+/// cheaper plans, each bounded by the best plan's cost; a phase that finds
+/// no cheaper plan does not end the iteration (`continue_on_fail=true`).
+pub const LAMA_2011_UNIT: &str = "let(hlm, landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=true), let(hff, ff(), iterated([lazy_greedy([hff,hlm],preferred=[hff,hlm]), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=5), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=3), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=2), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=1)],repeat_last=true,continue_on_fail=true)))";
+
+/// `seq-sat-lama-2011` on a task with other costs: first lazy greedy on
+/// unit costs (as `lama-first`), then lazy greedy and lazy weighted A*
+/// (w = 5, 3, 2, 1, the last repeated) with heuristics on costs plus one
+/// and the search on the task's costs.
+pub const LAMA_2011_NON_UNIT: &str = "let(hlm1, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=true),cost_type=one), let(hff1, eval_modify_costs(ff(),cost_type=one), let(hlm2, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=true),cost_type=plusone), let(hff2, eval_modify_costs(ff(),cost_type=plusone), iterated([lazy_greedy([hff1,hlm1],preferred=[hff1,hlm1],cost_type=one,reopen_closed=false), lazy_greedy([hff2,hlm2],preferred=[hff2,hlm2],reopen_closed=false), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=5), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=3), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=2), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=1)],repeat_last=true,continue_on_fail=true)))))";
+
+/// Fast Downward's `lama`: [`LAMA_2011_UNIT`] with `pref=false`.
+pub const LAMA_UNIT: &str = "let(hlm, landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=false), let(hff, ff(), iterated([lazy_greedy([hff,hlm],preferred=[hff,hlm]), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=5), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=3), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=2), lazy_wastar([hff,hlm],preferred=[hff,hlm],w=1)],repeat_last=true,continue_on_fail=true)))";
+
+/// Fast Downward's `lama`: [`LAMA_2011_NON_UNIT`] with `pref=false`.
+pub const LAMA_NON_UNIT: &str = "let(hlm1, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=false),cost_type=one), let(hff1, eval_modify_costs(ff(),cost_type=one), let(hlm2, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=false),cost_type=plusone), let(hff2, eval_modify_costs(ff(),cost_type=plusone), iterated([lazy_greedy([hff1,hlm1],preferred=[hff1,hlm1],cost_type=one,reopen_closed=false), lazy_greedy([hff2,hlm2],preferred=[hff2,hlm2],reopen_closed=false), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=5), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=3), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=2), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=1)],repeat_last=true,continue_on_fail=true)))))";
+
 /// Fast Downward aliases that need components the native planner lacks.
-const FAST_DOWNWARD_ONLY_ALIASES: [&str; 5] = [
-    "lama",
-    "seq-sat-lama-2011",
+const FAST_DOWNWARD_ONLY_ALIASES: [&str; 3] = [
     "seq-opt-bjolp",
     "seq-sat-fd-autotune-1",
     "seq-sat-fd-autotune-2",
@@ -456,8 +628,15 @@ impl SearchConfig {
     /// The configuration of an alias of [`ALIASES`] or of `extra` (which
     /// wins on equal names).
     pub fn alias_with(name: &str, extra: &[Alias]) -> Option<SearchConfig> {
-        let alias = extra.iter().chain(&ALIASES).find(|a| a.name == name)?;
-        let mut c = SearchConfig::parse(alias.expansion).ok()?;
+        let mut c = match extra.iter().chain(&ALIASES).find(|a| a.name == name) {
+            Some(alias) => SearchConfig::parse(alias.expansion).ok()?,
+            None => {
+                let alias = COST_ALIASES.iter().find(|a| a.name == name)?;
+                let mut c = SearchConfig::parse(alias.unit_cost).ok()?;
+                c.non_unit = Some(Box::new(SearchConfig::parse(alias.non_unit_cost).ok()?));
+                c
+            }
+        };
         c.alias = Some(name.to_string());
         Some(c)
     }
@@ -470,13 +649,15 @@ impl SearchConfig {
     /// `lazy_wastar([H, ...], preferred=[...], w=N)`, `let(name, H, SEARCH)`,
     /// `iterated([SEARCH, ...], repeat_last=B, continue_on_fail=B)`, with
     /// `H` one of `blind()`, `goalcount()`, `hmax()`, `add()`, `ff()`,
-    /// `lmcut()`, `landmark_sum(lm_factory=F, pref=B)` (or `lmcount`) with
+    /// `lmcut()`, `landmark_sum(lm_factory=F, pref=B)` (or `lmcount`),
+    /// `landmark_cost_partitioning(lm_factory=F,
+    /// cost_partitioning=uniform|optimal, alm=B)`, with
     /// `F` `lm_rhw()` or `lm_reasonable_orders_hps(lm_rhw())`,
     /// `eval_modify_costs(H, cost_type=C)`, or a name bound by `let`; the
     /// searches also take `cost_type=`, `reopen_closed=`, `boost=` and
     /// `bound=`; arguments by position (in Fast Downward's order) or by
     /// keyword; names case-insensitive; whitespace anywhere between tokens.
-    /// The aliases are those of [`ALIASES`].
+    /// The aliases are those of [`ALIASES`] and [`COST_ALIASES`].
     pub fn parse(input: &str) -> Result<SearchConfig, ConfigError> {
         SearchConfig::parse_with(input, &[])
     }
@@ -489,7 +670,8 @@ impl SearchConfig {
             && trimmed
                 .chars()
                 .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
-            && trimmed.contains('-')
+            && (trimmed.contains('-')
+                || SearchConfig::alias_with(&trimmed.to_ascii_lowercase(), extra).is_some())
         {
             return parse_alias(input, trimmed, extra);
         }
@@ -500,7 +682,12 @@ impl SearchConfig {
 
 /// The names of the aliases of `extra` and [`ALIASES`], comma-separated.
 fn alias_names(extra: &[Alias]) -> String {
-    let names: Vec<&str> = ALIASES.iter().chain(extra).map(|a| a.name).collect();
+    let names: Vec<&str> = ALIASES
+        .iter()
+        .chain(extra)
+        .map(|a| a.name)
+        .chain(COST_ALIASES.iter().map(|a| a.name))
+        .collect();
     names.join(", ")
 }
 
