@@ -8,7 +8,10 @@
 //!   or `eprintln!` in the two libraries' non-test code;
 //! - no placeholder or debugging macro (`todo`, `unimplemented`, `dbg`)
 //!   anywhere, and no `.unwrap()`
-//!   outside tests.
+//!   outside tests;
+//! - no function outside tests is longer than [`MAX_FUNCTION_LINES`]
+//!   unless its doc comment says why it is kept whole (the words "kept
+//!   whole").
 //!
 //! Test code (a `#[cfg(test)] mod NAME { ... }` block, a `tests.rs` file
 //! that a `#[cfg(test)] mod tests;` declares, and the libraries'
@@ -34,6 +37,10 @@ const APP_ONLY: [&str; 6] = [
     "rayon",
     "ctrlc",
 ];
+
+/// The longest function, in lines from `fn` to its closing brace, that a
+/// reader is asked to hold in their head.
+const MAX_FUNCTION_LINES: usize = 80;
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
@@ -112,6 +119,81 @@ fn is_placeholder(line: &str) -> bool {
 fn uses(line: &str, token: &str) -> bool {
     let code = line.trim_start();
     !code.starts_with("//") && code.contains(token)
+}
+
+/// The functions of `lines` (numbered, as [`non_test_lines`] returns
+/// them) longer than `max` lines whose doc comment and attributes do not
+/// say "kept whole": `(line, name, length)`. Code is as rustfmt writes it,
+/// so a body ends at the first `}` line at the indentation of its `fn`.
+fn long_functions(lines: &[(usize, &str)], max: usize) -> Vec<(usize, String, usize)> {
+    let mut out = Vec::new();
+    for (i, &(n, line)) in lines.iter().enumerate() {
+        let code = line.trim_start();
+        let indent = line.len() - code.len();
+        let Some(name) = fn_name(code) else {
+            continue;
+        };
+        // The signature ends at the first line that opens the body or ends
+        // a bodiless declaration.
+        let Some(open) = lines[i..]
+            .iter()
+            .position(|(_, l)| l.trim_end().ends_with('{') || l.trim_end().ends_with(';'))
+        else {
+            continue;
+        };
+        if lines[i + open].1.trim_end().ends_with(';')
+            || lines[i + open].1.trim_end().ends_with('}')
+        {
+            continue;
+        }
+        let close = format!("{}}}", " ".repeat(indent));
+        let Some(end) = lines[i + open..]
+            .iter()
+            .position(|(_, l)| l.trim_end() == close)
+        else {
+            continue;
+        };
+        let length = lines[i + open + end].0 - n + 1;
+        let said = lines[..i]
+            .iter()
+            .rev()
+            .map(|(_, l)| l.trim_start())
+            .take_while(|l| l.starts_with("///") || l.starts_with("#[") || l.starts_with("//"))
+            .any(|l| l.contains("kept whole"));
+        if length > max && !said {
+            out.push((n, name, length));
+        }
+    }
+    out
+}
+
+/// The name of the function that `code` (a trimmed line) declares, if any.
+fn fn_name(code: &str) -> Option<String> {
+    let mut words = code.split_whitespace();
+    let mut word = words.next()?;
+    while [
+        "pub",
+        "pub(crate)",
+        "pub(super)",
+        "const",
+        "async",
+        "unsafe",
+        "extern",
+    ]
+    .contains(&word)
+        || word.starts_with("pub(")
+    {
+        word = words.next()?;
+    }
+    if word != "fn" {
+        return None;
+    }
+    let name: String = words
+        .next()?
+        .chars()
+        .take_while(|c| c.is_alphanumeric() || *c == '_')
+        .collect();
+    (!name.is_empty()).then_some(name)
 }
 
 fn relative(p: &Path) -> String {
@@ -215,6 +297,47 @@ fn no_placeholders_and_no_unwrap_outside_tests() {
         found.is_empty(),
         "placeholders or unwrap outside tests: {found:#?}"
     );
+}
+
+#[test]
+fn functions_are_short_or_say_why() {
+    let mut found = Vec::new();
+    for (krate, _) in CRATES {
+        for f in files_of(krate) {
+            if is_test_file(&f) {
+                continue;
+            }
+            let text = read(&f);
+            for (n, name, length) in long_functions(&non_test_lines(&text), MAX_FUNCTION_LINES) {
+                found.push(format!("{}:{n}: fn {name}, {length} lines", relative(&f)));
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "functions longer than {MAX_FUNCTION_LINES} lines whose doc comment does not say why they are kept whole: {found:#?}"
+    );
+}
+
+#[test]
+fn long_functions_are_found_and_a_reason_exempts_them() {
+    let body = |name: &str, doc: &str| {
+        let mut t = format!("{doc}pub(crate) fn {name}(\n    a: u32,\n) -> u32 {{\n");
+        t += &"    a;\n".repeat(5);
+        t += "}\n";
+        t
+    };
+    let text = body("long", "/// Adds.\n")
+        + &body(
+            "whole",
+            "/// One loop, kept whole: it is the kernel.\n#[inline]\n",
+        )
+        + "fn short() {}\ntrait T {\n    fn decl(&self);\n}\n";
+    let lines: Vec<(usize, &str)> = text.lines().enumerate().map(|(i, l)| (i + 1, l)).collect();
+    assert_eq!(long_functions(&lines, 8), [(2, "long".to_string(), 9)]);
+    assert!(long_functions(&lines, 9).is_empty());
+    assert_eq!(fn_name("pub(crate) const fn x<T>()"), Some("x".to_string()));
+    assert_eq!(fn_name("let f = 1;"), None);
 }
 
 #[test]

@@ -146,90 +146,94 @@ pub fn parse(text: &str) -> Result<Vec<Line>, ScriptError> {
                 Ok(rest)
             }
         };
-        let command =
-            match word {
-                "wait" => Command::Wait(seconds(need("a number of seconds")?, n, arg_col)?),
-                "click" => Command::Click(need("a widget name")?.to_string()),
-                "key" => {
-                    let k = need("a key")?;
-                    Command::Key(key(k).ok_or_else(|| {
-                        err(
-                            n,
-                            arg_col,
-                            format!(
-                                "unknown key `{k}`; use one character, Space, Enter, Escape, \
-                             Backspace, Up or Down"
-                            ),
-                        )
-                    })?)
-                }
-                "drag" => {
-                    let args = need("`BLOCK to TARGET`")?;
-                    let parts: Vec<&str> = args.split_whitespace().collect();
-                    match parts.as_slice() {
-                        [block, "to", target] => Command::Drag {
-                            block: (*block).to_string(),
-                            to: match *target {
-                                "any" => Place::Any,
-                                "tray" => Place::Tray,
-                                t => Place::Named(t.to_string()),
-                            },
-                        },
-                        _ => return Err(err(
-                            n,
-                            arg_col,
-                            "expected `drag BLOCK to TARGET` (a block, a zone, `any` or `tray`)",
-                        )),
-                    }
-                }
-                "scenario" => Command::Scenario(need("a scenario name")?.to_string()),
-                "config" => Command::Config(need("a search configuration")?.to_string()),
-                "open" => Command::Open(PathBuf::from(need("a file")?)),
-                "until" => {
-                    let args = need("`planned` or `executed`")?;
-                    let mut parts = args.split_whitespace();
-                    let cond = match parts.next() {
-                        Some("planned") => Condition::Planned,
-                        Some("executed") => Condition::Executed,
-                        other => {
-                            return Err(err(
-                                n,
-                                arg_col,
-                                format!(
-                                    "unknown condition `{}`; use planned or executed",
-                                    other.unwrap_or("")
-                                ),
-                            ))
-                        }
-                    };
-                    let limit = match parts.next() {
-                        Some(s) => seconds(s, n, arg_col + args.find(s).unwrap_or(0))?,
-                        None => UNTIL_SECONDS,
-                    };
-                    if let Some(extra) = parts.next() {
-                        return Err(err(
-                            n,
-                            arg_col + args.find(extra).unwrap_or(0),
-                            format!("unexpected `{extra}`"),
-                        ));
-                    }
-                    Command::Until(cond, limit)
-                }
-                "caption" => Command::Caption((!rest.is_empty()).then(|| rest.to_string())),
-                other => {
-                    return Err(err(
+        let command = match word {
+            "wait" => Command::Wait(seconds(need("a number of seconds")?, n, arg_col)?),
+            "click" => Command::Click(need("a widget name")?.to_string()),
+            "key" => {
+                let k = need("a key")?;
+                Command::Key(key(k).ok_or_else(|| {
+                    err(
                         n,
-                        col0,
+                        arg_col,
                         format!(
-                            "unknown command `{other}`; use wait, click, key, drag, scenario, \
-                         config, open, until or caption"
+                            "unknown key `{k}`; use one character, Space, Enter, Escape, \
+                             Backspace, Up or Down"
                         ),
-                    ))
-                }
-            };
+                    )
+                })?)
+            }
+            "drag" => drag(need("`BLOCK to TARGET`")?, n, arg_col)?,
+            "scenario" => Command::Scenario(need("a scenario name")?.to_string()),
+            "config" => Command::Config(need("a search configuration")?.to_string()),
+            "open" => Command::Open(PathBuf::from(need("a file")?)),
+            "until" => until(need("`planned` or `executed`")?, n, arg_col)?,
+            "caption" => Command::Caption((!rest.is_empty()).then(|| rest.to_string())),
+            other => {
+                return Err(err(
+                    n,
+                    col0,
+                    format!(
+                        "unknown command `{other}`; use wait, click, key, drag, scenario, \
+                         config, open, until or caption"
+                    ),
+                ))
+            }
+        };
         out.push(Line { line: n, command });
     }
     Ok(out)
+}
+
+/// The arguments of `drag` (`BLOCK to TARGET`), which start at column
+/// `col` of line `n`.
+fn drag(args: &str, n: usize, col: usize) -> Result<Command, ScriptError> {
+    match args.split_whitespace().collect::<Vec<_>>().as_slice() {
+        [block, "to", target] => Ok(Command::Drag {
+            block: (*block).to_string(),
+            to: match *target {
+                "any" => Place::Any,
+                "tray" => Place::Tray,
+                t => Place::Named(t.to_string()),
+            },
+        }),
+        _ => Err(err(
+            n,
+            col,
+            "expected `drag BLOCK to TARGET` (a block, a zone, `any` or `tray`)",
+        )),
+    }
+}
+
+/// The arguments of `until` (`planned|executed [SECONDS]`), which start at
+/// column `col` of line `n`.
+fn until(args: &str, n: usize, col: usize) -> Result<Command, ScriptError> {
+    let mut parts = args.split_whitespace();
+    let cond = match parts.next() {
+        Some("planned") => Condition::Planned,
+        Some("executed") => Condition::Executed,
+        other => {
+            return Err(err(
+                n,
+                col,
+                format!(
+                    "unknown condition `{}`; use planned or executed",
+                    other.unwrap_or("")
+                ),
+            ))
+        }
+    };
+    let limit = match parts.next() {
+        Some(s) => seconds(s, n, col + args.find(s).unwrap_or(0))?,
+        None => UNTIL_SECONDS,
+    };
+    if let Some(extra) = parts.next() {
+        return Err(err(
+            n,
+            col + args.find(extra).unwrap_or(0),
+            format!("unexpected `{extra}`"),
+        ));
+    }
+    Ok(Command::Until(cond, limit))
 }
 
 /// What the player is doing within the current command.
@@ -254,6 +258,14 @@ enum Doing {
         id: ButtonId,
         tries: u32,
     },
+}
+
+/// The fields of [`Doing::Moving`], for [`Player::moving`].
+struct MoveState {
+    from: Pt,
+    to: Pt,
+    t: f32,
+    then: AfterMove,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -397,60 +409,7 @@ impl Player {
             return Ok(out);
         };
         match self.doing.clone() {
-            Doing::Start => match line.command {
-                Command::Wait(s) => self.doing = Doing::Waiting(s),
-                Command::Click(name) => match Self::widget(ui, &name) {
-                    Some(p) => self.glide(p, AfterMove::Click),
-                    None => return Err(self.fail(format!("no widget `{name}` in the window"))),
-                },
-                Command::Key(k) => {
-                    out.events.extend(ui::shortcut(app, k));
-                    self.next();
-                }
-                Command::Drag { block, to } => {
-                    if !app.define_goal {
-                        return Err(self.fail("drag needs Define Goal on (click DefineGoal)"));
-                    }
-                    let b = block_named(app, &block)
-                        .ok_or_else(|| self.fail(format!("no block `{block}`")))?;
-                    let from = ui
-                        .goal
-                        .blocks
-                        .iter()
-                        .map(|(x, r, _)| (*x, *r))
-                        .chain(ui.goal.tray_blocks.iter().copied())
-                        .find(|(x, _)| *x == b)
-                        .map(|(_, r)| centre(r))
-                        .ok_or_else(|| self.fail(format!("`{block}` is not in the goal view")))?;
-                    self.glide(from, AfterMove::PickUp { block: b, to });
-                }
-                Command::Scenario(name) => {
-                    let i = app
-                        .scenarios
-                        .iter()
-                        .position(|s| s.name == name)
-                        .ok_or_else(|| self.fail(format!("no scenario `{name}` in the list")))?;
-                    self.open_menu(app, ui, Menu::Scenarios, ButtonId::Scenario(i))?;
-                }
-                Command::Config(text) => {
-                    let i = super::planning::CONFIGS
-                        .iter()
-                        .position(|c| *c == text)
-                        .ok_or_else(|| {
-                            self.fail(format!("no configuration `{text}` in the menu"))
-                        })?;
-                    self.open_menu(app, ui, Menu::Configs, ButtonId::Config(i))?;
-                }
-                Command::Open(path) => {
-                    out.open = Some(path);
-                    self.next();
-                }
-                Command::Until(cond, left) => self.doing = Doing::Until { cond, left },
-                Command::Caption(text) => {
-                    self.caption = text;
-                    self.next();
-                }
-            },
+            Doing::Start => self.start(line.command, app, ui, &mut out)?,
             Doing::Waiting(left) => {
                 if left - dt <= 0.0 {
                     self.next();
@@ -459,33 +418,7 @@ impl Player {
                 }
             }
             Doing::Moving { from, to, t, then } => {
-                let t = t + dt / MOVE_SECONDS;
-                let k = ease(t);
-                self.pointer = Pt::new(from.x + (to.x - from.x) * k, from.y + (to.y - from.y) * k);
-                if t < 1.0 {
-                    self.doing = Doing::Moving { from, to, t, then };
-                    return Ok(out);
-                }
-                self.pointer = to;
-                match then {
-                    AfterMove::Click => {
-                        out.events.extend(ui.pointer_down(app, to));
-                        self.next();
-                    }
-                    AfterMove::Drop => {
-                        out.events.extend(ui.pointer_up(app, to));
-                        self.pressed = false;
-                        self.next();
-                    }
-                    AfterMove::PickUp { block, to: place } => {
-                        out.events.extend(ui.pointer_down(app, to));
-                        self.pressed = true;
-                        let target = drop_point(app, ui, block, &place).ok_or_else(|| {
-                            self.fail(format!("{place:?} is not a place in the goal view"))
-                        })?;
-                        self.glide(target, AfterMove::Drop);
-                    }
-                }
+                self.moving(MoveState { from, to, t, then }, app, ui, dt, &mut out)?
             }
             Doing::Until { cond, left } => {
                 let over = match cond {
@@ -519,6 +452,109 @@ impl Player {
             }
         }
         Ok(out)
+    }
+
+    /// Starts the script line `command`: events go to `out`.
+    fn start(
+        &mut self,
+        command: Command,
+        app: &App,
+        ui: &Ui,
+        out: &mut Frame,
+    ) -> Result<(), String> {
+        match command {
+            Command::Wait(s) => self.doing = Doing::Waiting(s),
+            Command::Click(name) => match Self::widget(ui, &name) {
+                Some(p) => self.glide(p, AfterMove::Click),
+                None => return Err(self.fail(format!("no widget `{name}` in the window"))),
+            },
+            Command::Key(k) => {
+                out.events.extend(ui::shortcut(app, k));
+                self.next();
+            }
+            Command::Drag { block, to } => {
+                if !app.define_goal {
+                    return Err(self.fail("drag needs Define Goal on (click DefineGoal)"));
+                }
+                let b = block_named(app, &block)
+                    .ok_or_else(|| self.fail(format!("no block `{block}`")))?;
+                let from = ui
+                    .goal
+                    .blocks
+                    .iter()
+                    .map(|(x, r, _)| (*x, *r))
+                    .chain(ui.goal.tray_blocks.iter().copied())
+                    .find(|(x, _)| *x == b)
+                    .map(|(_, r)| centre(r))
+                    .ok_or_else(|| self.fail(format!("`{block}` is not in the goal view")))?;
+                self.glide(from, AfterMove::PickUp { block: b, to });
+            }
+            Command::Scenario(name) => {
+                let i = app
+                    .scenarios
+                    .iter()
+                    .position(|s| s.name == name)
+                    .ok_or_else(|| self.fail(format!("no scenario `{name}` in the list")))?;
+                self.open_menu(app, ui, Menu::Scenarios, ButtonId::Scenario(i))?;
+            }
+            Command::Config(text) => {
+                let i = super::planning::CONFIGS
+                    .iter()
+                    .position(|c| *c == text)
+                    .ok_or_else(|| self.fail(format!("no configuration `{text}` in the menu")))?;
+                self.open_menu(app, ui, Menu::Configs, ButtonId::Config(i))?;
+            }
+            Command::Open(path) => {
+                out.open = Some(path);
+                self.next();
+            }
+            Command::Until(cond, left) => self.doing = Doing::Until { cond, left },
+            Command::Caption(text) => {
+                self.caption = text;
+                self.next();
+            }
+        }
+        Ok(())
+    }
+
+    /// One frame of the pointer's glide; at its end, what the glide was for.
+    fn moving(
+        &mut self,
+        m: MoveState,
+        app: &App,
+        ui: &Ui,
+        dt: f32,
+        out: &mut Frame,
+    ) -> Result<(), String> {
+        let MoveState { from, to, t, then } = m;
+        let t = t + dt / MOVE_SECONDS;
+        let k = ease(t);
+        self.pointer = Pt::new(from.x + (to.x - from.x) * k, from.y + (to.y - from.y) * k);
+        if t < 1.0 {
+            self.doing = Doing::Moving { from, to, t, then };
+            return Ok(());
+        }
+        self.pointer = to;
+        match then {
+            AfterMove::Click => {
+                out.events.extend(ui.pointer_down(app, to));
+                self.next();
+            }
+            AfterMove::Drop => {
+                out.events.extend(ui.pointer_up(app, to));
+                self.pressed = false;
+                self.next();
+            }
+            AfterMove::PickUp { block, to: place } => {
+                out.events.extend(ui.pointer_down(app, to));
+                self.pressed = true;
+                let target = drop_point(app, ui, block, &place).ok_or_else(|| {
+                    self.fail(format!("{place:?} is not a place in the goal view"))
+                })?;
+                self.glide(target, AfterMove::Drop);
+            }
+        }
+        Ok(())
     }
 
     /// Clicks the button that opens `menu` (unless it is open), then seeks
