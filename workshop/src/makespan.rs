@@ -10,7 +10,8 @@
 //!   collision rule of [`crate::execution::schedule`]);
 //! - no two interfere ([`crate::execution::schedule::interference`], both
 //!   ways), so that every order within the step is valid and reaches the
-//!   same arrangement.
+//!   same arrangement;
+//! - the arms on one rail keep their order ([`crate::world::rail`]).
 //!
 //! The search is A* on the number of time steps, with ties broken towards
 //! the cheaper plan. Its heuristic ([`makespan_bound`]) is admissible: each
@@ -143,6 +144,7 @@ fn steps(world: &World) -> Vec<Vec<Operation>> {
     let mut out = Vec::new();
     let mut chosen: Vec<Operation> = Vec::new();
     fn extend(
+        ws: &crate::world::Workspace,
         ops: &[Operation],
         k: usize,
         chosen: &mut Vec<Operation>,
@@ -163,12 +165,14 @@ fn steps(world: &World) -> Vec<Vec<Operation>> {
         });
         if fits {
             chosen.push(op);
-            extend(ops, k + 1, chosen, out);
+            if crate::world::rail::step_allowed(ws, chosen.iter()) {
+                extend(ws, ops, k + 1, chosen, out);
+            }
             chosen.pop();
         }
-        extend(ops, k + 1, chosen, out);
+        extend(ws, ops, k + 1, chosen, out);
     }
-    extend(&ops, 0, &mut chosen, &mut out);
+    extend(world.workspace(), &ops, 0, &mut chosen, &mut out);
     out
 }
 

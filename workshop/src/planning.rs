@@ -487,6 +487,18 @@ fn scheduled(
             final_world = again;
         }
     }
+    if crate::execution::schedule::rail_positions(world.workspace(), &operations, &schedule)
+        .is_err()
+    {
+        // Both schedulers keep the rails by construction; one step per time
+        // step always keeps them (`Workspace::with_rails` checks every
+        // arm's reach against its rail).
+        debug_assert!(false, "a schedule broke the rail order");
+        schedule = Schedule {
+            time_steps: (0..operations.len()).map(|i| vec![i]).collect(),
+            time_of: (0..operations.len()).collect(),
+        };
+    }
     let order = PartialOrder::in_workspace(world.workspace(), &operations);
     let executed = Plan {
         steps: plan_steps(world, &operations),

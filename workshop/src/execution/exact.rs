@@ -18,7 +18,9 @@
 //! - an arm does one action per time step and holds one block at a time: it
 //!   grasps only when its gripper is empty, and the next action after a
 //!   grasp is the move's placing action (possibly after waiting);
-//! - at most one arm works in a zone in a time step.
+//! - at most one arm works in a zone in a time step;
+//! - the arms on one rail keep their order and leave room for each other
+//!   ([`crate::world::rail`]).
 //!
 //! Every schedule that keeps these rules, read in time order, is a valid
 //! plan of the same cost that reaches the same arrangement: the block facts
@@ -99,6 +101,8 @@ struct Problem {
     /// the end), which makes it unlike every other arm.
     pinned: Vec<bool>,
     zones: usize,
+    /// The workspace, for its rails ([`crate::world::rail`]).
+    ws: Workspace,
 }
 
 /// Whether the fact is about an arm's gripper rather than about blocks.
@@ -176,6 +180,7 @@ impl Problem {
             reach: ws.arms().iter().map(|a| a.reach.clone()).collect(),
             pinned,
             zones: ws.zones().len(),
+            ws: ws.clone(),
         }
     }
 
@@ -383,6 +388,9 @@ impl Search<'_> {
                     .collect()
             };
             for arm in candidates {
+                if !self.rails_allow(i, arm) {
+                    continue;
+                }
                 self.chosen.push((i, arm));
                 let used = (arms_used | 1 << arm.index(), zones_used | 1 << zone);
                 let ok = self.choose(ready, k + 1, done, t, used);
@@ -398,6 +406,22 @@ impl Search<'_> {
         self.choose(ready, k + 1, done, t, used)
     }
 
+    /// Whether step `i` done by `arm` may join the steps chosen for this
+    /// time step as far as the rails are concerned.
+    fn rails_allow(&self, i: usize, arm: ArmId) -> bool {
+        let p = self.p;
+        if p.ws.rails().is_empty() {
+            return true;
+        }
+        let ops: Vec<Operation> = self
+            .chosen
+            .iter()
+            .map(|&(k, a)| with_arm(&p.ops[k], a))
+            .chain([with_arm(&p.ops[i], arm)])
+            .collect();
+        crate::world::rail::step_allowed(&p.ws, &ops)
+    }
+
     /// The arms that can grasp for move `m` now, one per class of
     /// interchangeable arms (same reach, empty gripper, unused this step).
     fn free_arms(&self, m: usize, arms_used: u64) -> Vec<ArmId> {
@@ -409,7 +433,11 @@ impl Search<'_> {
                 continue;
             }
             let same = |o: &ArmId| {
-                p.reach[o.index()] == p.reach[a] && !p.pinned[o.index()] && !p.pinned[a]
+                p.reach[o.index()] == p.reach[a]
+                    && !p.pinned[o.index()]
+                    && !p.pinned[a]
+                    && p.ws.rail_of(*o).is_none()
+                    && p.ws.rail_of(arm).is_none()
             };
             if out.iter().any(same) {
                 continue;

@@ -272,6 +272,16 @@ impl Schedule {
     /// Schedules `ops` (a valid sequential plan) as described in the module
     /// documentation.
     pub fn new(ops: &[Operation], order: &PartialOrder) -> Schedule {
+        Schedule::build(None, ops, order)
+    }
+
+    /// [`Schedule::new`] in `ws`: a step also waits for a time step in which
+    /// the arms of its rail leave room for it ([`crate::world::rail`]).
+    pub fn new_in(ws: &Workspace, ops: &[Operation], order: &PartialOrder) -> Schedule {
+        Schedule::build(Some(ws), ops, order)
+    }
+
+    fn build(ws: Option<&Workspace>, ops: &[Operation], order: &PartialOrder) -> Schedule {
         let mut time_steps: Vec<Vec<usize>> = Vec::new();
         let mut time_of = Vec::with_capacity(ops.len());
         for (i, op) in ops.iter().enumerate() {
@@ -282,9 +292,10 @@ impl Schedule {
                 .max()
                 .unwrap_or(0);
             while t < time_steps.len()
-                && time_steps[t]
+                && (time_steps[t]
                     .iter()
                     .any(|&k| ops[k].arm() == op.arm() || ops[k].zone() == op.zone())
+                    || ws.is_some_and(|ws| !rails_allow(ws, ops, &time_steps[t], op)))
             {
                 t += 1;
             }
@@ -311,7 +322,7 @@ impl Schedule {
     /// Builds the partial order and the schedule of `ops` in `ws`.
     pub fn of_in(ws: &Workspace, ops: &[Operation]) -> (PartialOrder, Schedule) {
         let order = PartialOrder::in_workspace(ws, ops);
-        let schedule = Schedule::new(ops, &order);
+        let schedule = Schedule::new_in(ws, ops, &order);
         (order, schedule)
     }
 
@@ -388,6 +399,91 @@ pub fn gantt(ws: &Workspace, ops: &[Operation], schedule: &Schedule) -> String {
         out.push_str(&row(&arm.name, &cells[a]));
     }
     out
+}
+
+/// Whether `op` may join the steps `step` of `ops` in one time step as far
+/// as the rails of `ws` are concerned.
+fn rails_allow(ws: &Workspace, ops: &[Operation], step: &[usize], op: &Operation) -> bool {
+    crate::world::rail::step_allowed(ws, step.iter().map(|&k| &ops[k]).chain([op]))
+}
+
+/// A time step in which the arms of a rail cannot all stand in order.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("time step {time_step}: the arms on rail {rail} cannot keep their order: {detail}")]
+pub struct RailViolation {
+    /// 1-based, as the Gantt chart numbers them.
+    pub time_step: usize,
+    pub rail: String,
+    pub detail: String,
+}
+
+/// Where every arm on a rail stands: `positions[t][a]` is arm `a`'s zone
+/// at the start (`t = 0`) and during time step `t` (1-based), `None` for an
+/// arm on no rail. An arm that acts is over the zone it works in; an idle
+/// arm stays where it was unless the order makes it move aside
+/// ([`crate::world::rail::place`]). Refuses a schedule in which a time
+/// step's working arms on one rail have crossed, share a zone, or leave
+/// too little room for the others.
+pub fn rail_positions(
+    ws: &Workspace,
+    ops: &[Operation],
+    schedule: &Schedule,
+) -> Result<Vec<Vec<Option<crate::world::ZoneId>>>, RailViolation> {
+    use crate::world::ZoneId;
+    let mut now: Vec<Option<ZoneId>> = vec![None; ws.arms().len()];
+    for rail in ws.rails() {
+        for (&a, &z) in rail.arms.iter().zip(&rail.start) {
+            now[a.index()] = Some(z);
+        }
+    }
+    let mut out = vec![now.clone()];
+    for (t, step) in schedule.time_steps.iter().enumerate() {
+        for rail in ws.rails() {
+            let mut fixed = vec![None; rail.arms.len()];
+            for &i in step {
+                if let Some(k) = rail.arms.iter().position(|&a| a == ops[i].arm()) {
+                    fixed[k] = Some(ops[i].zone().index());
+                }
+            }
+            let previous: Vec<usize> = rail
+                .arms
+                .iter()
+                .map(|a| now[a.index()].map_or(0, |z| z.index()))
+                .collect();
+            let Some(placed) = crate::world::rail::place(&fixed, &previous, ws.zones().len())
+            else {
+                let working: Vec<String> = rail
+                    .arms
+                    .iter()
+                    .zip(&fixed)
+                    .filter_map(|(&a, z)| {
+                        z.map(|z| {
+                            format!(
+                                "{} works in {}",
+                                ws.arm_name(a),
+                                ws.zone_name(ZoneId(z as u32))
+                            )
+                        })
+                    })
+                    .collect();
+                let order: Vec<String> = rail.arms.iter().map(|&a| ws.arm_name(a)).collect();
+                return Err(RailViolation {
+                    time_step: t + 1,
+                    rail: rail.name.clone(),
+                    detail: format!(
+                        "{} (left to right the rail carries {})",
+                        working.join(" and "),
+                        order.join(", ")
+                    ),
+                });
+            };
+            for (&a, p) in rail.arms.iter().zip(placed) {
+                now[a.index()] = Some(ZoneId(p as u32));
+            }
+        }
+        out.push(now.clone());
+    }
+    Ok(out)
 }
 
 /// A grasp and the placing action that ends it, by one arm. `grasp` is
@@ -478,9 +574,10 @@ fn earliest(
         .max()
         .unwrap_or(0);
     while t < steps.len()
-        && steps[t]
+        && (steps[t]
             .iter()
             .any(|&k| ops[k].arm() == op.arm() || ops[k].zone() == op.zone())
+            || !rails_allow(ws, ops, &steps[t], op))
     {
         t += 1;
     }

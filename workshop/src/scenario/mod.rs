@@ -15,6 +15,8 @@
 //! name = "arm1"
 //! reach = ["table1"]          # omitted: every zone
 //! # holding = "block_d"       # a block in the gripper at the start
+//! # rail = "main"             # a shared rail: its arms keep their order
+//! # position = "table1"       # where an arm on a rail starts
 //!
 //! [[blocks]]
 //! name = "block_a"            # shape, size, colour, fragile, move_cost,
@@ -175,6 +177,10 @@ struct ArmFile {
     reach: Option<Vec<String>>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     holding: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    rail: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    position: Option<String>,
 }
 
 #[derive(Debug, Default, Deserialize, Serialize)]
@@ -234,7 +240,8 @@ impl ScenarioFile {
         let zones = self.resolve_zones();
         let arms = self.resolve_arms()?;
         let blocks = self.resolve_blocks(&zones)?;
-        let ws = Arc::new(Workspace::new(zones, arms, blocks)?);
+        let rails = self.resolve_rails()?;
+        let ws = Arc::new(Workspace::new(zones, arms, blocks)?.with_rails(rails)?);
         let world = self.initial_world(&ws)?;
         let goal = self.resolve_goal(&ws)?;
         Ok(Scenario {
@@ -283,6 +290,34 @@ impl ScenarioFile {
             });
         }
         Ok(arms)
+    }
+
+    /// The shared rails, in the order of their first arm, each with its
+    /// arms in file order (left to right) and their given positions.
+    #[allow(clippy::type_complexity)]
+    fn resolve_rails(&self) -> Result<Vec<(String, Vec<(ArmId, Option<ZoneId>)>)>, ScenarioError> {
+        let mut rails: Vec<(String, Vec<(ArmId, Option<ZoneId>)>)> = Vec::new();
+        for (i, a) in self.arms.iter().enumerate() {
+            let position = match &a.position {
+                Some(n) => Some(self.zone_id(n, &format!("the position of arm {}", a.name))?),
+                None => None,
+            };
+            let Some(rail) = &a.rail else {
+                if position.is_some() {
+                    return Err(WorkspaceError::from(
+                        crate::world::RailError::PositionWithoutRail(a.name.clone()),
+                    )
+                    .into());
+                }
+                continue;
+            };
+            let entry = (ArmId(i as u32), position);
+            match rails.iter_mut().find(|(n, _)| n == rail) {
+                Some((_, arms)) => arms.push(entry),
+                None => rails.push((rail.clone(), vec![entry])),
+            }
+        }
+        Ok(rails)
     }
 
     fn resolve_blocks(&self, zones: &[Zone]) -> Result<Vec<Block>, ScenarioError> {
@@ -445,6 +480,10 @@ impl ScenarioFile {
                 reach: (a.reach.len() != all_zones)
                     .then(|| a.reach.iter().map(|&z| ws.zone_name(z)).collect()),
                 holding: s.world.held(a.id).map(|b| ws.block_name(b)),
+                rail: ws.rail_of(a.id).map(|(r, _)| ws.rails()[r].name.clone()),
+                position: ws
+                    .rail_of(a.id)
+                    .map(|(r, k)| ws.zone_name(ws.rails()[r].start[k])),
             })
             .collect();
         let blocks = ws

@@ -6,6 +6,7 @@
 //!   named as a table;
 //! - [`block`]: blocks and their properties (size, shape, fragile, cost);
 //! - [`arm`]: arms and their reach, the operations an arm performs;
+//! - [`rail`]: arms on a shared rail, which keep their order;
 //! - [`workspace`]: the fixed description, and the static questions the
 //!   rules ask;
 //! - [`state`]: the arrangement, the rules that check and apply an
@@ -15,12 +16,14 @@
 
 pub mod arm;
 pub mod block;
+pub mod rail;
 pub mod state;
 pub mod workspace;
 pub mod zone;
 
 pub use arm::{ActionKind, ArmId, Operation, RobotArm};
 pub use block::{Block, BlockId, Colour, Shape};
+pub use rail::{Rail, RailError};
 pub use state::{ActionError, Event, Fact, InvariantError, Position, Spot, World};
 pub use workspace::{
     is_count_name, is_valid_name, Workspace, WorkspaceError, MAX_ZONES, RESERVED_NAMES,

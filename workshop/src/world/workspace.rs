@@ -23,6 +23,7 @@
 
 use crate::world::{ArmId, RobotArm};
 use crate::world::{Block, BlockId};
+use crate::world::{Rail, RailError};
 use crate::world::{Zone, ZoneId};
 
 /// The largest number of zones a workspace may have. The assignment asks for
@@ -53,6 +54,8 @@ pub enum WorkspaceError {
         "`{0}` is reserved for the free-slot counts of zones with slots and cannot name an object"
     )]
     CountName(String),
+    #[error("{0}")]
+    Rail(#[from] crate::world::RailError),
 }
 
 /// Whether `name` is one of the count objects `count0`, `count1`... of
@@ -83,6 +86,8 @@ pub struct Workspace {
     zones: Vec<Zone>,
     arms: Vec<RobotArm>,
     blocks: Vec<Block>,
+    /// The shared rails ([`crate::world::rail`]); empty by default.
+    rails: Vec<Rail>,
 }
 
 impl Workspace {
@@ -162,7 +167,108 @@ impl Workspace {
             zones,
             arms,
             blocks,
+            rails: Vec::new(),
         })
+    }
+
+    /// The workspace with its arms on `rails`, each given as its name and
+    /// its arms left to right with their start zones (`None`: derived, see
+    /// below). Checks the rules of [`crate::world::rail`]: no more arms on
+    /// a rail than zones, start zones strictly increasing, and every zone of
+    /// an arm's reach one it can be over. A derived start is the first zone
+    /// of the arm's reach, or one right of the arm before it when that is
+    /// further right. An arm on no rail has its own track.
+    pub fn with_rails(
+        mut self,
+        rails: Vec<(String, Vec<(ArmId, Option<ZoneId>)>)>,
+    ) -> Result<Workspace, WorkspaceError> {
+        let zones = self.zones.len();
+        let mut out = Vec::new();
+        for (name, arms) in rails {
+            let m = arms.len();
+            if m > zones {
+                return Err(RailError::TooManyArms {
+                    rail: name,
+                    arms: m,
+                    zones,
+                }
+                .into());
+            }
+            for (k, &(arm, _)) in arms.iter().enumerate() {
+                let a = self
+                    .arm(arm)
+                    .ok_or_else(|| WorkspaceError::UnknownZone(format!("rail {name}")))?;
+                if let Some(&z) = a
+                    .reach
+                    .iter()
+                    .find(|z| z.index() < k || z.index() + m > zones + k)
+                {
+                    return Err(RailError::ReachBlocked {
+                        rail: name,
+                        arm: a.name.clone(),
+                        zone: self.zone_name(z),
+                        left: k,
+                        right: m - 1 - k,
+                        zones_left: z.index(),
+                        zones_right: zones - 1 - z.index(),
+                    }
+                    .into());
+                }
+            }
+            let mut start: Vec<ZoneId> = Vec::with_capacity(m);
+            for (k, &(arm, given)) in arms.iter().enumerate() {
+                let z = match given {
+                    Some(z) if z.index() >= zones => {
+                        return Err(WorkspaceError::UnknownZone(format!(
+                            "the position of {}",
+                            self.arm_name(arm)
+                        )))
+                    }
+                    Some(z) => z,
+                    None => {
+                        let first = self.arms[arm.index()]
+                            .reach
+                            .first()
+                            .map_or(k, |z| z.index());
+                        let after = start.last().map_or(0, |p| p.index() + 1);
+                        ZoneId(first.max(after).min(zones - m + k) as u32)
+                    }
+                };
+                if let Some(&before) = start.last() {
+                    if z <= before {
+                        return Err(RailError::OutOfOrder {
+                            rail: name,
+                            left: self.arm_name(arms[k - 1].0),
+                            left_zone: self.zone_name(before),
+                            right: self.arm_name(arm),
+                            right_zone: self.zone_name(z),
+                        }
+                        .into());
+                    }
+                }
+                start.push(z);
+            }
+            out.push(Rail {
+                name,
+                arms: arms.iter().map(|&(a, _)| a).collect(),
+                start,
+            });
+        }
+        self.rails = out;
+        Ok(self)
+    }
+
+    /// The shared rails, in the order of their first arm.
+    pub fn rails(&self) -> &[Rail] {
+        &self.rails
+    }
+
+    /// The rail `arm` hangs on and its place on it (0: leftmost), if any.
+    pub fn rail_of(&self, arm: ArmId) -> Option<(usize, usize)> {
+        self.rails
+            .iter()
+            .enumerate()
+            .find_map(|(r, rail)| rail.arms.iter().position(|&a| a == arm).map(|k| (r, k)))
     }
 
     /// The zones, in display order (`zones()[i].id == ZoneId(i)`).
