@@ -59,6 +59,9 @@ const OPTIMAL: &[(&str, u64)] = &[
     // See the file: bringing the pallet round (cost 4 + 20) beats carrying
     // the heavy block (cost 40).
     ("action-costs", 24),
+    // Two blocks, each moved once; the rail changes the makespan, not the
+    // actions (see the file).
+    ("rail-shuttle", 4),
 ];
 
 /// Scenarios with two or more arms that share the work, where the

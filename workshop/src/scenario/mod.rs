@@ -277,6 +277,15 @@ impl ScenarioFile {
         let mut arms = Vec::new();
         for (i, a) in self.arms.iter().enumerate() {
             let reach = match &a.reach {
+                // On a rail, the zones the arm can be over: the arms left
+                // and right of it need a zone each.
+                None if a.rail.is_some() => {
+                    let on_rail = |b: &&ArmFile| b.rail == a.rail;
+                    let left = self.arms[..i].iter().filter(on_rail).count();
+                    let right = self.arms[i + 1..].iter().filter(on_rail).count();
+                    let end = self.zones.len().saturating_sub(right);
+                    (left..end).map(|z| ZoneId(z as u32)).collect()
+                }
                 None => (0..self.zones.len()).map(|z| ZoneId(z as u32)).collect(),
                 Some(names) => names
                     .iter()
