@@ -162,6 +162,7 @@ impl Animation {
             moving: Vec::new(),
         };
         let ws = self.before.workspace();
+        self.move_aside(geo, &mut pose);
         for ev in &self.events {
             let arm = ev.arm();
             let block = ev.block();
@@ -234,6 +235,59 @@ impl Animation {
             pose.moving.push(block);
         }
         pose
+    }
+}
+
+impl Animation {
+    /// Idle arms on a shared rail that stand in the way of this step's
+    /// working arms slide aside along the rail during the travel phase and
+    /// come back during the return phase, in step with the working arms
+    /// (see [`workshop::world::rail`]: every arm then moves between two
+    /// ordered positions at the same pace, so no two arms of a rail ever
+    /// cross or meet over one zone).
+    fn move_aside(&self, geo: &SceneGeometry, pose: &mut ScenePose) {
+        let ws = self.before.workspace();
+        for rail in ws.rails() {
+            let mut fixed = vec![None; rail.arms.len()];
+            for ev in &self.events {
+                if let Some(k) = rail.arms.iter().position(|&a| a == ev.arm()) {
+                    fixed[k] = Some(ev.op.zone().index());
+                }
+            }
+            let start: Vec<usize> = rail.start.iter().map(|z| z.index()).collect();
+            let Some(placed) = workshop::world::rail::place(&fixed, &start, ws.zones().len())
+            else {
+                continue;
+            };
+            for (k, &arm) in rail.arms.iter().enumerate() {
+                if fixed[k].is_some() || placed[k] == start[k] {
+                    continue;
+                }
+                let (Some(g), Some(col), Some(p)) = (
+                    geo.arms.get(arm.index()),
+                    geo.columns.get(placed[k]),
+                    pose.arms.get_mut(arm.index()),
+                ) else {
+                    continue;
+                };
+                let aside = Pt::new(col.centre().x, g.home.y);
+                let t = self.t;
+                let grip = if t < PHASES[0] {
+                    g.home.lerp(aside, smoothstep(t / PHASES[0]))
+                } else if t < PHASES[3] {
+                    aside
+                } else {
+                    aside.lerp(g.home, smoothstep((t - PHASES[3]) / (1.0 - PHASES[3])))
+                };
+                let dx = grip.x - p.grip.x;
+                p.grip = grip;
+                if let Some(b) = p.holding {
+                    if let Some(r) = pose.blocks.get_mut(b.index()) {
+                        r.x += dx;
+                    }
+                }
+            }
+        }
     }
 }
 
@@ -329,5 +383,88 @@ mod tests {
         let p = anim.pose(&geo);
         assert_eq!(p.arms[0].holding, None);
         assert_eq!(p.blocks[a], end_rect);
+    }
+
+    /// Random generated scenarios with every arm on one rail, random valid
+    /// plans, their greedy schedule played frame by frame: at every sampled
+    /// moment the rail's arms are strictly in order, and while they work
+    /// (between travel and return) and at the ends of each step they are
+    /// over different zones.
+    #[test]
+    fn arms_on_one_rail_are_never_drawn_crossed() {
+        use rand::seq::SliceRandom;
+        use rand::{Rng, SeedableRng};
+        use workshop::execution::schedule::Schedule;
+        use workshop::scenario::generate::{generate, GenParams};
+        let l = Layout::new(1280.0, 800.0);
+        let mut rng = rand::rngs::StdRng::seed_from_u64(16);
+        let mut moments = 0;
+        for case in 0..60 {
+            let arms = rng.gen_range(2..4);
+            let p = GenParams {
+                blocks: rng.gen_range(1..8),
+                arms,
+                zones: arms + rng.gen_range(0..3),
+                seed: case,
+            };
+            let mut text = String::new();
+            for line in generate(&p).unwrap().to_toml().lines() {
+                if !line.starts_with("reach = ") {
+                    text.push_str(line);
+                    text.push('\n');
+                }
+                if line == "[[arms]]" {
+                    text.push_str("rail = \"main\"\n");
+                }
+            }
+            let sc = Scenario::from_toml(&text).unwrap();
+            let ws = sc.workspace();
+            let geo = SceneGeometry::new(l.workspace, ws.zones().len(), 6.0, ws, true, l.font);
+            let mut w = sc.world.clone();
+            let mut ops = Vec::new();
+            for _ in 0..12 {
+                let Some(&op) = w.applicable().choose(&mut rng) else {
+                    break;
+                };
+                w.apply(&op).unwrap();
+                ops.push(op);
+            }
+            let (ops, _, schedule) = Schedule::best_of(ws, &ops);
+            let column = |x: f32| geo.columns.iter().position(|c| c.x <= x && x < c.right());
+            let mut world = sc.world.clone();
+            for step in &schedule.time_steps {
+                let before = world.clone();
+                let events: Vec<Event> = step
+                    .iter()
+                    .map(|&i| world.apply(&ops[i]).unwrap())
+                    .collect();
+                let mut anim = Animation::new(before, world.clone(), events);
+                for f in 0..=40 {
+                    anim.t = f as f32 / 40.0;
+                    let pose = anim.pose(&geo);
+                    let xs: Vec<f32> = ws.rails()[0]
+                        .arms
+                        .iter()
+                        .map(|a| pose.arms[a.index()].grip.x)
+                        .collect();
+                    assert!(
+                        xs.windows(2).all(|p| p[0] < p[1]),
+                        "case {case}: crossed at {}: {xs:?}",
+                        anim.t
+                    );
+                    let still = anim.t <= 0.0 || anim.t >= 1.0;
+                    if still || (PHASES[0] <= anim.t && anim.t < PHASES[3]) {
+                        let cols: Vec<Option<usize>> = xs.iter().map(|&x| column(x)).collect();
+                        assert!(
+                            cols.windows(2).all(|p| p[0].is_some() && p[0] < p[1]),
+                            "case {case}: one zone at {}: {cols:?}",
+                            anim.t
+                        );
+                    }
+                    moments += 1;
+                }
+            }
+        }
+        assert!(moments > 1000, "{moments}");
     }
 }

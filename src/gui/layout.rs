@@ -253,7 +253,14 @@ impl SceneGeometry {
                 // Spread the arms' homes over the width, each above its own
                 // reach.
                 let spread = self.area.x + self.area.w * (i as f32 + 1.0) / (n as f32 + 1.0);
-                let x = spread.clamp(lo + (hi - lo) * 0.15, hi - (hi - lo) * 0.15);
+                let mut x = spread.clamp(lo + (hi - lo) * 0.15, hi - (hi - lo) * 0.15);
+                // An arm on a shared rail rests over its start zone, so
+                // that the arms of a rail rest in order, one per column.
+                if let Some((r, k)) = ws.rail_of(arm.id) {
+                    if let Some(c) = self.columns.get(ws.rails()[r].start[k].index()) {
+                        x = c.centre().x;
+                    }
+                }
                 // A gantry arm: the carriage slides along the rail, a
                 // telescopic column drops from it, and a two-link wrist
                 // (short links, fixed bend) carries the gripper. Long
