@@ -303,9 +303,8 @@ impl ScenarioFile {
 
     /// The shared rails, in the order of their first arm, each with its
     /// arms in file order (left to right) and their given positions.
-    #[allow(clippy::type_complexity)]
-    fn resolve_rails(&self) -> Result<Vec<(String, Vec<(ArmId, Option<ZoneId>)>)>, ScenarioError> {
-        let mut rails: Vec<(String, Vec<(ArmId, Option<ZoneId>)>)> = Vec::new();
+    fn resolve_rails(&self) -> Result<Vec<crate::world::rail::RailSpec>, ScenarioError> {
+        let mut rails: Vec<crate::world::rail::RailSpec> = Vec::new();
         for (i, a) in self.arms.iter().enumerate() {
             let position = match &a.position {
                 Some(n) => Some(self.zone_id(n, &format!("the position of arm {}", a.name))?),

@@ -31,6 +31,10 @@
 
 use crate::world::{ArmId, Operation, Workspace, ZoneId};
 
+/// A rail as a scenario declares it: its name, and its arms left to right
+/// with their start zones (`None`: derived).
+pub type RailSpec = (String, Vec<(ArmId, Option<ZoneId>)>);
+
 /// A shared rail and the arms on it.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Rail {

@@ -180,7 +180,7 @@ impl Workspace {
     /// further right. An arm on no rail has its own track.
     pub fn with_rails(
         mut self,
-        rails: Vec<(String, Vec<(ArmId, Option<ZoneId>)>)>,
+        rails: Vec<crate::world::rail::RailSpec>,
     ) -> Result<Workspace, WorkspaceError> {
         let zones = self.zones.len();
         let mut out = Vec::new();
