@@ -79,9 +79,13 @@ impl Xvfb {
         for n in 140..200 {
             let socket = format!("/tmp/.X11-unix/X{n}");
             let lock = format!("/tmp/.X{n}-lock");
-            if Path::new(&socket).exists() || Path::new(&lock).exists() {
+            if Path::new(&lock).exists() && !stale(&lock) {
                 continue;
             }
+            // A server that was killed leaves its lock and socket behind;
+            // its display is free again.
+            let _ = std::fs::remove_file(&lock);
+            let _ = std::fs::remove_file(&socket);
             let child = Command::new("Xvfb")
                 .arg(format!(":{n}"))
                 .args([
@@ -115,8 +119,28 @@ impl Xvfb {
     }
 }
 
+/// Whether the X lock file `lock` names a process that no longer runs.
+fn stale(lock: &str) -> bool {
+    std::fs::read_to_string(lock)
+        .ok()
+        .and_then(|t| t.trim().parse::<u32>().ok())
+        .is_some_and(|pid| !Path::new(&format!("/proc/{pid}")).exists())
+}
+
 impl Drop for Xvfb {
     fn drop(&mut self) {
+        // SIGTERM lets the server remove its lock and socket; SIGKILL if it
+        // does not end within two seconds.
+        let _ = Command::new("kill")
+            .args(["-TERM", &self.child.id().to_string()])
+            .status();
+        let start = Instant::now();
+        while start.elapsed() < Duration::from_secs(2) {
+            if let Ok(Some(_)) = self.child.try_wait() {
+                return;
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
         let _ = self.child.kill();
         let _ = self.child.wait();
     }
