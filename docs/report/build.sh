@@ -43,11 +43,14 @@ scaling_seeds=(1 2 3)
 scaling_zones=3
 scaling_configs=('astar(lmcut())' 'lazy_greedy([ff()], preferred=[ff()])')
 scaling_limit=10
-# Window screenshots: NAME:SCENARIO:AFTER (AFTER as `gui --after`, or empty).
+# Window screenshots: NAME:SCENARIO:AFTER[:VIEW] (AFTER as `gui --after`,
+# or empty; VIEW as `gui --view`, the Goal tab when omitted).
 screenshots=(
   "start:five-blocks-two-arms:"
   "step:five-blocks-two-arms:plan,step"
   "done:five-blocks-two-arms:plan,execute"
+  "schedule:large-warehouse:plan,execute:schedule"
+  "compare:five-blocks-two-arms:compare:compare"
   "hanoi:tower-of-hanoi:plan"
   "warehouse:large-warehouse:plan,execute"
   "forbidden:forbidden-zones:"
@@ -150,11 +153,12 @@ measure() {
   (cd "$repo" && "$armplan" run --scenario "scenarios/$appendix_scenario.toml" > "$data/raw/run.txt")
 
   say "screenshots under xvfb-run"
-  local shot name scenario after
+  local shot name scenario after view
   for shot in "${screenshots[@]}"; do
-    IFS=: read -r name scenario after <<< "$shot"
+    IFS=: read -r name scenario after view <<< "$shot"
     args=(gui --scenario "$repo/scenarios/$scenario.toml" --screenshot "$figures/shot-$name.png")
     [ -n "$after" ] && args+=(--after "$after")
+    [ -n "$view" ] && args+=(--view "$view")
     xvfb-run -a -s "-screen 0 1280x800x24" "$armplan" "${args[@]}" > /dev/null
   done
 

@@ -21,8 +21,9 @@
 #let shot(name) = image("figures/shot-" + name + ".png")
 #let row(table-name, key) = csv(data + "tables/" + table-name + ".csv").find(r => r.first() == key)
 // Scenarios whose two plans (A* LM-cut, GBFS) were both found, and those
-// of them where GBFS's plan costs more.
-#let scen-rows = csv(data + "tables/scenarios.csv").slice(1).filter(r => r.at(5).match(regex("^[0-9]+$")) != none and r.at(7).match(regex("^[0-9]+$")) != none)
+// of them where GBFS's plan costs more. Columns of scenarios.csv: 5-7 the
+// A* plan's cost, length, makespan; 8-10 the GBFS plan's.
+#let scen-rows = csv(data + "tables/scenarios.csv").slice(1).filter(r => r.at(5).match(regex("^[0-9]+$")) != none and r.at(8).match(regex("^[0-9]+$")) != none)
 #let both-solved = scen-rows.len()
 // The configurations of the heuristic table that solved a scenario.
 #let solvers(key) = {
@@ -30,7 +31,11 @@
   let r = row("heuristics", key)
   range(1, 5).filter(i => r.at(i).match(regex("^[0-9]+$")) != none).map(i => header.at(i)).join(", ")
 }
-#let gbfs-longer = scen-rows.filter(r => int(r.at(7)) > int(r.at(5))).len()
+#let gbfs-longer = scen-rows.filter(r => int(r.at(8)) > int(r.at(5))).len()
+// Scenarios with more than one arm whose optimal plan's makespan (proved
+// the plan's shortest) is below its length: the arms worked in parallel.
+#let parallel = scen-rows.filter(r => int(r.at(3)) > 1 and r.at(7).match(regex("^[0-9]+$")) != none and int(r.at(7)) < int(r.at(6)))
+#let multi-arm = scen-rows.filter(r => int(r.at(3)) > 1).len()
 
 #align(center)[
   #text(size: 16pt, weight: "bold")[armplan: a planning system for robot arms] \
@@ -50,8 +55,8 @@ animated execution of the plan it returns. This is the Blocks World, one of
 the oldest planning domains: its states are towers of blocks, its actions
 pick up, put down, stack and unstack, and optimal planning in it is
 NP-hard. The workshop adds arms with limited reach, several tables,
-blocks of different sizes, fragile blocks, forbidden zones and action
-costs.
+blocks of different sizes, fragile blocks, forbidden zones, action
+costs and tables with a limited number of slots.
 
 armplan is written in Rust rather than the suggested Python. It has its own
 planner (PDDL parser, grounder, search and heuristics), with Fast Downward
@@ -142,8 +147,9 @@ on a block at least as large) and fragility (`not (fragile ?bottom)`) are
 preconditions. Costs are per block (`move-cost`): with unit costs, plan
 cost equals plan length. Collisions are not in PDDL: two arms in one zone
 at the same time is a scheduling question, so the state space does not
-grow with time. Zones have room for any number of towers; that keeps every
-arrangement reachable.
+grow with time. Zones have room for any number of towers, which keeps
+every arrangement reachable; zones with a number of slots, as the Tower of
+Hanoi's pegs, use a second domain (@ext).
 
 *States and transitions.* The generated problem of the appendix
 (@appendix) starts with `block_a` on `block_b` on `table1` and `block_d` on
@@ -245,18 +251,61 @@ block's state and the last action. Define Goal lets the user drag blocks
 in the goal view; a drop the goal cannot allow (onto a fragile or smaller
 block, into a forbidden zone) is refused with its reason.
 
+#figure(
+  grid(columns: 2, gutter: 6pt, shot("schedule"), shot("compare")),
+  caption: [Left: the Schedule tab, the large warehouse after executing
+  GBFS's plan (`--after plan,execute --view schedule`): one lane per arm,
+  one bar per action (↑ pick, ↓ place) coloured by its block, the time
+  cursor at the end and the timeline slider under the lanes; the blocks
+  moved away and back show the detours of a greedy plan. Right: the
+  Compare tab on the default scenario before planning (`--after compare
+  --view compare`): extension 8's configurations and `lama-first`, each
+  row with time, expanded states, cost and makespan as bars.],
+  kind: image,
+) <tabs>
+
+*Schedule and Compare.* Under the workspace, tabs switch the goal view
+for two others (@tabs). The Schedule tab draws the plan's parallel
+schedule as a Gantt chart; the slider replays the plan to any time step,
+forwards or back, with the simulation's rules, so the world is always at a
+time-step boundary. The Compare tab runs extension 8 where the user is:
+the five configurations, one after the other, on the current state and
+goal with the selected backend, on a background thread that Cancel stops;
+a click on a row loads its plan. An objective toggle beside the
+configuration chooses what Plan minimises, cost or makespan. The plan list
+scrolls and follows the executing step, and after an execution the status
+says whether the goal was reached.
+
+*Scripts and video.* `armplan gui --script FILE` plays a script of UI
+events (clicks, drags, keys, waits, captions), and `--record OUT` encodes
+the frames as a GIF, or as a video through `ffmpeg`. The README's GIF and
+the demo video are made this way by `docs/video/build.sh`.
+
 = Tests and results
 
 The test suite runs unit tests on hand-checked tasks, golden files,
-property tests, the binary's subcommands, and the real window under Xvfb.
+property tests (the simulation and both domains, with and without slots,
+accept the same operations), the binary's subcommands, and the real window
+under Xvfb. A cross-validation test pins the expansion counts of both
+backends on the scenarios. Every console example of the README and of
+`scenarios/README.md` is run by a test and compared line by line, timing
+and memory figures wildcarded, so a change of behaviour fails a test
+rather than leaving the README stale. A monkey test drives the window with
+seeded random clicks, drags and keys, during planning and execution too,
+and between bursts checks the world's invariants over `--control-stdin`
+and that the window still answers. A tidy test keeps module docs on every
+file, printing to the binary and `unwrap` to tests. CI runs all of it, with
+Fast Downward and Xvfb required, and a fuzzing campaign.
 Here we report the measurements of the build. @scen lists the
 #numbers.scenarios bundled scenarios and the plans found by the native
 planner: A\* with LM-cut (optimal) and lazy greedy best-first search with
 FF and preferred operators (GBFS, satisficing).
 
 #figure(
-  data-table("scenarios", text-cols: (0, 4), groups: (("", 5), ([A\* LM-cut], 2), ([GBFS FF], 2))),
-  caption: [The scenarios and the cost and length of the plans found.
+  data-table("scenarios", text-cols: (0, 4), groups: (("", 5), ([A\* LM-cut], 3), ([GBFS FF], 3))),
+  caption: [The scenarios and the plans found: cost, length (actions) and
+  makespan (parallel time steps of the exact scheduler's schedule of that
+  plan; "$m$ ($gt.eq b$)": the scheduler's time ran out with lower bound $b$).
   A status in place of a number: no plan within the time limit.],
 ) <scen>
 
@@ -265,6 +314,25 @@ plans are valid but often longer: #gbfs-longer of the #both-solved
 scenarios both solved have a costlier GBFS plan. In `action-costs` the
 cheapest plan (cost #row("scenarios", "action-costs").at(5), #row("scenarios", "action-costs").at(6) actions)
 is not the shortest one; A\* finds the cheaper.
+
+*Makespan.* Cost counts actions; the makespan counts parallel time steps.
+In #parallel.len() of the #multi-arm scenarios with several arms whose
+plans were both found, the optimal plan's schedule is shorter than the
+plan: the arms work at the same time. A cost-optimal plan need not have
+the shortest schedule; `armplan run --objective makespan` and the window's
+objective toggle search for one that does.
+
+*Tower of Hanoi.* Each table of `tower-of-hanoi` is a peg with one slot,
+so the scenario is the real puzzle: $n$ disks take $2^n - 1$ moves, each a
+pick and a place, so $2(2^n - 1)$ actions.
+#for name in ("tower-of-hanoi", "tower-of-hanoi-5") {
+  let r = row("scenarios", name)
+  if r != none {
+    let n = int(r.at(1))
+    [With #n disks that is #(2 * (calc.pow(2, n) - 1)); A\* with LM-cut
+    found #r.at(6) (`#name`). ]
+  }
+}
 
 #figure(
   data-table("optimal", groups: (("", 1), ("cost", 2), ("expanded", 2), ("search time (s)", 2), ("total time (s)", 2), ("peak memory (MB)", 2))),
@@ -360,7 +428,7 @@ Each output below is the binary's, captured by the build.
   #listing(data + "raw/edge-refused-plan.txt", size: 6.5pt)
 ]
 
-= Extensions
+= Extensions <ext>
 
 All the assignment's extensions but one are implemented. *Several arms*
 (1): arms with their own reach, parallel time steps, one arm per zone per
@@ -373,8 +441,40 @@ arm saves put-downs. LM-cut expanded
 *action costs* (3), *forbidden zones* (4) and *fragile blocks* (6) are
 static facts: the grounder removes them, so they prune operators rather
 than slow the search. *Interactive mode* (7): goals by drag and drop. *The
-heuristic comparison* (8) is @heur. *Multiple grippers* (5) are not
+heuristic comparison* (8) is @heur, and the window's Compare tab runs it
+on the current state (@tabs). *Multiple grippers* (5) are not
 implemented: an arm holds one block.
+
+*Table slots.* A zone with `slots = N` holds at most $N$ towers. Problems
+of such workshops are written for a second domain, `domains/slots.pddl`:
+a zone's free slots are a count, `(free-slots ?l ?n)` over count objects
+linked by a static `next`, and table actions on a slotted zone become
+`pick-up-slotted` and `put-down-slotted`, which name the counts before
+and after. A count rather than slot objects: slots of one zone are
+interchangeable, and slot objects would make the state say which slot
+each tower stands in, multiplying the states. Zones without slots keep
+`domain.pddl`'s actions, so the other scenarios are planned exactly as
+before. The simulation refuses a put-down on a full zone, goal validation
+refuses more goal towers than slots, and the scheduler keeps a slotted
+zone's table actions in plan order. The Tower of Hanoi, with one slot per
+peg, is the real puzzle (@scen, where its plans are checked against
+the puzzle's optimum). Its search effort:
+#for name in ("tower-of-hanoi", "tower-of-hanoi-5") {
+  let r = row("heuristics", name)
+  if r != none [with #row("scenarios", name).at(1) disks, blind A\* expanded #r.at(1) states and LM-cut #r.at(3); ]
+}
+the slot counts add no states to the puzzle's own, since each peg's
+count follows from its towers.
+
+#{
+  let slots = read("/domains/slots.pddl")
+  listing-text(pddl-block(slots, "(:action put-down-slotted"), size: 6.5pt, breakable: false)
+}
+
+*Not built.* Multiple grippers per arm, travel time between zones, and
+arms on rails that move between workshops are not modelled: an arm holds
+one block, reaches its zones without moving, and every action takes one
+time step.
 
 Beyond the assignment: the native planner with LM-cut, FF, h-max, h-add
 and landmarks; an exact parallel scheduler; plan files in three formats;
@@ -394,16 +494,15 @@ that numbers in a report must come from a script.
 *Limitations.* Optimal search does not finish on the largest scenario.
 Collisions are handled only by the scheduler, and the cost objective may
 miss a plan with a shorter schedule (`armplan run --objective makespan`
-searches for one where its search finishes). Zones have unlimited room, so
-the Tower of Hanoi scenario is easier than the three-peg puzzle. An arm has
-one gripper. The window shows the schedule as a plan list, not yet as a
-chart. Block shapes and colours are not in PDDL, so an imported
-problem gets default ones. Some Fast Downward configurations (e.g.
+searches for one where its search finishes). A zone without `slots` has
+unlimited room. An arm has one gripper, and travel between zones takes no
+time. Block shapes and colours are not in PDDL, so an imported problem
+gets default ones. Some Fast Downward configurations (e.g.
 `seq-sat-lama-2011`) are not built natively.
 
 *Possible improvements.* Temporal planning, so that collisions and
-durations enter the model; zone capacities; multi-gripper arms; and
-makespan-optimal search for larger tasks.
+durations enter the model; multi-gripper arms; travel times and rails;
+and makespan-optimal search for larger tasks.
 
 = Appendices <appendix>
 

@@ -61,6 +61,15 @@ def cell(r, field, fmt=str):
     return fmt(r[field])
 
 
+def makespan(r):
+    """The makespan of a plan's schedule: the number alone when the
+    scheduler proved it the plan's shortest, else with its lower bound."""
+    m, lb = r.get("makespan", ""), r.get("makespan_lower_bound", "")
+    if m == "":
+        return "-"
+    return m if lb in ("", m) else f"{m} (\u2265{lb})"
+
+
 def median(xs):
     """The median; of an even count, the upper of the two middle values
     (so that one unsolved run of two counts)."""
@@ -92,6 +101,8 @@ def scenario_facts(repo, name):
         features.append("costs")
     if any("reach" in a for a in arms):
         features.append("reach")
+    if any("slots" in z for z in zones):
+        features.append("slots")
     return placed, len(zones), len(arms), ", ".join(features) or "-"
 
 
@@ -124,10 +135,11 @@ def main():
         o = by.get((t, "native", OPT))
         s = by.get((t, "native", SAT))
         out.append([t, blocks, zones, arms, feats,
-                    cell(o, "cost"), cell(o, "length"), cell(s, "cost"), cell(s, "length")])
+                    cell(o, "cost"), cell(o, "length"), cell(o, "status", lambda _: makespan(o)),
+                    cell(s, "cost"), cell(s, "length"), cell(s, "status", lambda _: makespan(s))])
     write_csv(os.path.join(tables, "scenarios.csv"),
               ["scenario", "blocks", "zones", "arms", "constraints",
-               "cost", "length", "cost", "length"], out)
+               "cost", "length", "makespan", "cost", "length", "makespan"], out)
 
     # Extension 8: expansions and time of each configuration (native).
     out = []
