@@ -229,7 +229,7 @@ Static parts are drawn once off-screen and copied each frame.
 })
 
 #figure(
-  marked("step", ((0.70, 0.045), (0.36, 0.15), (0.005, 0.52), (0.005, 0.73), (0.955, 0.06), (0.955, 0.24), (0.955, 0.41), (0.955, 0.71)), width: 86%),
+  marked("step", ((0.664, 0.045), (0.36, 0.15), (0.005, 0.52), (0.005, 0.73), (0.957, 0.045), (0.955, 0.24), (0.955, 0.38), (0.955, 0.71)), width: 86%),
   caption: [The default scenario during the first time step, made with
   `armplan gui --after plan,step`. (1) The toolbar: the assignment's
   buttons, each with its key. (2) The arms on their rail, with state
@@ -330,7 +330,7 @@ pick and a place, so $2(2^n - 1)$ actions.
   if r != none {
     let n = int(r.at(1))
     [With #n disks that is #(2 * (calc.pow(2, n) - 1)); A\* with LM-cut
-    found #r.at(6) (`#name`). ]
+    found #r.at(6) (#raw(name)). ]
   }
 }
 
@@ -521,7 +521,9 @@ and makespan-optimal search for larger tasks.
   grid(columns: 2, gutter: 4pt, shot("start"), shot("done"), shot("hanoi"), shot("forbidden"), shot("warehouse")),
   caption: [More screenshots. Top: the default scenario before planning
   and after execution (every goal relation checked). Middle: Tower of Hanoi
-  after planning (sizes drawn as widths); forbidden zones before planning
+  after planning (sizes drawn as widths; the square beside each table's
+  name is its one slot, filled when taken; the plan's slotted steps name
+  the counts); forbidden zones before planning
   (each arm's chips under the tables show its reach). Bottom: the large
   warehouse after execution with three arms.],
 )
