@@ -477,7 +477,9 @@ one block, reaches its zones without moving, and every action takes one
 time step.
 
 Beyond the assignment: the native planner with LM-cut, FF, h-max, h-add
-and landmarks; an exact parallel scheduler; plan files in three formats;
+and landmarks (LAMA's `lama-first` and the anytime `seq-sat-lama-2011`,
+which writes each better plan to `sas_plan.N` as Fast Downward does, and
+the admissible landmark cost partitioning); an exact parallel scheduler; plan files in three formats;
 `armplan compare` with plots; a random generator of solvable scenarios;
 and a fuzzing campaign.
 
@@ -497,8 +499,8 @@ miss a plan with a shorter schedule (`armplan run --objective makespan`
 searches for one where its search finishes). A zone without `slots` has
 unlimited room. An arm has one gripper, and travel between zones takes no
 time. Block shapes and colours are not in PDDL, so an imported problem
-gets default ones. Some Fast Downward configurations (e.g.
-`seq-sat-lama-2011`) are not built natively.
+gets default ones. Some Fast Downward components (`lm_zg()`, `lm_hm()`,
+`seq-opt-bjolp`) are not built natively.
 
 *Possible improvements.* Temporal planning, so that collisions and
 durations enter the model; multi-gripper arms; travel times and rails;
