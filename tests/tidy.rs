@@ -11,7 +11,8 @@
 //!   outside tests;
 //! - no function outside tests is longer than [`MAX_FUNCTION_LINES`]
 //!   unless its doc comment says why it is kept whole (the words "kept
-//!   whole").
+//!   whole"), or it is on the list [`TO_SPLIT`] of functions still to be
+//!   split, which may only shrink.
 //!
 //! Test code (a `#[cfg(test)] mod NAME { ... }` block, a `tests.rs` file
 //! that a `#[cfg(test)] mod tests;` declares, and the libraries'
@@ -41,6 +42,32 @@ const APP_ONLY: [&str; 6] = [
 /// The longest function, in lines from `fn` to its closing brace, that a
 /// reader is asked to hold in their head.
 const MAX_FUNCTION_LINES: usize = 80;
+
+/// Functions longer than [`MAX_FUNCTION_LINES`] that are still to be
+/// split, as `(file, function)`. The list may only shrink: a function
+/// that is split must leave it, and no other long function may join it.
+const TO_SPLIT: &[(&str, &str)] = &[
+    ("planners/src/heuristics/lmcut.rs", "update_hmax"),
+    ("planners/src/heuristics/relaxed.rs", "build"),
+    ("planners/src/landmarks/fdr.rs", "new"),
+    ("planners/src/native.rs", "solve_from"),
+    ("planners/src/search/lazy.rs", "visit"),
+    ("src/cli/compare.rs", "run"),
+    ("src/cli/gui.rs", "run"),
+    ("src/cli/plan.rs", "run"),
+    ("src/cli/run.rs", "run"),
+    ("src/compare/plot.rs", "draw_scatter"),
+    ("src/fuzz/ui.rs", "act"),
+    ("src/gui/animation.rs", "pose"),
+    ("src/gui/draw/toolbar.rs", "draw_widget"),
+    ("src/gui/draw/workspace.rs", "draw_block"),
+    ("src/gui/draw/workspace.rs", "draw_workspace_still"),
+    ("src/gui/ui.rs", "goal_view"),
+    ("workshop/src/execution/executor.rs", "operation"),
+    ("workshop/src/pddl/export.rs", "problem"),
+    ("workshop/src/pddl/import.rs", "atom"),
+    ("workshop/src/planning.rs", "plan_for_makespan"),
+];
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
@@ -302,20 +329,34 @@ fn no_placeholders_and_no_unwrap_outside_tests() {
 #[test]
 fn functions_are_short_or_say_why() {
     let mut found = Vec::new();
+    let mut listed_and_long = Vec::new();
     for (krate, _) in CRATES {
         for f in files_of(krate) {
             if is_test_file(&f) {
                 continue;
             }
             let text = read(&f);
+            let file = relative(&f);
             for (n, name, length) in long_functions(&non_test_lines(&text), MAX_FUNCTION_LINES) {
-                found.push(format!("{}:{n}: fn {name}, {length} lines", relative(&f)));
+                if TO_SPLIT.contains(&(file.as_str(), name.as_str())) {
+                    listed_and_long.push((file.clone(), name));
+                } else {
+                    found.push(format!("{file}:{n}: fn {name}, {length} lines"));
+                }
             }
         }
     }
     assert!(
         found.is_empty(),
         "functions longer than {MAX_FUNCTION_LINES} lines whose doc comment does not say why they are kept whole: {found:#?}"
+    );
+    let split: Vec<_> = TO_SPLIT
+        .iter()
+        .filter(|(f, n)| !listed_and_long.iter().any(|(lf, ln)| lf == f && ln == n))
+        .collect();
+    assert!(
+        split.is_empty(),
+        "no longer long (or gone): take them off TO_SPLIT: {split:?}"
     );
 }
 

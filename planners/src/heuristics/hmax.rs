@@ -165,6 +165,11 @@ impl FactLayers {
     /// With `UNIT` (every operator costs 1), only the next layer can
     /// receive facts, so it is kept in registers (`next`) and `ring` is not
     /// used.
+    ///
+    /// The search kernel of h^max, kept whole: its two inner steps are
+    /// already the inlined `count_down` and `settle_layer`, and the rest
+    /// is the state they share, which splitting would pass around in
+    /// every call of the heuristic.
     fn run_words<const W: usize, const UNIT: bool>(&mut self, state: &[u64]) -> Cost {
         debug_assert_eq!((state.len(), self.words), (W, W));
         let mut reached = [0u64; W];
