@@ -471,10 +471,16 @@ count follows from its towers.
   listing-text(pddl-block(slots, "(:action put-down-slotted"), size: 6.5pt, breakable: false)
 }
 
-*Not built.* Multiple grippers per arm, travel time between zones, and
-arms on rails that move between workshops are not modelled: an arm holds
-one block, reaches its zones without moving, and every action takes one
-time step.
+*Shared rails.* Arms declared with `rail = "NAME"` keep their left-to-right
+order: they never pass each other or stand over one zone. The PDDL is
+unchanged, since the arms' positions are not in the planning state; the
+greedy and the exact scheduler, the makespan search and the animation
+respect the rail, an idle arm moves aside, and `rail-shuttle.toml` shows
+the price in schedule length.
+
+*Not built.* Multiple grippers per arm and travel time between zones are
+not modelled: an arm holds one block, reaches its zones without moving,
+and every action takes one time step.
 
 Beyond the assignment: the native planner with LM-cut, FF, h-max, h-add
 and landmarks (LAMA's `lama-first` and the anytime `seq-sat-lama-2011`,
@@ -494,7 +500,7 @@ several agents, the tie-breaking that makes two planners comparable, and
 that numbers in a report must come from a script.
 
 *Limitations.* Optimal search does not finish on the largest scenario.
-Collisions are handled only by the scheduler, and the cost objective may
+Collisions, shared rails included, are handled only by the scheduler, and the cost objective may
 miss a plan with a shorter schedule (`armplan run --objective makespan`
 searches for one where its search finishes). A zone without `slots` has
 unlimited room. An arm has one gripper, and travel between zones takes no
@@ -503,7 +509,8 @@ gets default ones. Some Fast Downward components (`lm_zg()`, `lm_hm()`,
 `seq-opt-bjolp`) are not built natively.
 
 *Possible improvements.* Temporal planning, so that collisions and
-durations enter the model; multi-gripper arms; travel times and rails;
+durations enter the model; multi-gripper arms; travel times, with the
+rail's order in the planner and not only in the scheduler;
 and makespan-optimal search for larger tasks.
 
 = Appendices <appendix>
