@@ -342,13 +342,42 @@ impl SceneGeometry {
             }
         }
         for arm in ws.arms() {
-            if let (Some(b), Some(g)) = (world.held(arm.id), self.arms.get(arm.id.index())) {
-                if let Some(block) = ws.block(b) {
-                    rects[b.index()] = self.held_rect(block, g.home);
+            for b in world.held_all(arm.id) {
+                let spot = if world.held_right(arm.id) == Some(b) {
+                    Spot::RightGripper(arm.id)
+                } else {
+                    Spot::Gripper(arm.id)
+                };
+                if let Some(r) = self.spot_rect(world, spot, b) {
+                    rects[b.index()] = r;
                 }
             }
         }
         rects
+    }
+
+    /// Where on the wrist at `home` the gripper `spot` of a two-gripper
+    /// arm holds `block`: a small block in the left or right gripper hangs
+    /// half a gripper left or right of the wrist, any other block under
+    /// the middle of the hand.
+    fn grip_point(&self, ws: &Workspace, spot: Spot, block: BlockId, home: Pt) -> Pt {
+        let two = match spot {
+            Spot::Gripper(a) | Spot::RightGripper(a) => ws.two_grippers(a),
+            Spot::Zone { .. } => false,
+        };
+        if !two || !ws.is_small(block) {
+            return home;
+        }
+        let dx = self.gripper_spread();
+        match spot {
+            Spot::RightGripper(_) => Pt::new(home.x + dx, home.y),
+            _ => Pt::new(home.x - dx, home.y),
+        }
+    }
+
+    /// How far each gripper of a two-gripper wrist sits from its middle.
+    pub fn gripper_spread(&self) -> f32 {
+        self.unit * 0.55
     }
 
     /// The rectangle of `spot` in `world` for `block` (used by animation for
@@ -356,9 +385,10 @@ impl SceneGeometry {
     pub fn spot_rect(&self, world: &World, spot: Spot, block: BlockId) -> Option<Rect> {
         let ws = world.workspace();
         match spot {
-            Spot::Gripper(arm) => {
+            Spot::Gripper(arm) | Spot::RightGripper(arm) => {
                 let g = self.arms.get(arm.index())?;
-                Some(self.held_rect(ws.block(block)?, g.home))
+                let grip = self.grip_point(ws, spot, block, g.home);
+                Some(self.held_rect(ws.block(block)?, grip))
             }
             Spot::Zone { zone, stack, level } => {
                 let towers = world.stacks(zone);

@@ -29,13 +29,13 @@ use planners::task::Cost;
 use planners::{Plan, PlanStep};
 
 use crate::world::{ActionError, Event, World};
-use crate::world::{ActionKind, Operation};
+use crate::world::{ActionKind, Gripper, Hand, Operation};
 use crate::world::{ArmId, BlockId, Workspace, ZoneId};
 
 /// Why a plan step does not name an operation of this workspace.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum StepError {
-    #[error("unknown action `{action}`; the domain has pick-up, put-down, stack and unstack")]
+    #[error("unknown action `{action}`; the domain has pick-up, put-down, stack and unstack (and, for two-gripper arms, each with -left, -right or -both)")]
     UnknownAction { action: String },
     #[error("`{action}` takes {expected} arguments, not {found}")]
     Arity {
@@ -53,6 +53,23 @@ pub enum StepError {
         zone: String,
         slotted: bool,
         expected: &'static str,
+    },
+    /// A step whose form does not fit its arm: a gripper suffix on a
+    /// one-gripper arm's action, or none on a two-gripper arm's.
+    #[error("{arm} has {}; use `{expected}`", if *.two { "two grippers" } else { "one gripper" })]
+    GripperForm {
+        arm: String,
+        two: bool,
+        expected: String,
+    },
+    /// A two-gripper arm's step that names another gripper than the one
+    /// the block is in or goes to (a small block goes into the left gripper
+    /// when it is free, a block that is not small into both).
+    #[error("{arm} {why}; use `{expected}`")]
+    WrongGripper {
+        arm: String,
+        why: String,
+        expected: String,
     },
     /// The free-slot counts of a slotted step are not those of the state.
     #[error("{zone} has {free} free slots, so this step's counts must be {before} {after}")]
@@ -78,6 +95,25 @@ fn action_kind(name: &str) -> Option<(ActionKind, bool)> {
         PUT_DOWN_SLOTTED => Some((ActionKind::PutDown, true)),
         _ => ActionKind::from_pddl_name(name).map(|k| (k, false)),
     }
+}
+
+/// A two-gripper action name split into the action of `domain.pddl` and
+/// the hand its suffix names: `stack-right` is `stack` with the right
+/// gripper. Other names come back unchanged, with no hand.
+fn split_hand(name: &str) -> (&str, Option<Hand>) {
+    let hands = [
+        Hand::One(Gripper::Left),
+        Hand::One(Gripper::Right),
+        Hand::Both,
+    ];
+    for hand in hands {
+        if let Some(base) = name.strip_suffix(hand.suffix()) {
+            if ActionKind::from_pddl_name(base).is_some() {
+                return (base, Some(hand));
+            }
+        }
+    }
+    (name, None)
 }
 
 /// Why a step could not be executed.
@@ -123,7 +159,75 @@ fn operation(
     step: &PlanStep,
     world: Option<&World>,
 ) -> Result<Operation, StepError> {
-    let (kind, slotted) = action_kind(&step.action).ok_or_else(|| StepError::UnknownAction {
+    let (base, hand) = split_hand(&step.action);
+    let op = operation_of(ws, step, base, world)?;
+    check_hand(ws, world, &op, hand)?;
+    Ok(op)
+}
+
+/// Checks the gripper a step names against its arm and, given the state,
+/// against the gripper the simulation uses ([`World::hand_for`]).
+fn check_hand(
+    ws: &Workspace,
+    world: Option<&World>,
+    op: &Operation,
+    named: Option<Hand>,
+) -> Result<(), StepError> {
+    let arm = ws.arm_name(op.arm());
+    let two = ws.two_grippers(op.arm());
+    let small = ws.is_small(op.block());
+    let expected = match world {
+        Some(w) => w.hand_for(op),
+        None if !two => Hand::Only,
+        None if !small => Hand::Both,
+        None => match named {
+            Some(h @ Hand::One(_)) => h,
+            _ => Hand::One(Gripper::Left),
+        },
+    };
+    let name = |h: Hand| format!("{}{}", op.kind().pddl_name(), h.suffix());
+    match named {
+        None if two => Err(StepError::GripperForm {
+            arm,
+            two,
+            expected: name(expected),
+        }),
+        Some(_) if !two => Err(StepError::GripperForm {
+            arm,
+            two,
+            expected: name(Hand::Only),
+        }),
+        Some(h) if h != expected => {
+            let block = ws.block_name(op.block());
+            let why = match expected {
+                Hand::Both => format!("needs both grippers for {block}, which is not small"),
+                _ if !small => format!("holds {block} in one gripper only if it is small"),
+                Hand::One(g) if op.kind().grasps() => format!(
+                    "takes the small {block} into its {} gripper{}",
+                    g.name(),
+                    if g == Gripper::Left { ", which is free" } else { ", as the left one is busy" }
+                ),
+                Hand::One(g) => format!("holds {block} in its {} gripper", g.name()),
+                Hand::Only => String::new(),
+            };
+            Err(StepError::WrongGripper {
+                arm,
+                why,
+                expected: name(expected),
+            })
+        }
+        _ => Ok(()),
+    }
+}
+
+/// [`operation`] for the action name `base` without its gripper suffix.
+fn operation_of(
+    ws: &Workspace,
+    step: &PlanStep,
+    base: &str,
+    world: Option<&World>,
+) -> Result<Operation, StepError> {
+    let (kind, slotted) = action_kind(base).ok_or_else(|| StepError::UnknownAction {
         action: step.action.clone(),
     })?;
     let towers = matches!(kind, ActionKind::Stack | ActionKind::Unstack);
@@ -306,6 +410,9 @@ pub fn resolve(world: &World, plan: &Plan) -> Result<Vec<Operation>, Box<Executi
 pub fn to_plan_step_in(world: &World, op: &Operation) -> PlanStep {
     let ws = world.workspace();
     let mut step = to_plan_step(ws, op);
+    if ws.two_grippers(op.arm()) {
+        step.action = format!("{}{}", op.kind().pddl_name(), world.hand_for(op).suffix());
+    }
     let table = matches!(op, Operation::PickUp { .. } | Operation::PutDown { .. });
     if let Some(free) = world.free_slots(op.zone()).filter(|_| table) {
         // A put-down on a full zone is written as the step that would need
@@ -344,13 +451,20 @@ pub fn plan_steps(world: &World, ops: &[Operation]) -> Vec<PlanStep> {
 
 /// The plan step of an operation: `(unstack arm1 block_a block_b table1)`,
 /// in the form of `domain.pddl` (for zones with slots see
-/// [`to_plan_step_in`]).
+/// [`to_plan_step_in`]). A two-gripper arm's step names `-both` for a block
+/// that is not small and `-left` for a small one: which gripper holds a
+/// small block depends on the state, which [`to_plan_step_in`] knows.
 pub fn to_plan_step(ws: &Workspace, op: &Operation) -> PlanStep {
     let mut args = vec![ws.arm_name(op.arm()), ws.block_name(op.block())];
     args.extend(op.other_block().map(|b| ws.block_name(b)));
     args.push(ws.zone_name(op.zone()));
+    let hand = match (ws.two_grippers(op.arm()), ws.is_small(op.block())) {
+        (false, _) => Hand::Only,
+        (true, false) => Hand::Both,
+        (true, true) => Hand::One(Gripper::Left),
+    };
     PlanStep {
-        action: op.kind().pddl_name().to_string(),
+        action: format!("{}{}", op.kind().pddl_name(), hand.suffix()),
         args,
     }
 }

@@ -686,6 +686,7 @@ mod tests {
             id: ArmId(0),
             name: name.into(),
             reach,
+            grippers: 1,
         };
         // arm1 reaches everything, arm2 only t3 and t4.
         let ws = Workspace::new(

@@ -72,8 +72,8 @@ impl Relation {
             },
             Relation::At { block, zone } => world.zone_of(block) == Some(zone),
             Relation::Clear(block) => world.is_clear(block),
-            Relation::ArmEmpty(arm) => world.held(arm).is_none(),
-            Relation::Holding { arm, block } => world.held(arm) == Some(block),
+            Relation::ArmEmpty(arm) => world.held_all(arm).is_empty(),
+            Relation::Holding { arm, block } => world.held_all(arm).contains(&block),
         }
     }
 
@@ -208,6 +208,9 @@ pub enum GoalError {
         bottom: String,
         bottom_size: u32,
     },
+    /// `ARM empty` or `ARM holds A` for a two-gripper arm.
+    #[error("goal relation `{relation}`: {arm} has two grippers, and goals do not say what a two-gripper arm holds (which gripper ends up with a small block is the plan's choice); state where the blocks stand instead")]
+    TwoGripperHand { relation: String, arm: String },
     #[error("goal relation `{relation}`: {block} is fragile and cannot support anything")]
     Fragile { relation: String, block: String },
     #[error("goal relation `{relation}`: {block} may not be placed on {zone}")]
@@ -423,11 +426,13 @@ mod tests {
                 id: ArmId(0),
                 name: "arm1".into(),
                 reach: vec![ZoneId(0), ZoneId(1)],
+                grippers: 1,
             },
             RobotArm {
                 id: ArmId(1),
                 name: "arm2".into(),
                 reach: vec![ZoneId(1), ZoneId(2)],
+                grippers: 1,
             },
         ];
         let mut blocks: Vec<Block> = ["a", "b", "c", "d", "e"]

@@ -193,6 +193,12 @@ impl<'a> Checks<'a> {
                 Relation::ArmEmpty(a) | Relation::Holding { arm: a, .. } => a,
                 _ => continue,
             };
+            if self.ws.two_grippers(arm) {
+                return Err(GoalError::TwoGripperHand {
+                    relation: self.d(r),
+                    arm: self.ws.arm_name(arm),
+                });
+            }
             if let Some(prev) = grip[arm.index()] {
                 return Err(GoalError::Contradiction {
                     first: self.d(prev),

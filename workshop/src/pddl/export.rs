@@ -35,7 +35,7 @@ use planners::pddl::ast::{
 };
 
 use crate::goal::Goal;
-use crate::world::{Fact, Workspace, World};
+use crate::world::{Fact, Gripper, Workspace, World};
 
 /// The text of `domain.pddl`, compiled in.
 pub const DOMAIN_PDDL: &str = include_str!("../../../domain.pddl");
@@ -49,6 +49,13 @@ pub const SLOTS_DOMAIN_PDDL: &str = include_str!("../../../domains/slots.pddl");
 
 /// The name in `(define (domain ...))` of `domains/slots.pddl`.
 pub const SLOTS_DOMAIN_NAME: &str = "robot-arm-workshop-slots";
+
+/// The text of `domains/grippers.pddl`, the domain of workshops with a
+/// two-gripper arm, compiled in.
+pub const GRIPPERS_DOMAIN_PDDL: &str = include_str!("../../../domains/grippers.pddl");
+
+/// The name in `(define (domain ...))` of `domains/grippers.pddl`.
+pub const GRIPPERS_DOMAIN_NAME: &str = "robot-arm-workshop-grippers";
 
 /// The domain, parsed once.
 pub fn domain() -> &'static Domain {
@@ -71,32 +78,48 @@ pub fn slots_domain() -> &'static Domain {
     })
 }
 
+/// `domains/grippers.pddl`, parsed once.
+pub fn grippers_domain() -> &'static Domain {
+    static DOMAIN: OnceLock<Domain> = OnceLock::new();
+    DOMAIN.get_or_init(|| {
+        // As for domain(): a compile-time file the tests parse.
+        planners::pddl::parse_domain(GRIPPERS_DOMAIN_PDDL, "domains/grippers.pddl")
+            .unwrap_or_else(|d| panic!("domains/grippers.pddl does not parse: {d}"))
+    })
+}
+
 /// The domain the problems of `ws` are written for: `domains/slots.pddl`
-/// when some zone has slots, otherwise `domain.pddl`.
+/// when some zone has slots, `domains/grippers.pddl` when some arm has two
+/// grippers (a workspace never has both), otherwise `domain.pddl`.
 pub fn domain_for(ws: &Workspace) -> &'static Domain {
-    if ws.has_slots() {
+    if ws.has_two_grippers() {
+        grippers_domain()
+    } else if ws.has_slots() {
         slots_domain()
     } else {
         domain()
     }
 }
 
-/// The repository path of [`domain_for`]'s file: `domain.pddl` or
-/// `domains/slots.pddl`.
+/// The repository path of [`domain_for`]'s file: `domain.pddl`,
+/// `domains/slots.pddl` or `domains/grippers.pddl`.
 pub fn domain_file_for(ws: &Workspace) -> &'static str {
-    if ws.has_slots() {
+    if ws.has_two_grippers() {
+        "domains/grippers.pddl"
+    } else if ws.has_slots() {
         "domains/slots.pddl"
     } else {
         "domain.pddl"
     }
 }
 
-/// The robot-arm domain called `name` (`robot-arm-workshop` or
-/// `robot-arm-workshop-slots`).
+/// The robot-arm domain called `name` (`robot-arm-workshop`,
+/// `robot-arm-workshop-slots` or `robot-arm-workshop-grippers`).
 pub fn domain_named(name: &str) -> Option<&'static Domain> {
     match name {
         DOMAIN_NAME => Some(domain()),
         SLOTS_DOMAIN_NAME => Some(slots_domain()),
+        GRIPPERS_DOMAIN_NAME => Some(grippers_domain()),
         _ => None,
     }
 }
@@ -148,6 +171,9 @@ fn fact_atom(world: &World, f: &Fact) -> Atom {
             "free-slots",
             &[&z(zone), &count_name(world.free_slots(zone).unwrap_or(0))],
         ),
+        Fact::GripperFree(arm, g) => atom(&format!("free-{}", g.name()), &[&a(arm)]),
+        Fact::InGripper(arm, g, blk) => atom(&format!("in-{}", g.name()), &[&a(arm), &b(blk)]),
+        Fact::LeftBusy(arm) => atom("busy-left", &[&a(arm)]),
     }
 }
 
@@ -156,6 +182,20 @@ fn ordered_facts(world: &World) -> Vec<Fact> {
     let ws = world.workspace();
     let mut facts = Vec::new();
     for arm in ws.arms() {
+        if let Some([left, right]) = world.grippers(arm.id) {
+            facts.push(match left {
+                Some(b) => Fact::InGripper(arm.id, Gripper::Left, b),
+                None => Fact::GripperFree(arm.id, Gripper::Left),
+            });
+            if left.is_some() {
+                facts.push(Fact::LeftBusy(arm.id));
+            }
+            facts.push(match right {
+                Some(b) => Fact::InGripper(arm.id, Gripper::Right, b),
+                None => Fact::GripperFree(arm.id, Gripper::Right),
+            });
+            continue;
+        }
         facts.push(match world.held(arm.id) {
             Some(b) => Fact::Holding(arm.id, b),
             None => Fact::ArmEmpty(arm.id),
@@ -239,6 +279,11 @@ pub fn problem(world: &World, goal: &Goal, name: &str) -> Problem {
     }
     for b in ws.blocks().iter().filter(|b| b.fragile) {
         init.push(InitEntry::Atom(atom("fragile", &[&b.name])));
+    }
+    if ws.has_two_grippers() {
+        for b in ws.blocks().iter().filter(|b| b.small) {
+            init.push(InitEntry::Atom(atom("small", &[&b.name])));
+        }
     }
     if slotted {
         for z in ws.zones().iter().filter(|z| z.slots.is_none()) {

@@ -152,7 +152,8 @@ fn import_problem_as(problem: &Problem, dialect: Dialect) -> Result<Scenario, Im
     let stacks = init.towers(&objects, dialect)?;
     init.check_clear(&objects, dialect)?;
     let ws = Arc::new(workspace(&objects, &init, &stacks)?);
-    let world = World::new(ws, stacks, init.holding.clone())
+    let right = init.right_grippers();
+    let world = World::with_right_grippers(ws, stacks, init.left_grippers(), right)
         .map_err(|e| ImportError::Invalid(format!("the initial state is not possible: {e}")))?;
     let goal = read_goal(&objects, &problem.goal)?;
     Ok(Scenario {
@@ -291,6 +292,15 @@ struct InitFacts {
     unlimited: Vec<bool>,
     /// `(next m n)` pairs.
     next: BTreeSet<(u32, u32)>,
+    /// Per arm, `(free-left a)` and `(free-right a)` of
+    /// `domains/grippers.pddl`.
+    free: Vec<[bool; 2]>,
+    /// Per arm, the blocks of `(in-left a b)` and `(in-right a b)`.
+    in_gripper: Vec<[Option<BlockId>; 2]>,
+    /// Per arm, `(busy-left a)`.
+    busy_left: Vec<bool>,
+    /// Per block, `(small b)`.
+    small: Vec<bool>,
 }
 
 impl InitFacts {
@@ -321,6 +331,10 @@ impl InitFacts {
             free_slots: vec![None; nz],
             unlimited: vec![false; nz],
             next: BTreeSet::new(),
+            free: vec![[false; 2]; na],
+            in_gripper: vec![[None; 2]; na],
+            busy_left: vec![false; na],
+            small: vec![false; nb],
         };
         if dialect == Dialect::Assignment {
             init.assume_assignment_statics(nz);
@@ -457,6 +471,40 @@ impl InitFacts {
                 want(1)?;
                 self.fragile[o.block(xs[0])?.index()] = true;
             }
+            "small" => {
+                want(1)?;
+                self.small[o.block(xs[0])?.index()] = true;
+            }
+            "free-left" | "free-right" => {
+                want(1)?;
+                let side = usize::from(predicate == "free-right");
+                self.free[o.arm(xs[0])?.index()][side] = true;
+            }
+            "busy-left" => {
+                want(1)?;
+                self.busy_left[o.arm(xs[0])?.index()] = true;
+            }
+            "in-left" | "in-right" => {
+                want(2)?;
+                let side = usize::from(predicate == "in-right");
+                let (r, b) = (o.arm(xs[0])?, o.block(xs[1])?);
+                if let Some(prev) = self.in_gripper[r.index()][side].filter(|&p| p != b) {
+                    return invalid(format!(
+                        "{text}: that gripper of {} already holds {}",
+                        xs[0],
+                        o.block_name(prev)
+                    ));
+                }
+                if let Some(other) = self.held_by[b.index()].filter(|&p| p != r) {
+                    return invalid(format!(
+                        "{text}: {} is already held by {}",
+                        xs[1],
+                        o.arm_names[other.index()]
+                    ));
+                }
+                self.in_gripper[r.index()][side] = Some(b);
+                self.held_by[b.index()] = Some(r);
+            }
             "free-slots" => {
                 want(2)?;
                 let (z, n) = (o.zone(xs[0])?, o.count(xs[1])?);
@@ -512,9 +560,83 @@ impl InitFacts {
         }
     }
 
+    /// Whether arm `i` is a two-gripper arm: some fact of
+    /// `domains/grippers.pddl` about its grippers holds.
+    fn two_grippers(&self, i: usize) -> bool {
+        self.free[i].iter().any(|&f| f)
+            || self.in_gripper[i].iter().any(Option::is_some)
+            || self.busy_left[i]
+    }
+
+    /// The block in each arm's one gripper, or in a two-gripper arm's left
+    /// gripper (or whole hand).
+    fn left_grippers(&self) -> Vec<Option<BlockId>> {
+        (0..self.holding.len())
+            .map(|i| self.holding[i].or(self.in_gripper[i][0]))
+            .collect()
+    }
+
+    /// The small blocks in the right grippers of two-gripper arms.
+    fn right_grippers(&self) -> Vec<Option<BlockId>> {
+        self.in_gripper
+            .iter()
+            .map(|[l, r]| r.filter(|r| Some(*r) != *l))
+            .collect()
+    }
+
+    /// A two-gripper arm: each gripper free or holding one block, the left
+    /// one busy exactly when it holds one, a block that is not small in
+    /// both grippers and a small one in one.
+    fn check_two_grippers(&self, o: &Objects, i: usize) -> Result<(), ImportError> {
+        let name = &o.arm_names[i];
+        if self.arm_empty[i] || self.holding[i].is_some() {
+            return invalid(format!(
+                "{name} has both the one-gripper facts (arm-empty, holding) and the two-gripper facts (free-left, in-left...); give one kind"
+            ));
+        }
+        for (side, g) in ["left", "right"].iter().enumerate() {
+            match (self.free[i][side], self.in_gripper[i][side]) {
+                (true, Some(b)) => {
+                    return invalid(format!(
+                        "the {g} gripper of {name} is both free and holding {}",
+                        o.block_name(b)
+                    ))
+                }
+                (false, None) => {
+                    return invalid(format!(
+                        "the {g} gripper of {name} is neither free ((free-{g} {name}) is missing) nor holding a block"
+                    ))
+                }
+                _ => {}
+            }
+        }
+        let [left, right] = self.in_gripper[i];
+        if self.busy_left[i] != left.is_some() {
+            return invalid(format!(
+                "(busy-left {name}) must hold exactly when the left gripper of {name} holds a block"
+            ));
+        }
+        for b in [left, right].into_iter().flatten() {
+            let whole = left == Some(b) && right == Some(b);
+            if whole == self.small[b.index()] {
+                let bn = o.block_name(b);
+                return invalid(if whole {
+                    format!("{bn} is small but in both grippers of {name}; a small block is in one")
+                } else {
+                    format!("{bn} is not small but in one gripper of {name}; it needs both (in-left and in-right)")
+                });
+            }
+        }
+        Ok(())
+    }
+
     /// Each arm is empty or holds exactly one block.
     fn check_grippers(&self, o: &Objects) -> Result<(), ImportError> {
         for (i, name) in o.arm_names.iter().enumerate() {
+            if self.two_grippers(i) {
+                self.check_two_grippers(o, i)?;
+                continue;
+            }
             match (self.arm_empty[i], self.holding[i]) {
                 (true, Some(b)) => {
                     return invalid(format!(
@@ -656,6 +778,7 @@ fn workspace(
         b.size = sizes[i];
         b.colour = Colour::for_index(i);
         b.fragile = init.fragile[i];
+        b.small = init.small[i];
         b.move_cost = init.cost[i].ok_or_else(|| {
             ImportError::Invalid(format!(
                 "(= (move-cost {name}) N) is missing; every block needs a move cost"
@@ -675,6 +798,7 @@ fn workspace(
             id: ArmId(i as u32),
             name: n.clone(),
             reach: init.reach[i].clone(),
+            grippers: if init.two_grippers(i) { 2 } else { 1 },
         })
         .collect();
     Ok(Workspace::new(zones, arms, blocks)?)

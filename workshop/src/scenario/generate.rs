@@ -156,6 +156,7 @@ fn random_workspace(p: &GenParams, rng: &mut StdRng) -> Arc<Workspace> {
             id: ArmId(i as u32),
             name: format!("arm{}", i + 1),
             reach,
+            grippers: 1,
         })
         .collect();
     let blocks: Vec<Block> = (0..p.blocks)

@@ -15,10 +15,13 @@
 //! name = "arm1"
 //! reach = ["table1"]          # omitted: every zone
 //! # holding = "block_d"       # a block in the gripper at the start
+//! # grippers = 2              # two grippers on one wrist; omitted: 1
+//! # holding_right = "block_e" # a two-gripper arm's right gripper (small)
 //!
 //! [[blocks]]
 //! name = "block_a"            # shape, size, colour, fragile, move_cost,
-//!                             # forbidden / allowed zones are optional
+//!                             # small, forbidden / allowed zones are
+//!                             # optional
 //!
 //! [goal]
 //! towers = [{ zone = "table1", blocks = ["block_a", "block_b", "block_c"] }]
@@ -174,7 +177,11 @@ struct ArmFile {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     reach: Option<Vec<String>>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    grippers: Option<u32>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     holding: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    holding_right: Option<String>,
 }
 
 #[derive(Debug, Default, Deserialize, Serialize)]
@@ -191,6 +198,8 @@ struct BlockFile {
     fragile: Option<bool>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     move_cost: Option<u64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    small: Option<bool>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     forbidden: Option<Vec<String>>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -276,10 +285,19 @@ impl ScenarioFile {
                     .map(|n| self.zone_id(n, &format!("the reach of arm {}", a.name)))
                     .collect::<Result<Vec<_>, _>>()?,
             };
+            let grippers = a.grippers.unwrap_or(1);
+            if grippers != 1 && grippers != 2 {
+                return Err(WorkspaceError::GripperCount {
+                    arm: a.name.clone(),
+                    count: grippers,
+                }
+                .into());
+            }
             arms.push(RobotArm {
                 id: ArmId(i as u32),
                 name: a.name.clone(),
                 reach,
+                grippers: grippers as u8,
             });
         }
         Ok(arms)
@@ -321,6 +339,7 @@ impl ScenarioFile {
             })?;
         }
         block.fragile = b.fragile.unwrap_or(false);
+        block.small = b.small.unwrap_or(false);
         if let Some(cost) = b.move_cost {
             block.move_cost = cost;
         }
@@ -389,11 +408,50 @@ impl ScenarioFile {
                     .transpose()
             })
             .collect::<Result<Vec<_>, _>>()?;
-        World::new(ws.clone(), stacks, held).map_err(|e| {
+        let right = self.right_grippers(ws, &held)?;
+        World::with_right_grippers(ws.clone(), stacks, held, right).map_err(|e| {
             invalid(format!(
                 "the initial arrangement is not possible: {e}; list every block exactly once, in the stacks of a zone or as an arm's `holding`"
             ))
         })
+    }
+
+    /// The arms' `holding_right`: only on two-gripper arms, only small
+    /// blocks, and not beside a block that needs the whole hand.
+    fn right_grippers(
+        &self,
+        ws: &Workspace,
+        held: &[Option<BlockId>],
+    ) -> Result<Vec<Option<BlockId>>, ScenarioError> {
+        let mut right = Vec::new();
+        for (a, h) in self.arms.iter().zip(held) {
+            let Some(name) = a.holding_right.as_deref() else {
+                right.push(None);
+                continue;
+            };
+            let b = block_id(ws, name, &format!("arm {}", a.name))?;
+            if a.grippers.unwrap_or(1) != 2 {
+                return Err(invalid(format!(
+                    "arm {} has one gripper; `holding_right` needs `grippers = 2`",
+                    a.name
+                )));
+            }
+            if !ws.is_small(b) {
+                return Err(invalid(format!(
+                    "arm {} holds {name} in its right gripper, but {name} is not small; a block that is not small needs both grippers (give it as `holding`)",
+                    a.name
+                )));
+            }
+            if let Some(l) = h.filter(|&l| !ws.is_small(l)) {
+                return Err(invalid(format!(
+                    "arm {} holds {}, which is not small and needs both grippers, so its right gripper cannot also hold {name}",
+                    a.name,
+                    ws.block_name(l)
+                )));
+            }
+            right.push(Some(b));
+        }
+        Ok(right)
     }
 
     fn resolve_goal(&self, ws: &Workspace) -> Result<Goal, ScenarioError> {
@@ -444,7 +502,9 @@ impl ScenarioFile {
                 name: a.name.clone(),
                 reach: (a.reach.len() != all_zones)
                     .then(|| a.reach.iter().map(|&z| ws.zone_name(z)).collect()),
+                grippers: a.has_two_grippers().then_some(2),
                 holding: s.world.held(a.id).map(|b| ws.block_name(b)),
+                holding_right: s.world.held_right(a.id).map(|b| ws.block_name(b)),
             })
             .collect();
         let blocks = ws
@@ -457,6 +517,7 @@ impl ScenarioFile {
                 colour: Some(b.colour.to_string()),
                 fragile: b.fragile.then_some(true),
                 move_cost: (b.move_cost != 1).then_some(b.move_cost),
+                small: b.small.then_some(true),
                 forbidden: (!b.forbidden.is_empty())
                     .then(|| b.forbidden.iter().map(|&z| ws.zone_name(z)).collect()),
                 allowed: None,

@@ -32,7 +32,9 @@ impl fmt::Display for ArmId {
     }
 }
 
-/// A robot arm with a simple gripper (one block at a time).
+/// A robot arm with one gripper (one block at a time) or two grippers on
+/// one wrist (two small blocks at a time, or one block that is not small
+/// in both).
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct RobotArm {
     pub id: ArmId,
@@ -40,11 +42,75 @@ pub struct RobotArm {
     pub name: String,
     /// The zones this arm can work in, sorted, without duplicates.
     pub reach: Vec<ZoneId>,
+    /// 1 or 2 ([`crate::world::Workspace::new`] refuses other counts).
+    pub grippers: u8,
 }
 
 impl RobotArm {
+    /// A one-gripper arm.
+    pub fn new(id: ArmId, name: impl Into<String>, reach: Vec<ZoneId>) -> RobotArm {
+        RobotArm {
+            id,
+            name: name.into(),
+            reach,
+            grippers: 1,
+        }
+    }
+
+    /// Whether the arm has two grippers on its wrist.
+    pub fn has_two_grippers(&self) -> bool {
+        self.grippers == 2
+    }
+
     pub fn can_reach(&self, zone: ZoneId) -> bool {
         self.reach.binary_search(&zone).is_ok()
+    }
+}
+
+/// One gripper of a two-gripper arm's wrist.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Gripper {
+    Left,
+    Right,
+}
+
+impl Gripper {
+    /// `left` or `right`, as in the action names of `domains/grippers.pddl`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Gripper::Left => "left",
+            Gripper::Right => "right",
+        }
+    }
+}
+
+/// What part of its hand an arm uses for an operation.
+///
+/// A one-gripper arm always uses its one gripper. A two-gripper arm takes a
+/// small block into its left gripper when that is free and into its right
+/// gripper otherwise (the two grippers are interchangeable, so fixing the
+/// choice loses no plan and halves the hand's states), and a block that is
+/// not small into both.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Hand {
+    /// The gripper of a one-gripper arm.
+    Only,
+    /// One gripper of a two-gripper arm.
+    One(Gripper),
+    /// Both grippers of a two-gripper arm, for a block that is not small.
+    Both,
+}
+
+impl Hand {
+    /// The suffix of the action name in `domains/grippers.pddl`: `""`,
+    /// `"-left"`, `"-right"` or `"-both"`.
+    pub fn suffix(self) -> &'static str {
+        match self {
+            Hand::Only => "",
+            Hand::One(Gripper::Left) => "-left",
+            Hand::One(Gripper::Right) => "-right",
+            Hand::Both => "-both",
+        }
     }
 }
 
@@ -188,11 +254,7 @@ mod tests {
 
     #[test]
     fn reach_is_a_sorted_set_lookup() {
-        let arm = RobotArm {
-            id: ArmId(0),
-            name: "arm1".into(),
-            reach: vec![ZoneId(0), ZoneId(2)],
-        };
+        let arm = RobotArm::new(ArmId(0), "arm1", vec![ZoneId(0), ZoneId(2)]);
         assert!(arm.can_reach(ZoneId(0)));
         assert!(!arm.can_reach(ZoneId(1)));
         assert!(arm.can_reach(ZoneId(2)));

@@ -131,6 +131,10 @@ pub struct Block {
     pub move_cost: Cost,
     /// Zones this block may not be in, sorted, without duplicates.
     pub forbidden: Vec<ZoneId>,
+    /// A small block fits in one gripper of a two-gripper arm; a block that
+    /// is not small needs the whole hand (both grippers). One-gripper arms
+    /// hold any block in their one gripper.
+    pub small: bool,
 }
 
 impl Block {
@@ -146,6 +150,7 @@ impl Block {
             fragile: false,
             move_cost: 1,
             forbidden: Vec::new(),
+            small: false,
         }
     }
 

@@ -19,7 +19,7 @@ pub mod state;
 pub mod workspace;
 pub mod zone;
 
-pub use arm::{ActionKind, ArmId, Operation, RobotArm};
+pub use arm::{ActionKind, ArmId, Gripper, Hand, Operation, RobotArm};
 pub use block::{Block, BlockId, Colour, Shape};
 pub use state::{ActionError, Event, Fact, InvariantError, Position, Spot, World};
 pub use workspace::{

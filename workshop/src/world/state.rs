@@ -38,7 +38,7 @@ use planners::task::Cost;
 use crate::world::BlockId;
 use crate::world::Workspace;
 use crate::world::ZoneId;
-use crate::world::{ActionKind, ArmId, Operation};
+use crate::world::{ActionKind, ArmId, Gripper, Hand, Operation};
 
 /// Where a block rests, in the vocabulary of the PDDL predicates.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -54,7 +54,11 @@ pub enum Position {
 /// An exact place in the drawing: a gripper or a slot of a tower.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Spot {
+    /// The one gripper of an arm, or the left gripper (or whole hand) of a
+    /// two-gripper arm.
     Gripper(ArmId),
+    /// The right gripper of a two-gripper arm.
+    RightGripper(ArmId),
     /// Tower `stack` of `zone` (index into [`World::stacks`]), `level` 0
     /// being the block on the table.
     Zone {
@@ -132,6 +136,15 @@ pub enum Fact {
     /// fact names only the zone; [`World::facts`] leaves it out, and the
     /// schedule uses it to order the table actions of one slotted zone.
     FreeSlots(ZoneId),
+    /// `(free-left a)` / `(free-right a)`: that gripper of the two-gripper
+    /// arm `a` is empty (two-gripper arms have no `arm-empty`).
+    GripperFree(ArmId, Gripper),
+    /// `(in-left a b)` / `(in-right a b)`: that gripper of `a` holds `b`; a
+    /// block that is not small is in both.
+    InGripper(ArmId, Gripper, BlockId),
+    /// `(busy-left a)`: the left gripper of `a` holds a block, the
+    /// precondition of taking a small block into the right gripper.
+    LeftBusy(ArmId),
 }
 
 impl Fact {
@@ -145,6 +158,14 @@ impl Fact {
             Fact::Clear(b) => format!("(clear {})", ws.block_name(b)),
             Fact::At(b, z) => format!("(at {} {})", ws.block_name(b), ws.zone_name(z)),
             Fact::FreeSlots(z) => format!("(free-slots {} ?n)", ws.zone_name(z)),
+            Fact::GripperFree(a, g) => format!("(free-{} {})", g.name(), ws.arm_name(a)),
+            Fact::InGripper(a, g, b) => format!(
+                "(in-{} {} {})",
+                g.name(),
+                ws.arm_name(a),
+                ws.block_name(b)
+            ),
+            Fact::LeftBusy(a) => format!("(busy-left {})", ws.arm_name(a)),
         }
     }
 }
@@ -206,6 +227,18 @@ pub enum ActionError {
     /// A put-down on a zone whose slots all hold a tower.
     #[error("{zone} has no free slot: its {slots} {} taken", if *.slots == 1 { "slot is" } else { "slots are" })]
     NoFreeSlot { zone: String, slots: u32 },
+    /// A grasp by a two-gripper arm whose grippers are both taken.
+    #[error("{arm} has no free gripper: it holds {holding}")]
+    HandFull { arm: String, holding: String },
+    /// A grasp of a block that is not small by a two-gripper arm that
+    /// holds a small block in its `busy` gripper.
+    #[error("{block} is not small and needs both grippers of {arm}, whose {} gripper holds {holding}", .busy.name())]
+    NeedsBothGrippers {
+        block: String,
+        arm: String,
+        busy: Gripper,
+        holding: String,
+    },
 }
 
 impl ActionError {
@@ -232,6 +265,11 @@ impl ActionError {
             // put-down-slotted needs (free-slots ?l ?n) with ?n = ?m + 1:
             // at least one free slot.
             ActionError::NoFreeSlot { zone, .. } => format!("(free-slots {zone} count1)"),
+            // pick-up-right and unstack-right need the right gripper free.
+            ActionError::HandFull { arm, .. } => format!("(free-right {arm})"),
+            ActionError::NeedsBothGrippers { arm, busy, .. } => {
+                format!("(free-{} {arm})", busy.name())
+            }
         })
     }
 }
@@ -247,8 +285,13 @@ pub struct World {
     workspace: Arc<Workspace>,
     /// `stacks[zone][tower]` lists a tower bottom to top; no tower is empty.
     stacks: Vec<Vec<Vec<BlockId>>>,
-    /// `held[arm]`: the block in the arm's gripper.
+    /// `held[arm]`: the block in the arm's gripper (for a two-gripper arm:
+    /// in its left gripper, or in its whole hand when not small).
     held: Vec<Option<BlockId>>,
+    /// `right[arm]`: the small block in the right gripper of a two-gripper
+    /// arm; always `None` for one-gripper arms and while the whole hand
+    /// holds a block that is not small.
+    right: Vec<Option<BlockId>>,
     /// `spots[block]`: derived from `stacks` and `held`, rebuilt after each
     /// change, so that lookups are O(1).
     spots: Vec<Spot>,
@@ -266,10 +309,24 @@ impl World {
         stacks: Vec<Vec<Vec<BlockId>>>,
         held: Vec<Option<BlockId>>,
     ) -> Result<World, InvariantError> {
+        let right = vec![None; held.len()];
+        World::with_right_grippers(workspace, stacks, held, right)
+    }
+
+    /// [`World::new`] with the right grippers of two-gripper arms:
+    /// `right[arm]` is the small block in the right gripper, `held[arm]`
+    /// the block in the left gripper or, when not small, in the whole hand.
+    pub fn with_right_grippers(
+        workspace: Arc<Workspace>,
+        stacks: Vec<Vec<Vec<BlockId>>>,
+        held: Vec<Option<BlockId>>,
+        right: Vec<Option<BlockId>>,
+    ) -> Result<World, InvariantError> {
         let mut world = World {
             workspace,
             stacks,
             held,
+            right,
             spots: Vec::new(),
         };
         world.reindex()?;
@@ -334,10 +391,51 @@ impl World {
         self.held.get(arm.index()).copied().flatten()
     }
 
+    /// The small block in the right gripper of a two-gripper arm.
+    pub fn held_right(&self, arm: ArmId) -> Option<BlockId> {
+        self.right.get(arm.index()).copied().flatten()
+    }
+
+    /// Every block `arm` holds: the one or left gripper's, then the right
+    /// gripper's.
+    pub fn held_all(&self, arm: ArmId) -> Vec<BlockId> {
+        self.held(arm).into_iter().chain(self.held_right(arm)).collect()
+    }
+
+    /// What `arm` holds in each gripper of a two-gripper arm, a block that
+    /// is not small in both; `None` for one-gripper arms.
+    pub fn grippers(&self, arm: ArmId) -> Option<[Option<BlockId>; 2]> {
+        if !self.workspace.two_grippers(arm) {
+            return None;
+        }
+        let left = self.held(arm);
+        let whole = left.filter(|&b| !self.workspace.is_small(b));
+        Some([left, whole.or(self.held_right(arm))])
+    }
+
+    /// The part of its hand `op`'s arm uses in this world (see [`Hand`]):
+    /// for a grasp, where the block goes; for a release, where it is.
+    pub fn hand_for(&self, op: &Operation) -> Hand {
+        let arm = op.arm();
+        if !self.workspace.two_grippers(arm) {
+            return Hand::Only;
+        }
+        let block = op.block();
+        if !self.workspace.is_small(block) {
+            return Hand::Both;
+        }
+        let right = if op.kind().grasps() {
+            self.held(arm).is_some()
+        } else {
+            self.held_right(arm) == Some(block)
+        };
+        Hand::One(if right { Gripper::Right } else { Gripper::Left })
+    }
+
     /// The arm holding `block`, if any.
     pub fn holder(&self, block: BlockId) -> Option<ArmId> {
         match self.spot(block)? {
-            Spot::Gripper(a) => Some(a),
+            Spot::Gripper(a) | Spot::RightGripper(a) => Some(a),
             Spot::Zone { .. } => None,
         }
     }
@@ -350,7 +448,7 @@ impl World {
     /// Where `block` rests; `None` for an unknown id.
     pub fn position(&self, block: BlockId) -> Option<Position> {
         Some(match self.spot(block)? {
-            Spot::Gripper(a) => Position::Held(a),
+            Spot::Gripper(a) | Spot::RightGripper(a) => Position::Held(a),
             Spot::Zone {
                 zone, stack, level, ..
             } => {
@@ -367,7 +465,7 @@ impl World {
     pub fn zone_of(&self, block: BlockId) -> Option<ZoneId> {
         match self.spot(block)? {
             Spot::Zone { zone, .. } => Some(zone),
-            Spot::Gripper(_) => None,
+            Spot::Gripper(_) | Spot::RightGripper(_) => None,
         }
     }
 
@@ -377,7 +475,7 @@ impl World {
             Spot::Zone { zone, stack, level } => {
                 self.stacks[zone.index()][stack].get(level + 1).copied()
             }
-            Spot::Gripper(_) => None,
+            Spot::Gripper(_) | Spot::RightGripper(_) => None,
         }
     }
 
@@ -407,6 +505,18 @@ impl World {
         let mut facts = Vec::new();
         for (a, h) in self.held.iter().enumerate() {
             let arm = ArmId(a as u32);
+            if let Some(hand) = self.grippers(arm) {
+                for (g, held) in [Gripper::Left, Gripper::Right].into_iter().zip(hand) {
+                    facts.push(match held {
+                        Some(b) => Fact::InGripper(arm, g, b),
+                        None => Fact::GripperFree(arm, g),
+                    });
+                }
+                if hand[0].is_some() {
+                    facts.push(Fact::LeftBusy(arm));
+                }
+                continue;
+            }
             facts.push(match h {
                 Some(b) => Fact::Holding(arm, *b),
                 None => Fact::ArmEmpty(arm),
@@ -449,45 +559,69 @@ impl World {
             })
             .collect();
         for arm in ws.arms() {
+            let two = arm.has_two_grippers();
+            for block in self.held_all(arm.id).into_iter().skip(1) {
+                self.releases(arm, block, &tops, &mut candidates);
+            }
+            if two && self.held(arm.id).is_some() && self.held_right(arm.id).is_none() {
+                self.grasps(arm, &tops, &mut candidates);
+            }
             match self.held(arm.id) {
-                Some(block) => {
-                    for &zone in &arm.reach {
-                        candidates.push(Operation::PutDown {
-                            arm: arm.id,
-                            block,
-                            zone,
-                        });
-                    }
-                    for &(zone, bottom) in &tops {
-                        candidates.push(Operation::Stack {
-                            arm: arm.id,
-                            top: block,
-                            bottom,
-                            zone,
-                        });
-                    }
-                }
-                None => {
-                    for &(zone, block) in &tops {
-                        candidates.push(match self.below(block) {
-                            None => Operation::PickUp {
-                                arm: arm.id,
-                                block,
-                                zone,
-                            },
-                            Some(bottom) => Operation::Unstack {
-                                arm: arm.id,
-                                top: block,
-                                bottom,
-                                zone,
-                            },
-                        });
-                    }
-                }
+                Some(block) => self.releases(arm, block, &tops, &mut candidates),
+                None => self.grasps(arm, &tops, &mut candidates),
             }
         }
         candidates.retain(|op| self.check(op).is_ok());
         candidates
+    }
+
+    /// The put-downs and stacks of `block` by `arm`, unchecked.
+    fn releases(
+        &self,
+        arm: &crate::world::RobotArm,
+        block: BlockId,
+        tops: &[(ZoneId, BlockId)],
+        candidates: &mut Vec<Operation>,
+    ) {
+        for &zone in &arm.reach {
+            candidates.push(Operation::PutDown {
+                arm: arm.id,
+                block,
+                zone,
+            });
+        }
+        for &(zone, bottom) in tops {
+            candidates.push(Operation::Stack {
+                arm: arm.id,
+                top: block,
+                bottom,
+                zone,
+            });
+        }
+    }
+
+    /// The pick-ups and unstacks of every top block by `arm`, unchecked.
+    fn grasps(
+        &self,
+        arm: &crate::world::RobotArm,
+        tops: &[(ZoneId, BlockId)],
+        candidates: &mut Vec<Operation>,
+    ) {
+        for &(zone, block) in tops {
+            candidates.push(match self.below(block) {
+                None => Operation::PickUp {
+                    arm: arm.id,
+                    block,
+                    zone,
+                },
+                Some(bottom) => Operation::Unstack {
+                    arm: arm.id,
+                    top: block,
+                    bottom,
+                    zone,
+                },
+            });
+        }
     }
 
     /// Whether both worlds put every block in the same place and every
@@ -497,6 +631,7 @@ impl World {
     pub fn same_arrangement(&self, other: &World) -> bool {
         *self.workspace == *other.workspace
             && self.held == other.held
+            && self.right == other.right
             && (0..self.workspace.blocks().len()).all(|i| {
                 let b = BlockId(i as u32);
                 self.position(b) == other.position(b)
@@ -540,7 +675,7 @@ impl World {
         zone: ZoneId,
     ) -> Result<(Spot, Spot), ActionError> {
         let ws = &*self.workspace;
-        self.require_empty(arm)?;
+        self.require_room(arm, block)?;
         self.require_reach(arm, zone)?;
         let (z, stack, level) = self.require_in_zone(block)?;
         if level > 0 {
@@ -556,7 +691,7 @@ impl World {
             stack,
             level: 0,
         };
-        Ok((from, Spot::Gripper(arm)))
+        Ok((from, self.grasp_spot(arm, block)))
     }
 
     /// `put-down`'s preconditions; a put-down starts a new tower.
@@ -582,7 +717,7 @@ impl World {
             stack: self.stacks[zone.index()].len(),
             level: 0,
         };
-        Ok((Spot::Gripper(arm), to))
+        Ok((self.held_spot(arm, block), to))
     }
 
     /// `stack`'s preconditions, then the static rules on sizes and
@@ -625,7 +760,7 @@ impl World {
             stack,
             level: level + 1,
         };
-        Ok((Spot::Gripper(arm), to))
+        Ok((self.held_spot(arm, top), to))
     }
 
     /// `unstack`'s preconditions, in the domain's order.
@@ -637,7 +772,7 @@ impl World {
         zone: ZoneId,
     ) -> Result<(Spot, Spot), ActionError> {
         let ws = &*self.workspace;
-        self.require_empty(arm)?;
+        self.require_room(arm, top)?;
         self.require_reach(arm, zone)?;
         let (z, stack, level) = self.require_in_zone(top)?;
         let below = (level > 0).then(|| self.stacks[z.index()][stack][level - 1]);
@@ -654,34 +789,53 @@ impl World {
         }
         self.require_zone(top, z, zone)?;
         self.require_clear(top)?;
-        Ok((Spot::Zone { zone, stack, level }, Spot::Gripper(arm)))
+        Ok((Spot::Zone { zone, stack, level }, self.grasp_spot(arm, top)))
+    }
+
+    /// The gripper `block` goes to when `arm` grasps it (see [`Hand`]).
+    fn grasp_spot(&self, arm: ArmId, block: BlockId) -> Spot {
+        let two = self.workspace.two_grippers(arm);
+        if two && self.workspace.is_small(block) && self.held(arm).is_some() {
+            Spot::RightGripper(arm)
+        } else {
+            Spot::Gripper(arm)
+        }
+    }
+
+    /// The gripper of `arm` that holds `block`.
+    fn held_spot(&self, arm: ArmId, block: BlockId) -> Spot {
+        if self.held_right(arm) == Some(block) {
+            Spot::RightGripper(arm)
+        } else {
+            Spot::Gripper(arm)
+        }
     }
 
     /// Checks `op` and performs it. On error nothing changes.
     pub fn apply(&mut self, op: &Operation) -> Result<Event, ActionError> {
         let event = self.check(op)?;
         match *op {
-            Operation::PickUp { arm, block, zone } => {
+            Operation::PickUp { block, zone, .. } => {
                 if let Spot::Zone { stack, .. } = event.from {
                     self.stacks[zone.index()].remove(stack);
                 }
-                self.held[arm.index()] = Some(block);
+                self.grip(event.to, block);
             }
-            Operation::PutDown { arm, block, zone } => {
-                self.held[arm.index()] = None;
+            Operation::PutDown { block, zone, .. } => {
+                self.release(event.from);
                 self.stacks[zone.index()].push(vec![block]);
             }
-            Operation::Stack { arm, top, zone, .. } => {
+            Operation::Stack { top, zone, .. } => {
                 if let Spot::Zone { stack, .. } = event.to {
                     self.stacks[zone.index()][stack].push(top);
                 }
-                self.held[arm.index()] = None;
+                self.release(event.from);
             }
-            Operation::Unstack { arm, top, zone, .. } => {
+            Operation::Unstack { top, zone, .. } => {
                 if let Spot::Zone { stack, .. } = event.from {
                     self.stacks[zone.index()][stack].pop();
                 }
-                self.held[arm.index()] = Some(top);
+                self.grip(event.to, top);
             }
         }
         let reindexed = self.reindex();
@@ -694,12 +848,33 @@ impl World {
         Ok(event)
     }
 
+    /// Puts `block` into the gripper `spot`.
+    fn grip(&mut self, spot: Spot, block: BlockId) {
+        match spot {
+            Spot::Gripper(a) => self.held[a.index()] = Some(block),
+            Spot::RightGripper(a) => self.right[a.index()] = Some(block),
+            Spot::Zone { .. } => {}
+        }
+    }
+
+    /// Empties the gripper `spot`.
+    fn release(&mut self, spot: Spot) {
+        match spot {
+            Spot::Gripper(a) => self.held[a.index()] = None,
+            Spot::RightGripper(a) => self.right[a.index()] = None,
+            Spot::Zone { .. } => {}
+        }
+    }
+
     /// Verifies the invariants listed in the module documentation.
     pub fn check_invariants(&self) -> Result<(), InvariantError> {
         let ws = &*self.workspace;
         let fail = |m: String| Err(InvariantError(m));
         let n = ws.blocks().len();
-        if self.stacks.len() != ws.zones().len() || self.held.len() != ws.arms().len() {
+        if self.stacks.len() != ws.zones().len()
+            || self.held.len() != ws.arms().len()
+            || self.right.len() != ws.arms().len()
+        {
             return fail("the arrangement does not match the workspace".into());
         }
         // Each block in exactly one place, and the index agrees.
@@ -743,6 +918,16 @@ impl World {
                 seen[b.index()] += 1;
             }
         }
+        for (a, r) in self.right.iter().enumerate() {
+            let arm = ArmId(a as u32);
+            if let Some(b) = *r {
+                if self.spot(b) != Some(Spot::RightGripper(arm)) {
+                    return fail(format!("the index of {} is stale", ws.block_name(b)));
+                }
+                self.check_right_gripper(arm, b)?;
+                seen[b.index()] += 1;
+            }
+        }
         if let Some(b) = seen.iter().position(|&c| c != 1) {
             return fail(format!(
                 "{} is in {} places",
@@ -753,11 +938,37 @@ impl World {
         self.check_facts()
     }
 
+    /// A block in the right gripper of `arm`: the arm has two grippers, the
+    /// block is small, and the left gripper does not hold a block that
+    /// needs the whole hand.
+    fn check_right_gripper(&self, arm: ArmId, b: BlockId) -> Result<(), InvariantError> {
+        let ws = &*self.workspace;
+        let (an, bn) = (ws.arm_name(arm), ws.block_name(b));
+        if !ws.two_grippers(arm) {
+            return Err(InvariantError(format!(
+                "{an} has one gripper and cannot hold {bn} in a right gripper"
+            )));
+        }
+        if !ws.is_small(b) {
+            return Err(InvariantError(format!(
+                "{bn} is not small and needs both grippers of {an}"
+            )));
+        }
+        if let Some(l) = self.held(arm).filter(|&l| !ws.is_small(l)) {
+            return Err(InvariantError(format!(
+                "{} is not small and needs both grippers of {an}, which also holds {bn}",
+                ws.block_name(l)
+            )));
+        }
+        Ok(())
+    }
+
     /// The relational half of the invariant check, on the derived facts.
     fn check_facts(&self) -> Result<(), InvariantError> {
         let ws = &*self.workspace;
         let t = FactTally::of(self)?;
-        if let Some(a) = t.arm_state.iter().position(|&c| c != 1) {
+        let expected = |a: usize| if ws.two_grippers(ArmId(a as u32)) { 2 } else { 1 };
+        if let Some(a) = (0..t.arm_state.len()).find(|&a| t.arm_state[a] != expected(a)) {
             return Err(InvariantError(format!(
                 "{} is neither empty nor holding exactly one block",
                 ws.arm_name(ArmId(a as u32))
@@ -781,7 +992,7 @@ impl World {
                 ws.zones().len()
             )));
         }
-        if self.held.len() != ws.arms().len() {
+        if self.held.len() != ws.arms().len() || self.right.len() != ws.arms().len() {
             return Err(InvariantError(format!(
                 "the arrangement has {} grippers, the workspace {} arms",
                 self.held.len(),
@@ -813,6 +1024,11 @@ impl World {
         for (a, h) in self.held.iter().enumerate() {
             if let Some(b) = *h {
                 place(b, Spot::Gripper(ArmId(a as u32)))?;
+            }
+        }
+        for (a, r) in self.right.iter().enumerate() {
+            if let Some(b) = *r {
+                place(b, Spot::RightGripper(ArmId(a as u32)))?;
             }
         }
         let mut out = Vec::with_capacity(n);
@@ -856,6 +1072,42 @@ impl World {
         Ok(())
     }
 
+    /// The grasp rule: a one-gripper arm's gripper is empty; a two-gripper
+    /// arm has a free gripper for a small block, both for another.
+    fn require_room(&self, arm: ArmId, block: BlockId) -> Result<(), ActionError> {
+        let ws = &*self.workspace;
+        let Some([left, right]) = self.grippers(arm) else {
+            return self.require_empty(arm);
+        };
+        let holding = || {
+            let names: Vec<String> = self.held_all(arm).iter().map(|&b| ws.block_name(b)).collect();
+            match (left, right) {
+                (Some(l), Some(r)) if l == r => format!("{} in both grippers", ws.block_name(l)),
+                _ => names.join(" and "),
+            }
+        };
+        if ws.is_small(block) {
+            if left.is_some() && right.is_some() {
+                return Err(ActionError::HandFull {
+                    arm: ws.arm_name(arm),
+                    holding: holding(),
+                });
+            }
+            return Ok(());
+        }
+        let busy = match (left, right) {
+            (None, None) => return Ok(()),
+            (Some(_), _) => Gripper::Left,
+            (None, Some(_)) => Gripper::Right,
+        };
+        Err(ActionError::NeedsBothGrippers {
+            block: ws.block_name(block),
+            arm: ws.arm_name(arm),
+            busy,
+            holding: holding(),
+        })
+    }
+
     fn require_empty(&self, arm: ArmId) -> Result<(), ActionError> {
         match self.held(arm) {
             None => Ok(()),
@@ -867,6 +1119,9 @@ impl World {
     }
 
     fn require_holding(&self, arm: ArmId, block: BlockId) -> Result<(), ActionError> {
+        if self.held_right(arm) == Some(block) {
+            return Ok(());
+        }
         match self.held(arm) {
             Some(b) if b == block => Ok(()),
             other => Err(ActionError::NotHolding {
@@ -903,7 +1158,7 @@ impl World {
     fn require_in_zone(&self, block: BlockId) -> Result<(ZoneId, usize, usize), ActionError> {
         match self.spots[block.index()] {
             Spot::Zone { zone, stack, level } => Ok((zone, stack, level)),
-            Spot::Gripper(arm) => Err(ActionError::HeldBy {
+            Spot::Gripper(arm) | Spot::RightGripper(arm) => Err(ActionError::HeldBy {
                 block: self.workspace.block_name(block),
                 arm: self.workspace.arm_name(arm),
             }),
@@ -974,6 +1229,17 @@ impl FactTally {
                     t.places[b.index()] += 1;
                     t.held[b.index()] = true;
                 }
+                Fact::GripperFree(a, _) => t.arm_state[a.index()] += 1,
+                Fact::InGripper(a, g, b) => {
+                    t.arm_state[a.index()] += 1;
+                    // A block that is not small is in both grippers but
+                    // rests in one place, the hand.
+                    if g == Gripper::Left || ws.is_small(b) {
+                        t.places[b.index()] += 1;
+                    }
+                    t.held[b.index()] = true;
+                }
+                Fact::LeftBusy(_) => {}
                 Fact::OnTable(b) => t.places[b.index()] += 1,
                 Fact::On(x, y) => {
                     t.places[x.index()] += 1;
@@ -1058,6 +1324,11 @@ impl fmt::Display for World {
             writeln!(f)?;
         }
         for arm in ws.arms() {
+            if let Some(hand) = self.grippers(arm.id) {
+                let side = |b: Option<BlockId>| b.map_or("empty".to_string(), |b| ws.block_name(b));
+                writeln!(f, "{}: left {}, right {}", arm.name, side(hand[0]), side(hand[1]))?;
+                continue;
+            }
             match self.held(arm.id) {
                 Some(b) => writeln!(f, "{}: holding {}", arm.name, ws.block_name(b))?,
                 None => writeln!(f, "{}: empty", arm.name)?,
@@ -1088,11 +1359,13 @@ mod tests {
                 id: ArmId(0),
                 name: "arm1".into(),
                 reach: vec![ZoneId(0), ZoneId(1)],
+                grippers: 1,
             },
             RobotArm {
                 id: ArmId(1),
                 name: "arm2".into(),
                 reach: vec![ZoneId(1), ZoneId(2)],
+                grippers: 1,
             },
         ];
         let mut blocks: Vec<Block> = ["a", "b", "c", "d"]
@@ -1368,6 +1641,7 @@ mod tests {
             id: ArmId(0),
             name: "arm1".into(),
             reach: vec![ZoneId(0)],
+            grippers: 1,
         }];
         let mut big = Block::new(BlockId(0), "big");
         big.size = 5;

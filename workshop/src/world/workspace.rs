@@ -19,7 +19,11 @@
 //!   zones; sizes are at least 1;
 //! - a zone's [`Zone::slots`] is at least 1, and when some zone has slots,
 //!   no object is called `count` followed by digits (those are the
-//!   free-slot numbers of the PDDL problem, see `domains/slots.pddl`).
+//!   free-slot numbers of the PDDL problem, see `domains/slots.pddl`);
+//! - every arm has 1 or 2 grippers, and a workspace with a two-gripper arm
+//!   has no slotted zone: the two features have separate domains
+//!   (`domains/grippers.pddl`, `domains/slots.pddl`) and no combined one
+//!   yet, so the combination is refused rather than planned wrongly.
 
 use crate::world::{ArmId, RobotArm};
 use crate::world::{Block, BlockId};
@@ -53,6 +57,10 @@ pub enum WorkspaceError {
         "`{0}` is reserved for the free-slot counts of zones with slots and cannot name an object"
     )]
     CountName(String),
+    #[error("arm {arm} has `grippers = {count}`; an arm has 1 or 2 grippers")]
+    GripperCount { arm: String, count: u32 },
+    #[error("arm {arm} has two grippers and zone {zone} has slots; two-gripper arms and table slots cannot be combined yet (domains/grippers.pddl has no slots)")]
+    GrippersWithSlots { arm: String, zone: String },
 }
 
 /// Whether `name` is one of the count objects `count0`, `count1`... of
@@ -128,6 +136,19 @@ impl Workspace {
         }
         if let Some(z) = zones.iter().find(|z| z.slots == Some(0)) {
             return Err(WorkspaceError::ZeroSlots(z.name.clone()));
+        }
+        if let Some(a) = arms.iter().find(|a| a.grippers != 1 && a.grippers != 2) {
+            return Err(WorkspaceError::GripperCount {
+                arm: a.name.clone(),
+                count: u32::from(a.grippers),
+            });
+        }
+        let two = arms.iter().find(|a| a.has_two_grippers());
+        if let (Some(a), Some(z)) = (two, zones.iter().find(|z| z.slots.is_some())) {
+            return Err(WorkspaceError::GrippersWithSlots {
+                arm: a.name.clone(),
+                zone: z.name.clone(),
+            });
         }
         let zone_count = zones.len();
         for (i, z) in zones.iter_mut().enumerate() {
@@ -225,6 +246,22 @@ impl Workspace {
         self.zones.iter().any(|z| z.slots.is_some())
     }
 
+    /// Whether some arm has two grippers; the problem is then one of
+    /// `domains/grippers.pddl`.
+    pub fn has_two_grippers(&self) -> bool {
+        self.arms.iter().any(|a| a.has_two_grippers())
+    }
+
+    /// Whether `arm` has two grippers (false for unknown ids).
+    pub fn two_grippers(&self, arm: ArmId) -> bool {
+        self.arm(arm).is_some_and(|a| a.has_two_grippers())
+    }
+
+    /// Whether `block` is small (false for unknown ids).
+    pub fn is_small(&self, block: BlockId) -> bool {
+        self.block(block).is_some_and(|b| b.small)
+    }
+
     /// The number of towers `zone` has room for; `None`: any number (and
     /// for unknown ids).
     pub fn slots(&self, zone: ZoneId) -> Option<u32> {
@@ -311,6 +348,7 @@ mod tests {
             id: ArmId(0),
             name: name.into(),
             reach: reach.iter().map(|&z| ZoneId(z)).collect(),
+            grippers: 1,
         }
     }
 
