@@ -59,6 +59,9 @@ const OPTIMAL: &[(&str, u64)] = &[
     // See the file: bringing the pallet round (cost 4 + 20) beats carrying
     // the heavy block (cost 40).
     ("action-costs", 24),
+    // See the file: block_a and block_b each moved once, held together in
+    // the two grippers, and the crate once with both.
+    ("two-grippers", 6),
 ];
 
 /// Scenarios with two or more arms that share the work, where the

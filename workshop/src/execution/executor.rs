@@ -205,7 +205,11 @@ fn check_hand(
                 Hand::One(g) if op.kind().grasps() => format!(
                     "takes the small {block} into its {} gripper{}",
                     g.name(),
-                    if g == Gripper::Left { ", which is free" } else { ", as the left one is busy" }
+                    if g == Gripper::Left {
+                        ", which is free"
+                    } else {
+                        ", as the left one is busy"
+                    }
                 ),
                 Hand::One(g) => format!("holds {block} in its {} gripper", g.name()),
                 Hand::Only => String::new(),

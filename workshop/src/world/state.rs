@@ -159,12 +159,9 @@ impl Fact {
             Fact::At(b, z) => format!("(at {} {})", ws.block_name(b), ws.zone_name(z)),
             Fact::FreeSlots(z) => format!("(free-slots {} ?n)", ws.zone_name(z)),
             Fact::GripperFree(a, g) => format!("(free-{} {})", g.name(), ws.arm_name(a)),
-            Fact::InGripper(a, g, b) => format!(
-                "(in-{} {} {})",
-                g.name(),
-                ws.arm_name(a),
-                ws.block_name(b)
-            ),
+            Fact::InGripper(a, g, b) => {
+                format!("(in-{} {} {})", g.name(), ws.arm_name(a), ws.block_name(b))
+            }
             Fact::LeftBusy(a) => format!("(busy-left {})", ws.arm_name(a)),
         }
     }
@@ -231,8 +228,9 @@ pub enum ActionError {
     #[error("{arm} has no free gripper: it holds {holding}")]
     HandFull { arm: String, holding: String },
     /// A grasp of a block that is not small by a two-gripper arm that
-    /// holds a small block in its `busy` gripper.
-    #[error("{block} is not small and needs both grippers of {arm}, whose {} gripper holds {holding}", .busy.name())]
+    /// holds a small block in its `busy` gripper (the left one when both
+    /// are busy, as that is the precondition the domain checks first).
+    #[error("{block} is not small and needs both grippers of {arm}, which holds {holding}")]
     NeedsBothGrippers {
         block: String,
         arm: String,
@@ -399,7 +397,10 @@ impl World {
     /// Every block `arm` holds: the one or left gripper's, then the right
     /// gripper's.
     pub fn held_all(&self, arm: ArmId) -> Vec<BlockId> {
-        self.held(arm).into_iter().chain(self.held_right(arm)).collect()
+        self.held(arm)
+            .into_iter()
+            .chain(self.held_right(arm))
+            .collect()
     }
 
     /// What `arm` holds in each gripper of a two-gripper arm, a block that
@@ -967,7 +968,13 @@ impl World {
     fn check_facts(&self) -> Result<(), InvariantError> {
         let ws = &*self.workspace;
         let t = FactTally::of(self)?;
-        let expected = |a: usize| if ws.two_grippers(ArmId(a as u32)) { 2 } else { 1 };
+        let expected = |a: usize| {
+            if ws.two_grippers(ArmId(a as u32)) {
+                2
+            } else {
+                1
+            }
+        };
         if let Some(a) = (0..t.arm_state.len()).find(|&a| t.arm_state[a] != expected(a)) {
             return Err(InvariantError(format!(
                 "{} is neither empty nor holding exactly one block",
@@ -1080,7 +1087,11 @@ impl World {
             return self.require_empty(arm);
         };
         let holding = || {
-            let names: Vec<String> = self.held_all(arm).iter().map(|&b| ws.block_name(b)).collect();
+            let names: Vec<String> = self
+                .held_all(arm)
+                .iter()
+                .map(|&b| ws.block_name(b))
+                .collect();
             match (left, right) {
                 (Some(l), Some(r)) if l == r => format!("{} in both grippers", ws.block_name(l)),
                 _ => names.join(" and "),
@@ -1326,7 +1337,13 @@ impl fmt::Display for World {
         for arm in ws.arms() {
             if let Some(hand) = self.grippers(arm.id) {
                 let side = |b: Option<BlockId>| b.map_or("empty".to_string(), |b| ws.block_name(b));
-                writeln!(f, "{}: left {}, right {}", arm.name, side(hand[0]), side(hand[1]))?;
+                writeln!(
+                    f,
+                    "{}: left {}, right {}",
+                    arm.name,
+                    side(hand[0]),
+                    side(hand[1])
+                )?;
                 continue;
             }
             match self.held(arm.id) {
