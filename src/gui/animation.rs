@@ -21,7 +21,7 @@
 //! whose change the picture already shows ([`moment`]: a grasp when the
 //! jaws have closed, a release when the gripper starts to open).
 
-use workshop::world::{ActionKind, BlockId};
+use workshop::world::{ActionKind, ArmId, BlockId, Gripper, Hand};
 use workshop::world::{Event, World};
 
 use super::geom::{smoothstep, Pt, Rect};
@@ -53,6 +53,10 @@ pub struct ArmPose {
     pub jaw: f32,
     /// The block between the fingers, if they are closed around one.
     pub holding: Option<BlockId>,
+    /// For a two-gripper arm, the half-openings of its left and right
+    /// grippers, which sit [`SceneGeometry::gripper_spread`] either side of
+    /// `grip`; `None` for a one-gripper arm, whose fingers are `jaw` apart.
+    pub jaws: Option<[f32; 2]>,
 }
 
 /// Everything that moves in a scene, at one instant.
@@ -71,6 +75,41 @@ pub fn open_jaw(geo: &SceneGeometry) -> f32 {
     geo.unit * 0.64
 }
 
+/// The jaw of an open gripper of a two-gripper wrist.
+pub fn open_small_jaw(geo: &SceneGeometry) -> f32 {
+    geo.gripper_spread() * 0.8
+}
+
+/// The jaw of a gripper of a two-gripper wrist closed on a block that
+/// needs both: each gripper clamps the block's top.
+pub fn clamp_jaw(geo: &SceneGeometry) -> f32 {
+    geo.gripper_spread() * 0.4
+}
+
+/// The jaws of a two-gripper arm at rest in `world`, each open or closed
+/// around its block (`blocks` are the blocks' rectangles).
+fn still_jaws(world: &World, geo: &SceneGeometry, arm: ArmId, blocks: &[Rect]) -> Option<[f32; 2]> {
+    let [left, right] = world.grippers(arm)?;
+    let ws = world.workspace();
+    let jaw = |b: Option<BlockId>| match b {
+        None => open_small_jaw(geo),
+        Some(b) if ws.is_small(b) => blocks[b.index()].w / 2.0,
+        Some(_) => clamp_jaw(geo),
+    };
+    Some([jaw(left), jaw(right)])
+}
+
+/// How far the block a two-gripper arm's event moves sits from the
+/// middle of its wrist: left or right by the spread for a small block, 0
+/// for one that needs both grippers and for one-gripper arms.
+fn grip_offset(world_before: &World, ev: &Event, geo: &SceneGeometry) -> f32 {
+    match world_before.hand_for(&ev.op) {
+        Hand::One(Gripper::Left) => -geo.gripper_spread(),
+        Hand::One(Gripper::Right) => geo.gripper_spread(),
+        Hand::Both | Hand::Only => 0.0,
+    }
+}
+
 /// The still picture of `world`: arms at home, open when free and closed
 /// around their block when holding.
 pub fn still(world: &World, geo: &SceneGeometry) -> ScenePose {
@@ -85,6 +124,7 @@ pub fn still(world: &World, geo: &SceneGeometry) -> ScenePose {
                 grip: geo.home(arm.id),
                 jaw: holding.map_or(open_jaw(geo), |b| blocks[b.index()].w / 2.0),
                 holding,
+                jaws: still_jaws(world, geo, arm.id, &blocks),
             }
         })
         .collect();
@@ -168,7 +208,9 @@ impl Animation {
             let (Some(blk), Some(home)) = (ws.block(block), geo.arms.get(arm.index())) else {
                 continue;
             };
-            let home = home.home;
+            // A two-gripper arm moves the gripper in use over the block.
+            let off = grip_offset(&self.before, ev, geo);
+            let home = Pt::new(home.home.x + off, home.home.y);
             let grasp = ev.kind().grasps();
             // The block's rectangle at the spot it leaves (grasp) or reaches
             // (release), in the world where that spot exists.
@@ -226,7 +268,26 @@ impl Animation {
                 }
             };
             if let Some(a) = pose.arms.get_mut(arm.index()) {
-                *a = ArmPose { grip, jaw, holding };
+                let mut jaws = a.jaws;
+                if let Some(j) = jaws.as_mut() {
+                    match self.before.hand_for(&ev.op) {
+                        Hand::One(Gripper::Left) => j[0] = jaw,
+                        Hand::One(Gripper::Right) => j[1] = jaw,
+                        _ => {
+                            // Both grippers close on the block's top.
+                            let k = (jaw - open).abs() / (closed - open).abs().max(1e-3);
+                            let c = open_small_jaw(geo)
+                                + (clamp_jaw(geo) - open_small_jaw(geo)) * k.min(1.0);
+                            *j = [c, c];
+                        }
+                    }
+                }
+                *a = ArmPose {
+                    grip: Pt::new(grip.x - off, grip.y),
+                    jaw,
+                    holding,
+                    jaws,
+                };
             }
             if let Some(r) = pose.blocks.get_mut(block.index()) {
                 *r = rect;

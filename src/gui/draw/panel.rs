@@ -6,8 +6,18 @@
 use super::*;
 use crate::gui::ui::{heading_h, LAST_LINES};
 
-/// An arm's state in the panel: `holding block_a` or `free`.
+/// An arm's state in the panel: `holding block_a` or `free`; for a
+/// two-gripper arm each gripper's, `left block_a, right free`, or
+/// `both block_c` for a block that needs the whole hand.
 pub fn arm_state(world: &World, arm: ArmId) -> String {
+    let ws = world.workspace();
+    if let Some([left, right]) = world.grippers(arm) {
+        let g = |b: Option<BlockId>| b.map_or("free".to_string(), |b| ws.block_name(b));
+        return match (left, right) {
+            (Some(l), Some(r)) if l == r => format!("both {}", ws.block_name(l)),
+            _ => format!("left {}, right {}", g(left), g(right)),
+        };
+    }
     match world.held(arm) {
         Some(b) => format!("holding {}", world.workspace().block_name(b)),
         None => "free".to_string(),

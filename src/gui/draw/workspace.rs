@@ -332,11 +332,31 @@ pub(super) fn draw_arm(
     }
 }
 
+/// The fingers of an arm: one pair, or for a two-gripper arm two pairs on
+/// one wrist, either side of its middle, each open or closed.
 pub(super) fn draw_fingers(geo: &SceneGeometry, p: &ArmPose) {
     let wrist = wrist_of(geo, p);
+    match p.jaws {
+        None => draw_finger_pair(geo, wrist, p.jaw),
+        Some([left, right]) => {
+            let s = geo.gripper_spread();
+            let t = (geo.unit * 0.09).clamp(2.0, 7.0);
+            // The bar that carries both grippers.
+            fill(
+                Rect::new(wrist.x - s - t, wrist.y - t * 1.6, 2.0 * (s + t), t),
+                STEEL.shade(-0.5),
+            );
+            draw_finger_pair(geo, Pt::new(wrist.x - s, wrist.y), left);
+            draw_finger_pair(geo, Pt::new(wrist.x + s, wrist.y), right);
+        }
+    }
+}
+
+/// One gripper: a palm at `wrist` and two fingers `jaw` either side.
+fn draw_finger_pair(geo: &SceneGeometry, wrist: Pt, jaw: f32) {
     let f = geo.finger();
     let t = (geo.unit * 0.09).clamp(2.0, 7.0);
-    let jaw = p.jaw + t / 2.0;
+    let jaw = jaw + t / 2.0;
     // The palm, then a finger on each side reaching below the grip point.
     fill(
         Rect::new(wrist.x - jaw - t / 2.0, wrist.y - t, 2.0 * jaw + t, t * 1.4),
@@ -367,7 +387,12 @@ pub(super) fn draw_badge(fonts: &Fonts, shown: &World, geo: &SceneGeometry, i: u
     let (Some(arm), Some(g)) = (ws.arms().get(i), geo.arms.get(i)) else {
         return;
     };
-    let (text, state) = match shown.held(arm.id) {
+    let hand = super::panel::arm_state(shown, arm.id);
+    let (text, state) = match shown.held(arm.id).or(shown.held_right(arm.id)) {
+        Some(_) if arm.has_two_grippers() => {
+            (format!("{} · {hand}", arm.name), Rgba::rgb8(239, 108, 0))
+        }
+        None if arm.has_two_grippers() => (format!("{} · {hand}", arm.name), OK),
         Some(b) => (
             format!("{} · holding {}", arm.name, ws.block_name(b)),
             Rgba::rgb8(239, 108, 0),
