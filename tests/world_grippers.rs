@@ -239,7 +239,40 @@ fn planned_two_gripper_scenarios_are_valid_in_the_grippers_domain() {
             w.apply(op).unwrap();
         }
         assert!(w.same_arrangement(&sol.final_world));
+        // The schedule replayed with each time step in reverse order: the
+        // two-gripper arm's steps keep their order, so each lands in the
+        // gripper its plan step names.
+        let ex = sol.executor(&s.world);
+        let mut w = s.world.clone();
+        for t in &sol.schedule.time_steps {
+            for &i in t.iter().rev() {
+                ex.apply_index(&mut w, i).unwrap();
+            }
+        }
+        assert!(w.same_arrangement(&sol.final_world));
     }
+}
+
+#[test]
+fn reassignment_leaves_a_two_gripper_arm_its_moves() {
+    // arm1 takes a and b together, then places b before a: its grasps and
+    // places do not pair up in order, and arm2 (which reaches everything)
+    // gets none of them.
+    let s = small();
+    let ops = resolve(
+        &s.world,
+        &steps(&[
+            "pick-up-left arm1 a t1",
+            "pick-up-right arm1 b t1",
+            "put-down-right arm1 b t2",
+            "put-down-left arm1 a t2",
+        ]),
+    )
+    .unwrap();
+    assert_eq!(
+        workshop::execution::schedule::reassign_arms(s.workspace(), &ops),
+        ops
+    );
 }
 
 #[test]

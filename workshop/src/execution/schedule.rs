@@ -502,7 +502,11 @@ pub fn reassign_arms(ws: &Workspace, ops: &[Operation]) -> Vec<Operation> {
     let mut time_of = vec![0; n];
     let mut steps: Vec<Vec<usize>> = Vec::new();
     for i in 0..n {
-        if let Some(m) = move_of_grasp[i].filter(|&m| !moves[m].pinned()) {
+        // A two-gripper arm's grasps and places do not pair up one after
+        // the other (it may take two blocks before it places one), so its
+        // moves keep their arm and no move is handed to it.
+        let two = |arm: ArmId| ws.two_grippers(arm);
+        if let Some(m) = move_of_grasp[i].filter(|&m| !moves[m].pinned() && !two(moves[m].arm)) {
             let (g, p) = moves[m].span(n);
             let zones = (ops[g].zone(), ops[p].zone());
             let free = |arm: ArmId, moves: &[Move]| {
@@ -515,6 +519,7 @@ pub fn reassign_arms(ws: &Workspace, ops: &[Operation]) -> Vec<Operation> {
             let mut best = (earliest(ws, &ops, &time_of, &steps, i, &ops[i]), original);
             for arm in ws.arms() {
                 if arm.id == original
+                    || arm.has_two_grippers()
                     || !arm.can_reach(zones.0)
                     || !arm.can_reach(zones.1)
                     || !free(arm.id, &moves)
