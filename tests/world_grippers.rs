@@ -1,13 +1,19 @@
 //! Two-gripper arms (`grippers = 2`, `small = true`) end to end: the
 //! simulation's refusals, plan steps of `domains/grippers.pddl` and their
 //! refusals, planning and replay with the native planner, the PDDL round
-//! trip, and import refusals.
+//! trip, import refusals, and a property test that the simulation and
+//! `domains/grippers.pddl` agree.
 
 use planners::{Limits, NativePlanner, Plan, PlanStep, SearchConfig};
-use workshop::execution::executor::{plan_steps, resolve};
-use workshop::pddl::export::{grippers_domain, problem_text};
+use proptest::prelude::*;
+use rand::rngs::StdRng;
+use rand::seq::SliceRandom;
+use rand::{Rng, SeedableRng};
+use workshop::execution::executor::{plan_steps, resolve, to_plan_step_in};
+use workshop::pddl::export::{grippers_domain, problem, problem_text};
 use workshop::pddl::import::import_text;
 use workshop::planning::plan;
+use workshop::scenario::generate::{generate, GenParams};
 use workshop::scenario::Scenario;
 use workshop::world::{ActionError, ArmId, BlockId, Hand, Operation, World, ZoneId};
 use workshop::world::{Gripper, Spot};
@@ -385,4 +391,127 @@ fn goals_about_a_two_gripper_hand_are_refused_with_a_reason() {
     );
     let s = Scenario::from_toml(&text).unwrap();
     s.goal.validate(&s.world).unwrap();
+}
+
+/// `s` with two grippers on the arms `two` marks (arm 0 always) and
+/// `small = true` on the blocks `small` marks.
+fn with_grippers(s: &Scenario, two: &[bool], small: &[bool]) -> World {
+    let ws = s.workspace();
+    let arms = ws
+        .arms()
+        .iter()
+        .map(|a| {
+            let mut a = a.clone();
+            a.grippers = if a.id.index() == 0 || two[a.id.index()] {
+                2
+            } else {
+                1
+            };
+            a
+        })
+        .collect();
+    let blocks = ws
+        .blocks()
+        .iter()
+        .map(|b| {
+            let mut b = b.clone();
+            b.small = small[b.id.index()];
+            b
+        })
+        .collect();
+    let ws = std::sync::Arc::new(
+        workshop::world::Workspace::new(ws.zones().to_vec(), arms, blocks).unwrap(),
+    );
+    World::new(
+        ws,
+        s.world.all_stacks().to_vec(),
+        vec![None; s.workspace().arms().len()],
+    )
+    .unwrap()
+}
+
+/// A random well-typed operation of `w`'s workspace (ids in range).
+fn random_op(w: &World, rng: &mut StdRng) -> Operation {
+    let ws = w.workspace();
+    let arm = ArmId(rng.gen_range(0..ws.arms().len()) as u32);
+    let block = BlockId(rng.gen_range(0..ws.blocks().len()) as u32);
+    let other = BlockId(rng.gen_range(0..ws.blocks().len()) as u32);
+    let zone = ZoneId(rng.gen_range(0..ws.zones().len()) as u32);
+    match rng.gen_range(0..4) {
+        0 => Operation::PickUp { arm, block, zone },
+        1 => Operation::PutDown { arm, block, zone },
+        2 => Operation::Stack {
+            arm,
+            top: block,
+            bottom: other,
+            zone,
+        },
+        _ => Operation::Unstack {
+            arm,
+            top: block,
+            bottom: other,
+            zone,
+        },
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(128))]
+
+    /// domains/grippers.pddl and the simulation are the same rules: after a
+    /// random walk of applicable operations on a workshop with two-gripper
+    /// arms and small blocks, a random operation is accepted by the
+    /// simulation exactly when the validator applies its step (written with
+    /// the gripper the state gives it), and a refused operation leaves the
+    /// world unchanged.
+    #[test]
+    fn the_simulation_and_the_grippers_domain_agree(
+        blocks in 1usize..8,
+        arms in 1usize..3,
+        zones in 1usize..5,
+        seed in any::<u64>(),
+        two in proptest::collection::vec(any::<bool>(), 3),
+        small in proptest::collection::vec(any::<bool>(), 8),
+        len in 0usize..14,
+    ) {
+        let s = generate(&GenParams { blocks, arms, zones, seed }).unwrap();
+        let start = with_grippers(&s, &two, &small);
+        let mut rng = StdRng::seed_from_u64(seed);
+        let mut w = start.clone();
+        let mut walk = Vec::new();
+        for _ in 0..len {
+            let ops = w.applicable();
+            let Some(op) = ops.choose(&mut rng) else { break };
+            w.apply(op).unwrap();
+            w.check_invariants().unwrap();
+            walk.push(*op);
+        }
+        // The walk itself is a valid plan of the grippers domain.
+        let problem = problem(&start, &s.goal, &s.name);
+        let walk_plan = Plan { cost: 0, steps: plan_steps(&start, &walk), general_cost: true };
+        let verdict = planners::validate(grippers_domain(), &problem, &walk_plan);
+        let walk_valid = matches!(
+            verdict,
+            planners::Validation::Valid { .. } | planners::Validation::GoalNotReached { .. }
+        );
+        prop_assert!(walk_valid, "{:?}", verdict);
+        for _ in 0..8 {
+            let op = random_op(&w, &mut rng);
+            let mut steps = plan_steps(&start, &walk);
+            steps.push(to_plan_step_in(&w, &op));
+            let plan = Plan { cost: 0, steps, general_cost: true };
+            let verdict = planners::validate(grippers_domain(), &problem, &plan);
+            let refused_by_pddl = match &verdict {
+                planners::Validation::StepFailed(f) => {
+                    prop_assert_eq!(f.index, walk.len() + 1, "{:?}", verdict);
+                    true
+                }
+                _ => false,
+            };
+            let before = w.clone();
+            let sim = w.clone().apply(&op);
+            prop_assert_eq!(sim.is_err(), refused_by_pddl, "{:?}: simulation {:?}, validator {:?}", op, sim, verdict);
+            prop_assert_eq!(&w, &before);
+        }
+    }
 }
