@@ -198,6 +198,10 @@ fn plan_steps_name_the_gripper_and_wrong_forms_are_refused() {
         refused(&["pick-up-left arm1 a t1", "put-down-right arm1 a t2"]),
         "step 2 (put-down-right arm1 a t2): arm1 holds a in its left gripper; use `put-down-left`"
     );
+    assert_eq!(
+        refused(&["put-down-left arm1 a t2"]),
+        "step 1 (put-down-left arm1 a t2): precondition (in-left arm1 a) is false: arm1 is not holding a (its gripper is empty)"
+    );
     let ok = resolve(
         &s.world,
         &steps(&[

@@ -399,13 +399,31 @@ pub fn resolve(world: &World, plan: &Plan) -> Result<Vec<Operation>, Box<Executi
         let op = to_operation_in(&w, s).map_err(|e| fail(e.into()))?;
         w.apply(&op).map_err(|error| {
             fail(StepFailure::Refused {
-                precondition: error.precondition(op.kind()),
+                precondition: precondition_in(&w, &op, &error),
                 error,
             })
         })?;
         ops.push(op);
     }
     Ok(ops)
+}
+
+/// The false PDDL precondition of `op`, refused in `world` with `error`:
+/// [`ActionError::precondition`], except that a two-gripper arm that does
+/// not hold the block lacks `(in-left a b)` or `(in-right a b)` (the
+/// gripper its step names), not `(holding a b)`.
+pub fn precondition_in(world: &World, op: &Operation, error: &ActionError) -> Option<String> {
+    let ws = world.workspace();
+    if let ActionError::NotHolding { arm, block, .. } = error {
+        if ws.two_grippers(op.arm()) {
+            let side = match world.hand_for(op) {
+                Hand::One(Gripper::Right) => "right",
+                _ => "left",
+            };
+            return Some(format!("(in-{side} {arm} {block})"));
+        }
+    }
+    error.precondition(op.kind())
 }
 
 /// The plan step of `op` applied in `world`: [`to_plan_step`]'s, except
@@ -555,12 +573,14 @@ impl PlanExecutor {
         index: usize,
     ) -> Result<Event, Box<ExecutionError>> {
         let op = &self.ops[index];
+        // A refused operation leaves the world unchanged, so the state in
+        // which it was refused is `world` itself.
         world.apply(op).map_err(|error| {
             Box::new(ExecutionError {
                 step: index + 1,
                 action: self.steps[index].to_string(),
                 reason: StepFailure::Refused {
-                    precondition: error.precondition(op.kind()),
+                    precondition: precondition_in(world, op, &error),
                     error,
                 },
             })
