@@ -112,6 +112,20 @@ fn small_blocks_fill_left_then_right_and_a_full_hand_refuses() {
     assert_eq!(w.hand_for(&put), Hand::One(Gripper::Left));
     w.apply(&put).unwrap();
     assert_eq!(w.grippers(A1), Some([None, Some(B)]));
+    // Both the right gripper's block and new grasps are on offer.
+    let offered = w.applicable();
+    assert!(offered.contains(&Operation::PutDown {
+        arm: A1,
+        block: B,
+        zone: T1
+    }));
+    // c needs both grippers, and the right one holds b.
+    assert!(!offered.contains(&pick(A1, C)));
+    assert!(offered.contains(&Operation::PickUp {
+        arm: A1,
+        block: A,
+        zone: T2
+    }));
     let err = w.apply(&pick(A1, C)).unwrap_err();
     assert_eq!(
         err,

@@ -561,7 +561,7 @@ impl World {
             .collect();
         for arm in ws.arms() {
             let two = arm.has_two_grippers();
-            for block in self.held_all(arm.id).into_iter().skip(1) {
+            if let Some(block) = self.held_right(arm.id) {
                 self.releases(arm, block, &tops, &mut candidates);
             }
             if two && self.held(arm.id).is_some() && self.held_right(arm.id).is_none() {
