@@ -62,6 +62,9 @@ const OPTIMAL: &[(&str, u64)] = &[
     // Two blocks, each moved once; the rail changes the makespan, not the
     // actions (see the file).
     ("rail-shuttle", 4),
+    // See the file: block_a and block_b each moved once, held together in
+    // the two grippers, and the crate once with both.
+    ("two-grippers", 6),
 ];
 
 /// Scenarios with two or more arms that share the work, where the
