@@ -55,7 +55,6 @@ const TO_SPLIT: &[(&str, &str)] = &[
     ("src/cli/compare.rs", "run"),
     ("src/cli/gui.rs", "run"),
     ("src/cli/plan.rs", "run"),
-    ("src/cli/run.rs", "run"),
     ("src/compare/plot.rs", "draw_scatter"),
     ("src/fuzz/ui.rs", "act"),
     ("src/gui/animation.rs", "pose"),

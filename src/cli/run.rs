@@ -99,45 +99,13 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         cancel: Some(cancel),
         ..Limits::default()
     };
-    let ws = s.world.workspace();
-    println!(
-        "scenario {}: {}, {}, {}",
-        s.name,
-        count(ws.blocks().len(), "block"),
-        count(ws.zones().len(), "zone"),
-        count(ws.arms().len(), "arm")
-    );
-    let goal: Vec<String> = s.goal.relations.iter().map(|r| r.describe(ws)).collect();
-    println!("goal: {}", goal.join(", "));
+    print_header(&s);
     if let Some(plan) = &args.plan {
         return crate::cli::plan_file::run(&s, plan);
     }
     if args.objective == Objective::Makespan {
-        let half = Limits {
-            time: Some(time / 2),
-            ..limits.clone()
-        };
-        println!(
-            "planning for makespan, at most {:.1} s",
-            time.as_secs_f64() / 2.0
-        );
-        match plan_for_makespan(&s.world, &s.goal, &s.name, &half) {
-            Ok((planned, _)) if planned.solution.is_some() => {
-                print!("{}", report(&s, &planned, "", " (makespan-optimal)"));
-                return Ok(exit_code(&s, &planned));
-            }
-            Ok((planned, search)) => {
-                println!(
-                    "makespan search: {} states expanded, stopped: every plan needs at least {} time steps",
-                    planned.stats().expanded,
-                    search.lower_bound
-                );
-            }
-            Err(PlanningError::Goal(e)) => {
-                println!("goal not reached: the goal is refused before planning: {e}");
-                return Ok(ExitCode::from(GOAL_NOT_REACHED));
-            }
-            Err(e) => return Err(e).context("planning failed"),
+        if let Some(code) = run_for_makespan(&s, time, &limits)? {
+            return Ok(code);
         }
     }
     println!("planning with {} and {config}", planner.name());
@@ -163,6 +131,57 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     };
     print!("{}", report(&s, &planned, optimal, ""));
     Ok(exit_code(&s, &planned))
+}
+
+/// The scenario's size and goal, as `run` prints them first.
+fn print_header(s: &Scenario) {
+    let ws = s.world.workspace();
+    println!(
+        "scenario {}: {}, {}, {}",
+        s.name,
+        count(ws.blocks().len(), "block"),
+        count(ws.zones().len(), "zone"),
+        count(ws.arms().len(), "arm")
+    );
+    let goal: Vec<String> = s.goal.relations.iter().map(|r| r.describe(ws)).collect();
+    println!("goal: {}", goal.join(", "));
+}
+
+/// `--objective makespan`: the makespan search for half the time limit.
+/// The exit code when it decided the run (a plan, or a refused goal);
+/// `None` when it stopped, and the cost search is to run.
+fn run_for_makespan(
+    s: &Scenario,
+    time: Duration,
+    limits: &Limits,
+) -> anyhow::Result<Option<ExitCode>> {
+    let half = Limits {
+        time: Some(time / 2),
+        ..limits.clone()
+    };
+    println!(
+        "planning for makespan, at most {:.1} s",
+        time.as_secs_f64() / 2.0
+    );
+    match plan_for_makespan(&s.world, &s.goal, &s.name, &half) {
+        Ok((planned, _)) if planned.solution.is_some() => {
+            print!("{}", report(s, &planned, "", " (makespan-optimal)"));
+            return Ok(Some(exit_code(s, &planned)));
+        }
+        Ok((planned, search)) => {
+            println!(
+                "makespan search: {} states expanded, stopped: every plan needs at least {} time steps",
+                planned.stats().expanded,
+                search.lower_bound
+            );
+        }
+        Err(PlanningError::Goal(e)) => {
+            println!("goal not reached: the goal is refused before planning: {e}");
+            return Ok(Some(ExitCode::from(GOAL_NOT_REACHED)));
+        }
+        Err(e) => return Err(e).context("planning failed"),
+    }
+    Ok(None)
 }
 
 /// 0 when the plan reached the goal, [`GOAL_NOT_REACHED`] otherwise.
