@@ -62,7 +62,7 @@ const TO_SPLIT: &[(&str, &str)] = &[
     ("src/gui/draw/workspace.rs", "draw_block"),
     ("src/gui/draw/workspace.rs", "draw_workspace_still"),
     ("src/gui/ui.rs", "goal_view"),
-    ("workshop/src/execution/executor.rs", "operation"),
+    ("workshop/src/execution/executor.rs", "operation_of"),
     ("workshop/src/pddl/export.rs", "problem"),
     ("workshop/src/pddl/import.rs", "atom"),
     ("workshop/src/planning.rs", "plan_for_makespan"),

@@ -167,8 +167,8 @@ operations after random walks.
 = Implementation
 
 *Design choices.* Typed ids (`BlockId`, `FactId`, `OpId`) are indices
-into vectors. The world is a list of towers per zone plus one gripper per
-arm; an operation is checked, then applied, and returns events. The planner
+into vectors. The world is a list of towers per zone plus what each
+arm holds (one or two grippers); an operation is checked, then applied, and returns events. The planner
 is a pipeline with one module per stage: text, S-expressions, AST, checked
 AST, ground STRIPS task, search. Problems are built as ASTs and printed,
 never concatenated as strings, and `parse(print(ast)) = ast` is tested.
@@ -442,8 +442,11 @@ arm saves put-downs. LM-cut expanded
 static facts: the grounder removes them, so they prune operators rather
 than slow the search. *Interactive mode* (7): goals by drag and drop. *The
 heuristic comparison* (8) is @heur, and the window's Compare tab runs it
-on the current state (@tabs). *Multiple grippers* (5) are not
-implemented: an arm holds one block.
+on the current state (@tabs). *Multiple grippers* (5): an arm with
+`grippers = 2` holds two blocks marked `small`, one per gripper, and a
+block that is not small takes the whole hand; such workshops are planned
+in `domains/grippers.pddl`, whose steps name the gripper, and
+`two-grippers.toml` shows the saving against one gripper.
 
 *Table slots.* A zone with `slots = N` holds at most $N$ towers. Problems
 of such workshops are written for a second domain, `domains/slots.pddl`:
@@ -478,9 +481,9 @@ greedy and the exact scheduler, the makespan search and the animation
 respect the rail, an idle arm moves aside, and `rail-shuttle.toml` shows
 the price in schedule length.
 
-*Not built.* Multiple grippers per arm and travel time between zones are
-not modelled: an arm holds one block, reaches its zones without moving,
-and every action takes one time step.
+*Not built.* Travel time between zones is not modelled: an arm reaches
+its zones without moving, and every action takes one time step. Two
+grippers and table slots cannot be combined yet.
 
 Beyond the assignment: the native planner with LM-cut, FF, h-max, h-add
 and landmarks (LAMA's `lama-first` and the anytime `seq-sat-lama-2011`,
@@ -503,14 +506,13 @@ that numbers in a report must come from a script.
 Collisions, shared rails included, are handled only by the scheduler, and the cost objective may
 miss a plan with a shorter schedule (`armplan run --objective makespan`
 searches for one where its search finishes). A zone without `slots` has
-unlimited room. An arm has one gripper, and travel between zones takes no
-time. Block shapes and colours are not in PDDL, so an imported problem
+unlimited room. Travel between zones takes no time. Block shapes and colours are not in PDDL, so an imported problem
 gets default ones. Some Fast Downward components (`lm_zg()`, `lm_hm()`,
 `seq-opt-bjolp`) are not built natively.
 
 *Possible improvements.* Temporal planning, so that collisions and
-durations enter the model; multi-gripper arms; travel times, with the
-rail's order in the planner and not only in the scheduler;
+durations enter the model; travel times, with the rail's order in the
+planner and not only in the scheduler;
 and makespan-optimal search for larger tasks.
 
 = Appendices <appendix>

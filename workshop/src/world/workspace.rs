@@ -98,6 +98,60 @@ pub struct Workspace {
     rails: Vec<Rail>,
 }
 
+/// Every name is valid, not reserved, unique, and not a free-slot count's
+/// name when a zone has slots.
+fn check_names(zones: &[Zone], arms: &[RobotArm], blocks: &[Block]) -> Result<(), WorkspaceError> {
+    let mut seen = std::collections::HashSet::new();
+    let names = zones
+        .iter()
+        .map(|z| &z.name)
+        .chain(arms.iter().map(|a| &a.name))
+        .chain(blocks.iter().map(|b| &b.name));
+    for name in names {
+        if !is_valid_name(name) {
+            return Err(WorkspaceError::InvalidName(name.clone()));
+        }
+        if RESERVED_NAMES.contains(&name.as_str()) {
+            return Err(WorkspaceError::ReservedName(name.clone()));
+        }
+        if !seen.insert(name.clone()) {
+            return Err(WorkspaceError::DuplicateName(name.clone()));
+        }
+    }
+    let slotted = zones.iter().any(|z| z.slots.is_some());
+    let names = zones
+        .iter()
+        .map(|z| &z.name)
+        .chain(arms.iter().map(|a| &a.name))
+        .chain(blocks.iter().map(|b| &b.name));
+    if let Some(name) = names.filter(|_| slotted).find(|n| is_count_name(n)) {
+        return Err(WorkspaceError::CountName(name.clone()));
+    }
+    Ok(())
+}
+
+/// Slots and grippers: no zone with no slot, one or two grippers per arm,
+/// and no two-gripper arm in a workshop with slots.
+fn check_features(zones: &[Zone], arms: &[RobotArm]) -> Result<(), WorkspaceError> {
+    if let Some(z) = zones.iter().find(|z| z.slots == Some(0)) {
+        return Err(WorkspaceError::ZeroSlots(z.name.clone()));
+    }
+    if let Some(a) = arms.iter().find(|a| a.grippers != 1 && a.grippers != 2) {
+        return Err(WorkspaceError::GripperCount {
+            arm: a.name.clone(),
+            count: u32::from(a.grippers),
+        });
+    }
+    let two = arms.iter().find(|a| a.has_two_grippers());
+    if let (Some(a), Some(z)) = (two, zones.iter().find(|z| z.slots.is_some())) {
+        return Err(WorkspaceError::GrippersWithSlots {
+            arm: a.name.clone(),
+            zone: z.name.clone(),
+        });
+    }
+    Ok(())
+}
+
 impl Workspace {
     /// Checks the invariants of the module documentation. Ids are
     /// reassigned from positions, so callers may leave them at any value;
@@ -113,48 +167,8 @@ impl Workspace {
         if arms.is_empty() {
             return Err(WorkspaceError::NoArm);
         }
-        let mut seen = std::collections::HashSet::new();
-        let names = zones
-            .iter()
-            .map(|z| &z.name)
-            .chain(arms.iter().map(|a| &a.name))
-            .chain(blocks.iter().map(|b| &b.name));
-        for name in names {
-            if !is_valid_name(name) {
-                return Err(WorkspaceError::InvalidName(name.clone()));
-            }
-            if RESERVED_NAMES.contains(&name.as_str()) {
-                return Err(WorkspaceError::ReservedName(name.clone()));
-            }
-            if !seen.insert(name.clone()) {
-                return Err(WorkspaceError::DuplicateName(name.clone()));
-            }
-        }
-        let slotted = zones.iter().any(|z| z.slots.is_some());
-        let names = zones
-            .iter()
-            .map(|z| &z.name)
-            .chain(arms.iter().map(|a| &a.name))
-            .chain(blocks.iter().map(|b| &b.name));
-        if let Some(name) = names.filter(|_| slotted).find(|n| is_count_name(n)) {
-            return Err(WorkspaceError::CountName(name.clone()));
-        }
-        if let Some(z) = zones.iter().find(|z| z.slots == Some(0)) {
-            return Err(WorkspaceError::ZeroSlots(z.name.clone()));
-        }
-        if let Some(a) = arms.iter().find(|a| a.grippers != 1 && a.grippers != 2) {
-            return Err(WorkspaceError::GripperCount {
-                arm: a.name.clone(),
-                count: u32::from(a.grippers),
-            });
-        }
-        let two = arms.iter().find(|a| a.has_two_grippers());
-        if let (Some(a), Some(z)) = (two, zones.iter().find(|z| z.slots.is_some())) {
-            return Err(WorkspaceError::GrippersWithSlots {
-                arm: a.name.clone(),
-                zone: z.name.clone(),
-            });
-        }
+        check_names(&zones, &arms, &blocks)?;
+        check_features(&zones, &arms)?;
         let zone_count = zones.len();
         for (i, z) in zones.iter_mut().enumerate() {
             z.id = ZoneId(i as u32);
