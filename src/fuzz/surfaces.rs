@@ -452,6 +452,23 @@ const CONFIG_TOKENS: &[&str] = &[
     "h",
 ];
 
+/// `c`, parsed from `text`, prints as a configuration that parses back
+/// and prints the same. Compared as printed: an alias remembers its name,
+/// which its expansion does not have.
+fn round_trip(text: &str, c: &planners::SearchConfig) -> Result<(), String> {
+    let printed = c.to_string();
+    match workshop::planning::parse_config(&printed) {
+        Ok(again) if again.to_string() == printed => Ok(()),
+        Ok(again) => Err(format!(
+            "`{text}` prints as `{printed}`, which parses to another configuration ({again})"
+        )),
+        Err(e) => Err(format!(
+            "`{text}` prints as `{printed}`, which does not parse: {}",
+            e.message
+        )),
+    }
+}
+
 impl Target for Config {
     fn input(&mut self, rng: &mut StdRng) -> Vec<u8> {
         let seed = &self.seeds[rng.gen_range(0..self.seeds.len())];
@@ -461,21 +478,14 @@ impl Target for Config {
     fn run(&mut self, input: &[u8]) -> Result<(), String> {
         let text = String::from_utf8_lossy(input);
         match workshop::planning::parse_config(&text) {
-            Ok(c) => {
-                let printed = c.to_string();
-                // Compared as printed: an alias remembers its name, which
-                // its expansion does not have.
-                match workshop::planning::parse_config(&printed) {
-                    Ok(again) if again.to_string() == printed => Ok(()),
-                    Ok(again) => Err(format!(
-                        "`{text}` prints as `{printed}`, which parses to another configuration ({again})"
-                    )),
-                    Err(e) => Err(format!(
-                        "`{text}` prints as `{printed}`, which does not parse: {}",
-                        e.message
-                    )),
-                }
+            // A configuration with cost branches (`lama`,
+            // `seq-sat-lama-2011`) prints as Fast Downward's command-line
+            // arguments; each branch is a search string of its own.
+            Ok(c) if c.non_unit.is_some() => {
+                round_trip(&text, &c.for_task_costs(true))?;
+                round_trip(&text, &c.for_task_costs(false))
             }
+            Ok(c) => round_trip(&text, &c),
             // The error must say where: a column within the input (or
             // just after it).
             Err(e) if e.column >= 1 && e.column <= text.chars().count() + 1 => Ok(()),
@@ -508,6 +518,10 @@ mod tests {
             assert_eq!(scenarios.run(&seed), Ok(()));
         }
         let mut configs = Config::new();
+        // Aliases with cost branches print as two search strings.
+        for alias in ["lama", "seq-sat-lama-2011"] {
+            assert_eq!(configs.run(alias.as_bytes()), Ok(()), "{alias}");
+        }
         for seed in configs.seeds.clone() {
             assert_eq!(configs.run(&seed), Ok(()));
         }
