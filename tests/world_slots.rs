@@ -3,11 +3,12 @@
 //! refusals, the PDDL round trip, and the two slot encodings of
 //! `tests/data/slot_encodings/`.
 
+mod world_support;
 use planners::{Limits, NativePlanner, Outcome, Plan, PlanStep, SearchConfig};
 use proptest::prelude::*;
 use rand::rngs::StdRng;
 use rand::seq::SliceRandom;
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use workshop::execution::executor::{plan_steps, resolve, to_plan_step_in};
 use workshop::execution::plan_file::read_plan;
 use workshop::execution::schedule::{PartialOrder, Schedule};
@@ -17,6 +18,7 @@ use workshop::planning::plan;
 use workshop::scenario::generate::{generate, GenParams};
 use workshop::scenario::Scenario;
 use workshop::world::{ActionError, ArmId, BlockId, Operation, Workspace, World, ZoneId};
+use world_support::random_op;
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
@@ -442,30 +444,5 @@ proptest! {
             }
             prop_assert_eq!(&w, &before);
         }
-    }
-}
-
-/// A random well-typed operation of `w`'s workspace (ids in range).
-fn random_op(w: &World, rng: &mut StdRng) -> Operation {
-    let ws = w.workspace();
-    let arm = ArmId(rng.gen_range(0..ws.arms().len()) as u32);
-    let block = BlockId(rng.gen_range(0..ws.blocks().len()) as u32);
-    let other = BlockId(rng.gen_range(0..ws.blocks().len()) as u32);
-    let zone = ZoneId(rng.gen_range(0..ws.zones().len()) as u32);
-    match rng.gen_range(0..4) {
-        0 => Operation::PickUp { arm, block, zone },
-        1 => Operation::PutDown { arm, block, zone },
-        2 => Operation::Stack {
-            arm,
-            top: block,
-            bottom: other,
-            zone,
-        },
-        _ => Operation::Unstack {
-            arm,
-            top: block,
-            bottom: other,
-            zone,
-        },
     }
 }
