@@ -76,8 +76,13 @@ fn read(dir: &std::path::Path, domain: &str, n: u32) -> Texts {
 }
 
 fn parse(t: &Texts) -> (Domain, Problem) {
-    planners::pddl::parse_task(&t.domain, "domain.pddl", &t.problem, "problem.pddl")
-        .unwrap_or_else(|e| panic!("{}: {e}", t.name))
+    planners::pddl::parse_task(planners::PddlText {
+        domain: &t.domain,
+        domain_file: "domain.pddl",
+        problem: &t.problem,
+        problem_file: "problem.pddl",
+    })
+    .unwrap_or_else(|e| panic!("{}: {e}", t.name))
 }
 
 fn parsing_and_grounding(c: &mut Criterion) {

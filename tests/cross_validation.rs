@@ -90,9 +90,13 @@ fn ipc_task(dir: &Path, domain: &str, n: u32) -> Task {
     let read =
         |f: &Path| std::fs::read_to_string(f).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
     let (dt, pt) = (read(&d), read(&p));
-    let (domain_ast, problem) =
-        planners::pddl::parse_task(&dt, &d.display().to_string(), &pt, &p.display().to_string())
-            .unwrap_or_else(|e| panic!("{domain}-{n}: {e}"));
+    let (domain_ast, problem) = planners::pddl::parse_task(planners::PddlText {
+        domain: &dt,
+        domain_file: &d.display().to_string(),
+        problem: &pt,
+        problem_file: &p.display().to_string(),
+    })
+    .unwrap_or_else(|e| panic!("{domain}-{n}: {e}"));
     Task {
         name: format!("{}/instance-{n}", domain_ast.name),
         domain: domain_ast,

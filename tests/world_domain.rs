@@ -87,7 +87,13 @@ fn our_domain_stays_in_the_fast_downward_fragment() {
 
 #[test]
 fn the_sample_domain_lets_an_arm_stack_onto_a_held_block() {
-    let (d, p) = parse_task(SAMPLE_DOMAIN, "sample.pddl", SAMPLE_PROBLEM, "p.pddl").unwrap();
+    let (d, p) = parse_task(planners::PddlText {
+        domain: SAMPLE_DOMAIN,
+        domain_file: "sample.pddl",
+        problem: SAMPLE_PROBLEM,
+        problem_file: "p.pddl",
+    })
+    .unwrap();
     let plan = steps(SAMPLE_PLAN);
     assert_eq!(plan.len(), 10);
     // A valid plan of the sample domain that reaches the goal...

@@ -79,8 +79,13 @@ fn main() -> Result<()> {
     let read = |p: &str| std::fs::read_to_string(p).map_err(|e| format!("cannot read {p}: {e}"));
     let (dt, pt) = (read(&args[1])?, read(&args[2])?);
     let t0 = Instant::now();
-    let (domain, problem) =
-        planners::pddl::parse_task(&dt, &args[1], &pt, &args[2]).map_err(|d| d.to_string())?;
+    let (domain, problem) = planners::pddl::parse_task(planners::PddlText {
+        domain: &dt,
+        domain_file: &args[1],
+        problem: &pt,
+        problem_file: &args[2],
+    })
+    .map_err(|d| d.to_string())?;
     let task = planners::ground::ground(&domain, &problem).map_err(|e| e.to_string())?;
     println!("task: {} (grounded in {:?})", task.size(), t0.elapsed());
 

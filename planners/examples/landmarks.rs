@@ -17,8 +17,13 @@ fn main() -> Result<(), String> {
     }
     let read = |p: &str| std::fs::read_to_string(p).map_err(|e| format!("cannot read {p}: {e}"));
     let (dt, pt) = (read(&args[1])?, read(&args[2])?);
-    let (domain, problem) =
-        planners::pddl::parse_task(&dt, &args[1], &pt, &args[2]).map_err(|d| d.to_string())?;
+    let (domain, problem) = planners::pddl::parse_task(planners::PddlText {
+        domain: &dt,
+        domain_file: &args[1],
+        problem: &pt,
+        problem_file: &args[2],
+    })
+    .map_err(|d| d.to_string())?;
     let task = planners::ground::ground(&domain, &problem).map_err(|e| e.to_string())?;
     let kind = match args.get(3).map(String::as_str) {
         Some("rhw") => LandmarkFactoryKind::Rhw,

@@ -40,6 +40,7 @@ mod validate;
 pub use config::{ConfigError, SearchConfig};
 pub use fast_downward::FastDownward;
 pub use native::NativePlanner;
+pub use pddl::PddlText;
 pub use plan::{parse_plan, Plan, PlanStep};
 pub use planner::{
     LandmarkStats, Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Progress, ProgressFn,
@@ -62,20 +63,6 @@ pub fn solve(
     limits: &planner::Limits,
 ) -> Result<planner::Outcome, planner::PlanError> {
     native::solve_from(domain, problem, config, limits, std::time::Instant::now())
-}
-
-/// A domain and a problem as PDDL text, with the file names diagnostics
-/// cite.
-#[derive(Clone, Copy, Debug)]
-pub struct PddlText<'a> {
-    /// The domain's text.
-    pub domain: &'a str,
-    /// The domain's file name, for diagnostics.
-    pub domain_file: &'a str,
-    /// The problem's text.
-    pub problem: &'a str,
-    /// The problem's file name, for diagnostics.
-    pub problem_file: &'a str,
 }
 
 /// [`solve`] on PDDL texts; parsing counts towards the time limit and the

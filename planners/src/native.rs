@@ -65,12 +65,7 @@ pub(crate) fn solve_text(
     limits: &Limits,
 ) -> Result<Outcome, PlanError> {
     let start = Instant::now();
-    let (domain, problem) = crate::pddl::parse_task(
-        text.domain,
-        text.domain_file,
-        text.problem,
-        text.problem_file,
-    )?;
+    let (domain, problem) = crate::pddl::parse_task(text)?;
     solve_from(&domain, &problem, config, limits, start)
 }
 

@@ -310,7 +310,13 @@ mod tests {
       (:init (clear a)) (:goal (on a c)))";
 
     fn parse(text: &str) -> Result<Plan, Box<Diagnostic>> {
-        let (d, p) = parse_task(DOMAIN, "d.pddl", PROBLEM, "p.pddl").unwrap();
+        let (d, p) = parse_task(crate::PddlText {
+            domain: DOMAIN,
+            domain_file: "d.pddl",
+            problem: PROBLEM,
+            problem_file: "p.pddl",
+        })
+        .unwrap();
         parse_plan(text, "plan", &d, &p)
     }
 

@@ -697,7 +697,13 @@ mod tests {
       (:goal (on a b)))";
 
     fn check(domain: &str, problem: &str, steps: &[(&str, &[&str])]) -> Validation {
-        let (d, p) = parse_task(domain, "d.pddl", problem, "p.pddl").unwrap();
+        let (d, p) = parse_task(crate::PddlText {
+            domain,
+            domain_file: "d.pddl",
+            problem,
+            problem_file: "p.pddl",
+        })
+        .unwrap();
         let plan = Plan {
             steps: steps
                 .iter()

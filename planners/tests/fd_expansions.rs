@@ -59,9 +59,13 @@ fn expansion_counts_equal_fast_downwards() {
         let domain_text = std::fs::read_to_string(dir.join("domain.pddl")).unwrap();
         let problem_path = dir.join(format!("instances/instance-{instance}.pddl"));
         let problem_text = std::fs::read_to_string(&problem_path).unwrap();
-        let (d, p) =
-            planners::pddl::parse_task(&domain_text, "domain.pddl", &problem_text, "problem.pddl")
-                .unwrap();
+        let (d, p) = planners::pddl::parse_task(planners::PddlText {
+            domain: &domain_text,
+            domain_file: "domain.pddl",
+            problem: &problem_text,
+            problem_file: "problem.pddl",
+        })
+        .unwrap();
         let task = format!("{domain} {instance}");
         for config in configs {
             let c = SearchConfig::parse(config).unwrap();

@@ -13,7 +13,13 @@ use planners::{Limit, Limits, Outcome, PlanError, PlanningInput, Unsolvability};
 use planners::{Plan, PlanStep};
 
 fn parse(task: &TinyTask) -> (planners::pddl::ast::Domain, planners::pddl::ast::Problem) {
-    planners::pddl::parse_task(task.domain, "domain.pddl", task.problem, "problem.pddl").unwrap()
+    planners::pddl::parse_task(planners::PddlText {
+        domain: task.domain,
+        domain_file: "domain.pddl",
+        problem: task.problem,
+        problem_file: "problem.pddl",
+    })
+    .unwrap()
 }
 
 /// A minimal reader of `sas_plan` for these tests, which check the adapter

@@ -34,12 +34,12 @@ fn ground_tasks_match_their_golden_files() {
     let mut failures = Vec::new();
     for dir in &dirs {
         let read = |f: &str| std::fs::read_to_string(dir.join(f)).expect("golden file exists");
-        let (d, p) = parse_task(
-            &read("domain.pddl"),
-            "domain.pddl",
-            &read("problem.pddl"),
-            "problem.pddl",
-        )
+        let (d, p) = parse_task(planners::PddlText {
+            domain: &read("domain.pddl"),
+            domain_file: "domain.pddl",
+            problem: &read("problem.pddl"),
+            problem_file: "problem.pddl",
+        })
         .unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
         let task = ground(&d, &p).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
         assert_eq!(task.check(), Ok(()), "{}", dir.display());

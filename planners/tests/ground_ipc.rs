@@ -150,12 +150,12 @@ fn read(path: &Path) -> String {
 }
 
 fn ground_file(domain: &Path, problem: &Path) -> Result<Task, String> {
-    let (d, p) = parse_task(
-        &read(domain),
-        &domain.display().to_string(),
-        &read(problem),
-        &problem.display().to_string(),
-    )
+    let (d, p) = parse_task(planners::PddlText {
+        domain: &read(domain),
+        domain_file: &domain.display().to_string(),
+        problem: &read(problem),
+        problem_file: &problem.display().to_string(),
+    })
     .map_err(|e| e.to_string())?;
     let task = ground(&d, &p).map_err(|e| e.to_string())?;
     task.check().map_err(|e| e.to_string())?;

@@ -34,8 +34,13 @@ impl Lcg {
 
 fn walks(domain: &Path, problem: &Path, count: usize, length: usize) -> Result<usize, String> {
     let read = |p: &Path| std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()));
-    let (d, p) = parse_task(&read(domain)?, "domain", &read(problem)?, "problem")
-        .map_err(|e| e.to_string())?;
+    let (d, p) = parse_task(planners::PddlText {
+        domain: &read(domain)?,
+        domain_file: "domain",
+        problem: &read(problem)?,
+        problem_file: "problem",
+    })
+    .map_err(|e| e.to_string())?;
     let options = GroundOptions {
         prune_irrelevant: false,
         ..GroundOptions::default()

@@ -199,12 +199,12 @@ fn load(root: &Path, domain: &str, instance: u32) -> Task {
         .join(domain)
         .join("instances")
         .join(format!("instance-{instance}.pddl"));
-    let (d, p) = planners::pddl::parse_task(
-        &read(&dom),
-        &dom.display().to_string(),
-        &read(&prob),
-        &prob.display().to_string(),
-    )
+    let (d, p) = planners::pddl::parse_task(planners::PddlText {
+        domain: &read(&dom),
+        domain_file: &dom.display().to_string(),
+        problem: &read(&prob),
+        problem_file: &prob.display().to_string(),
+    })
     .unwrap_or_else(|e| panic!("{domain} {instance}: {e}"));
     planners::ground::ground(&d, &p).unwrap_or_else(|e| panic!("{domain} {instance}: {e}"))
 }

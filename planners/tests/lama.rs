@@ -105,9 +105,13 @@ fn lama_first_expands_as_fast_downward_on_ipc_tasks() {
             "lama-first",
             &Limits::default(),
         );
-        let (d, p) =
-            planners::pddl::parse_task(&domain_text, "domain.pddl", &problem_text, "problem.pddl")
-                .unwrap();
+        let (d, p) = planners::pddl::parse_task(planners::PddlText {
+            domain: &domain_text,
+            domain_file: "domain.pddl",
+            problem: &problem_text,
+            problem_file: "problem.pddl",
+        })
+        .unwrap();
         let theirs = fd
             .solve(
                 PlanningInput {
@@ -225,8 +229,13 @@ fn anytime_plans(domain: &str, problem: &str, config_text: &str) -> (Vec<(u64, u
         ..Limits::default()
     };
     let outcome = solve(domain, problem, config_text, &limits);
-    let (d, p) =
-        planners::pddl::parse_task(domain, "domain.pddl", problem, "problem.pddl").expect("parses");
+    let (d, p) = planners::pddl::parse_task(planners::PddlText {
+        domain,
+        domain_file: "domain.pddl",
+        problem,
+        problem_file: "problem.pddl",
+    })
+    .expect("parses");
     let plans = reported.lock().unwrap().clone();
     let mut costs = Vec::new();
     for (plan, expanded) in plans {
@@ -381,12 +390,12 @@ fn landmark_cost_partitioning_expands_as_fast_downward_on_ipc_tasks() {
                 std::fs::read_to_string(dir.join(format!("instances/instance-{instance}.pddl")))
                     .unwrap();
             let native = solve(&domain_text, &problem_text, c, &Limits::default());
-            let (d, p) = planners::pddl::parse_task(
-                &domain_text,
-                "domain.pddl",
-                &problem_text,
-                "problem.pddl",
-            )
+            let (d, p) = planners::pddl::parse_task(planners::PddlText {
+                domain: &domain_text,
+                domain_file: "domain.pddl",
+                problem: &problem_text,
+                problem_file: "problem.pddl",
+            })
             .unwrap();
             let input = PlanningInput {
                 domain: &d,

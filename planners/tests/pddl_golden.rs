@@ -38,7 +38,13 @@ fn diagnose(path: &Path) -> String {
         Some(domain_path) => {
             let dtext = fs::read_to_string(&domain_path)
                 .unwrap_or_else(|e| panic!("{}: {e}", domain_path.display()));
-            parse_task(&dtext, "domain.pddl", &text, &name).map(|_| ())
+            parse_task(planners::PddlText {
+                domain: &dtext,
+                domain_file: "domain.pddl",
+                problem: &text,
+                problem_file: &name,
+            })
+            .map(|_| ())
         }
         None => parse_domain(&text, &name).map(|_| ()),
     };

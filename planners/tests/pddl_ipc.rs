@@ -58,8 +58,13 @@ fn every_ipc_task_parses_checks_and_round_trips() {
         for path in instances {
             let ptext = fs::read_to_string(path).expect("readable problem");
             let pname = path.display().to_string();
-            let (_, problem) =
-                parse_task(&dtext, &dname, &ptext, &pname).unwrap_or_else(|e| panic!("{e}"));
+            let (_, problem) = parse_task(planners::PddlText {
+                domain: &dtext,
+                domain_file: &dname,
+                problem: &ptext,
+                problem_file: &pname,
+            })
+            .unwrap_or_else(|e| panic!("{e}"));
             // The two-step path (parse, then check) agrees with parse_task.
             let alone = parse_problem(&ptext, &pname).unwrap_or_else(|e| panic!("{e}"));
             assert_eq!(alone, problem);
@@ -68,12 +73,12 @@ fn every_ipc_task_parses_checks_and_round_trips() {
             let again = parse_problem(&printed, "printed")
                 .unwrap_or_else(|e| panic!("printed {pname} does not parse:\n{e}"));
             assert_eq!(again, problem, "round trip of {pname}");
-            parse_task(
-                &print_domain(&domain),
-                "printed domain",
-                &printed,
-                "printed problem",
-            )
+            parse_task(planners::PddlText {
+                domain: &print_domain(&domain),
+                domain_file: "printed domain",
+                problem: &printed,
+                problem_file: "printed problem",
+            })
             .unwrap_or_else(|e| panic!("printed {pname} fails the checks:\n{e}"));
             problems += 1;
         }

@@ -110,7 +110,13 @@ fn good_tasks_pass_the_checks() {
     let tasks = good_tasks();
     assert_eq!(tasks.len(), 4);
     for (d, p) in &tasks {
-        parse_task(d, "domain.pddl", p, "problem.pddl").unwrap_or_else(|e| panic!("{e}"));
+        parse_task(planners::PddlText {
+            domain: d,
+            domain_file: "domain.pddl",
+            problem: p,
+            problem_file: "problem.pddl",
+        })
+        .unwrap_or_else(|e| panic!("{e}"));
     }
 }
 
@@ -207,7 +213,13 @@ fn a_file_of_many_megabytes_parses() {
     let text = big_problem(70_000);
     assert!(text.len() > 4_000_000);
     let domain = fs::read_to_string(good_dir().join("costs/domain.pddl")).expect("domain");
-    let (_, p) = parse_task(&domain, "domain.pddl", &text, "big.pddl").unwrap();
+    let (_, p) = parse_task(planners::PddlText {
+        domain: &domain,
+        domain_file: "domain.pddl",
+        problem: &text,
+        problem_file: "big.pddl",
+    })
+    .unwrap();
     assert_eq!(p.init.len(), 2 + 3 * 70_000);
     assert_eq!(p.objects.len(), 70_000);
 }
@@ -297,7 +309,12 @@ fn exercise(domain: &str, problem: &str) {
     let _ = is_domain_text(problem);
     let d = parse_domain(domain, "d");
     let p = parse_problem(problem, "p");
-    let _ = parse_task(domain, "d", problem, "p");
+    let _ = parse_task(planners::PddlText {
+        domain,
+        domain_file: "d",
+        problem,
+        problem_file: "p",
+    });
     if let Ok(d) = &d {
         let again = parse_domain(&print_domain(d), "printed");
         assert_eq!(again.as_ref().ok(), Some(d), "domain round trip");
@@ -364,7 +381,19 @@ fn deep_type_chains_and_wide_actions() {
             N - 1
         )
     };
-    parse_task(&d, "chain.pddl", &problem("(top deep) (bottom deep)"), "p").unwrap();
-    let e = parse_task(&d, "chain.pddl", &problem("(bottom high)"), "p").unwrap_err();
+    parse_task(planners::PddlText {
+        domain: &d,
+        domain_file: "chain.pddl",
+        problem: &problem("(top deep) (bottom deep)"),
+        problem_file: "p",
+    })
+    .unwrap();
+    let e = parse_task(planners::PddlText {
+        domain: &d,
+        domain_file: "chain.pddl",
+        problem: &problem("(bottom high)"),
+        problem_file: "p",
+    })
+    .unwrap_err();
     assert_eq!(e.kind, DiagnosticKind::TypeMismatch);
 }

@@ -253,7 +253,13 @@ fn exhausted_search_proves_unsolvability() {
 
 #[test]
 fn solve_the_planner_trait_and_solve_text_agree() {
-    let (d, p) = planners::pddl::parse_task(BLOCKS, "d", SUSSMAN, "p").unwrap();
+    let (d, p) = planners::pddl::parse_task(planners::PddlText {
+        domain: BLOCKS,
+        domain_file: "d",
+        problem: SUSSMAN,
+        problem_file: "p",
+    })
+    .unwrap();
     let c = config("astar(lmcut())");
     let limits = Limits::default();
     let a = planners::solve(&d, &p, &c, &limits).unwrap();

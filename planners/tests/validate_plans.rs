@@ -40,8 +40,13 @@ fn read(path: &Path) -> String {
 }
 
 fn load(domain: &Path, problem: &Path) -> (Domain, Problem) {
-    parse_task(&read(domain), "domain.pddl", &read(problem), "problem.pddl")
-        .unwrap_or_else(|e| panic!("{}: {e}", problem.display()))
+    parse_task(planners::PddlText {
+        domain: &read(domain),
+        domain_file: "domain.pddl",
+        problem: &read(problem),
+        problem_file: "problem.pddl",
+    })
+    .unwrap_or_else(|e| panic!("{}: {e}", problem.display()))
 }
 
 fn files(dir: &Path, ext: &str) -> Vec<PathBuf> {

@@ -243,15 +243,20 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         ),
         // The project's parser reads the files first, so input errors get
         // the same located messages whichever backend runs.
-        _ => planners::pddl::parse_task(&domain_text, &domain_file, &problem_text, &problem_file)
-            .map_err(PlanError::from)
-            .and_then(|(domain, problem)| {
-                let input = planners::PlanningInput {
-                    domain: &domain,
-                    problem: &problem,
-                };
-                resolved.planner.solve(input, &config, &limits)
-            }),
+        _ => planners::pddl::parse_task(planners::PddlText {
+            domain: &domain_text,
+            domain_file: &domain_file,
+            problem: &problem_text,
+            problem_file: &problem_file,
+        })
+        .map_err(PlanError::from)
+        .and_then(|(domain, problem)| {
+            let input = planners::PlanningInput {
+                domain: &domain,
+                problem: &problem,
+            };
+            resolved.planner.solve(input, &config, &limits)
+        }),
     };
     if printer.is_some() {
         // End the progress line.

@@ -36,12 +36,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let domain_text = read(&args.domain, "domain")?;
     let problem_text = read(&args.problem, "problem")?;
     let plan_text = read(&args.plan, "plan")?;
-    let (domain, problem) = parse_task(
-        &domain_text,
-        &args.domain.display().to_string(),
-        &problem_text,
-        &args.problem.display().to_string(),
-    )
+    let (domain, problem) = parse_task(planners::PddlText {
+        domain: &domain_text,
+        domain_file: &args.domain.display().to_string(),
+        problem: &problem_text,
+        problem_file: &args.problem.display().to_string(),
+    })
     .map_err(|d| anyhow::anyhow!("{d}"))?;
     let plan = match parse_plan(
         &plan_text,

@@ -162,9 +162,12 @@ impl Target for Pddl {
         let (Ok(d), Ok(p)) = (text(d, "domain.pddl"), text(p, "problem.pddl")) else {
             return Ok(());
         };
-        let Ok((domain, problem)) =
-            planners::pddl::parse_task(&d, "domain.pddl", &p, "problem.pddl")
-        else {
+        let Ok((domain, problem)) = planners::pddl::parse_task(planners::PddlText {
+            domain: &d,
+            domain_file: "domain.pddl",
+            problem: &p,
+            problem_file: "problem.pddl",
+        }) else {
             return Ok(());
         };
         let input = PlanningInput {
@@ -200,8 +203,13 @@ impl PlanFile {
         let mut add = |domain: &Path, problem: &Path, plan: Option<&Path>| -> anyhow::Result<()> {
             let d = String::from_utf8_lossy(&read(domain)?).into_owned();
             let p = String::from_utf8_lossy(&read(problem)?).into_owned();
-            let (d, p) = planners::pddl::parse_task(&d, "d", &p, "p")
-                .map_err(|e| anyhow::anyhow!("{}: {e}", problem.display()))?;
+            let (d, p) = planners::pddl::parse_task(planners::PddlText {
+                domain: &d,
+                domain_file: "d",
+                problem: &p,
+                problem_file: "p",
+            })
+            .map_err(|e| anyhow::anyhow!("{}: {e}", problem.display()))?;
             let text = match plan {
                 Some(plan) => read(plan)?,
                 // The plan the native planner finds.

@@ -862,7 +862,13 @@ mod tests {
     }
 
     fn analyse(domain: &str, problem: &str) -> Found {
-        let (d, p) = parse_task(domain, "d.pddl", problem, "p.pddl").expect("test task parses");
+        let (d, p) = parse_task(crate::PddlText {
+            domain,
+            domain_file: "d.pddl",
+            problem,
+            problem_file: "p.pddl",
+        })
+        .expect("test task parses");
         let mut universe = Universe::new(&d, &p);
         let preds = Predicates::new(&d);
         let actions: Vec<NormAction> = d

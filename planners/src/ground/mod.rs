@@ -378,7 +378,13 @@ mod tests {
     use crate::task::Cost;
 
     fn ground_text(domain: &str, problem: &str) -> Result<Task, GroundError> {
-        let (d, p) = parse_task(domain, "d.pddl", problem, "p.pddl").expect("test task parses");
+        let (d, p) = parse_task(crate::PddlText {
+            domain,
+            domain_file: "d.pddl",
+            problem,
+            problem_file: "p.pddl",
+        })
+        .expect("test task parses");
         ground(&d, &p)
     }
 
@@ -390,7 +396,13 @@ mod tests {
 
     /// Like `printed`, but keeping what is irrelevant for the goal.
     fn printed_full(domain: &str, problem: &str) -> String {
-        let (d, p) = parse_task(domain, "d.pddl", problem, "p.pddl").expect("test task parses");
+        let (d, p) = parse_task(crate::PddlText {
+            domain,
+            domain_file: "d.pddl",
+            problem,
+            problem_file: "p.pddl",
+        })
+        .expect("test task parses");
         let options = GroundOptions {
             prune_irrelevant: false,
             ..GroundOptions::default()
@@ -497,7 +509,13 @@ operators: 2
           (:objects x y q - place)
           (:init (at x) (road x y) (road x q))
           (:goal (at y)))";
-        let (d, p) = parse_task(MOVE, "d", problem, "p").unwrap();
+        let (d, p) = parse_task(crate::PddlText {
+            domain: MOVE,
+            domain_file: "d",
+            problem,
+            problem_file: "p",
+        })
+        .unwrap();
         let pruned = ground(&d, &p).unwrap();
         let names: Vec<String> = pruned.operators().iter().map(|o| o.plan_name()).collect();
         assert_eq!(names, ["(go x y)"]);
@@ -778,7 +796,13 @@ operators: 3
           (:objects x y z - place)
           (:init (at x) (road x y) (road y z) (road z x))
           (:goal (visited z)))";
-        let (d, p) = parse_task(MOVE, "d", problem, "p").unwrap();
+        let (d, p) = parse_task(crate::PddlText {
+            domain: MOVE,
+            domain_file: "d",
+            problem,
+            problem_file: "p",
+        })
+        .unwrap();
         let small = GroundOptions {
             max_operators: 2,
             ..GroundOptions::default()

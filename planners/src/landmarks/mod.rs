@@ -287,7 +287,13 @@ mod tests {
             (:objects a b c - block)
             (:init (clear a) (clear b) (clear c) (ontable a) (ontable b) (ontable c) (handempty))
             (:goal (and (on a b) (on b c))))";
-        let (d, p) = crate::pddl::parse_task(domain, "d.pddl", problem, "p.pddl").expect("parses");
+        let (d, p) = crate::pddl::parse_task(crate::PddlText {
+            domain,
+            domain_file: "d.pddl",
+            problem,
+            problem_file: "p.pddl",
+        })
+        .expect("parses");
         let t = crate::ground::ground(&d, &p).expect("grounds");
         let rhw = build(LandmarkFactoryKind::Rhw, &t);
         let lms = build(LandmarkFactoryKind::RhwReasonable, &t);

@@ -41,6 +41,20 @@ use diagnostic::Diagnostic;
 
 pub use printer::{print_domain, print_problem};
 
+/// A domain and a problem as PDDL text, with the file names diagnostics
+/// cite.
+#[derive(Clone, Copy, Debug)]
+pub struct PddlText<'a> {
+    /// The domain's text.
+    pub domain: &'a str,
+    /// The domain's file name, for diagnostics.
+    pub domain_file: &'a str,
+    /// The problem's text.
+    pub problem: &'a str,
+    /// The problem's file name, for diagnostics.
+    pub problem_file: &'a str,
+}
+
 /// Parses a domain and runs every domain-internal semantic check.
 ///
 /// Parent types that are used but never declared are added to
@@ -75,16 +89,18 @@ pub fn check_problem(
     check::problem(domain, problem, &negatives, text, file)
 }
 
-/// Parses and checks both; the usual entry point.
-pub fn parse_task(
-    domain_text: &str,
-    domain_file: &str,
-    problem_text: &str,
-    problem_file: &str,
-) -> Result<(ast::Domain, ast::Problem), Box<Diagnostic>> {
-    let domain = parse_domain(domain_text, domain_file)?;
-    let (problem, negatives) = parser::problem(problem_text, problem_file)?;
-    check::problem(&domain, &problem, &negatives, problem_text, problem_file)?;
+/// Parses and checks both texts of `text`; the usual entry point.
+/// Diagnostics cite `text`'s file names.
+pub fn parse_task(text: PddlText<'_>) -> Result<(ast::Domain, ast::Problem), Box<Diagnostic>> {
+    let domain = parse_domain(text.domain, text.domain_file)?;
+    let (problem, negatives) = parser::problem(text.problem, text.problem_file)?;
+    check::problem(
+        &domain,
+        &problem,
+        &negatives,
+        text.problem,
+        text.problem_file,
+    )?;
     Ok((domain, problem))
 }
 
@@ -117,7 +133,13 @@ mod tests {
 
     #[test]
     fn task_parses_checks_and_round_trips() {
-        let (d, p) = parse_task(DOMAIN, "d.pddl", PROBLEM, "p.pddl").unwrap();
+        let (d, p) = parse_task(PddlText {
+            domain: DOMAIN,
+            domain_file: "d.pddl",
+            problem: PROBLEM,
+            problem_file: "p.pddl",
+        })
+        .unwrap();
         assert_eq!(d.actions.len(), 1);
         assert_eq!(p.init.len(), 5);
         let d2 = parse_domain(&print_domain(&d), "printed").unwrap();
@@ -149,7 +171,13 @@ mod tests {
         assert_eq!(parse_domain(&printed, "printed").unwrap(), d);
         let text = "(define (problem o) (:domain odd) (:objects m - b n)
             (:init (not (r)) (q m) (p n j k)) (:goal (and)))";
-        let (_, p) = parse_task(&printed, "printed", text, "o.pddl").unwrap();
+        let (_, p) = parse_task(PddlText {
+            domain: &printed,
+            domain_file: "printed",
+            problem: text,
+            problem_file: "o.pddl",
+        })
+        .unwrap();
         assert_eq!(p.init.len(), 2);
         assert_eq!(parse_problem(&print_problem(&p), "printed").unwrap(), p);
     }
@@ -157,7 +185,13 @@ mod tests {
     #[test]
     fn problem_against_the_wrong_domain() {
         let other = PROBLEM.replace("BLOCKS", "other");
-        let e = parse_task(DOMAIN, "d.pddl", &other, "p.pddl").unwrap_err();
+        let e = parse_task(PddlText {
+            domain: DOMAIN,
+            domain_file: "d.pddl",
+            problem: &other,
+            problem_file: "p.pddl",
+        })
+        .unwrap_err();
         assert_eq!(e.kind, diagnostic::DiagnosticKind::DomainMismatch);
         assert_eq!(
             e.headline(),

@@ -70,8 +70,13 @@ pub fn solve(domain: &str, problem: &str, config_text: &str, limits: &Limits) ->
     )
     .unwrap_or_else(|e| panic!("{config_text}: {e}"));
     if let Outcome::Solved { plan, stats } = &outcome {
-        let (d, p) = planners::pddl::parse_task(domain, "domain.pddl", problem, "problem.pddl")
-            .expect("parses");
+        let (d, p) = planners::pddl::parse_task(planners::PddlText {
+            domain,
+            domain_file: "domain.pddl",
+            problem,
+            problem_file: "problem.pddl",
+        })
+        .expect("parses");
         match validate(&d, &p, plan) {
             Validation::Valid { cost, length } => {
                 assert_eq!((length, cost), (plan.len(), plan.cost), "{config_text}");
