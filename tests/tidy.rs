@@ -47,18 +47,13 @@ const MAX_FUNCTION_LINES: usize = 80;
 /// split, as `(file, function)`. The list may only shrink: a function
 /// that is split must leave it, and no other long function may join it.
 const TO_SPLIT: &[(&str, &str)] = &[
-    ("planners/src/heuristics/lmcut.rs", "update_hmax"),
-    ("planners/src/heuristics/relaxed.rs", "build"),
     ("planners/src/landmarks/fdr.rs", "new"),
-    ("planners/src/native.rs", "solve_from"),
     ("planners/src/search/lazy.rs", "visit"),
     ("src/cli/compare.rs", "run"),
     ("src/cli/gui.rs", "run"),
     ("src/cli/plan.rs", "run"),
     ("src/compare/plot.rs", "draw_scatter"),
-    ("src/fuzz/ui.rs", "act"),
     ("src/gui/animation.rs", "pose"),
-    ("src/gui/draw/toolbar.rs", "draw_widget"),
     ("src/gui/draw/workspace.rs", "draw_block"),
     ("src/gui/draw/workspace.rs", "draw_workspace_still"),
     ("src/gui/ui.rs", "goal_view"),

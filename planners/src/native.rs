@@ -25,7 +25,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use crate::config::SearchConfig;
+use crate::config::{SearchConfig, SearchOptions};
 use crate::ground::{self, GroundError, GroundOptions};
 use crate::pddl::ast::{Atom, Condition, Domain, Problem, Span};
 use crate::plan::{Plan, PlanStep};
@@ -85,14 +85,9 @@ pub(crate) fn solve_from(
     }
     let deadline = limits.time.map(|t| start + t);
     let mut stats = Stats::default();
-    let finish = |mut stats: Stats| {
-        stats.total_time = start.elapsed();
-        stats.peak_memory_kb = peak_memory_kb();
-        stats
-    };
     if limits.is_cancelled() {
         return Ok(Outcome::Cancelled {
-            stats: finish(stats),
+            stats: finished(stats, start),
         });
     }
 
@@ -101,15 +96,7 @@ pub(crate) fn solve_from(
     let task = match grounded {
         Ok(task) => task,
         Err(GroundError::Cancelled) => {
-            let stats = finish(stats);
-            return Ok(if limits.is_cancelled() {
-                Outcome::Cancelled { stats }
-            } else {
-                Outcome::LimitReached {
-                    which: Limit::Time,
-                    stats,
-                }
-            });
+            return Ok(grounding_stopped(limits, finished(stats, start)));
         }
         Err(e) => return Err(e.into()),
     };
@@ -120,7 +107,7 @@ pub(crate) fn solve_from(
     {
         return Ok(Outcome::LimitReached {
             which: Limit::Memory,
-            stats: finish(stats),
+            stats: finished(stats, start),
         });
     }
 
@@ -130,12 +117,78 @@ pub(crate) fn solve_from(
     if !atoms.is_empty() {
         return Ok(Outcome::Unsolvable {
             reason: Unsolvability::GoalUnreachable { atoms },
-            stats: finish(stats),
+            stats: finished(stats, start),
         });
     }
 
+    let cx = SearchContext {
+        task: &task,
+        domain,
+        problem,
+        limits,
+        deadline,
+        start,
+        task_bytes,
+    };
+    let search_start = Instant::now();
+    let searched = iterate(&cx, config, &mut stats)?;
+    stats.search_time = search_start.elapsed();
+    cx.outcome(searched, stats)
+}
+
+/// `stats` completed with the call's total time and peak memory.
+fn finished(mut stats: Stats, start: Instant) -> Stats {
+    stats.total_time = start.elapsed();
+    stats.peak_memory_kb = peak_memory_kb();
+    stats
+}
+
+/// The outcome of a grounding that the watchdog stopped: cancelled if the
+/// caller cancelled, else out of time.
+fn grounding_stopped(limits: &Limits, stats: Stats) -> Outcome {
+    if limits.is_cancelled() {
+        Outcome::Cancelled { stats }
+    } else {
+        Outcome::LimitReached {
+            which: Limit::Time,
+            stats,
+        }
+    }
+}
+
+/// What every search phase of one call shares: the ground task, the AST
+/// it came from (to validate plans), the limits and the clock.
+struct SearchContext<'a> {
+    task: &'a Task,
+    domain: &'a Domain,
+    problem: &'a Problem,
+    limits: &'a Limits,
+    deadline: Option<Instant>,
+    /// When the call began.
+    start: Instant,
+    /// The ground task's memory, which counts towards the memory limit.
+    task_bytes: u64,
+}
+
+/// What the search phases of one call found.
+struct Searched {
+    /// The cheapest plan, as operators, with its cost.
+    best: Option<(Vec<OpId>, Cost)>,
+    /// Why the iteration stopped early (a limit, cancellation), if it did.
+    stopped: Option<Stop>,
+}
+
+/// Runs the searches of `config` on the task: one for a single search,
+/// the phases of an iterated one, each bounded by the best cost so far.
+/// Adds each phase's counts to `stats`; in an iteration, every better
+/// plan is validated and reported through `limits.progress` as found.
+fn iterate(
+    cx: &SearchContext<'_>,
+    config: &SearchConfig,
+    stats: &mut Stats,
+) -> Result<Searched, PlanError> {
     // Fast Downward's --if-unit-cost: every operator costs 1.
-    let unit_cost = task.operators().iter().all(|o| o.cost == 1);
+    let unit_cost = cx.task.operators().iter().all(|o| o.cost == 1);
     let chosen = config.for_task_costs(unit_cost);
     let config = &chosen;
     // A single search is an iteration of one phase.
@@ -145,100 +198,132 @@ pub(crate) fn solve_from(
     } else {
         &config.phases
     };
-    let opts = &config.options;
+    let reports = config.phases.len() > 1 || config.options.repeat_last;
     let mut best: Option<(Vec<OpId>, Cost)> = None;
-    let mut stopped: Option<Stop> = None;
     let mut last_found = false;
-    let mut phase = 0usize;
-    let search_start = Instant::now();
-    loop {
-        // Fast Downward's iterated search: phases in order, the last one
-        // again while it finds better plans (repeat_last); a phase that
-        // finds nothing ends the iteration unless continue_on_fail.
-        let index = if phase < phases.len() {
-            phase
-        } else if opts.repeat_last && last_found {
-            phases.len() - 1
-        } else {
-            break;
-        };
-        if phase > 0 && !last_found && !opts.continue_on_fail {
-            break;
-        }
+    let mut done = 0usize;
+    while let Some(index) = next_phase(done, phases.len(), &config.options, last_found) {
         let mut phase_config = phases[index].clone();
         if let Some((_, c)) = &best {
             phase_config.options.bound = Some(phase_config.options.bound.map_or(*c, |b| b.min(*c)));
         }
-        phase += 1;
-        let run = run_phase(&task, &phase_config, limits, deadline, start, task_bytes)?;
-        stats.expanded += run.stats.expanded;
-        stats.evaluated += run.stats.evaluated;
-        stats.generated += run.stats.generated;
-        stats.reopened += run.stats.reopened;
-        stats.dead_ends += run.stats.dead_ends;
-        if phase == 1 {
-            stats.initial_h = run.stats.initial_h;
-            stats.landmarks = run.landmarks;
-        }
+        done += 1;
+        let mut run = run_phase(cx, &phase_config)?;
+        add_phase_stats(stats, &mut run, done == 1);
         last_found = false;
         match run.outcome {
             SearchOutcome::Solved { plan: ops, .. } => {
                 last_found = true;
-                let cost = ops
-                    .iter()
-                    .fold(0, |c: Cost, &o| c.saturating_add(task.operator(o).cost));
+                let cost = plan_cost(cx.task, &ops);
                 if best.as_ref().is_none_or(|(_, b)| cost < *b) {
-                    if config.phases.len() > 1 || opts.repeat_last {
-                        if let Some(report) = limits.progress.as_deref() {
-                            let plan = to_plan(&task, &ops, cost);
-                            check_plan(&task, domain, problem, &ops, &plan)?;
-                            report(&Progress {
-                                expanded: stats.expanded,
-                                evaluated: stats.evaluated,
-                                generated: stats.generated,
-                                bound: Some(cost),
-                                elapsed: start.elapsed(),
-                                plan: Some(Arc::new(plan)),
-                            });
-                        }
+                    if reports {
+                        cx.report_plan(stats, &ops, cost)?;
                     }
                     best = Some((ops, cost));
                 }
             }
             SearchOutcome::Exhausted => {}
             SearchOutcome::Stopped(stop) => {
-                stopped = Some(stop);
-                break;
+                return Ok(Searched {
+                    best,
+                    stopped: Some(stop),
+                })
             }
         }
     }
-    stats.search_time = search_start.elapsed();
-
-    Ok(match (best, stopped) {
-        (Some((ops, cost)), _) => {
-            let plan = to_plan(&task, &ops, cost);
-            check_plan(&task, domain, problem, &ops, &plan)?;
-            stats.plan_length = Some(plan.len());
-            stats.plan_cost = Some(plan.cost);
-            Outcome::Solved {
-                plan,
-                stats: finish(stats),
-            }
-        }
-        (None, Some(Stop::Limit(which))) => Outcome::LimitReached {
-            which,
-            stats: finish(stats),
-        },
-        (None, Some(Stop::Cancelled)) => Outcome::Cancelled {
-            stats: finish(stats),
-        },
-        // A first phase that exhausts its (unbounded) search proves the
-        // task unsolvable; the phases after it only run with a bound.
-        (None, None) => Outcome::Unsolvable {
-            reason: Unsolvability::SearchExhausted,
-            stats: finish(stats),
-        },
+    Ok(Searched {
+        best,
+        stopped: None,
     })
+}
+
+/// The index of the phase to run after `done` of the `count` phases, or
+/// `None` when the iteration ends. As Fast Downward's iterated search:
+/// the phases in order, then the last one again while it finds better
+/// plans (`repeat_last`); a phase that finds nothing ends the iteration
+/// unless `continue_on_fail`.
+fn next_phase(done: usize, count: usize, opts: &SearchOptions, last_found: bool) -> Option<usize> {
+    if done > 0 && !last_found && !opts.continue_on_fail {
+        None
+    } else if done < count {
+        Some(done)
+    } else if opts.repeat_last && last_found {
+        Some(count - 1)
+    } else {
+        None
+    }
+}
+
+/// Adds the counts of one phase to the call's; the first phase also gives
+/// the initial h-value and the landmark statistics.
+fn add_phase_stats(stats: &mut Stats, run: &mut PhaseRun, first: bool) {
+    stats.expanded += run.stats.expanded;
+    stats.evaluated += run.stats.evaluated;
+    stats.generated += run.stats.generated;
+    stats.reopened += run.stats.reopened;
+    stats.dead_ends += run.stats.dead_ends;
+    if first {
+        stats.initial_h = run.stats.initial_h;
+        stats.landmarks = run.landmarks.take();
+    }
+}
+
+/// The cost of an operator sequence on `task`.
+fn plan_cost(task: &Task, ops: &[OpId]) -> Cost {
+    ops.iter()
+        .fold(0, |c: Cost, &o| c.saturating_add(task.operator(o).cost))
+}
+
+impl SearchContext<'_> {
+    /// Reports a better plan of an iteration through the caller's
+    /// progress callback, if any, after checking it.
+    fn report_plan(&self, stats: &Stats, ops: &[OpId], cost: Cost) -> Result<(), PlanError> {
+        let Some(report) = self.limits.progress.as_deref() else {
+            return Ok(());
+        };
+        let plan = to_plan(self.task, ops, cost);
+        check_plan(self.task, self.domain, self.problem, ops, &plan)?;
+        report(&Progress {
+            expanded: stats.expanded,
+            evaluated: stats.evaluated,
+            generated: stats.generated,
+            bound: Some(cost),
+            elapsed: self.start.elapsed(),
+            plan: Some(Arc::new(plan)),
+        });
+        Ok(())
+    }
+
+    /// The call's outcome from what the search found: the best plan,
+    /// checked, if there is one; else why there is none.
+    fn outcome(&self, searched: Searched, mut stats: Stats) -> Result<Outcome, PlanError> {
+        let start = self.start;
+        Ok(match (searched.best, searched.stopped) {
+            (Some((ops, cost)), _) => {
+                let plan = to_plan(self.task, &ops, cost);
+                check_plan(self.task, self.domain, self.problem, &ops, &plan)?;
+                stats.plan_length = Some(plan.len());
+                stats.plan_cost = Some(plan.cost);
+                Outcome::Solved {
+                    plan,
+                    stats: finished(stats, start),
+                }
+            }
+            (None, Some(Stop::Limit(which))) => Outcome::LimitReached {
+                which,
+                stats: finished(stats, start),
+            },
+            (None, Some(Stop::Cancelled)) => Outcome::Cancelled {
+                stats: finished(stats, start),
+            },
+            // A first phase that exhausts its (unbounded) search proves the
+            // task unsolvable; the phases after it only run with a bound.
+            (None, None) => Outcome::Unsolvable {
+                reason: Unsolvability::SearchExhausted,
+                stats: finished(stats, start),
+            },
+        })
+    }
 }
 
 /// What one search phase returns.
@@ -248,30 +333,23 @@ struct PhaseRun {
     landmarks: Option<crate::planner::LandmarkStats>,
 }
 
-/// Runs one search on `task` with `config` (a single search, not an
+/// Runs one search on the task with `config` (a single search, not an
 /// iteration).
-fn run_phase(
-    task: &Task,
-    config: &SearchConfig,
-    limits: &Limits,
-    deadline: Option<Instant>,
-    start: Instant,
-    task_bytes: u64,
-) -> Result<PhaseRun, PlanError> {
+fn run_phase(cx: &SearchContext<'_>, config: &SearchConfig) -> Result<PhaseRun, PlanError> {
     // Heuristics and the search see the costs their cost types ask for;
     // the plan's cost is the task's.
-    let cost_tasks = search::CostTasks::for_config(task, config);
-    let search_task = cost_tasks.get(task, config.options.cost_type);
-    let mut evals = Evaluators::for_config_with(task, Some(&cost_tasks), config)
+    let cost_tasks = search::CostTasks::for_config(cx.task, config);
+    let search_task = cost_tasks.get(cx.task, config.options.cost_type);
+    let mut evals = Evaluators::for_config_with(cx.task, Some(&cost_tasks), config)
         .map_err(UnsupportedConfig::from)?;
     let landmarks = evals.landmark_stats();
     let spec = EngineSpec::for_config(config);
-    let mut control = Control::new(start);
-    control.deadline = deadline;
-    control.memory_limit = limits.memory_mb.map(|mb| mb.saturating_mul(1 << 20));
-    control.base_memory = task_bytes;
-    control.cancel = limits.cancel.as_deref();
-    control.progress = limits.progress.as_deref();
+    let mut control = Control::new(cx.start);
+    control.deadline = cx.deadline;
+    control.memory_limit = cx.limits.memory_mb.map(|mb| mb.saturating_mul(1 << 20));
+    control.base_memory = cx.task_bytes;
+    control.cancel = cx.limits.cancel.as_deref();
+    control.progress = cx.limits.progress.as_deref();
     let result = search::search(search_task, &spec, &mut evals, &mut control);
     Ok(PhaseRun {
         outcome: result.outcome,

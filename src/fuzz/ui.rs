@@ -108,87 +108,99 @@ fn point(b: &[u8], (w, h): (f32, f32)) -> Pt {
 }
 
 impl Events {
-    /// The events one action gives, as the frame loop would produce them.
+    /// One action: the events it gives, as the frame loop would produce
+    /// them, handled by the app, then a frame.
     fn act(&mut self, a: &[u8]) {
         let app = &mut self.app;
         let layout = Layout::new(self.size.0, self.size.1);
         let ui = Ui::build(app, &layout);
-        let mut events: Vec<UiEvent> = Vec::new();
-        match a[0] % 8 {
+        let events: Vec<UiEvent> = match a[0] % 8 {
             // A click on a widget (menus included), the most common action.
-            0 | 1 => {
-                let targets: Vec<Pt> = ui
-                    .widgets
-                    .iter()
-                    .chain(ui.menu.iter().flat_map(|m| m.entries.iter()))
-                    .map(|w| Pt::new(w.rect.x + w.rect.w / 2.0, w.rect.y + w.rect.h / 2.0))
-                    .collect();
-                if !targets.is_empty() {
-                    let p = targets[a[1] as usize % targets.len()];
-                    events.extend(ui.pointer_down(app, p));
-                    for e in events.drain(..) {
-                        app.handle(e);
-                    }
-                    let ui = Ui::build(app, &layout);
-                    events.extend(ui.pointer_up(app, p));
-                }
-            }
+            0 | 1 => match widget_centre(&ui, a[1]) {
+                Some(p) => press_and_release(app, &layout, &ui, p, p),
+                None => Vec::new(),
+            },
             // A click anywhere.
             2 => {
                 let p = point(&a[1..5], self.size);
-                events.extend(ui.pointer_down(app, p));
-                for e in events.drain(..) {
-                    app.handle(e);
-                }
-                let ui = Ui::build(app, &layout);
-                events.extend(ui.pointer_up(app, p));
+                press_and_release(app, &layout, &ui, p, p)
             }
             // A drag of a goal block (or of whatever is there) to a point.
             3 => {
-                let blocks: Vec<Pt> = ui
-                    .goal
-                    .blocks
-                    .iter()
-                    .map(|(_, r, _)| *r)
-                    .chain(ui.goal.tray_blocks.iter().map(|(_, r)| *r))
-                    .map(|r| Pt::new(r.x + r.w / 2.0, r.y + r.h / 2.0))
-                    .collect();
-                let from = if blocks.is_empty() {
-                    point(&a[1..5], self.size)
-                } else {
-                    blocks[a[1] as usize % blocks.len()]
-                };
-                events.extend(ui.pointer_down(app, from));
-                for e in events.drain(..) {
-                    app.handle(e);
-                }
-                let ui = Ui::build(app, &layout);
-                events.extend(ui.pointer_up(app, point(&a[3..7], self.size)));
+                let from =
+                    goal_block_centre(&ui, a[1]).unwrap_or_else(|| point(&a[1..5], self.size));
+                press_and_release(app, &layout, &ui, from, point(&a[3..7], self.size))
             }
-            4 => events.extend(ui.key(app, KEYS[a[1] as usize % KEYS.len()])),
+            4 => ui
+                .key(app, KEYS[a[1] as usize % KEYS.len()])
+                .into_iter()
+                .collect(),
             // The speed slider, dragged to a point.
-            5 => events.push(UiEvent::SetSpeed(
+            5 => vec![UiEvent::SetSpeed(
                 ui.speed_at(ui.slider.x + ui.slider.w * a[1] as f32 / 255.0),
-            )),
-            // Frames, as the window draws them (up to a tenth of a second
-            // each), with a real pause so that planning threads progress.
+            )],
             6 => {
-                for _ in 0..1 + a[1] % 8 {
-                    app.update(a[2] as f32 / 255.0 * 0.1);
-                }
-                if a[3].is_multiple_of(4) {
-                    std::thread::sleep(Duration::from_micros(200));
-                }
+                run_frames(app, a);
+                Vec::new()
             }
             // A resize, to anything from tiny to large.
             _ => {
                 self.size = (80.0 + a[1] as f32 * 10.0, 60.0 + a[2] as f32 * 6.0);
+                Vec::new()
             }
-        }
+        };
         for e in events {
             app.handle(e);
         }
         app.update(0.016);
+    }
+}
+
+/// The centre of the widget (menu entries included) that `pick` chooses,
+/// if there is any widget.
+fn widget_centre(ui: &Ui, pick: u8) -> Option<Pt> {
+    let targets: Vec<Pt> = ui
+        .widgets
+        .iter()
+        .chain(ui.menu.iter().flat_map(|m| m.entries.iter()))
+        .map(|w| Pt::new(w.rect.x + w.rect.w / 2.0, w.rect.y + w.rect.h / 2.0))
+        .collect();
+    (!targets.is_empty()).then(|| targets[pick as usize % targets.len()])
+}
+
+/// The centre of the goal block (on the goal view or in its tray) that
+/// `pick` chooses, if the goal view shows any block.
+fn goal_block_centre(ui: &Ui, pick: u8) -> Option<Pt> {
+    let blocks: Vec<Pt> = ui
+        .goal
+        .blocks
+        .iter()
+        .map(|(_, r, _)| *r)
+        .chain(ui.goal.tray_blocks.iter().map(|(_, r)| *r))
+        .map(|r| Pt::new(r.x + r.w / 2.0, r.y + r.h / 2.0))
+        .collect();
+    (!blocks.is_empty()).then(|| blocks[pick as usize % blocks.len()])
+}
+
+/// A press at `from`, whose event the app handles at once, and a release
+/// at `to` on the widgets rebuilt from the new state: the events of the
+/// release, still to be handled.
+fn press_and_release(app: &mut App, layout: &Layout, ui: &Ui, from: Pt, to: Pt) -> Vec<UiEvent> {
+    if let Some(e) = ui.pointer_down(app, from) {
+        app.handle(e);
+    }
+    let ui = Ui::build(app, layout);
+    ui.pointer_up(app, to).into_iter().collect()
+}
+
+/// Frames, as the window draws them (up to a tenth of a second each),
+/// with a real pause so that planning threads progress.
+fn run_frames(app: &mut App, a: &[u8]) {
+    for _ in 0..1 + a[1] % 8 {
+        app.update(a[2] as f32 / 255.0 * 0.1);
+    }
+    if a[3].is_multiple_of(4) {
+        std::thread::sleep(Duration::from_micros(200));
     }
 }
 

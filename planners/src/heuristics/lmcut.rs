@@ -714,20 +714,20 @@ impl Work {
     }
 
     /// Step 4: updates h-max after the costs of the cut operators dropped.
+    /// Only their effects got cheaper, so a Dijkstra-like pass starts
+    /// there; each fact it settles re-evaluates the operators it supports.
     fn update_hmax(&mut self, rt: &RelaxedTask) {
         self.queue.clear();
         let Work {
             cost,
-            sups,
             supporter_cost,
             fact_cost,
             achiever,
             cut,
-            ops_buf,
             queue,
             ..
         } = self;
-        let (pre, eff) = (rt.pre_lists(), rt.eff_lists());
+        let eff = rt.eff_lists();
         for &o in cut.iter() {
             let oi = o as usize;
             offer(
@@ -739,61 +739,71 @@ impl Work {
                 queue,
             );
         }
-        while let Some((c, f)) = queue.pop() {
-            if c > fact_cost[f as usize] {
-                continue;
+        while let Some((c, f)) = self.queue.pop() {
+            if c <= self.fact_cost[f as usize] {
+                self.update_supported(rt, f, c);
             }
-            // The operators `f` supports in increasing order, as Fast
-            // Downward meets them (it scans the operators `f` is a
-            // precondition of): straight from the list while it is in
-            // order, else from a sorted copy. No operator joins `f`'s list
-            // meanwhile (a new supporter costs more than `f`).
-            let in_order = !sups.unsorted[f as usize];
-            let mut i = 0;
-            let mut o = if in_order {
-                sups.head[f as usize]
+        }
+    }
+
+    /// Re-evaluates the operators `f` supports, now that `f` costs `c`,
+    /// in increasing order, as Fast Downward meets them (it scans the
+    /// operators `f` is a precondition of): straight from the list while
+    /// it is in order, else from a sorted copy. No operator joins `f`'s
+    /// list meanwhile (a new supporter costs more than `f`).
+    #[inline]
+    fn update_supported(&mut self, rt: &RelaxedTask, f: u32, c: Cost) {
+        let in_order = !self.sups.unsorted[f as usize];
+        let mut i = 0;
+        let mut o = if in_order {
+            self.sups.head[f as usize]
+        } else {
+            self.sups.collect_sorted(f, &mut self.ops_buf);
+            self.ops_buf.first().copied().unwrap_or(NONE)
+        };
+        while o != NONE {
+            // `o` may move to another list below.
+            let next = if in_order {
+                self.sups.next[o as usize]
             } else {
-                sups.collect_sorted(f, ops_buf);
-                ops_buf.first().copied().unwrap_or(NONE)
+                i += 1;
+                self.ops_buf.get(i).copied().unwrap_or(NONE)
             };
-            while o != NONE {
-                let oi = o as usize;
-                // `o` may move to another list below.
-                let next = if in_order {
-                    sups.next[oi]
-                } else {
-                    i += 1;
-                    ops_buf.get(i).copied().unwrap_or(NONE)
-                };
-                if supporter_cost[oi] <= c {
-                    o = next;
-                    continue;
-                }
-                // The supporter got cheaper: the max may now be elsewhere.
-                let mut best = (f, c);
-                for &p in pre.get(o) {
-                    let pc = fact_cost[p as usize];
-                    if pc > best.1 {
-                        best = (p, pc);
-                    }
-                }
-                if best.0 != f {
-                    sups.unlink(o);
-                    sups.link(o, best.0);
-                }
-                if best.1 < supporter_cost[oi] {
-                    supporter_cost[oi] = best.1;
-                    offer(
-                        o,
-                        eff.get(o),
-                        add_costs(best.1, cost[oi]),
-                        fact_cost,
-                        achiever,
-                        queue,
-                    );
-                }
-                o = next;
+            if self.supporter_cost[o as usize] > c {
+                self.reevaluate(rt, o, f, c);
             }
+            o = next;
+        }
+    }
+
+    /// Operator `o`'s supporter `f` got cheaper (now `c`), so the most
+    /// expensive precondition may now be another: it becomes the
+    /// supporter (`f` stays on ties), and if the supporter's cost dropped,
+    /// the effects are offered the lower cost.
+    #[inline]
+    fn reevaluate(&mut self, rt: &RelaxedTask, o: u32, f: u32, c: Cost) {
+        let oi = o as usize;
+        let mut best = (f, c);
+        for &p in rt.pre_lists().get(o) {
+            let pc = self.fact_cost[p as usize];
+            if pc > best.1 {
+                best = (p, pc);
+            }
+        }
+        if best.0 != f {
+            self.sups.unlink(o);
+            self.sups.link(o, best.0);
+        }
+        if best.1 < self.supporter_cost[oi] {
+            self.supporter_cost[oi] = best.1;
+            offer(
+                o,
+                rt.eff_lists().get(o),
+                add_costs(best.1, self.cost[oi]),
+                &mut self.fact_cost,
+                &mut self.achiever,
+                &mut self.queue,
+            );
         }
     }
 }

@@ -113,49 +113,9 @@ impl RelaxedTask {
             goal: task.goal().iter().map(|f| f.0).collect(),
             artificial: artificial.then_some((always, goal_fact)),
         };
-        // Candidates: (pre, eff, cost, origin).
-        let mut cands: Vec<(Vec<u32>, Vec<u32>, Cost, u32)> = Vec::new();
-        for (oi, op) in task.operators().iter().enumerate() {
-            let groups = std::iter::once((&[][..], &op.add[..])).chain(
-                op.cond_effects
-                    .iter()
-                    .map(|ce| (&ce.condition[..], &ce.add[..])),
-            );
-            for (condition, add) in groups {
-                let mut pre: Vec<u32> = op.pre.iter().chain(condition).map(|f| f.0).collect();
-                pre.sort_unstable();
-                pre.dedup();
-                let mut eff: Vec<u32> = add
-                    .iter()
-                    .map(|f| f.0)
-                    .filter(|f| pre.binary_search(f).is_err())
-                    .collect();
-                eff.sort_unstable();
-                eff.dedup();
-                if !eff.is_empty() {
-                    cands.push((pre, eff, op.cost, oi as u32));
-                }
-            }
-        }
+        let cands = candidates(task);
         let relevant = relevant_facts(n, &cands, &rt.goal);
-        for (mut pre, mut eff, cost, origin) in cands {
-            eff.retain(|&f| relevant[f as usize]);
-            if eff.is_empty() {
-                continue;
-            }
-            if artificial && task.operators()[origin as usize].cond_effects.is_empty() {
-                // LM-cut breaks supporter ties in Fast Downward's order.
-                pre = task
-                    .fd_precondition_order(OpId(origin))
-                    .into_iter()
-                    .map(|f| f.0)
-                    .collect();
-            }
-            if pre.is_empty() && artificial {
-                pre.push(always);
-            }
-            rt.push_op(&pre, &eff, cost, origin);
-        }
+        rt.push_relevant(task, cands, &relevant);
         if artificial {
             let mut goal_pre = rt.goal.clone();
             if goal_pre.is_empty() {
@@ -164,16 +124,55 @@ impl RelaxedTask {
             rt.push_op(&goal_pre, &[goal_fact], 0, NONE);
             rt.goal = vec![goal_fact];
         }
-        rt.no_pre = (0..rt.num_ops() as u32)
-            .filter(|&o| rt.pre(o).is_empty())
-            .collect();
-        let (s, l) = rt.index_by_fact(|rt, o| rt.pre(o));
-        rt.pre_of_start = s;
-        rt.pre_of = l;
-        let (s, l) = rt.index_by_fact(|rt, o| rt.eff(o));
-        rt.eff_of_start = s;
-        rt.eff_of = l;
+        rt.index();
         rt
+    }
+
+    /// Adds the candidates as relaxed operators, with only their
+    /// `relevant` effects, dropping those left without effects. With an
+    /// artificial goal, preconditions are in Fast Downward's order and an
+    /// operator without any gets the always-true fact.
+    fn push_relevant(&mut self, task: &Task, cands: Vec<Candidate>, relevant: &[bool]) {
+        for Candidate {
+            mut pre,
+            mut eff,
+            cost,
+            origin,
+        } in cands
+        {
+            eff.retain(|&f| relevant[f as usize]);
+            if eff.is_empty() {
+                continue;
+            }
+            if let Some((always, _)) = self.artificial {
+                if task.operators()[origin as usize].cond_effects.is_empty() {
+                    // LM-cut breaks supporter ties in Fast Downward's order.
+                    pre = task
+                        .fd_precondition_order(OpId(origin))
+                        .into_iter()
+                        .map(|f| f.0)
+                        .collect();
+                }
+                if pre.is_empty() {
+                    pre.push(always);
+                }
+            }
+            self.push_op(&pre, &eff, cost, origin);
+        }
+    }
+
+    /// Builds the indexes by fact (and the list of operators without
+    /// preconditions) once every operator is in.
+    fn index(&mut self) {
+        self.no_pre = (0..self.num_ops() as u32)
+            .filter(|&o| self.pre(o).is_empty())
+            .collect();
+        let (s, l) = self.index_by_fact(|rt, o| rt.pre(o));
+        self.pre_of_start = s;
+        self.pre_of = l;
+        let (s, l) = self.index_by_fact(|rt, o| rt.eff(o));
+        self.eff_of_start = s;
+        self.eff_of = l;
     }
 
     fn push_op(&mut self, pre: &[u32], eff: &[u32], cost: Cost, origin: u32) {
@@ -309,15 +308,59 @@ impl RelaxedTask {
     }
 }
 
+/// A relaxed operator before the irrelevant effects are dropped: sorted,
+/// duplicate-free preconditions and effects (none of them a
+/// precondition), the cost and the task operator it comes from.
+struct Candidate {
+    pre: Vec<u32>,
+    eff: Vec<u32>,
+    cost: Cost,
+    origin: u32,
+}
+
+/// The relaxed operators of `task` (see the module documentation), each
+/// with at least one effect.
+fn candidates(task: &Task) -> Vec<Candidate> {
+    let mut cands = Vec::new();
+    for (oi, op) in task.operators().iter().enumerate() {
+        let groups = std::iter::once((&[][..], &op.add[..])).chain(
+            op.cond_effects
+                .iter()
+                .map(|ce| (&ce.condition[..], &ce.add[..])),
+        );
+        for (condition, add) in groups {
+            let mut pre: Vec<u32> = op.pre.iter().chain(condition).map(|f| f.0).collect();
+            pre.sort_unstable();
+            pre.dedup();
+            let mut eff: Vec<u32> = add
+                .iter()
+                .map(|f| f.0)
+                .filter(|f| pre.binary_search(f).is_err())
+                .collect();
+            eff.sort_unstable();
+            eff.dedup();
+            if !eff.is_empty() {
+                cands.push(Candidate {
+                    pre,
+                    eff,
+                    cost: op.cost,
+                    origin: oi as u32,
+                });
+            }
+        }
+    }
+    cands
+}
+
 /// The facts relevant to the goal in the relaxation: the goal facts and
-/// the preconditions of candidates `(pre, eff, ..)` that add a relevant
+/// the preconditions of candidates that add a relevant
 /// fact. An irrelevant fact can never help to reach the goal, so dropping it
 /// from every effect list changes no heuristic value, supporter or cut; it
 /// only saves the explorations work.
-fn relevant_facts(n: usize, cands: &[(Vec<u32>, Vec<u32>, Cost, u32)], goal: &[u32]) -> Vec<bool> {
+fn relevant_facts(n: usize, cands: &[Candidate], goal: &[u32]) -> Vec<bool> {
     let mut achievers: Vec<Vec<u32>> = vec![Vec::new(); n];
-    for (i, (_, eff, _, _)) in cands.iter().enumerate() {
-        for &f in eff {
+    for (i, cand) in cands.iter().enumerate() {
+        for &f in &cand.eff {
             achievers[f as usize].push(i as u32);
         }
     }
@@ -335,7 +378,7 @@ fn relevant_facts(n: usize, cands: &[(Vec<u32>, Vec<u32>, Cost, u32)], goal: &[u
             if std::mem::replace(&mut used[c as usize], true) {
                 continue;
             }
-            for &p in &cands[c as usize].0 {
+            for &p in &cands[c as usize].pre {
                 if !relevant[p as usize] {
                     relevant[p as usize] = true;
                     stack.push(p);

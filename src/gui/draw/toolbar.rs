@@ -3,9 +3,35 @@
 
 use super::*;
 
+/// A widget: its box in the colours of its state, its label and, where
+/// there is room, the key that works it.
 pub(super) fn draw_widget(fonts: &Fonts, w: &Widget, hover: bool) {
     let r = w.rect;
-    let (bg, fg, border) = match (w.enabled, w.active, w.kind) {
+    let (bg, fg, border) = widget_colours(w, hover);
+    let rad = (r.h * 0.22).min(7.0);
+    if border.a > 0.0 {
+        rounded(r, rad, border);
+        rounded(r.inset(1.0), rad - 1.0, bg);
+    } else {
+        rounded(r, rad, bg);
+    }
+    let size = w.font;
+    let key_w = w
+        .key
+        .map_or(0.0, |k| fonts.width(k, size * 0.75, false) + size * 0.7);
+    draw_widget_label(fonts, w, fg, key_w);
+    if let Some(k) = w.key {
+        if w.kind != WidgetKind::MenuEntry && r.w > key_w * 1.8 {
+            draw_key_hint(fonts, w, k, fg, key_w);
+        }
+    }
+}
+
+/// A widget's background, text and border colours: greyed out when
+/// disabled, filled with the accent when active (a light tint for a menu
+/// entry), highlighted under the mouse.
+fn widget_colours(w: &Widget, hover: bool) -> (Rgba, Rgba, Rgba) {
+    match (w.enabled, w.active, w.kind) {
         (false, _, _) => (Rgba::rgb8(241, 243, 245), Rgba::rgb8(173, 181, 189), LINE),
         (true, true, WidgetKind::MenuEntry) => {
             (ACCENT.with_alpha(0.12), INK, ACCENT.with_alpha(0.0))
@@ -33,18 +59,15 @@ pub(super) fn draw_widget(fonts: &Fonts, w: &Widget, hover: bool) {
                 Rgba::rgb8(190, 197, 205)
             },
         ),
-    };
-    let rad = (r.h * 0.22).min(7.0);
-    if border.a > 0.0 {
-        rounded(r, rad, border);
-        rounded(r.inset(1.0), rad - 1.0, bg);
-    } else {
-        rounded(r, rad, bg);
     }
-    let size = w.font;
-    let key_w = w
-        .key
-        .map_or(0.0, |k| fonts.width(k, size * 0.75, false) + size * 0.7);
+}
+
+/// A widget's label in `fg`: a dropdown's at the left, fitted, with a down
+/// arrow before the key hint; a menu entry's at the left (bold when
+/// active); any other centred, together with the key hint of width
+/// `key_w`.
+fn draw_widget_label(fonts: &Fonts, w: &Widget, fg: Rgba, key_w: f32) {
+    let (r, size) = (w.rect, w.font);
     match w.kind {
         WidgetKind::Dropdown => {
             let label = fonts.fit(&w.label, size, r.w - size * 3.8, false);
@@ -81,25 +104,28 @@ pub(super) fn draw_widget(fonts: &Fonts, w: &Widget, hover: bool) {
             fonts.text(&w.label, x, r.centre().y + size * 0.36, size, fg, true);
         }
     }
-    if let Some(k) = w.key {
-        if w.kind != WidgetKind::MenuEntry && r.w > key_w * 1.8 {
-            let ks = size * 0.75;
-            let kw = fonts.width(k, ks, false) + ks * 0.7;
-            let lw = if w.kind == WidgetKind::Dropdown {
-                0.0
-            } else {
-                fonts.width(&w.label, size, true)
-            };
-            let x = if w.kind == WidgetKind::Dropdown {
-                r.right() - kw - size * 0.45
-            } else {
-                r.centre().x - (lw + key_w) / 2.0 + lw + size * 0.45
-            };
-            let kr = Rect::new(x, r.centre().y - ks * 0.75, kw, ks * 1.5);
-            rounded(kr, 3.0, fg.with_alpha(0.12));
-            fonts.centred(k, kr, ks, fg.with_alpha(0.8), false);
-        }
-    }
+}
+
+/// The key `k` that works a widget, as a small tinted cap: at the right
+/// of a dropdown, after the label of any other widget (which
+/// [`draw_widget_label`] centred together with it).
+fn draw_key_hint(fonts: &Fonts, w: &Widget, k: &str, fg: Rgba, key_w: f32) {
+    let (r, size) = (w.rect, w.font);
+    let ks = size * 0.75;
+    let kw = fonts.width(k, ks, false) + ks * 0.7;
+    let lw = if w.kind == WidgetKind::Dropdown {
+        0.0
+    } else {
+        fonts.width(&w.label, size, true)
+    };
+    let x = if w.kind == WidgetKind::Dropdown {
+        r.right() - kw - size * 0.45
+    } else {
+        r.centre().x - (lw + key_w) / 2.0 + lw + size * 0.45
+    };
+    let kr = Rect::new(x, r.centre().y - ks * 0.75, kw, ks * 1.5);
+    rounded(kr, 3.0, fg.with_alpha(0.12));
+    fonts.centred(k, kr, ks, fg.with_alpha(0.8), false);
 }
 
 /// Toolbar, panel widgets and the speed slider.
