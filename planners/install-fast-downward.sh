@@ -11,36 +11,9 @@ set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 venv="$here/.venv"
-requirements="$here/fast-downward-requirements.txt"
-python="${PYTHON:-python3}"
-
-say() { echo "install-fast-downward: $*" >&2; }
-
-if ! command -v "$python" >/dev/null 2>&1; then
-  say "$python is not installed; on Debian/Ubuntu: apt-get install python3 python3-venv"
-  exit 1
-fi
-
-# `python3 -m venv` needs ensurepip, which Debian ships separately.
-if ! "$python" -c 'import venv, ensurepip' >/dev/null 2>&1; then
-  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-    say "python3 -m venv is missing: installing python3-venv with apt-get"
-    apt-get update -qq >&2
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq python3-venv >&2
-  else
-    say "python3 -m venv is missing; install it with: sudo apt-get install python3-venv"
-    exit 1
-  fi
-fi
-
-if [ ! -x "$venv/bin/python" ]; then
-  say "creating $venv"
-  "$python" -m venv "$venv" >&2
-fi
-
-# Already-satisfied pins make pip return at once, without the network.
-say "installing $(grep -v '^#' "$requirements" | tr -s '\n' ' ')"
-"$venv/bin/python" -m pip install -q --no-input --disable-pip-version-check -r "$requirements" >&2
+# shellcheck source=../.ci/pinned-venv.sh
+. "$here/../.ci/pinned-venv.sh"
+pinned_venv install-fast-downward "$venv" "$here/fast-downward-requirements.txt"
 
 fd="$("$venv/bin/python" - <<'PY'
 # Locate the package without importing it: its __init__ needs
