@@ -249,7 +249,7 @@ pub enum UnsupportedConfig {
 #[derive(Debug, thiserror::Error)]
 pub enum PlanError {
     /// The domain or problem text is not valid PDDL of the supported fragment.
-    #[error("{0}")]
+    #[error(transparent)]
     Pddl(#[from] Box<Diagnostic>),
     /// The task is valid PDDL but cannot be grounded (too large, or a
     /// construct the grounder does not handle).
@@ -294,4 +294,34 @@ pub trait Planner: Send + Sync {
         config: &SearchConfig,
         limits: &Limits,
     ) -> Result<Outcome, PlanError>;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The messages of an error and its sources, as `anyhow` prints a chain
+    /// with `{:#}`.
+    fn chain(e: &dyn std::error::Error) -> Vec<String> {
+        std::iter::successors(Some(e), |e| e.source())
+            .map(|e| e.to_string())
+            .collect()
+    }
+
+    /// A PDDL error reads as its diagnostic, which the error chain names
+    /// once, not again as the source.
+    #[test]
+    fn a_pddl_error_is_printed_once() {
+        let text = crate::PddlText {
+            domain: "(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (q) :effect (p)))",
+            domain_file: "d.pddl",
+            problem: "(define (problem p) (:domain d) (:init) (:goal (p)))",
+            problem_file: "p.pddl",
+        };
+        let diagnostic = crate::pddl::parse_task(text).unwrap_err();
+        let shown = diagnostic.to_string();
+        assert!(shown.contains("d.pddl:1:"), "{shown}");
+        let e = PlanError::from(diagnostic);
+        assert_eq!(chain(&e), [shown]);
+    }
 }

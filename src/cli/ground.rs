@@ -40,8 +40,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         domain_file: &args.domain.display().to_string(),
         problem: &problem_text,
         problem_file: &args.problem.display().to_string(),
-    })
-    .map_err(|d| anyhow::anyhow!("{d}"))?;
+    })?;
     let parsed = start.elapsed();
     let options = GroundOptions {
         prune_irrelevant: !args.keep_irrelevant,

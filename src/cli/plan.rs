@@ -75,8 +75,8 @@ pub struct Args {
     pub domain: PathBuf,
     /// The PDDL problem file
     pub problem: PathBuf,
-    /// The search configuration in Fast Downward's syntax, e.g. 'astar(lmcut())'
-    /// or 'lazy_greedy([ff()], preferred=[ff()])', or an alias (seq-opt-lmcut, lama-first, seq-sat-lama-2011, lama, armplan-sat)
+    /// The search configuration in Fast Downward's syntax, e.g. `astar(lmcut())`
+    /// or `lazy_greedy([ff()], preferred=[ff()])`, or an alias (seq-opt-lmcut, lama-first, seq-sat-lama-2011, lama, armplan-sat)
     #[arg(long, value_name = "CONFIG")]
     pub search: Option<String>,
     /// A configuration alias, as Fast Downward's `--alias` (seq-opt-lmcut, lama-first, seq-sat-lama-2011, lama, armplan-sat)

@@ -41,7 +41,7 @@ pub fn run(s: &Scenario, plan_path: &Path) -> anyhow::Result<ExitCode> {
     let file = plan_path.display().to_string();
     let text =
         std::fs::read_to_string(plan_path).with_context(|| format!("cannot read plan {file}"))?;
-    let plan = read_plan(&text, &file, &s.world).map_err(|d| anyhow::anyhow!("{d}"))?;
+    let plan = read_plan(&text, &file, &s.world)?;
     println!("executing the plan in {file} ({} steps)", plan.len());
     match given_plan(&s.world, &s.goal, &s.name, &plan, &file) {
         Ok(sol) => {

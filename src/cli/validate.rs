@@ -41,8 +41,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         domain_file: &args.domain.display().to_string(),
         problem: &problem_text,
         problem_file: &args.problem.display().to_string(),
-    })
-    .map_err(|d| anyhow::anyhow!("{d}"))?;
+    })?;
     let plan = match parse_plan(
         &plan_text,
         &args.plan.display().to_string(),

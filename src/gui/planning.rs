@@ -4,8 +4,8 @@
 //!
 //! The app hands a [`PlanRequest`] (a copy of the world and goal, the
 //! backend and the configuration) to [`PlanningJob::start`] and polls the
-//! job once per frame; nothing here blocks the caller except
-//! [`PlanningJob::wait`], which tests and the screenshot mode use. A job
+//! job once per frame; nothing here blocks the caller (the unit tests
+//! wait for a job with its test-only `wait`). A job
 //! that is dropped (a new Plan request, a new scenario, Cancel, closing the
 //! window) sets its cancel flag, so the planner stops promptly and its
 //! thread ends on its own; its result, if any, goes nowhere.

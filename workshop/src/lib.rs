@@ -20,6 +20,8 @@
 //! - [`makespan`]: planning for time: plans whose parallel execution is
 //!   shortest.
 
+#![warn(missing_docs, unreachable_pub)]
+
 pub mod execution;
 pub mod goal;
 pub mod makespan;

@@ -51,15 +51,27 @@ pub enum PlanningError {
     /// The backend returned a plan the simulation refuses.
     #[error("the {backend} plan does not execute in the simulation: {error}")]
     InvalidPlan {
+        /// The backend that returned the plan.
         backend: String,
+        /// The first step the simulation refuses, and why.
         error: Box<ExecutionError>,
     },
     /// The independent validator refuses the backend's plan.
     #[error("the {backend} plan is not valid for the problem: {reason}")]
-    PlanRejected { backend: String, reason: String },
+    PlanRejected {
+        /// The backend that returned the plan.
+        backend: String,
+        /// The validator's verdict.
+        reason: String,
+    },
     /// The backend's plan executes but leaves the goal unsatisfied.
     #[error("the {backend} plan executes but misses the goal: {missing}")]
-    GoalMissed { backend: String, missing: String },
+    GoalMissed {
+        /// The backend that returned the plan.
+        backend: String,
+        /// The goal relations that do not hold at the end.
+        missing: String,
+    },
 }
 
 /// How long the exact scheduler may search for the shortest schedule of a
@@ -84,7 +96,9 @@ pub struct Solution {
     pub planner_plan: Plan,
     /// `plan`'s steps as operations, in order.
     pub operations: Vec<Operation>,
+    /// Which steps of `plan` must come before which, for any schedule.
     pub order: PartialOrder,
+    /// The shortest parallel schedule found: `plan`'s steps in time steps.
     pub schedule: Schedule,
     /// A proved lower bound on the makespan of any schedule of the plan.
     pub makespan_lower_bound: usize,
@@ -110,12 +124,14 @@ pub struct Planned {
     pub backend: String,
     /// The problem that was planned on (what `armplan extract` writes).
     pub problem: Problem,
+    /// What the backend returned: a plan, or why there is none.
     pub outcome: Outcome,
     /// `Some` exactly when the outcome is [`Outcome::Solved`].
     pub solution: Option<Solution>,
 }
 
 impl Planned {
+    /// The backend's statistics, whatever the outcome.
     pub fn stats(&self) -> &Stats {
         self.outcome.stats()
     }

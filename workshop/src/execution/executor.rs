@@ -35,31 +35,52 @@ use crate::world::{ArmId, BlockId, Workspace, ZoneId};
 /// Why a plan step does not name an operation of this workspace.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum StepError {
+    /// The step's action is none of the domain's.
     #[error("unknown action `{action}`; the domain has pick-up, put-down, stack and unstack")]
-    UnknownAction { action: String },
+    UnknownAction {
+        /// The action name as the plan writes it.
+        action: String,
+    },
+    /// The step has too few or too many arguments for its action.
     #[error("`{action}` takes {expected} arguments, not {found}")]
     Arity {
+        /// The action name as the plan writes it.
         action: String,
+        /// How many arguments the action takes.
         expected: usize,
+        /// How many the step gives.
         found: usize,
     },
+    /// An argument names no object of the workspace, or one of the wrong
+    /// kind (a block where an arm belongs).
     #[error("there is no {kind} named `{name}`")]
-    UnknownObject { kind: &'static str, name: String },
+    UnknownObject {
+        /// What the argument's position calls for: "arm", "block" or "zone".
+        kind: &'static str,
+        /// The argument as the plan writes it.
+        name: String,
+    },
     /// A table action of the wrong form for its zone: `pick-up`/`put-down`
     /// on a zone with slots, or `pick-up-slotted`/`put-down-slotted` on one
     /// without.
     #[error("{zone} {}; use `{expected}`", if *.slotted { "has slots" } else { "has no slots" })]
     SlotForm {
+        /// The zone the table action is on.
         zone: String,
+        /// Whether that zone has slots.
         slotted: bool,
+        /// The action name to use instead.
         expected: &'static str,
     },
     /// A step whose form does not fit its arm: a gripper suffix on a
     /// one-gripper arm's action, or none on a two-gripper arm's.
     #[error("{arm} has {}; use `{expected}`", if *.two { "two grippers" } else { "one gripper" })]
     GripperForm {
+        /// The arm of the step.
         arm: String,
+        /// Whether that arm has two grippers.
         two: bool,
+        /// The action name to use instead.
         expected: String,
     },
     /// A two-gripper arm's step that names another gripper than the one
@@ -67,16 +88,23 @@ pub enum StepError {
     /// when it is free, a block that is not small into both).
     #[error("{arm} {why}; use `{expected}`")]
     WrongGripper {
+        /// The two-gripper arm of the step.
         arm: String,
+        /// Which gripper the block is in or must go to, as a phrase.
         why: String,
+        /// The action name to use instead.
         expected: String,
     },
     /// The free-slot counts of a slotted step are not those of the state.
     #[error("{zone} has {free} free slots, so this step's counts must be {before} {after}")]
     WrongCount {
+        /// The slotted zone of the step.
         zone: String,
+        /// Its free slots in the state the step runs in.
         free: u32,
+        /// The count object the step must give before the action.
         before: String,
+        /// The count object the step must give after it.
         after: String,
     },
 }
@@ -119,13 +147,16 @@ fn split_hand(name: &str) -> (&str, Option<Hand>) {
 /// Why a step could not be executed.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum StepFailure {
+    /// The step names no operation of the workspace.
     #[error(transparent)]
     Translate(#[from] StepError),
     /// The simulation refused the operation: `precondition` is the PDDL
     /// atom that is false.
     #[error("{}{error}", .precondition.as_ref().map(|p| format!("precondition {p} is false: ")).unwrap_or_default())]
     Refused {
+        /// Why the simulation refused it.
         error: ActionError,
+        /// The false precondition as a PDDL atom, when one is to blame.
         precondition: Option<String>,
     },
 }
@@ -138,6 +169,7 @@ pub struct ExecutionError {
     pub step: usize,
     /// The step as written: `(stack arm1 block_a block_b table1)`.
     pub action: String,
+    /// Why it failed.
     pub reason: StepFailure,
 }
 
@@ -149,7 +181,8 @@ pub fn to_operation(ws: &Workspace, step: &PlanStep) -> Result<Operation, StepEr
 /// Maps a plan step onto an operation in the state `world`: the forms of
 /// `domain.pddl` as [`to_operation`] does, and also the 3-argument `stack`
 /// and `unstack` of the assignment's domain, whose zone is the one the
-/// tower stands in at this step ([`tower_zone`]).
+/// tower stands in at this step (for a held block, the first zone the arm
+/// reaches).
 pub fn to_operation_in(world: &World, step: &PlanStep) -> Result<Operation, StepError> {
     operation(world.workspace(), step, Some(world))
 }
@@ -539,14 +572,17 @@ impl PlanExecutor {
         }
     }
 
+    /// The plan's steps as operations of the workspace, in plan order.
     pub fn operations(&self) -> &[Operation] {
         &self.ops
     }
 
+    /// The number of steps of the plan, run or not.
     pub fn len(&self) -> usize {
         self.ops.len()
     }
 
+    /// Whether the plan has no step (its goal held from the start).
     pub fn is_empty(&self) -> bool {
         self.ops.is_empty()
     }
@@ -556,6 +592,7 @@ impl PlanExecutor {
         self.next
     }
 
+    /// Whether every step has run.
     pub fn is_finished(&self) -> bool {
         self.next >= self.ops.len()
     }

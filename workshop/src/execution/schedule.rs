@@ -413,7 +413,9 @@ fn rails_allow(ws: &Workspace, ops: &[Operation], step: &[usize], op: &Operation
 pub struct RailViolation {
     /// 1-based, as the Gantt chart numbers them.
     pub time_step: usize,
+    /// The rail whose arms would pass each other.
     pub rail: String,
+    /// Which arms stand where, as a phrase for the message.
     pub detail: String,
 }
 

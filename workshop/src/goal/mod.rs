@@ -39,24 +39,34 @@ mod validate;
 pub enum Relation {
     /// `top` directly on `bottom`.
     On {
+        /// The upper block.
         top: BlockId,
+        /// The block directly below it.
         bottom: BlockId,
     },
     /// `block` on the table: of `zone` if given, of any zone otherwise.
     OnTable {
+        /// The block at the bottom of its tower.
         block: BlockId,
+        /// The zone whose table, if the goal says.
         zone: Option<ZoneId>,
     },
     /// `block` in `zone`, at any height of a tower there.
     At {
+        /// The block.
         block: BlockId,
+        /// The zone it must be in.
         zone: ZoneId,
     },
     /// Nothing on `block`, and no gripper holds it.
     Clear(BlockId),
+    /// The arm holds nothing.
     ArmEmpty(ArmId),
+    /// `arm` holds `block`.
     Holding {
+        /// The arm.
         arm: ArmId,
+        /// The block in its gripper.
         block: BlockId,
     },
 }
@@ -168,82 +178,159 @@ impl Relation {
 /// the offending relation in the scenario syntax.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum GoalError {
+    /// A relation that is none of the scenario syntax's forms.
     #[error("goal relation `{relation}` is not understood; write `A on B`, `A on ZONE`, `A on table`, `A at ZONE`, `A clear`, `ARM empty` or `ARM holds A`")]
-    Syntax { relation: String },
+    Syntax {
+        /// The relation as written.
+        relation: String,
+    },
+    /// A relation naming an object the workspace does not have.
     #[error("goal relation `{relation}`: there is no {kind} named `{name}`")]
     Unknown {
+        /// The relation as written.
         relation: String,
+        /// What the name stands for there: "block", "zone" or "arm".
         kind: &'static str,
+        /// The name that resolves to nothing.
         name: String,
     },
+    /// `A on A`.
     #[error("goal relation `{relation}`: a block cannot be on itself")]
-    OnItself { relation: String },
+    OnItself {
+        /// The relation as written.
+        relation: String,
+    },
+    /// Two relations that put one block in two different places.
     #[error("goal relations `{first}` and `{second}` put {block} in two places")]
     TwoPlaces {
+        /// The first relation, as written.
         first: String,
+        /// The second one.
         second: String,
+        /// The block they place twice.
         block: String,
     },
+    /// Two relations that put two blocks directly on one block.
     #[error("goal relations `{first}` and `{second}` put two blocks on {block}")]
     TwoOnOne {
+        /// The first relation, as written.
         first: String,
+        /// The second one.
         second: String,
+        /// The block below both.
         block: String,
     },
+    /// `on` relations that go round in a circle.
     #[error("goal relations {} form a cycle", .relations.iter().map(|r| format!("`{r}`")).collect::<Vec<_>>().join(", "))]
-    Cycle { relations: Vec<String> },
+    Cycle {
+        /// The relations of the cycle, as written, in order.
+        relations: Vec<String>,
+    },
+    /// Two relations that put blocks of one tower in different zones.
     #[error("goal relations `{first}` and `{second}` put one tower in two zones")]
-    TwoZones { first: String, second: String },
+    TwoZones {
+        /// The first relation, as written.
+        first: String,
+        /// The second one.
+        second: String,
+    },
+    /// Two relations that cannot both hold, for the reason `why`.
     #[error("goal relations `{first}` and `{second}` contradict each other: {why}")]
     Contradiction {
+        /// The first relation, as written.
         first: String,
+        /// The second one.
         second: String,
+        /// Why they exclude each other, as a phrase.
         why: String,
     },
+    /// An `on` relation that puts a block on a smaller one.
     #[error("goal relation `{relation}`: {top} (size {top_size}) is larger than {bottom} (size {bottom_size})")]
     TooLarge {
+        /// The relation as written.
         relation: String,
+        /// The upper block.
         top: String,
+        /// Its size.
         top_size: u32,
+        /// The lower block.
         bottom: String,
+        /// Its size.
         bottom_size: u32,
     },
     /// `ARM empty` or `ARM holds A` for a two-gripper arm.
     #[error("goal relation `{relation}`: {arm} has two grippers, and goals do not say what a two-gripper arm holds (which gripper ends up with a small block is the plan's choice); state where the blocks stand instead")]
-    TwoGripperHand { relation: String, arm: String },
+    TwoGripperHand {
+        /// The relation as written.
+        relation: String,
+        /// The two-gripper arm.
+        arm: String,
+    },
+    /// An `on` relation with a fragile block below.
     #[error("goal relation `{relation}`: {block} is fragile and cannot support anything")]
-    Fragile { relation: String, block: String },
+    Fragile {
+        /// The relation as written.
+        relation: String,
+        /// The fragile block.
+        block: String,
+    },
+    /// A relation that puts a block in a zone its rules forbid.
     #[error("goal relation `{relation}`: {block} may not be placed on {zone}")]
     Forbidden {
+        /// The relation as written.
         relation: String,
+        /// The block.
         block: String,
+        /// The zone it may not go to.
         zone: String,
     },
+    /// A relation about a zone that no arm reaches.
     #[error("goal relation `{relation}`: no arm can reach {zone}")]
-    Unreachable { relation: String, zone: String },
+    Unreachable {
+        /// The relation as written.
+        relation: String,
+        /// The zone out of every arm's reach.
+        zone: String,
+    },
+    /// A relation that needs a block in a zone that no chain of arms,
+    /// handing it over through shared zones, brings it to.
     #[error("goal relation `{relation}`: no sequence of arms can carry {block} to {zone}")]
     CannotCarry {
+        /// The relation as written.
         relation: String,
+        /// The block.
         block: String,
+        /// The zone it cannot be brought to.
         zone: String,
     },
+    /// A tower whose blocks have no zone allowed to all of them.
     #[error("goal relation `{relation}`: no zone can hold the whole tower {}", .blocks.join(", "))]
     NoCommonZone {
+        /// The relation as written.
         relation: String,
         /// The tower's blocks, bottom to top.
         blocks: Vec<String>,
     },
+    /// More goal towers in a zone than it has slots.
     #[error("goal relation `{relation}`: {zone} has {slots} {} but the goal puts {towers} towers on it", if *.slots == 1 { "slot" } else { "slots" })]
     TooManyTowers {
+        /// The relation that puts the last tower there, as written.
         relation: String,
+        /// The slotted zone.
         zone: String,
+        /// How many slots it has.
         slots: u32,
+        /// How many towers the goal puts on it.
         towers: u32,
     },
+    /// `ARM holds A` where the arm can never get hold of the block.
     #[error("goal relation `{relation}`: {arm} reaches no zone that {block} can be brought to")]
     CannotGrasp {
+        /// The relation as written.
         relation: String,
+        /// The arm.
         arm: String,
+        /// The block it should hold.
         block: String,
     },
 }
@@ -264,10 +351,13 @@ pub struct GoalTower {
 /// A partial target configuration: all of `relations` must hold.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Goal {
+    /// The relations, in the order the scenario lists them.
     pub relations: Vec<Relation>,
 }
 
 impl Goal {
+    /// The goal that all of `relations` hold, unvalidated (see
+    /// [`Goal::validate`]).
     pub fn new(relations: Vec<Relation>) -> Goal {
         Goal { relations }
     }
@@ -291,10 +381,12 @@ impl Goal {
         rels
     }
 
+    /// Whether the goal asks for nothing (and so holds everywhere).
     pub fn is_empty(&self) -> bool {
         self.relations.is_empty()
     }
 
+    /// Whether every relation holds in `world`.
     pub fn holds(&self, world: &World) -> bool {
         self.relations.iter().all(|r| r.holds(world))
     }

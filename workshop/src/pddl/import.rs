@@ -80,7 +80,9 @@ pub enum Dialect {
 /// the robot-arm model adds to it.
 #[derive(Clone, Debug)]
 pub struct Imported {
+    /// The problem's world and goal, named after the problem.
     pub scenario: Scenario,
+    /// The domain the problem is written for.
     pub dialect: Dialect,
     /// What the model assumes that the problem does not say; `None` for a
     /// problem of `domain.pddl`, which says everything.

@@ -42,9 +42,13 @@ use crate::world::{Zone, ZoneId};
 /// What to generate.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct GenParams {
+    /// The number of blocks, 1 to [`MAX_BLOCKS`].
     pub blocks: usize,
+    /// The number of arms, 1 to [`MAX_ARMS`].
     pub arms: usize,
+    /// The number of zones, 1 to [`MAX_ZONES`].
     pub zones: usize,
+    /// The random generator's seed: equal parameters give equal scenarios.
     pub seed: u64,
 }
 
@@ -59,17 +63,21 @@ impl Default for GenParams {
     }
 }
 
-/// The largest number of blocks or arms [`generate`] accepts.
+/// The largest number of blocks [`generate`] accepts.
 pub const MAX_BLOCKS: usize = 200;
+/// The largest number of arms [`generate`] accepts.
 pub const MAX_ARMS: usize = 8;
 
 /// Parameters outside the supported ranges.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum GenError {
+    /// No blocks, or more than [`MAX_BLOCKS`]: the number asked for.
     #[error("--blocks must be between 1 and {MAX_BLOCKS}, not {0}")]
     Blocks(usize),
+    /// No arms, or more than [`MAX_ARMS`]: the number asked for.
     #[error("--arms must be between 1 and {MAX_ARMS}, not {0}")]
     Arms(usize),
+    /// No zones, or more than [`MAX_ZONES`]: the number asked for.
     #[error("--zones must be between 1 and {MAX_ZONES}, not {0}")]
     Zones(usize),
 }

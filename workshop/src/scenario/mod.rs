@@ -71,16 +71,26 @@ pub const DEFAULT_SCENARIO_TOML: &str =
 pub struct Scenario {
     /// A valid PDDL name; used as the problem name.
     pub name: String,
+    /// A sentence or two on what the scenario shows, for the window's
+    /// scenario menu.
     pub description: String,
+    /// The workspace and its initial state.
     pub world: World,
+    /// The target configuration.
     pub goal: Goal,
 }
 
 /// Why a scenario file cannot be loaded.
 #[derive(Debug, thiserror::Error)]
 pub enum ScenarioError {
+    /// The file cannot be read.
     #[error("cannot read {path}: {message}")]
-    Io { path: String, message: String },
+    Io {
+        /// The file, as given.
+        path: String,
+        /// The operating system's reason.
+        message: String,
+    },
     /// A byte that is not UTF-8 (TOML files are UTF-8 throughout), at its
     /// file, line and column.
     #[error("{0}")]
@@ -89,11 +99,13 @@ pub enum ScenarioError {
     /// line and column.
     #[error("{0}")]
     Toml(String),
+    /// The zones, arms, blocks or rails do not form a valid workspace.
     #[error(transparent)]
     Workspace(#[from] WorkspaceError),
     /// A name that does not resolve, or a conflicting field.
     #[error("{0}")]
     Invalid(String),
+    /// The goal cannot be read or is unreachable.
     #[error(transparent)]
     Goal(#[from] GoalError),
 }

@@ -21,6 +21,7 @@ use crate::world::ZoneId;
 pub struct ArmId(pub u32);
 
 impl ArmId {
+    /// The position in [`crate::world::Workspace::arms`], for indexing.
     pub fn index(self) -> usize {
         self.0 as usize
     }
@@ -37,6 +38,7 @@ impl fmt::Display for ArmId {
 /// in both).
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct RobotArm {
+    /// The arm's position in its workspace.
     pub id: ArmId,
     /// A valid PDDL name, lower-case (see [`crate::world::is_valid_name`]).
     pub name: String,
@@ -62,6 +64,7 @@ impl RobotArm {
         self.grippers == 2
     }
 
+    /// Whether `zone` is among the zones the arm can work in.
     pub fn can_reach(&self, zone: ZoneId) -> bool {
         self.reach.binary_search(&zone).is_ok()
     }
@@ -70,7 +73,9 @@ impl RobotArm {
 /// One gripper of a two-gripper arm's wrist.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Gripper {
+    /// The gripper a small block goes into when both are free.
     Left,
+    /// The other one, used when the left gripper is busy.
     Right,
 }
 
@@ -117,13 +122,18 @@ impl Hand {
 /// The four actions of the domain, without arguments.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum ActionKind {
+    /// Take a lone block from a zone's table.
     PickUp,
+    /// Put the held block on a zone's table.
     PutDown,
+    /// Put the held block on another block.
     Stack,
+    /// Take a block off the block below it.
     Unstack,
 }
 
 impl ActionKind {
+    /// The four actions, in the domain's order.
     pub const ALL: [ActionKind; 4] = [
         ActionKind::PickUp,
         ActionKind::PutDown,
@@ -141,6 +151,7 @@ impl ActionKind {
         }
     }
 
+    /// The action of a PDDL action name of `domain.pddl`, if it is one.
     pub fn from_pddl_name(name: &str) -> Option<ActionKind> {
         ActionKind::ALL.into_iter().find(|k| k.pddl_name() == name)
     }
@@ -164,34 +175,49 @@ impl ActionKind {
 pub enum Operation {
     /// `(pick-up arm block zone)`: take a lone block from the table.
     PickUp {
+        /// The arm that takes it.
         arm: ArmId,
+        /// The block, alone on the table and clear.
         block: BlockId,
+        /// The zone whose table it stands on.
         zone: ZoneId,
     },
     /// `(put-down arm block zone)`: put the held block on the table.
     PutDown {
+        /// The arm that holds it.
         arm: ArmId,
+        /// The held block.
         block: BlockId,
+        /// The zone whose table receives it.
         zone: ZoneId,
     },
     /// `(stack arm top bottom zone)`: put the held `top` on `bottom`, which
     /// is in `zone`.
     Stack {
+        /// The arm that holds `top`.
         arm: ArmId,
+        /// The held block.
         top: BlockId,
+        /// The clear block that receives it.
         bottom: BlockId,
+        /// The zone of `bottom`'s tower.
         zone: ZoneId,
     },
     /// `(unstack arm top bottom zone)`: take `top` off `bottom` in `zone`.
     Unstack {
+        /// The arm that takes `top`.
         arm: ArmId,
+        /// The clear block taken.
         top: BlockId,
+        /// The block it stood on.
         bottom: BlockId,
+        /// The zone of the tower.
         zone: ZoneId,
     },
 }
 
 impl Operation {
+    /// Which of the four actions this is.
     pub fn kind(&self) -> ActionKind {
         match self {
             Operation::PickUp { .. } => ActionKind::PickUp,
@@ -201,6 +227,7 @@ impl Operation {
         }
     }
 
+    /// The arm that carries it out.
     pub fn arm(&self) -> ArmId {
         match *self {
             Operation::PickUp { arm, .. }

@@ -24,6 +24,7 @@ use crate::world::ZoneId;
 pub struct BlockId(pub u32);
 
 impl BlockId {
+    /// The position in [`crate::world::Workspace::blocks`], for indexing.
     pub fn index(self) -> usize {
         self.0 as usize
     }
@@ -38,12 +39,15 @@ impl fmt::Display for BlockId {
 /// How a block is drawn.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Shape {
+    /// Drawn as a square; the default.
     #[default]
     Cube,
+    /// Drawn with rounded ends.
     Cylinder,
 }
 
 impl Shape {
+    /// The shape's name in scenario files: `cube` or `cylinder`.
     pub fn name(self) -> &'static str {
         match self {
             Shape::Cube => "cube",
@@ -51,6 +55,7 @@ impl Shape {
         }
     }
 
+    /// The shape a scenario file names, if `s` is [`Shape::name`] of one.
     pub fn parse(s: &str) -> Option<Shape> {
         match s {
             "cube" => Some(Shape::Cube),
@@ -63,12 +68,16 @@ impl Shape {
 /// An RGB colour for drawing.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Colour {
+    /// Red, 0 to 255.
     pub r: u8,
+    /// Green, 0 to 255.
     pub g: u8,
+    /// Blue, 0 to 255.
     pub b: u8,
 }
 
 impl Colour {
+    /// The colour of red, green and blue components 0 to 255.
     pub const fn rgb(r: u8, g: u8, b: u8) -> Colour {
         Colour { r, g, b }
     }
@@ -118,12 +127,15 @@ impl fmt::Display for Colour {
 /// A block and its fixed properties.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Block {
+    /// The block's position in its workspace.
     pub id: BlockId,
     /// A valid PDDL name, lower-case (see [`crate::world::is_valid_name`]).
     pub name: String,
+    /// How the window draws it; the rules ignore it.
     pub shape: Shape,
     /// At least 1. Only the order of sizes matters to the rules.
     pub size: u32,
+    /// How the window fills it; the rules ignore it.
     pub colour: Colour,
     /// Nothing may be stacked on a fragile block.
     pub fragile: bool,

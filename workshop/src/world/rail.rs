@@ -50,30 +50,50 @@ pub struct Rail {
 /// Why the rails of a workspace are refused.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum RailError {
+    /// More arms on one rail than there are zones for them to stand over.
     #[error("rail {rail} carries {arms} arms but there are only {zones} zones; arms on one rail are never over one zone at once")]
     TooManyArms {
+        /// The rail's name.
         rail: String,
+        /// How many arms it carries.
         arms: usize,
+        /// How many zones the workspace has.
         zones: usize,
     },
     #[error("arms {left} and {right} on rail {rail} start out of order: {left} comes first on the rail (it is declared first) and must start left of {right}, but it starts at {left_zone} and {right} at {right_zone}")]
+    /// Two arms of a rail start in the opposite order to the rail's.
     OutOfOrder {
+        /// The rail's name.
         rail: String,
+        /// The arm declared first, which must stand further left.
         left: String,
+        /// Where that arm starts.
         left_zone: String,
+        /// The arm declared after it.
         right: String,
+        /// Where that arm starts.
         right_zone: String,
     },
     #[error("arm {arm} on rail {rail} reaches {zone}, but it can never be over it: {left} arm(s) of the rail hang left of it and {right} right of it, and {zone} has {zones_left} zone(s) left of it and {zones_right} right of it")]
+    /// An arm reaches a zone that its neighbours on the rail never let it
+    /// stand over.
     ReachBlocked {
+        /// The rail's name.
         rail: String,
+        /// The arm whose reach is refused.
         arm: String,
+        /// The zone it can never be over.
         zone: String,
+        /// How many arms of the rail come before it.
         left: usize,
+        /// How many come after it.
         right: usize,
+        /// How many zones lie left of `zone`.
         zones_left: usize,
+        /// How many lie right of it.
         zones_right: usize,
     },
+    /// The arm of this name has a starting position but is on no rail.
     #[error("arm {0} has a `position` but no `rail`; only arms on a rail have a position")]
     PositionWithoutRail(String),
 }

@@ -62,8 +62,11 @@ pub enum Spot {
     /// Tower `stack` of `zone` (index into [`World::stacks`]), `level` 0
     /// being the block on the table.
     Zone {
+        /// The zone of the tower.
         zone: ZoneId,
+        /// The tower's index among the zone's.
         stack: usize,
+        /// The height in the tower, from 0.
         level: usize,
     },
 }
@@ -76,18 +79,23 @@ pub enum Spot {
 /// putting a block down appends a new tower at the end of the zone.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Event {
+    /// The operation that was applied.
     pub op: Operation,
+    /// Where the block was, in the world before it.
     pub from: Spot,
+    /// Where the block is, in the world after it.
     pub to: Spot,
     /// The move cost of the block, which is what the action costs.
     pub cost: Cost,
 }
 
 impl Event {
+    /// Which of the four actions was applied.
     pub fn kind(&self) -> ActionKind {
         self.op.kind()
     }
 
+    /// The arm that moved.
     pub fn arm(&self) -> ArmId {
         self.op.arm()
     }
@@ -125,11 +133,17 @@ impl Event {
 /// A fluent fact of the PDDL domain, true in some world.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Fact {
+    /// `(arm-empty a)`: the arm holds nothing.
     ArmEmpty(ArmId),
+    /// `(holding a b)`: the arm holds the block.
     Holding(ArmId, BlockId),
+    /// `(on-table b)`: the block stands on its zone's table.
     OnTable(BlockId),
+    /// `(on top bottom)`: the first block stands on the second.
     On(BlockId, BlockId),
+    /// `(clear b)`: nothing stands on the block and no arm holds it.
     Clear(BlockId),
+    /// `(at b z)`: the block is in the zone, at any height.
     At(BlockId, ZoneId),
     /// The free-slot count of a zone with slots, `(free-slots z countN)`
     /// for its current N. The count follows from the zone's towers, so the
@@ -174,67 +188,146 @@ pub enum ActionError {
     /// An id that is not in the workspace (a bug in the caller, reported
     /// rather than panicking).
     #[error("there is no {what} with id {id}")]
-    UnknownId { what: &'static str, id: u32 },
+    UnknownId {
+        /// "arm", "block" or "zone".
+        what: &'static str,
+        /// The id that is out of range.
+        id: u32,
+    },
+    /// A grasp by an arm that already holds a block.
     #[error("{arm} is already holding {block}")]
-    ArmBusy { arm: String, block: String },
+    ArmBusy {
+        /// The arm asked to grasp.
+        arm: String,
+        /// The block it holds.
+        block: String,
+    },
+    /// A put-down or stack of a block the arm does not hold.
     #[error("{arm} is not holding {block} ({})", match .holding {
         Some(h) => format!("it holds {h}"),
         None => "its gripper is empty".to_string(),
     })]
     NotHolding {
+        /// The arm asked to let go.
         arm: String,
+        /// The block the operation names.
         block: String,
+        /// The block the arm holds instead, if any.
         holding: Option<String>,
     },
+    /// An operation in a zone outside the arm's reach.
     #[error("{arm} cannot reach {zone}")]
-    CannotReach { arm: String, zone: String },
+    CannotReach {
+        /// The arm asked to act.
+        arm: String,
+        /// The zone it cannot work in.
+        zone: String,
+    },
+    /// An operation on a block that must stand in a zone but is in a
+    /// gripper.
     #[error("{block} is held by {arm}")]
-    HeldBy { block: String, arm: String },
+    HeldBy {
+        /// The block in the air.
+        block: String,
+        /// The arm holding it.
+        arm: String,
+    },
+    /// A pick-up of a block that stands on another block.
     #[error("{block} is on {below}, not on the table")]
-    NotOnTable { block: String, below: String },
+    NotOnTable {
+        /// The block the pick-up names.
+        block: String,
+        /// The block it stands on.
+        below: String,
+    },
+    /// An operation naming a zone the block is not in.
     #[error("{block} is not at {zone} (it is at {actual})")]
     WrongZone {
+        /// The block the operation names.
         block: String,
+        /// The zone the operation names.
         zone: String,
+        /// The zone the block is in.
         actual: String,
     },
+    /// An unstack naming the wrong block below.
     #[error("{top} is not on {bottom} (it is {actual})")]
     NotOn {
+        /// The block to take.
         top: String,
+        /// The block the operation says it stands on.
         bottom: String,
         /// Where `top` actually is: `on block_c`, `on the table at table1`.
         actual: String,
     },
     /// `block` has `above` on it.
     #[error("{block} is under {above}")]
-    NotClear { block: String, above: String },
+    NotClear {
+        /// The block that must be clear.
+        block: String,
+        /// The block on top of it.
+        above: String,
+    },
+    /// A put-down or stack in a zone the block's rules forbid.
     #[error("{block} may not be placed on {zone}")]
-    Forbidden { block: String, zone: String },
+    Forbidden {
+        /// The block being placed.
+        block: String,
+        /// The zone it may not go to.
+        zone: String,
+    },
+    /// A stack of a block on a smaller one.
     #[error("{top} (size {top_size}) is larger than {bottom} (size {bottom_size})")]
     TooLarge {
+        /// The block being stacked.
         top: String,
+        /// Its size.
         top_size: u32,
+        /// The block it would go on.
         bottom: String,
+        /// That block's size.
         bottom_size: u32,
     },
+    /// A stack onto a fragile block.
     #[error("{block} is fragile: nothing may be stacked on it")]
-    Fragile { block: String },
+    Fragile {
+        /// The fragile block.
+        block: String,
+    },
+    /// A stack of a block onto itself.
     #[error("{block} cannot be stacked on itself")]
-    OnItself { block: String },
+    OnItself {
+        /// The block named twice.
+        block: String,
+    },
     /// A put-down on a zone whose slots all hold a tower.
     #[error("{zone} has no free slot: its {slots} {} taken", if *.slots == 1 { "slot is" } else { "slots are" })]
-    NoFreeSlot { zone: String, slots: u32 },
+    NoFreeSlot {
+        /// The full zone.
+        zone: String,
+        /// How many slots it has.
+        slots: u32,
+    },
     /// A grasp by a two-gripper arm whose grippers are both taken.
     #[error("{arm} has no free gripper: it holds {holding}")]
-    HandFull { arm: String, holding: String },
+    HandFull {
+        /// The arm asked to grasp.
+        arm: String,
+        /// What its grippers hold, as a phrase.
+        holding: String,
+    },
     /// A grasp of a block that is not small by a two-gripper arm that
     /// holds a small block in its `busy` gripper (the left one when both
     /// are busy, as that is the precondition the domain checks first).
     #[error("{block} is not small and needs both grippers of {arm}, which holds {holding}")]
     NeedsBothGrippers {
+        /// The block to grasp.
         block: String,
+        /// The two-gripper arm.
         arm: String,
+        /// The gripper that is taken.
         busy: Gripper,
+        /// The small block in it.
         holding: String,
     },
 }
@@ -364,6 +457,7 @@ impl World {
         World::new(workspace, stacks, held).expect("the arrangement is a valid state")
     }
 
+    /// The fixed part of the world: zones, arms, blocks and rails.
     pub fn workspace(&self) -> &Workspace {
         &self.workspace
     }

@@ -38,32 +38,55 @@ pub const MAX_ZONES: usize = 8;
 /// Why a workspace description is rejected.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum WorkspaceError {
+    /// This name of an object is not a valid PDDL name of ours.
     #[error("`{0}` is not a valid name: use lower-case letters, digits, `-` and `_`, starting with a letter")]
     InvalidName(String),
+    /// This name of an object is a PDDL keyword or a name of the domain.
     #[error("`{0}` is reserved and cannot name an object")]
     ReservedName(String),
+    /// Two objects share this name (PDDL has one namespace for them).
     #[error("the name `{0}` is used twice")]
     DuplicateName(String),
+    /// No zones, or more than [`MAX_ZONES`]: the number given.
     #[error("a workspace needs 1 to {MAX_ZONES} zones, not {0}")]
     ZoneCount(usize),
+    /// The workspace has no arm.
     #[error("a workspace needs at least one arm")]
     NoArm,
+    /// This arm's reach or block's placement names a missing zone.
     #[error("{0} refers to a zone that does not exist")]
     UnknownZone(String),
+    /// The block of this name has size 0.
     #[error("block {0} has size 0; sizes start at 1")]
     ZeroSize(String),
+    /// The zone of this name has no slot at all.
     #[error("zone {0} has `slots = 0`; a zone needs at least 1 slot (omit `slots` for room for any number of towers)")]
     ZeroSlots(String),
+    /// This name of an object is one of the count objects `count0`, ...
     #[error(
         "`{0}` is reserved for the free-slot counts of zones with slots and cannot name an object"
     )]
     CountName(String),
-    #[error("{0}")]
+    /// The rails and the arms on them do not fit together.
+    #[error(transparent)]
     Rail(#[from] crate::world::RailError),
+    /// An arm with no gripper or more than two.
     #[error("arm {arm} has `grippers = {count}`; an arm has 1 or 2 grippers")]
-    GripperCount { arm: String, count: u32 },
+    GripperCount {
+        /// The arm's name.
+        arm: String,
+        /// The number of grippers given.
+        count: u32,
+    },
+    /// A two-gripper arm in a workspace with slotted zones, which no
+    /// domain covers.
     #[error("arm {arm} has two grippers and zone {zone} has slots; two-gripper arms and table slots cannot be combined yet (domains/grippers.pddl has no slots)")]
-    GrippersWithSlots { arm: String, zone: String },
+    GrippersWithSlots {
+        /// The two-gripper arm.
+        arm: String,
+        /// A zone with slots.
+        zone: String,
+    },
 }
 
 /// Whether `name` is one of the count objects `count0`, `count1`... of
@@ -311,34 +334,42 @@ impl Workspace {
         &self.zones
     }
 
+    /// The arms, indexed by [`ArmId`].
     pub fn arms(&self) -> &[RobotArm] {
         &self.arms
     }
 
+    /// The blocks, indexed by [`BlockId`].
     pub fn blocks(&self) -> &[Block] {
         &self.blocks
     }
 
+    /// The zone of an id, `None` if it is out of range.
     pub fn zone(&self, id: ZoneId) -> Option<&Zone> {
         self.zones.get(id.index())
     }
 
+    /// The arm of an id, `None` if it is out of range.
     pub fn arm(&self, id: ArmId) -> Option<&RobotArm> {
         self.arms.get(id.index())
     }
 
+    /// The block of an id, `None` if it is out of range.
     pub fn block(&self, id: BlockId) -> Option<&Block> {
         self.blocks.get(id.index())
     }
 
+    /// The zone of this name, if there is one.
     pub fn zone_id(&self, name: &str) -> Option<ZoneId> {
         self.zones.iter().find(|z| z.name == name).map(|z| z.id)
     }
 
+    /// The arm of this name, if there is one.
     pub fn arm_id(&self, name: &str) -> Option<ArmId> {
         self.arms.iter().find(|a| a.name == name).map(|a| a.id)
     }
 
+    /// The block of this name, if there is one.
     pub fn block_id(&self, name: &str) -> Option<BlockId> {
         self.blocks.iter().find(|b| b.name == name).map(|b| b.id)
     }
@@ -350,11 +381,13 @@ impl Workspace {
             .map_or_else(|| id.to_string(), |z| z.name.clone())
     }
 
+    /// The name of an arm, or `arm#N` for an id that is out of range.
     pub fn arm_name(&self, id: ArmId) -> String {
         self.arm(id)
             .map_or_else(|| id.to_string(), |a| a.name.clone())
     }
 
+    /// The name of a block, or `block#N` for an id that is out of range.
     pub fn block_name(&self, id: BlockId) -> String {
         self.block(id)
             .map_or_else(|| id.to_string(), |b| b.name.clone())
@@ -545,5 +578,19 @@ mod tests {
         );
         assert!(ws.fits_on(BlockId(0), BlockId(1)));
         assert!(!ws.fits_on(BlockId(0), BlockId(0)));
+    }
+
+    /// A rail error reads as itself, and an error chain (as `anyhow`
+    /// prints it) names it once, not again as the source.
+    #[test]
+    fn a_rail_error_is_printed_once() {
+        let rail = RailError::TooManyArms {
+            rail: "r".into(),
+            arms: 3,
+            zones: 2,
+        };
+        let e = WorkspaceError::from(rail.clone());
+        assert_eq!(e.to_string(), rail.to_string());
+        assert!(std::error::Error::source(&e).is_none());
     }
 }

@@ -18,6 +18,7 @@ use std::fmt;
 pub struct ZoneId(pub u32);
 
 impl ZoneId {
+    /// The position in [`crate::world::Workspace::zones`], for indexing.
     pub fn index(self) -> usize {
         self.0 as usize
     }
@@ -32,6 +33,7 @@ impl fmt::Display for ZoneId {
 /// A zone of the workspace (a table, a depot).
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Zone {
+    /// The zone's position in its workspace.
     pub id: ZoneId,
     /// A valid PDDL name, lower-case (see [`crate::world::is_valid_name`]).
     pub name: String,
