@@ -18,9 +18,8 @@
 //!    gets as supporter one on the border of the zone or already inside it,
 //!    as in current Fast Downward (its default `border_detection` and
 //!    `goal_zone_detection`). The zone then stops at the first facts that
-//!    need a positive-cost operator, and later cuts share fewer operators:
-//!    on depots the values rise markedly (A* on instance 3 expands 7 025
-//!    states instead of 39 264; Fast Downward: 7 543).
+//!    need a positive-cost operator, and later cuts share fewer operators,
+//!    so the values rise (markedly on depots).
 //! 3. The cut: every operator with an edge into the goal zone from a fact
 //!    the state reaches along justification edges that stay outside the
 //!    zone. Its cheapest cost `m > 0` is added to h and subtracted from
@@ -29,8 +28,7 @@
 //!    the operators into the zone, which are few, and check each one's
 //!    supporter by a depth-first search back to the state that tries the
 //!    h-max path first (answers are kept for the round). Same set, far
-//!    less work: on gripper instance 3, 38% fewer instructions for the
-//!    whole run (valgrind), 45% on logistics instance 10.
+//!    less work, since the operators into the zone are few.
 //! 4. h-max is then updated incrementally, as the paper suggests: only the
 //!    effects of cut operators got cheaper, so a Dijkstra-like pass starts
 //!    there and re-evaluates an operator's supporter only when its current
@@ -57,27 +55,24 @@
 //!   strictly more expensive, scanning the preconditions in Fast Downward's
 //!   order: those on variables the operator does not change first, then
 //!   those it changes, in its translator's first variable numbering
-//!   ([`crate::task::Task::fd_precondition_order`]). Sorted by fact id
-//!   instead, mystery instance 11 starts at 6 instead of 7 and A* expands
-//!   10 states instead of 8;
+//!   ([`crate::task::Task::fd_precondition_order`]); sorted by fact id
+//!   instead, values and expansions differ from Fast Downward's (on
+//!   mystery, for one);
 //! - the update meets the operators a fact supports in increasing order,
 //!   as Fast Downward, which scans the operators the fact is a
 //!   precondition of. Our lists keep the order in which operators got
 //!   their supporter, which is increasing after the first exploration; a
 //!   list that an operator joined out of order is sorted before it is
-//!   read (depots instance 3: 7 540 expansions instead of 7 543 without).
+//!   read (without that, expansions differ on depots).
 //!
 //! One tie stays ours: the cut's operators reach the update in the order
 //! the backward check finds them. Fast Downward hands them over in its
 //! forward search's order, which only a forward search yields; ordering
 //! the cut that way (searching forward only in the rounds where two cut
-//! operators offer different facts at one cost) made LM-cut's counts equal
-//! on depots 3 as well, but cost 45% more instructions on gripper instance
-//! 3 (valgrind: 789 against 543 million). With the backward order, A* with LM-cut
-//! expands as many states as Fast Downward's on 28 of the 29 IPC tasks and
-//! scenarios checked (all but the large warehouse, which neither finishes);
-//! on depots 3 it expands 7 465 against 7 543, starting at 18 where Fast
-//! Downward starts at 17.
+//! operators offer different facts at one cost) makes LM-cut's counts equal
+//! on depots as well, but costs far more work per evaluation, so the
+//! backward order stays. The README's performance section gives the
+//! expansion counts against Fast Downward's.
 //!
 //! - admissible: yes (each cut is a landmark and costs are partitioned);
 //!   consistent: no; safe: yes (a dead end means h-max is infinite);
