@@ -7,7 +7,12 @@
 //! (a grasp and the placing action that ends it, see
 //! [`super::schedule`]). A move can go to any arm that reaches both of its
 //! zones; a move of a block held at the start or still held at the end keeps
-//! its arm.
+//! its arm, and so does every step of a travelling arm (its steps depend on
+//! where it is) and of a two-gripper arm (its grasps and places need not
+//! alternate). A travelling arm's moves and a two-gripper arm's steps are
+//! *solo* steps: they keep their arm and leave what the search tracks of
+//! the arm's gripper unchanged; their order comes from the travel and
+//! gripper facts of the block order.
 //!
 //! **The rules of a schedule**, with every action lasting one time step:
 //! - the *block order*: step `j` acts after step `i` when `i` comes first in
@@ -97,6 +102,8 @@ struct Problem {
     held_at_start: Vec<Option<usize>>,
     /// Per arm: its reach, for the interchangeability of arms.
     reach: Vec<Vec<ZoneId>>,
+    /// Per step: whether it is a solo step (see the module documentation).
+    solo: Vec<bool>,
     /// Per arm: whether a grasp is pinned to it (a block it still holds at
     /// the end), which makes it unlike every other arm.
     pinned: Vec<bool>,
@@ -138,14 +145,7 @@ impl Problem {
             }
             if let (Some(g), Some(p)) = (mv.grasp, mv.place) {
                 preds[p] |= 1 << g;
-                let zones = (ops[g].zone(), ops[p].zone());
-                capable.push(
-                    ws.arms()
-                        .iter()
-                        .filter(|a| a.can_reach(zones.0) && a.can_reach(zones.1))
-                        .map(|a| a.id)
-                        .collect(),
-                );
+                capable.push(capable_arms(ws, &ops[g], &ops[p], mv.arm));
             } else {
                 capable.push(vec![mv.arm]);
                 if mv.grasp.is_some() {
@@ -168,9 +168,14 @@ impl Problem {
                 }
             }
         }
+        let solo = ops
+            .iter()
+            .map(|op| op.is_move() || ws.two_grippers(op.arm()))
+            .collect();
         Problem {
             n,
             ops: ops.to_vec(),
+            solo,
             preds,
             tail,
             move_of,
@@ -191,6 +196,21 @@ impl Problem {
             (1u128 << self.n) - 1
         }
     }
+}
+
+/// The arms that can do the move of `grasp` and `place`, planned for
+/// `arm`: every arm that reaches both zones, except that a move of a
+/// travelling or two-gripper arm keeps its arm and no move goes to one.
+fn capable_arms(ws: &Workspace, grasp: &Operation, place: &Operation, arm: ArmId) -> Vec<ArmId> {
+    let fixed = |a: ArmId| ws.travels(a) || ws.two_grippers(a);
+    if fixed(arm) {
+        return vec![arm];
+    }
+    ws.arms()
+        .iter()
+        .filter(|a| !fixed(a.id) && a.can_reach(grasp.zone()) && a.can_reach(place.zone()))
+        .map(|a| a.id)
+        .collect()
 }
 
 /// A proved lower bound on the makespan of any schedule of `ops` (see the
@@ -225,12 +245,7 @@ fn load_bound(ws: &Workspace, ops: &[Operation]) -> usize {
     for mv in &moves {
         let steps = usize::from(mv.grasp.is_some()) + usize::from(mv.place.is_some());
         let arms: Vec<ArmId> = match (mv.grasp, mv.place) {
-            (Some(g), Some(p)) => ws
-                .arms()
-                .iter()
-                .filter(|a| a.can_reach(ops[g].zone()) && a.can_reach(ops[p].zone()))
-                .map(|a| a.id)
-                .collect(),
+            (Some(g), Some(p)) => capable_arms(ws, &ops[g], &ops[p], mv.arm),
             _ => vec![mv.arm],
         };
         match groups.iter_mut().find(|(a, _)| *a == arms) {
@@ -356,7 +371,7 @@ impl Search<'_> {
             let now = self.chosen.iter().fold(done, |d, &(i, _)| d | 1 << i);
             // Grasps take their arm, placing actions free it.
             let before = self.holding.clone();
-            for &(i, arm) in &self.chosen {
+            for &(i, arm) in self.chosen.iter().filter(|&&(i, _)| !p.solo[i]) {
                 self.holding[arm.index()] = if p.is_grasp[i] {
                     Some(p.move_of[i])
                 } else {
@@ -378,7 +393,14 @@ impl Search<'_> {
         let zone = p.ops[i].zone().index();
         if zones_used >> zone & 1 == 0 {
             let m = p.move_of[i];
-            let candidates: Vec<ArmId> = if p.is_grasp[i] {
+            let candidates: Vec<ArmId> = if p.solo[i] {
+                let arm = p.ops[i].arm();
+                if arms_used >> arm.index() & 1 == 0 {
+                    vec![arm]
+                } else {
+                    Vec::new()
+                }
+            } else if p.is_grasp[i] {
                 self.free_arms(m, arms_used)
             } else {
                 // The arm that holds the move's block places it.

@@ -29,13 +29,13 @@ use planners::task::Cost;
 use planners::{Plan, PlanStep};
 
 use crate::world::{ActionError, Event, World};
-use crate::world::{ActionKind, Gripper, Hand, Operation};
+use crate::world::{ActionKind, Gripper, Hand, Operation, MOVE_ON_RAIL};
 use crate::world::{ArmId, BlockId, Workspace, ZoneId};
 
 /// Why a plan step does not name an operation of this workspace.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum StepError {
-    #[error("unknown action `{action}`; the domain has pick-up, put-down, stack and unstack")]
+    #[error("unknown action `{action}`; the domain has pick-up, put-down, stack and unstack (and move for travelling arms)")]
     UnknownAction { action: String },
     #[error("`{action}` takes {expected} arguments, not {found}")]
     Arity {
@@ -67,6 +67,15 @@ pub enum StepError {
     /// when it is free, a block that is not small into both).
     #[error("{arm} {why}; use `{expected}`")]
     WrongGripper {
+        arm: String,
+        why: String,
+        expected: String,
+    },
+    /// A move of the wrong form for its arm: `move` for an arm on a
+    /// travelling rail (which is `move-on-rail` with the rail), or
+    /// `move-on-rail` for an arm on its own track or naming another rail.
+    #[error("{arm} {why}; use `{expected}`")]
+    MoveForm {
         arm: String,
         why: String,
         expected: String,
@@ -159,10 +168,55 @@ fn operation(
     step: &PlanStep,
     world: Option<&World>,
 ) -> Result<Operation, StepError> {
+    if step.action == ActionKind::Move.pddl_name() || step.action == MOVE_ON_RAIL {
+        return move_operation(ws, step);
+    }
     let (base, hand) = split_hand(&step.action);
     let op = operation_of(ws, step, base, world)?;
     check_hand(ws, world, &op, hand)?;
     Ok(op)
+}
+
+/// A `move` or `move-on-rail` step: arm, (rail,) from, to. Whether the
+/// arm travels, is over `from` and may go to `to` is the simulation's
+/// question; the form must fit the arm's track.
+fn move_operation(ws: &Workspace, step: &PlanStep) -> Result<Operation, StepError> {
+    let on_rail = step.action == MOVE_ON_RAIL;
+    let arity = if on_rail { 4 } else { 3 };
+    if step.args.len() != arity {
+        return Err(StepError::Arity {
+            action: step.action.clone(),
+            expected: arity,
+            found: step.args.len(),
+        });
+    }
+    let unknown = |kind: &'static str, name: &str| StepError::UnknownObject {
+        kind,
+        name: name.to_string(),
+    };
+    let a = &step.args;
+    let arm = ws.arm_id(&a[0]).ok_or_else(|| unknown("arm", &a[0]))?;
+    let zone = |n: &str| ws.zone_id(n).ok_or_else(|| unknown("location", n));
+    let (from, to) = (zone(&a[arity - 2])?, zone(&a[arity - 1])?);
+    let rail = ws.travel_rail_of(arm).map(|r| ws.rails()[r].name.clone());
+    let expected = || {
+        let op = Operation::Move { arm, from, to };
+        to_plan_step(ws, &op).to_string()
+    };
+    let why = match (&rail, on_rail) {
+        (Some(r), false) => Some(format!("travels on rail {r}")),
+        (None, true) => Some("travels on its own track, not on a shared rail".to_string()),
+        (Some(r), true) if *r != a[1] => Some(format!("travels on rail {r}, not on {}", a[1])),
+        _ => None,
+    };
+    if let Some(why) = why {
+        return Err(StepError::MoveForm {
+            arm: a[0].clone(),
+            why,
+            expected: expected(),
+        });
+    }
+    Ok(Operation::Move { arm, from, to })
 }
 
 /// Checks the gripper a step names against its arm and, given the state,
@@ -175,7 +229,10 @@ fn check_hand(
 ) -> Result<(), StepError> {
     let arm = ws.arm_name(op.arm());
     let two = ws.two_grippers(op.arm());
-    let small = ws.is_small(op.block());
+    let Some(block) = op.block() else {
+        return Ok(());
+    };
+    let small = ws.is_small(block);
     let expected = match world {
         Some(w) => w.hand_for(op),
         None if !two => Hand::Only,
@@ -198,7 +255,7 @@ fn check_hand(
             expected: name(Hand::Only),
         }),
         Some(h) if h != expected => {
-            let block = ws.block_name(op.block());
+            let block = ws.block_name(block);
             let why = match expected {
                 Hand::Both => format!("needs both grippers for {block}, which is not small"),
                 _ if !small => format!("holds {block} in one gripper only if it is small"),
@@ -271,6 +328,12 @@ fn operation_of(
         }
     };
     Ok(match kind {
+        // Moves are read by `move_operation`; a move has no block.
+        ActionKind::Move => {
+            return Err(StepError::UnknownAction {
+                action: step.action.clone(),
+            })
+        }
         ActionKind::PickUp => Operation::PickUp {
             arm,
             block,
@@ -432,7 +495,7 @@ pub fn precondition_in(world: &World, op: &Operation, error: &ActionError) -> Op
 pub fn to_plan_step_in(world: &World, op: &Operation) -> PlanStep {
     let ws = world.workspace();
     let mut step = to_plan_step(ws, op);
-    if ws.two_grippers(op.arm()) {
+    if ws.two_grippers(op.arm()) && !op.is_move() {
         step.action = format!("{}{}", op.kind().pddl_name(), world.hand_for(op).suffix());
     }
     let table = matches!(op, Operation::PickUp { .. } | Operation::PutDown { .. });
@@ -477,16 +540,44 @@ pub fn plan_steps(world: &World, ops: &[Operation]) -> Vec<PlanStep> {
 /// that is not small and `-left` for a small one: which gripper holds a
 /// small block depends on the state, which [`to_plan_step_in`] knows.
 pub fn to_plan_step(ws: &Workspace, op: &Operation) -> PlanStep {
-    let mut args = vec![ws.arm_name(op.arm()), ws.block_name(op.block())];
+    let Some(block) = op.block() else {
+        return move_step(ws, op);
+    };
+    let mut args = vec![ws.arm_name(op.arm()), ws.block_name(block)];
     args.extend(op.other_block().map(|b| ws.block_name(b)));
     args.push(ws.zone_name(op.zone()));
-    let hand = match (ws.two_grippers(op.arm()), ws.is_small(op.block())) {
+    let hand = match (ws.two_grippers(op.arm()), ws.is_small(block)) {
         (false, _) => Hand::Only,
         (true, false) => Hand::Both,
         (true, true) => Hand::One(Gripper::Left),
     };
     PlanStep {
         action: format!("{}{}", op.kind().pddl_name(), hand.suffix()),
+        args,
+    }
+}
+
+/// The plan step of a move: `(move arm from to)`, or for an arm on a
+/// travelling rail `(move-on-rail arm rail from to)`.
+fn move_step(ws: &Workspace, op: &Operation) -> PlanStep {
+    let Operation::Move { arm, from, to } = *op else {
+        return PlanStep {
+            action: op.kind().pddl_name().to_string(),
+            args: Vec::new(),
+        };
+    };
+    let mut args = vec![ws.arm_name(arm)];
+    let action = match ws.travel_rail_of(arm) {
+        Some(r) => {
+            args.push(ws.rails()[r].name.clone());
+            MOVE_ON_RAIL
+        }
+        None => ActionKind::Move.pddl_name(),
+    };
+    args.push(ws.zone_name(from));
+    args.push(ws.zone_name(to));
+    PlanStep {
+        action: action.to_string(),
         args,
     }
 }

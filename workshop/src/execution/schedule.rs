@@ -122,6 +122,11 @@ pub fn effects(op: &Operation) -> (Vec<Fact>, Vec<Fact>, Vec<Fact>) {
                 pre,
             )
         }
+        Operation::Move { arm, from, to } => (
+            vec![Fact::Over(arm, from)],
+            vec![Fact::Over(arm, to)],
+            vec![Fact::Over(arm, from)],
+        ),
     }
 }
 
@@ -137,6 +142,20 @@ pub fn effects_in(ws: &Workspace, op: &Operation) -> (Vec<Fact>, Vec<Fact>, Vec<
         pre.push(count);
         add.push(count);
         del.push(count);
+    }
+    // A travelling arm works in the zone it is over, and an arm of a
+    // travelling rail moves only into a zone no other arm of the rail is
+    // over (`domains/travel.pddl`).
+    match *op {
+        Operation::Move { arm, from, to } => {
+            if let Some(r) = ws.travel_rail_of(arm) {
+                pre.push(Fact::Vacant(r as u32, to));
+                del.push(Fact::Vacant(r as u32, to));
+                add.push(Fact::Vacant(r as u32, from));
+            }
+        }
+        _ if ws.travels(op.arm()) => pre.push(Fact::Over(op.arm(), op.zone())),
+        _ => {}
     }
     (pre, add, del)
 }
@@ -363,8 +382,13 @@ pub fn gantt(ws: &Workspace, ops: &[Operation], schedule: &Schedule) -> String {
             ActionKind::PutDown => 'D',
             ActionKind::Stack => 'S',
             ActionKind::Unstack => 'U',
+            // A move: M and the zone the arm arrives over.
+            ActionKind::Move => 'M',
         };
-        let name = ws.block_name(op.block());
+        let name = match op.block() {
+            Some(b) => ws.block_name(b),
+            None => ws.zone_name(op.zone()),
+        };
         let tail = name.rsplit('_').next().unwrap_or(&name).to_string();
         format!("{letter}{tail}")
     };
@@ -402,7 +426,8 @@ pub fn gantt(ws: &Workspace, ops: &[Operation], schedule: &Schedule) -> String {
 }
 
 /// Whether `op` may join the steps `step` of `ops` in one time step as far
-/// as the rails of `ws` are concerned.
+/// as the rails of `ws` are concerned (rails without travel; the order of a
+/// travelling rail's arms is kept by the partial order).
 fn rails_allow(ws: &Workspace, ops: &[Operation], step: &[usize], op: &Operation) -> bool {
     crate::world::rail::step_allowed(ws, step.iter().map(|&k| &ops[k]).chain([op]))
 }
@@ -421,9 +446,10 @@ pub struct RailViolation {
 /// at the start (`t = 0`) and during time step `t` (1-based), `None` for an
 /// arm on no rail. An arm that acts is over the zone it works in; an idle
 /// arm stays where it was unless the order makes it move aside
-/// ([`crate::world::rail::place`]). Refuses a schedule in which a time
-/// step's working arms on one rail have crossed, share a zone, or leave
-/// too little room for the others.
+/// ([`crate::world::rail::place`]); an arm of a travelling rail moves only
+/// by its own moves, so idle it stays where it is. Refuses a schedule in
+/// which a time step's working arms on one rail have crossed, share a zone,
+/// or leave too little room for the others.
 pub fn rail_positions(
     ws: &Workspace,
     ops: &[Operation],
@@ -438,18 +464,22 @@ pub fn rail_positions(
     }
     let mut out = vec![now.clone()];
     for (t, step) in schedule.time_steps.iter().enumerate() {
-        for rail in ws.rails() {
-            let mut fixed = vec![None; rail.arms.len()];
-            for &i in step {
-                if let Some(k) = rail.arms.iter().position(|&a| a == ops[i].arm()) {
-                    fixed[k] = Some(ops[i].zone().index());
-                }
-            }
+        for (r, rail) in ws.rails().iter().enumerate() {
             let previous: Vec<usize> = rail
                 .arms
                 .iter()
                 .map(|a| now[a.index()].map_or(0, |z| z.index()))
                 .collect();
+            let travels = ws.rail_travels(r);
+            let mut fixed: Vec<Option<usize>> = previous
+                .iter()
+                .map(|&p| travels.then_some(p))
+                .collect();
+            for &i in step {
+                if let Some(k) = rail.arms.iter().position(|&a| a == ops[i].arm()) {
+                    fixed[k] = Some(ops[i].zone().index());
+                }
+            }
             let Some(placed) = crate::world::rail::place(&fixed, &previous, ws.zones().len())
             else {
                 let working: Vec<String> = rail
@@ -513,6 +543,9 @@ pub(crate) fn moves(ops: &[Operation]) -> Vec<Move> {
     let mut moves: Vec<Move> = Vec::new();
     for (i, op) in ops.iter().enumerate() {
         let arm = op.arm();
+        if op.is_move() {
+            continue;
+        }
         if op.kind().grasps() {
             open.insert(arm, moves.len());
             moves.push(Move {
@@ -555,6 +588,7 @@ pub(crate) fn with_arm(op: &Operation, arm: ArmId) -> Operation {
             bottom,
             zone,
         },
+        Operation::Move { from, to, .. } => Operation::Move { arm, from, to },
     }
 }
 
@@ -600,9 +634,10 @@ pub fn reassign_arms(ws: &Workspace, ops: &[Operation]) -> Vec<Operation> {
     let mut steps: Vec<Vec<usize>> = Vec::new();
     for i in 0..n {
         // A two-gripper arm's grasps and places do not pair up one after
-        // the other (it may take two blocks before it places one), so its
-        // moves keep their arm and no move is handed to it.
-        let two = |arm: ArmId| ws.two_grippers(arm);
+        // the other (it may take two blocks before it places one), and a
+        // travelling arm's steps depend on where it is, so their moves keep
+        // their arm and no move is handed to them.
+        let two = |arm: ArmId| ws.two_grippers(arm) || ws.travels(arm);
         if let Some(m) = move_of_grasp[i].filter(|&m| !moves[m].pinned() && !two(moves[m].arm)) {
             let (g, p) = moves[m].span(n);
             let zones = (ops[g].zone(), ops[p].zone());
@@ -617,6 +652,7 @@ pub fn reassign_arms(ws: &Workspace, ops: &[Operation]) -> Vec<Operation> {
             for arm in ws.arms() {
                 if arm.id == original
                     || arm.has_two_grippers()
+                    || arm.travels()
                     || !arm.can_reach(zones.0)
                     || !arm.can_reach(zones.1)
                     || !free(arm.id, &moves)
@@ -789,7 +825,8 @@ mod tests {
             name: name.into(),
             reach,
             grippers: 1,
-        };
+        travel: None,
+};
         // arm1 reaches everything, arm2 only t3 and t4.
         let ws = Workspace::new(
             zones,

@@ -17,6 +17,10 @@
 //! | fragile                             | `(fragile b)`                          |
 //! | move cost                           | `(= (move-cost b) n)`, `(= (total-cost) 0)`, metric minimize |
 //! | goal relations                      | a conjunction of atoms ([`Goal::facts`]) |
+//! | travelling arm over zone `z`        | `(over a z)`, `(own-track a)` or `(on-rail a r)`, `(= (hop-cost a) n)` |
+//! | arm that does not travel (with travel) | `(over a z)` for every zone of its reach |
+//! | zones' order (with travel)          | `(adjacent z1 z2)` both ways for neighbours |
+//! | travelling rail `r`                 | an object of type `rail`; `(vacant r z)` for every zone none of its arms is over |
 //!
 //! The `:init` lists facts arm by arm, then zone by zone and tower by tower
 //! in display order, so the importer ([`crate::pddl::import`]) recovers
@@ -57,6 +61,13 @@ pub const GRIPPERS_DOMAIN_PDDL: &str = include_str!("../../../domains/grippers.p
 /// The name in `(define (domain ...))` of `domains/grippers.pddl`.
 pub const GRIPPERS_DOMAIN_NAME: &str = "robot-arm-workshop-grippers";
 
+/// The text of `domains/travel.pddl`, the domain of workshops with a
+/// travelling arm (with one or two grippers), compiled in.
+pub const TRAVEL_DOMAIN_PDDL: &str = include_str!("../../../domains/travel.pddl");
+
+/// The name in `(define (domain ...))` of `domains/travel.pddl`.
+pub const TRAVEL_DOMAIN_NAME: &str = "robot-arm-workshop-travel";
+
 /// The domain, parsed once.
 pub fn domain() -> &'static Domain {
     static DOMAIN: OnceLock<Domain> = OnceLock::new();
@@ -88,11 +99,25 @@ pub fn grippers_domain() -> &'static Domain {
     })
 }
 
-/// The domain the problems of `ws` are written for: `domains/slots.pddl`
-/// when some zone has slots, `domains/grippers.pddl` when some arm has two
-/// grippers (a workspace never has both), otherwise `domain.pddl`.
+/// `domains/travel.pddl`, parsed once.
+pub fn travel_domain() -> &'static Domain {
+    static DOMAIN: OnceLock<Domain> = OnceLock::new();
+    DOMAIN.get_or_init(|| {
+        // As for domain(): a compile-time file the tests parse.
+        planners::pddl::parse_domain(TRAVEL_DOMAIN_PDDL, "domains/travel.pddl")
+            .unwrap_or_else(|d| panic!("domains/travel.pddl does not parse: {d}"))
+    })
+}
+
+/// The domain the problems of `ws` are written for: `domains/travel.pddl`
+/// when some arm travels (with one or two grippers), else
+/// `domains/slots.pddl` when some zone has slots, `domains/grippers.pddl`
+/// when some arm has two grippers (slots combine with neither), otherwise
+/// `domain.pddl`.
 pub fn domain_for(ws: &Workspace) -> &'static Domain {
-    if ws.has_two_grippers() {
+    if ws.has_travel() {
+        travel_domain()
+    } else if ws.has_two_grippers() {
         grippers_domain()
     } else if ws.has_slots() {
         slots_domain()
@@ -102,9 +127,11 @@ pub fn domain_for(ws: &Workspace) -> &'static Domain {
 }
 
 /// The repository path of [`domain_for`]'s file: `domain.pddl`,
-/// `domains/slots.pddl` or `domains/grippers.pddl`.
+/// `domains/slots.pddl`, `domains/grippers.pddl` or `domains/travel.pddl`.
 pub fn domain_file_for(ws: &Workspace) -> &'static str {
-    if ws.has_two_grippers() {
+    if ws.has_travel() {
+        "domains/travel.pddl"
+    } else if ws.has_two_grippers() {
         "domains/grippers.pddl"
     } else if ws.has_slots() {
         "domains/slots.pddl"
@@ -114,9 +141,11 @@ pub fn domain_file_for(ws: &Workspace) -> &'static str {
 }
 
 /// The robot-arm domain called `name` (`robot-arm-workshop`,
-/// `robot-arm-workshop-slots` or `robot-arm-workshop-grippers`).
+/// `robot-arm-workshop-slots`, `robot-arm-workshop-grippers` or
+/// `robot-arm-workshop-travel`).
 pub fn domain_named(name: &str) -> Option<&'static Domain> {
     match name {
+        TRAVEL_DOMAIN_NAME => Some(travel_domain()),
         DOMAIN_NAME => Some(domain()),
         SLOTS_DOMAIN_NAME => Some(slots_domain()),
         GRIPPERS_DOMAIN_NAME => Some(grippers_domain()),
@@ -174,6 +203,8 @@ fn fact_atom(world: &World, f: &Fact) -> Atom {
         Fact::GripperFree(arm, g) => atom(&format!("free-{}", g.name()), &[&a(arm)]),
         Fact::InGripper(arm, g, blk) => atom(&format!("in-{}", g.name()), &[&a(arm), &b(blk)]),
         Fact::LeftBusy(arm) => atom("busy-left", &[&a(arm)]),
+        Fact::Over(arm, zone) => atom("over", &[&a(arm), &z(zone)]),
+        Fact::Vacant(r, zone) => atom("vacant", &[&crate::world::state::rail_name(ws, r), &z(zone)]),
     }
 }
 
@@ -201,6 +232,7 @@ fn ordered_facts(world: &World) -> Vec<Fact> {
             None => Fact::ArmEmpty(arm.id),
         });
     }
+    facts.extend(world.travel_facts());
     for zone in ws.zones() {
         for tower in world.stacks(zone.id) {
             for (level, &b) in tower.iter().enumerate() {
@@ -234,6 +266,33 @@ fn value(function: &str, args: &[&str], value: i64) -> InitEntry {
     }
 }
 
+/// The static facts of `domains/travel.pddl`: each arm's track, the arms
+/// that do not travel over every zone of their reach, and the zones'
+/// adjacency both ways.
+fn travel_statics(ws: &Workspace) -> Vec<InitEntry> {
+    let mut init = Vec::new();
+    for arm in ws.arms() {
+        if !arm.travels() {
+            for &z in &arm.reach {
+                init.push(InitEntry::Atom(atom("over", &[&arm.name, &ws.zone_name(z)])));
+            }
+        } else if let Some(r) = ws.travel_rail_of(arm.id) {
+            init.push(InitEntry::Atom(atom(
+                "on-rail",
+                &[&arm.name, &ws.rails()[r].name],
+            )));
+        } else {
+            init.push(InitEntry::Atom(atom("own-track", &[&arm.name])));
+        }
+    }
+    for pair in ws.zones().windows(2) {
+        let (l, r) = (&pair[0].name, &pair[1].name);
+        init.push(InitEntry::Atom(atom("adjacent", &[l, r])));
+        init.push(InitEntry::Atom(atom("adjacent", &[r, l])));
+    }
+    init
+}
+
 /// The problem of reaching `goal` from `world`, named `name` (made a valid
 /// PDDL name by [`pddl_name`]).
 pub fn problem(world: &World, goal: &Goal, name: &str) -> Problem {
@@ -249,6 +308,11 @@ pub fn problem(world: &World, goal: &Goal, name: &str) -> Problem {
     let slotted = ws.has_slots();
     if slotted {
         objects.extend((0..=ws.max_slots()).map(|n| TypedName::new(count_name(n), "count")));
+    }
+    for (r, rail) in ws.rails().iter().enumerate() {
+        if ws.rail_travels(r) {
+            objects.push(TypedName::new(&rail.name, "rail"));
+        }
     }
 
     let mut init: Vec<InitEntry> = ordered_facts(world)
@@ -285,6 +349,9 @@ pub fn problem(world: &World, goal: &Goal, name: &str) -> Problem {
             init.push(InitEntry::Atom(atom("small", &[&b.name])));
         }
     }
+    if ws.has_travel() {
+        init.extend(travel_statics(ws));
+    }
     if slotted {
         for z in ws.zones().iter().filter(|z| z.slots.is_none()) {
             init.push(InitEntry::Atom(atom("unlimited", &[&z.name])));
@@ -301,6 +368,12 @@ pub fn problem(world: &World, goal: &Goal, name: &str) -> Problem {
         // i64::MAX are clamped (no real scenario comes near).
         let cost = i64::try_from(b.move_cost).unwrap_or(i64::MAX);
         init.push(value("move-cost", &[&b.name], cost));
+    }
+    for arm in ws.arms() {
+        if let Some(t) = arm.travel {
+            let cost = i64::try_from(t.hop_cost).unwrap_or(i64::MAX);
+            init.push(value("hop-cost", &[&arm.name], cost));
+        }
     }
     init.push(value("total-cost", &[], 0));
 

@@ -799,7 +799,8 @@ fn workspace(
             name: n.clone(),
             reach: init.reach[i].clone(),
             grippers: if init.two_grippers(i) { 2 } else { 1 },
-        })
+        travel: None,
+})
         .collect();
     Ok(Workspace::new(zones, arms, blocks)?)
 }

@@ -313,7 +313,8 @@ impl ScenarioFile {
                 name: a.name.clone(),
                 reach,
                 grippers: grippers as u8,
-            });
+            travel: None,
+});
         }
         Ok(arms)
     }

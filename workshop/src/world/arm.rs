@@ -2,9 +2,10 @@
 //!
 //! A [`RobotArm`] is the fixed description of an arm: its name and the zones
 //! it reaches. What it holds is state and lives in [`crate::world::World`].
-//! An [`Operation`] is one of the four PDDL actions with its arguments bound;
-//! [`crate::world::World::apply`] checks it against every precondition and
-//! performs it.
+//! An [`Operation`] is one of the four PDDL actions with its arguments bound,
+//! or, for an arm that travels ([`Travel`]), a move one zone along its
+//! track; [`crate::world::World::apply`] checks it against every
+//! precondition and performs it.
 //!
 //! Operations carry the zone explicitly, even for `stack` and `unstack`,
 //! because the PDDL actions do (`(stack ?a ?top ?bottom ?l)`): a plan step
@@ -44,6 +45,26 @@ pub struct RobotArm {
     pub reach: Vec<ZoneId>,
     /// 1 or 2 ([`crate::world::Workspace::new`] refuses other counts).
     pub grippers: u8,
+    /// `Some` when the arm travels: it is over one zone at a time and
+    /// moves zone by zone (`domains/travel.pddl`); `None`: it works in
+    /// every zone of its reach without moving, and motion is free.
+    pub travel: Option<Travel>,
+}
+
+/// How a travelling arm moves: where it starts and what one hop costs.
+///
+/// The zones lie along the arm's track in file order, adjacent zones one
+/// hop apart; a move goes one hop, stays inside the arm's reach (which
+/// [`crate::world::Workspace::new`] requires to be a run of adjacent
+/// zones), costs `hop_cost` and takes one time step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Travel {
+    /// The zone the arm is over at the start (the scenario's `position`;
+    /// by default the first zone of its reach, or on a rail the rail's
+    /// derived start).
+    pub start: ZoneId,
+    /// The cost of one hop (`travel_cost`, at least 1; default 1).
+    pub hop_cost: u64,
 }
 
 impl RobotArm {
@@ -54,7 +75,13 @@ impl RobotArm {
             name: name.into(),
             reach,
             grippers: 1,
+            travel: None,
         }
+    }
+
+    /// Whether the arm travels (see [`Travel`]).
+    pub fn travels(&self) -> bool {
+        self.travel.is_some()
     }
 
     /// Whether the arm has two grippers on its wrist.
@@ -114,16 +141,21 @@ impl Hand {
     }
 }
 
-/// The four actions of the domain, without arguments.
+/// The four actions of the domain, without arguments, and the move of a
+/// travelling arm.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum ActionKind {
     PickUp,
     PutDown,
     Stack,
     Unstack,
+    /// `(move arm from to)` of `domains/travel.pddl`; an arm on a shared
+    /// rail writes it `(move-on-rail arm rail from to)`.
+    Move,
 }
 
 impl ActionKind {
+    /// The four block actions of `domain.pddl`.
     pub const ALL: [ActionKind; 4] = [
         ActionKind::PickUp,
         ActionKind::PutDown,
@@ -138,17 +170,22 @@ impl ActionKind {
             ActionKind::PutDown => "put-down",
             ActionKind::Stack => "stack",
             ActionKind::Unstack => "unstack",
+            ActionKind::Move => "move",
         }
     }
 
+    /// The kind of a block action of `domain.pddl`, or of `move`.
     pub fn from_pddl_name(name: &str) -> Option<ActionKind> {
-        ActionKind::ALL.into_iter().find(|k| k.pddl_name() == name)
+        ActionKind::ALL
+            .into_iter()
+            .chain([ActionKind::Move])
+            .find(|k| k.pddl_name() == name)
     }
 
     /// The number of PDDL parameters.
     pub fn arity(self) -> usize {
         match self {
-            ActionKind::PickUp | ActionKind::PutDown => 3,
+            ActionKind::PickUp | ActionKind::PutDown | ActionKind::Move => 3,
             ActionKind::Stack | ActionKind::Unstack => 4,
         }
     }
@@ -158,6 +195,10 @@ impl ActionKind {
         matches!(self, ActionKind::PickUp | ActionKind::Unstack)
     }
 }
+
+/// The action name of a move of an arm on a shared rail in
+/// `domains/travel.pddl`: `(move-on-rail arm rail from to)`.
+pub const MOVE_ON_RAIL: &str = "move-on-rail";
 
 /// One arm command, with the same arguments as the PDDL action.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -189,6 +230,10 @@ pub enum Operation {
         bottom: BlockId,
         zone: ZoneId,
     },
+    /// `(move arm from to)`: a travelling arm goes one hop, from over
+    /// `from` to over `to` (for an arm on a shared rail the PDDL step also
+    /// names the rail, which the workspace knows).
+    Move { arm: ArmId, from: ZoneId, to: ZoneId },
 }
 
 impl Operation {
@@ -198,6 +243,7 @@ impl Operation {
             Operation::PutDown { .. } => ActionKind::PutDown,
             Operation::Stack { .. } => ActionKind::Stack,
             Operation::Unstack { .. } => ActionKind::Unstack,
+            Operation::Move { .. } => ActionKind::Move,
         }
     }
 
@@ -206,16 +252,24 @@ impl Operation {
             Operation::PickUp { arm, .. }
             | Operation::PutDown { arm, .. }
             | Operation::Stack { arm, .. }
-            | Operation::Unstack { arm, .. } => arm,
+            | Operation::Unstack { arm, .. }
+            | Operation::Move { arm, .. } => arm,
         }
     }
 
-    /// The block that moves (the top block for stack and unstack).
-    pub fn block(&self) -> BlockId {
+    /// The block that moves (the top block for stack and unstack); `None`
+    /// for an arm's move.
+    pub fn block(&self) -> Option<BlockId> {
         match *self {
-            Operation::PickUp { block, .. } | Operation::PutDown { block, .. } => block,
-            Operation::Stack { top, .. } | Operation::Unstack { top, .. } => top,
+            Operation::PickUp { block, .. } | Operation::PutDown { block, .. } => Some(block),
+            Operation::Stack { top, .. } | Operation::Unstack { top, .. } => Some(top),
+            Operation::Move { .. } => None,
         }
+    }
+
+    /// Whether this is an arm's move rather than a block action.
+    pub fn is_move(&self) -> bool {
+        matches!(self, Operation::Move { .. })
     }
 
     /// The block under the moving one, for stack and unstack.
@@ -226,14 +280,17 @@ impl Operation {
         }
     }
 
-    /// The zone the arm works in: every operation touches exactly one zone,
-    /// which is what the collision rule of [`crate::execution::schedule`] is about.
+    /// The zone the arm works in, or for a move the zone it arrives over:
+    /// every operation touches exactly one zone, which is what the
+    /// collision rule of [`crate::execution::schedule`] is about (an arm
+    /// arriving over a zone keeps other arms out of it in that time step).
     pub fn zone(&self) -> ZoneId {
         match *self {
             Operation::PickUp { zone, .. }
             | Operation::PutDown { zone, .. }
             | Operation::Stack { zone, .. }
             | Operation::Unstack { zone, .. } => zone,
+            Operation::Move { to, .. } => to,
         }
     }
 }
@@ -270,7 +327,7 @@ mod tests {
         };
         assert_eq!(op.kind(), ActionKind::Stack);
         assert_eq!(op.arm(), ArmId(1));
-        assert_eq!(op.block(), BlockId(2));
+        assert_eq!(op.block(), Some(BlockId(2)));
         assert_eq!(op.other_block(), Some(BlockId(3)));
         assert_eq!(op.zone(), ZoneId(0));
     }

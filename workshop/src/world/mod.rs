@@ -21,7 +21,7 @@ pub mod state;
 pub mod workspace;
 pub mod zone;
 
-pub use arm::{ActionKind, ArmId, Gripper, Hand, Operation, RobotArm};
+pub use arm::{ActionKind, ArmId, Gripper, Hand, Operation, RobotArm, Travel, MOVE_ON_RAIL};
 pub use block::{Block, BlockId, Colour, Shape};
 pub use rail::{Rail, RailError};
 pub use state::{ActionError, Event, Fact, InvariantError, Position, Spot, World};

@@ -143,7 +143,10 @@ pub fn allows(fixed: &[Option<usize>], zones: usize) -> bool {
 }
 
 /// Whether the operations `ops`, acting in one time step, keep the rule on
-/// every rail of `ws` (arms not on a rail are not constrained).
+/// every rail of `ws` (arms not on a rail are not constrained). Rails whose
+/// arms travel are left out: their positions are state, and a plan's
+/// partial order keeps them in order (a move into a zone waits for the
+/// rail's arm leaving it, [`crate::execution::schedule::effects_in`]).
 pub fn step_allowed<'a>(ws: &Workspace, ops: impl IntoIterator<Item = &'a Operation>) -> bool {
     if ws.rails().is_empty() {
         return true;
@@ -158,7 +161,10 @@ pub fn step_allowed<'a>(ws: &Workspace, ops: impl IntoIterator<Item = &'a Operat
             fixed[r][k] = Some(op.zone().index());
         }
     }
-    fixed.iter().all(|f| allows(f, ws.zones().len()))
+    fixed
+        .iter()
+        .enumerate()
+        .all(|(r, f)| ws.rail_travels(r) || allows(f, ws.zones().len()))
 }
 
 #[cfg(test)]

@@ -28,6 +28,11 @@
 //! the zone of the tower's bottom block; following `on` downwards ends on the
 //! table).
 //!
+//! A travelling arm ([`crate::world::Travel`]) is over one zone at a time
+//! ([`World::over`]); it works only in that zone and moves one hop at a
+//! time ([`Operation::Move`]), and arms of one travelling rail never move
+//! over a zone another arm of the rail is over, so they never pass.
+//!
 //! The module does no IO and never prints.
 
 use std::fmt;
@@ -92,8 +97,8 @@ impl Event {
         self.op.arm()
     }
 
-    /// The block that moved.
-    pub fn block(&self) -> BlockId {
+    /// The block that moved; `None` for an arm's move.
+    pub fn block(&self) -> Option<BlockId> {
         self.op.block()
     }
 
@@ -118,6 +123,9 @@ impl Event {
                 ws.block_name(top),
                 ws.block_name(bottom)
             ),
+            Operation::Move { from, .. } => {
+                format!("{arm} moves from {} to {zone}", ws.zone_name(from))
+            }
         }
     }
 }
@@ -145,6 +153,11 @@ pub enum Fact {
     /// `(busy-left a)`: the left gripper of `a` holds a block, the
     /// precondition of taking a small block into the right gripper.
     LeftBusy(ArmId),
+    /// `(over a z)`: the travelling arm `a` is over zone `z`.
+    Over(ArmId, ZoneId),
+    /// `(vacant r z)`: no arm of the travelling rail `r` (an index into
+    /// [`Workspace::rails`]) is over zone `z`.
+    Vacant(u32, ZoneId),
 }
 
 impl Fact {
@@ -163,8 +176,17 @@ impl Fact {
                 format!("(in-{} {} {})", g.name(), ws.arm_name(a), ws.block_name(b))
             }
             Fact::LeftBusy(a) => format!("(busy-left {})", ws.arm_name(a)),
+            Fact::Over(a, z) => format!("(over {} {})", ws.arm_name(a), ws.zone_name(z)),
+            Fact::Vacant(r, z) => format!("(vacant {} {})", rail_name(ws, r), ws.zone_name(z)),
         }
     }
+}
+
+/// The name of rail `r`, or `rail#N` for an index out of range.
+pub(crate) fn rail_name(ws: &Workspace, r: u32) -> String {
+    ws.rails()
+        .get(r as usize)
+        .map_or_else(|| format!("rail#{r}"), |rail| rail.name.clone())
 }
 
 /// Why an operation was refused. Every message names the objects involved
@@ -230,6 +252,25 @@ pub enum ActionError {
     /// A grasp of a block that is not small by a two-gripper arm that
     /// holds a small block in its `busy` gripper (the left one when both
     /// are busy, as that is the precondition the domain checks first).
+    #[error("{arm} does not travel: it works in every zone of its reach without moving")]
+    DoesNotTravel { arm: String },
+    #[error("{arm} is over {over}, not over {zone}")]
+    NotOver {
+        arm: String,
+        zone: String,
+        over: String,
+    },
+    #[error("{from} and {to} are not next to each other; an arm travels one zone at a time")]
+    NotAdjacent { from: String, to: String },
+    #[error("{arm} cannot travel to {zone}: it is outside its reach")]
+    MoveOutOfReach { arm: String, zone: String },
+    #[error("{other} is over {zone} on rail {rail}; arms of one rail never share a zone or pass each other")]
+    ZoneOccupied {
+        arm: String,
+        zone: String,
+        other: String,
+        rail: String,
+    },
     #[error("{block} is not small and needs both grippers of {arm}, which holds {holding}")]
     NeedsBothGrippers {
         block: String,
@@ -268,6 +309,11 @@ impl ActionError {
             ActionError::NeedsBothGrippers { arm, busy, .. } => {
                 format!("(free-{} {arm})", busy.name())
             }
+            ActionError::DoesNotTravel { arm } => format!("(own-track {arm})"),
+            ActionError::NotOver { arm, zone, .. } => format!("(over {arm} {zone})"),
+            ActionError::NotAdjacent { from, to } => format!("(adjacent {from} {to})"),
+            ActionError::MoveOutOfReach { arm, zone } => format!("(can-reach {arm} {zone})"),
+            ActionError::ZoneOccupied { zone, rail, .. } => format!("(vacant {rail} {zone})"),
         })
     }
 }
@@ -290,6 +336,9 @@ pub struct World {
     /// arm; always `None` for one-gripper arms and while the whole hand
     /// holds a block that is not small.
     right: Vec<Option<BlockId>>,
+    /// `over[arm]`: the zone a travelling arm is over; `None` for arms
+    /// that do not travel.
+    over: Vec<Option<ZoneId>>,
     /// `spots[block]`: derived from `stacks` and `held`, rebuilt after each
     /// change, so that lookups are O(1).
     spots: Vec<Spot>,
@@ -320,11 +369,17 @@ impl World {
         held: Vec<Option<BlockId>>,
         right: Vec<Option<BlockId>>,
     ) -> Result<World, InvariantError> {
+        let over = workspace
+            .arms()
+            .iter()
+            .map(|a| a.travel.map(|t| t.start))
+            .collect();
         let mut world = World {
             workspace,
             stacks,
             held,
             right,
+            over,
             spots: Vec::new(),
         };
         world.reindex()?;
@@ -366,6 +421,31 @@ impl World {
 
     pub fn workspace(&self) -> &Workspace {
         &self.workspace
+    }
+
+    /// The world with its travelling arms over `over[arm]` (entries of
+    /// arms that do not travel are ignored) instead of their start zones.
+    /// Fails when a travelling arm is not over a zone of its reach, or two
+    /// arms of a travelling rail are over one zone or out of order.
+    pub fn with_positions(mut self, over: &[Option<ZoneId>]) -> Result<World, InvariantError> {
+        for (a, arm) in self.workspace.arms().iter().enumerate() {
+            if arm.travels() {
+                self.over[a] = over.get(a).copied().flatten();
+            }
+        }
+        self.check_positions()?;
+        Ok(self)
+    }
+
+    /// The zone the travelling arm `arm` is over; `None` for an arm that
+    /// does not travel.
+    pub fn over(&self, arm: ArmId) -> Option<ZoneId> {
+        self.over.get(arm.index()).copied().flatten()
+    }
+
+    /// The zones every arm is over (`None`: it does not travel).
+    pub fn positions(&self) -> &[Option<ZoneId>] {
+        &self.over
     }
 
     /// The shared workspace, to build another world on the same workshop.
@@ -421,7 +501,9 @@ impl World {
         if !self.workspace.two_grippers(arm) {
             return Hand::Only;
         }
-        let block = op.block();
+        let Some(block) = op.block() else {
+            return Hand::Only;
+        };
         if !self.workspace.is_small(block) {
             return Hand::Both;
         }
@@ -523,6 +605,7 @@ impl World {
                 None => Fact::ArmEmpty(arm),
             });
         }
+        facts.extend(self.travel_facts());
         for (z, towers) in self.stacks.iter().enumerate() {
             let zone = ZoneId(z as u32);
             for tower in towers {
@@ -540,6 +623,29 @@ impl World {
             }
         }
         facts.sort();
+        facts
+    }
+
+    /// The travel facts: `(over a z)` for each travelling arm, and
+    /// `(vacant r z)` for each zone no arm of a travelling rail is over.
+    pub fn travel_facts(&self) -> Vec<Fact> {
+        let ws = &*self.workspace;
+        let mut facts: Vec<Fact> = self
+            .over
+            .iter()
+            .enumerate()
+            .filter_map(|(a, z)| z.map(|z| Fact::Over(ArmId(a as u32), z)))
+            .collect();
+        for (r, rail) in ws.rails().iter().enumerate() {
+            if !ws.rail_travels(r) {
+                continue;
+            }
+            for z in ws.zones() {
+                if !rail.arms.iter().any(|&a| self.over(a) == Some(z.id)) {
+                    facts.push(Fact::Vacant(r as u32, z.id));
+                }
+            }
+        }
         facts
     }
 
@@ -570,6 +676,15 @@ impl World {
             match self.held(arm.id) {
                 Some(block) => self.releases(arm, block, &tops, &mut candidates),
                 None => self.grasps(arm, &tops, &mut candidates),
+            }
+            if let Some(from) = self.over(arm.id) {
+                for to in [from.0.checked_sub(1), Some(from.0 + 1)].into_iter().flatten() {
+                    candidates.push(Operation::Move {
+                        arm: arm.id,
+                        from,
+                        to: ZoneId(to),
+                    });
+                }
             }
         }
         candidates.retain(|op| self.check(op).is_ok());
@@ -633,6 +748,7 @@ impl World {
         *self.workspace == *other.workspace
             && self.held == other.held
             && self.right == other.right
+            && self.over == other.over
             && (0..self.workspace.blocks().len()).all(|i| {
                 let b = BlockId(i as u32);
                 self.position(b) == other.position(b)
@@ -658,8 +774,12 @@ impl World {
                 bottom,
                 zone,
             } => self.check_unstack(arm, top, bottom, zone)?,
+            Operation::Move { arm, from, to } => self.check_move(arm, from, to)?,
         };
-        let cost = self.workspace.block(op.block()).map_or(0, |b| b.move_cost);
+        let cost = match op.block() {
+            Some(b) => self.workspace.block(b).map_or(0, |b| b.move_cost),
+            None => self.workspace.hop_cost(op.arm()),
+        };
         Ok(Event {
             op: *op,
             from,
@@ -793,6 +913,49 @@ impl World {
         Ok((Spot::Zone { zone, stack, level }, self.grasp_spot(arm, top)))
     }
 
+    /// `move`'s preconditions (`move-on-rail`'s for an arm on a
+    /// travelling rail), in the domain's order; the hand moves with what it
+    /// holds, so the event's ends are the arm's gripper.
+    fn check_move(&self, arm: ArmId, from: ZoneId, to: ZoneId) -> Result<(Spot, Spot), ActionError> {
+        let ws = &*self.workspace;
+        let Some(over) = self.over(arm) else {
+            return Err(ActionError::DoesNotTravel {
+                arm: ws.arm_name(arm),
+            });
+        };
+        if over != from {
+            return Err(ActionError::NotOver {
+                arm: ws.arm_name(arm),
+                zone: ws.zone_name(from),
+                over: ws.zone_name(over),
+            });
+        }
+        if !ws.adjacent(from, to) {
+            return Err(ActionError::NotAdjacent {
+                from: ws.zone_name(from),
+                to: ws.zone_name(to),
+            });
+        }
+        if !ws.can_reach(arm, to) {
+            return Err(ActionError::MoveOutOfReach {
+                arm: ws.arm_name(arm),
+                zone: ws.zone_name(to),
+            });
+        }
+        if let Some(r) = ws.travel_rail_of(arm) {
+            let mates = &ws.rails()[r].arms;
+            if let Some(&other) = mates.iter().find(|&&b| b != arm && self.over(b) == Some(to)) {
+                return Err(ActionError::ZoneOccupied {
+                    arm: ws.arm_name(arm),
+                    zone: ws.zone_name(to),
+                    other: ws.arm_name(other),
+                    rail: ws.rails()[r].name.clone(),
+                });
+            }
+        }
+        Ok((Spot::Gripper(arm), Spot::Gripper(arm)))
+    }
+
     /// The gripper `block` goes to when `arm` grasps it (see [`Hand`]).
     fn grasp_spot(&self, arm: ArmId, block: BlockId) -> Spot {
         let two = self.workspace.two_grippers(arm);
@@ -838,6 +1001,7 @@ impl World {
                 }
                 self.grip(event.to, top);
             }
+            Operation::Move { arm, to, .. } => self.over[arm.index()] = Some(to),
         }
         let reindexed = self.reindex();
         debug_assert!(
@@ -936,7 +1100,52 @@ impl World {
                 seen[b]
             ));
         }
+        self.check_positions()?;
         self.check_facts()
+    }
+
+    /// Every travelling arm is over a zone of its reach, no other arm has
+    /// a position, and the arms of a travelling rail stand strictly left
+    /// to right.
+    fn check_positions(&self) -> Result<(), InvariantError> {
+        let ws = &*self.workspace;
+        if self.over.len() != ws.arms().len() {
+            return Err(InvariantError(
+                "the positions do not match the workspace's arms".into(),
+            ));
+        }
+        for arm in ws.arms() {
+            match (arm.travels(), self.over(arm.id)) {
+                (true, Some(z)) if arm.can_reach(z) => {}
+                (false, None) => {}
+                (true, Some(z)) => {
+                    return Err(InvariantError(format!(
+                        "{} is over {}, outside its reach",
+                        arm.name,
+                        ws.zone_name(z)
+                    )))
+                }
+                (true, None) => {
+                    return Err(InvariantError(format!("{} travels but is over no zone", arm.name)))
+                }
+                (false, Some(_)) => {
+                    return Err(InvariantError(format!(
+                        "{} does not travel but has a position",
+                        arm.name
+                    )))
+                }
+            }
+        }
+        for rail in ws.rails() {
+            let at: Vec<Option<ZoneId>> = rail.arms.iter().map(|&a| self.over(a)).collect();
+            if at.iter().all(Option::is_some) && at.windows(2).any(|w| w[0] >= w[1]) {
+                return Err(InvariantError(format!(
+                    "the arms of rail {} are not over zones left to right",
+                    rail.name
+                )));
+            }
+        }
+        Ok(())
     }
 
     /// A block in the right gripper of `arm`: the arm has two grippers, the
@@ -1062,7 +1271,7 @@ impl World {
                 id: op.arm().0,
             });
         }
-        for b in std::iter::once(op.block()).chain(op.other_block()) {
+        for b in op.block().into_iter().chain(op.other_block()) {
             if ws.block(b).is_none() {
                 return Err(ActionError::UnknownId {
                     what: "block",
@@ -1070,10 +1279,17 @@ impl World {
                 });
             }
         }
-        if ws.zone(op.zone()).is_none() {
+        let from = match *op {
+            Operation::Move { from, .. } => Some(from),
+            _ => None,
+        };
+        if let Some(z) = std::iter::once(op.zone())
+            .chain(from)
+            .find(|&z| ws.zone(z).is_none())
+        {
             return Err(ActionError::UnknownId {
                 what: "zone",
-                id: op.zone().0,
+                id: z.0,
             });
         }
         Ok(())
@@ -1143,14 +1359,23 @@ impl World {
         }
     }
 
+    /// `(can-reach a z)`, then for a travelling arm `(over a z)`: it works
+    /// only in the zone it is over.
     fn require_reach(&self, arm: ArmId, zone: ZoneId) -> Result<(), ActionError> {
-        if self.workspace.can_reach(arm, zone) {
-            Ok(())
-        } else {
-            Err(ActionError::CannotReach {
-                arm: self.workspace.arm_name(arm),
-                zone: self.workspace.zone_name(zone),
-            })
+        let ws = &*self.workspace;
+        if !ws.can_reach(arm, zone) {
+            return Err(ActionError::CannotReach {
+                arm: ws.arm_name(arm),
+                zone: ws.zone_name(zone),
+            });
+        }
+        match self.over(arm) {
+            Some(over) if over != zone => Err(ActionError::NotOver {
+                arm: ws.arm_name(arm),
+                zone: ws.zone_name(zone),
+                over: ws.zone_name(over),
+            }),
+            _ => Ok(()),
         }
     }
 
@@ -1250,7 +1475,7 @@ impl FactTally {
                     }
                     t.held[b.index()] = true;
                 }
-                Fact::LeftBusy(_) => {}
+                Fact::LeftBusy(_) | Fact::Over(..) | Fact::Vacant(..) => {}
                 Fact::OnTable(b) => t.places[b.index()] += 1,
                 Fact::On(x, y) => {
                     t.places[x.index()] += 1;
@@ -1377,13 +1602,15 @@ mod tests {
                 name: "arm1".into(),
                 reach: vec![ZoneId(0), ZoneId(1)],
                 grippers: 1,
-            },
+            travel: None,
+},
             RobotArm {
                 id: ArmId(1),
                 name: "arm2".into(),
                 reach: vec![ZoneId(1), ZoneId(2)],
                 grippers: 1,
-            },
+            travel: None,
+},
         ];
         let mut blocks: Vec<Block> = ["a", "b", "c", "d"]
             .iter()
@@ -1659,7 +1886,8 @@ mod tests {
             name: "arm1".into(),
             reach: vec![ZoneId(0)],
             grippers: 1,
-        }];
+        travel: None,
+}];
         let mut big = Block::new(BlockId(0), "big");
         big.size = 5;
         big.fragile = true;

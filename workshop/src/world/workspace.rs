@@ -23,7 +23,12 @@
 //! - every arm has 1 or 2 grippers, and a workspace with a two-gripper arm
 //!   has no slotted zone: the two features have separate domains
 //!   (`domains/grippers.pddl`, `domains/slots.pddl`) and no combined one
-//!   yet, so the combination is refused rather than planned wrongly.
+//!   yet, so the combination is refused rather than planned wrongly;
+//! - a travelling arm ([`crate::world::Travel`]) has a reach that is a run
+//!   of adjacent zones (it moves zone by zone inside it), starts over a
+//!   zone of its reach, and has a hop cost of at least 1; travel and slots
+//!   are not combined (`domains/travel.pddl` has no slots), and the arms of
+//!   one rail either all travel or none does.
 
 use crate::world::{ArmId, RobotArm};
 use crate::world::{Block, BlockId};
@@ -64,6 +69,26 @@ pub enum WorkspaceError {
     GripperCount { arm: String, count: u32 },
     #[error("arm {arm} has two grippers and zone {zone} has slots; two-gripper arms and table slots cannot be combined yet (domains/grippers.pddl has no slots)")]
     GrippersWithSlots { arm: String, zone: String },
+    #[error("arm {arm} travels and zone {zone} has slots; travel and table slots cannot be combined yet (domains/travel.pddl has no slots)")]
+    TravelWithSlots { arm: String, zone: String },
+    #[error("arm {arm} has `travel_cost = 0`; a hop costs at least 1")]
+    ZeroTravelCost { arm: String },
+    #[error("arm {arm} travels and starts at {zone}, which is outside its reach ({reach})")]
+    StartOutOfReach {
+        arm: String,
+        zone: String,
+        reach: String,
+    },
+    #[error("arm {arm} travels zone by zone, so its reach must be zones next to each other, but it skips {zone}")]
+    TravelReachGap { arm: String, zone: String },
+    #[error("rail {rail} carries {travelling}, which travels, and {fixed}, which does not; the arms of one rail all travel or none does")]
+    RailMixedTravel {
+        rail: String,
+        travelling: String,
+        fixed: String,
+    },
+    #[error("rail `{0}` carries travelling arms, so it is a PDDL object and needs a valid name unused by zones, arms and blocks")]
+    RailName(String),
 }
 
 /// Whether `name` is one of the count objects `count0`, `count1`... of
@@ -149,6 +174,53 @@ fn check_features(zones: &[Zone], arms: &[RobotArm]) -> Result<(), WorkspaceErro
             zone: z.name.clone(),
         });
     }
+    let travelling = arms.iter().find(|a| a.travels());
+    if let (Some(a), Some(z)) = (travelling, zones.iter().find(|z| z.slots.is_some())) {
+        return Err(WorkspaceError::TravelWithSlots {
+            arm: a.name.clone(),
+            zone: z.name.clone(),
+        });
+    }
+    Ok(())
+}
+
+/// A travelling arm's hop cost, start and reach (sorted): see the module
+/// documentation.
+fn check_travel(zones: &[Zone], arm: &RobotArm) -> Result<(), WorkspaceError> {
+    let Some(t) = arm.travel else {
+        return Ok(());
+    };
+    if t.hop_cost == 0 {
+        return Err(WorkspaceError::ZeroTravelCost {
+            arm: arm.name.clone(),
+        });
+    }
+    if let Some(w) = arm.reach.windows(2).find(|w| w[1].index() != w[0].index() + 1) {
+        let gap = ZoneId(w[0].0 + 1);
+        return Err(WorkspaceError::TravelReachGap {
+            arm: arm.name.clone(),
+            zone: zones
+                .get(gap.index())
+                .map_or_else(|| gap.to_string(), |z| z.name.clone()),
+        });
+    }
+    if !arm.can_reach(t.start) {
+        let name = |z: ZoneId| {
+            zones
+                .get(z.index())
+                .map_or_else(|| z.to_string(), |z| z.name.clone())
+        };
+        return Err(WorkspaceError::StartOutOfReach {
+            arm: arm.name.clone(),
+            zone: name(t.start),
+            reach: arm
+                .reach
+                .iter()
+                .map(|&z| name(z))
+                .collect::<Vec<_>>()
+                .join(", "),
+        });
+    }
     Ok(())
 }
 
@@ -183,6 +255,13 @@ impl Workspace {
                     a.name
                 )));
             }
+            if a.travel.is_some_and(|t| t.start.index() >= zone_count) {
+                return Err(WorkspaceError::UnknownZone(format!(
+                    "the position of {}",
+                    a.name
+                )));
+            }
+            check_travel(&zones, a)?;
         }
         for (i, b) in blocks.iter_mut().enumerate() {
             b.id = BlockId(i as u32);
@@ -283,6 +362,7 @@ impl Workspace {
                 }
                 start.push(z);
             }
+            self.travel_on_rail(&name, &arms, &start)?;
             out.push(Rail {
                 name,
                 arms: arms.iter().map(|&(a, _)| a).collect(),
@@ -291,6 +371,46 @@ impl Workspace {
         }
         self.rails = out;
         Ok(self)
+    }
+
+    /// The travelling arms of a rail start where the rail puts them (its
+    /// start zones), all of its arms travel or none does, and a rail of
+    /// travelling arms has a name that can be a PDDL object's.
+    fn travel_on_rail(
+        &mut self,
+        name: &str,
+        arms: &[(ArmId, Option<ZoneId>)],
+        start: &[ZoneId],
+    ) -> Result<(), WorkspaceError> {
+        let travelling = arms.iter().find(|(a, _)| self.travels(*a));
+        let fixed = arms.iter().find(|(a, _)| !self.travels(*a));
+        match (travelling, fixed) {
+            (None, _) => return Ok(()),
+            (Some(t), Some(f)) => {
+                return Err(WorkspaceError::RailMixedTravel {
+                    rail: name.to_string(),
+                    travelling: self.arm_name(t.0),
+                    fixed: self.arm_name(f.0),
+                })
+            }
+            (Some(_), None) => {}
+        }
+        let taken = |n: &str| {
+            self.zones.iter().any(|z| z.name == n)
+                || self.arms.iter().any(|a| a.name == n)
+                || self.blocks.iter().any(|b| b.name == n)
+        };
+        if !is_valid_name(name) || RESERVED_NAMES.contains(&name) || taken(name) {
+            return Err(WorkspaceError::RailName(name.to_string()));
+        }
+        for (&(arm, _), &z) in arms.iter().zip(start) {
+            let a = &mut self.arms[arm.index()];
+            if let Some(t) = a.travel.as_mut() {
+                t.start = z;
+            }
+            check_travel(&self.zones, &self.arms[arm.index()])?;
+        }
+        Ok(())
     }
 
     /// The shared rails, in the order of their first arm.
@@ -370,6 +490,46 @@ impl Workspace {
     /// `domains/grippers.pddl`.
     pub fn has_two_grippers(&self) -> bool {
         self.arms.iter().any(|a| a.has_two_grippers())
+    }
+
+    /// Whether some arm travels; the problem is then one of
+    /// `domains/travel.pddl`.
+    pub fn has_travel(&self) -> bool {
+        self.arms.iter().any(|a| a.travels())
+    }
+
+    /// Whether `arm` travels (false for unknown ids).
+    pub fn travels(&self, arm: ArmId) -> bool {
+        self.arm(arm).is_some_and(|a| a.travels())
+    }
+
+    /// The cost of one hop of `arm`; 0 for an arm that does not travel.
+    pub fn hop_cost(&self, arm: ArmId) -> u64 {
+        self.arm(arm)
+            .and_then(|a| a.travel)
+            .map_or(0, |t| t.hop_cost)
+    }
+
+    /// Whether the arms of rail `r` travel (then the planner keeps their
+    /// order, and their positions are state).
+    pub fn rail_travels(&self, r: usize) -> bool {
+        self.rails
+            .get(r)
+            .and_then(|rail| rail.arms.first())
+            .is_some_and(|&a| self.travels(a))
+    }
+
+    /// The travelling rail `arm` hangs on, by index into [`Workspace::rails`].
+    pub fn travel_rail_of(&self, arm: ArmId) -> Option<usize> {
+        self.rail_of(arm)
+            .map(|(r, _)| r)
+            .filter(|&r| self.rail_travels(r))
+    }
+
+    /// Whether two zones are next to each other along the tracks (one hop
+    /// apart in file order).
+    pub fn adjacent(&self, a: ZoneId, b: ZoneId) -> bool {
+        a.index().abs_diff(b.index()) == 1 && a.index().max(b.index()) < self.zones.len()
     }
 
     /// Whether `arm` has two grippers (false for unknown ids).
@@ -469,7 +629,8 @@ mod tests {
             name: name.into(),
             reach: reach.iter().map(|&z| ZoneId(z)).collect(),
             grippers: 1,
-        }
+        travel: None,
+}
     }
 
     #[test]
