@@ -219,7 +219,7 @@ fn the_cheapest_plan_of_the_cost_scenario_is_not_the_shortest() {
         .unwrap()
         .operations
         .iter()
-        .filter(|op| op.block() == heavy)
+        .filter(|op| op.block() == Some(heavy))
         .count();
     assert_eq!(heavy_moves, 4);
 }

@@ -57,14 +57,10 @@ const TO_SPLIT: &[(&str, &str)] = &[
     ("src/cli/plan.rs", "run"),
     ("src/compare/plot.rs", "draw_scatter"),
     ("src/fuzz/ui.rs", "act"),
-    ("src/gui/animation.rs", "pose"),
     ("src/gui/draw/toolbar.rs", "draw_widget"),
     ("src/gui/draw/workspace.rs", "draw_block"),
     ("src/gui/draw/workspace.rs", "draw_workspace_still"),
     ("src/gui/ui.rs", "goal_view"),
-    ("workshop/src/execution/executor.rs", "operation_of"),
-    ("workshop/src/pddl/export.rs", "problem"),
-    ("workshop/src/pddl/import.rs", "atom"),
     ("workshop/src/planning.rs", "plan_for_makespan"),
 ];
 

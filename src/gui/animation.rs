@@ -121,7 +121,7 @@ pub fn still(world: &World, geo: &SceneGeometry) -> ScenePose {
         .map(|arm| {
             let holding = world.held(arm.id);
             ArmPose {
-                grip: geo.home(arm.id),
+                grip: home_in(world, geo, arm.id),
                 jaw: holding.map_or(open_jaw(geo), |b| blocks[b.index()].w / 2.0),
                 holding,
                 jaws: still_jaws(world, geo, arm.id, &blocks),
@@ -201,101 +201,162 @@ impl Animation {
             },
             moving: Vec::new(),
         };
-        let ws = self.before.workspace();
         self.move_aside(geo, &mut pose);
         for ev in &self.events {
-            let arm = ev.arm();
-            let block = ev.block();
-            let (Some(blk), Some(home)) = (ws.block(block), geo.arms.get(arm.index())) else {
-                continue;
-            };
-            // A two-gripper arm moves the gripper in use over the block.
-            let off = grip_offset(&self.before, ev, geo);
-            let home = Pt::new(home.home.x + off, home.home.y);
-            let grasp = ev.kind().grasps();
-            // The block's rectangle at the spot it leaves (grasp) or reaches
-            // (release), in the world where that spot exists.
-            let spot = if grasp {
-                geo.spot_rect(&self.before, ev.from, block)
-            } else {
-                geo.spot_rect(&self.after, ev.to, block)
-            };
-            let Some(spot) = spot else { continue };
-            let target = spot.top_centre();
-            let above = Pt::new(target.x, home.y);
-            let held = |grip: Pt| geo.held_rect(blk, grip);
-            let open = open_jaw(geo);
-            let closed = spot.w / 2.0;
-            let t = self.t;
-            let phase = |i: usize| {
-                let lo = if i == 0 { 0.0 } else { PHASES[i - 1] };
-                smoothstep((t - lo) / (PHASES[i] - lo))
-            };
-            let (grip, jaw, holding, rect) = if t < PHASES[0] {
-                let g = home.lerp(above, phase(0));
-                if grasp {
-                    (g, open, None, spot)
-                } else {
-                    (g, closed, Some(block), held(g))
-                }
-            } else if t < PHASES[1] {
-                let g = above.lerp(target, phase(1));
-                if grasp {
-                    (g, open, None, spot)
-                } else {
-                    (g, closed, Some(block), held(g))
-                }
-            } else if t < PHASES[2] {
-                let p = phase(2);
-                if grasp {
-                    (target, open + (closed - open) * p, None, spot)
-                } else {
-                    let r = held(target).lerp(&spot, p);
-                    (target, closed + (open - closed) * p, None, r)
-                }
-            } else if t < PHASES[3] {
-                let g = target.lerp(above, phase(3));
-                if grasp {
-                    (g, closed, Some(block), held(g))
-                } else {
-                    (g, open, None, spot)
-                }
-            } else {
-                let g = above.lerp(home, phase(4));
-                if grasp {
-                    (g, closed, Some(block), held(g))
-                } else {
-                    (g, open, None, spot)
-                }
-            };
-            if let Some(a) = pose.arms.get_mut(arm.index()) {
-                let mut jaws = a.jaws;
-                if let Some(j) = jaws.as_mut() {
-                    match self.before.hand_for(&ev.op) {
-                        Hand::One(Gripper::Left) => j[0] = jaw,
-                        Hand::One(Gripper::Right) => j[1] = jaw,
-                        _ => {
-                            // Both grippers close on the block's top.
-                            let k = (jaw - open).abs() / (closed - open).abs().max(1e-3);
-                            let c = open_small_jaw(geo)
-                                + (clamp_jaw(geo) - open_small_jaw(geo)) * k.min(1.0);
-                            *j = [c, c];
-                        }
-                    }
-                }
-                *a = ArmPose {
-                    grip: Pt::new(grip.x - off, grip.y),
-                    jaw,
-                    holding,
-                    jaws,
-                };
+            match ev.block() {
+                Some(block) => self.block_event(geo, ev, block, &mut pose),
+                None => self.travel_event(geo, ev, &mut pose),
             }
-            if let Some(r) = pose.blocks.get_mut(block.index()) {
-                *r = rect;
-            }
-            pose.moving.push(block);
         }
         pose
+    }
+
+    /// A travelling arm's move: over the whole step it slides along the
+    /// rail from the column it was over to the next one, at the pace every
+    /// arm of the step keeps, carrying what it holds.
+    fn travel_event(&self, geo: &SceneGeometry, ev: &Event, pose: &mut ScenePose) {
+        let arm = ev.arm();
+        let (from, to) = (
+            home_in(&self.before, geo, arm),
+            home_in(&self.after, geo, arm),
+        );
+        let Some(p) = pose.arms.get_mut(arm.index()) else {
+            return;
+        };
+        let grip = from.lerp(to, smoothstep(self.t));
+        let dx = grip.x - p.grip.x;
+        p.grip = grip;
+        if self.t < 1.0 {
+            for b in self.before.held_all(arm) {
+                if let Some(r) = pose.blocks.get_mut(b.index()) {
+                    r.x += dx;
+                }
+            }
+        }
+    }
+
+    /// A block action: the five phases of the module documentation.
+    fn block_event(&self, geo: &SceneGeometry, ev: &Event, block: BlockId, pose: &mut ScenePose) {
+        let ws = self.before.workspace();
+        let arm = ev.arm();
+        let Some(blk) = ws.block(block) else {
+            return;
+        };
+        // A two-gripper arm moves the gripper in use over the block; a
+        // travelling arm works from the column it is over.
+        let off = grip_offset(&self.before, ev, geo);
+        let home = home_in(&self.before, geo, arm);
+        let home = Pt::new(home.x + off, home.y);
+        let grasp = ev.kind().grasps();
+        // The block's rectangle at the spot it leaves (grasp) or reaches
+        // (release), in the world where that spot exists.
+        let spot = if grasp {
+            geo.spot_rect(&self.before, ev.from, block)
+        } else {
+            geo.spot_rect(&self.after, ev.to, block)
+        };
+        let Some(spot) = spot else { return };
+        let target = spot.top_centre();
+        let path = Path {
+            home,
+            above: Pt::new(target.x, home.y),
+            target,
+            open: open_jaw(geo),
+            closed: spot.w / 2.0,
+        };
+        let (grip, jaw, closed_on, rect) = path.at(self.t, grasp, spot, |g| geo.held_rect(blk, g));
+        let holding = closed_on.then_some(block);
+        if let Some(a) = pose.arms.get_mut(arm.index()) {
+            let mut jaws = a.jaws;
+            if let Some(j) = jaws.as_mut() {
+                match self.before.hand_for(&ev.op) {
+                    Hand::One(Gripper::Left) => j[0] = jaw,
+                    Hand::One(Gripper::Right) => j[1] = jaw,
+                    _ => {
+                        // Both grippers close on the block's top.
+                        let k = (jaw - path.open).abs() / (path.closed - path.open).abs().max(1e-3);
+                        let c = open_small_jaw(geo)
+                            + (clamp_jaw(geo) - open_small_jaw(geo)) * k.min(1.0);
+                        *j = [c, c];
+                    }
+                }
+            }
+            *a = ArmPose {
+                grip: Pt::new(grip.x - off, grip.y),
+                jaw,
+                holding,
+                jaws,
+            };
+        }
+        if let Some(r) = pose.blocks.get_mut(block.index()) {
+            *r = rect;
+        }
+        pose.moving.push(block);
+    }
+}
+
+/// The gripper's path for one block action: from home to above the spot,
+/// down to it, and back, with the jaws' openings.
+struct Path {
+    home: Pt,
+    above: Pt,
+    target: Pt,
+    open: f32,
+    closed: f32,
+}
+
+impl Path {
+    /// At fraction `t` of the step: the grip point, the jaw, whether the
+    /// jaws are closed on the block, and the block's rectangle (`spot` on
+    /// the table, `held(grip)` in the gripper).
+    fn at(
+        &self,
+        t: f32,
+        grasp: bool,
+        spot: Rect,
+        held: impl Fn(Pt) -> Rect,
+    ) -> (Pt, f32, bool, Rect) {
+        let phase = |i: usize| {
+            let lo = if i == 0 { 0.0 } else { PHASES[i - 1] };
+            smoothstep((t - lo) / (PHASES[i] - lo))
+        };
+        let (open, closed) = (self.open, self.closed);
+        // Before the grip a grasp's gripper is open and a release's closed on
+        // the block; after it the other way round.
+        let carry = |g: Pt, carrying: bool| {
+            if carrying {
+                (g, closed, true, held(g))
+            } else {
+                (g, open, false, spot)
+            }
+        };
+        if t < PHASES[0] {
+            carry(self.home.lerp(self.above, phase(0)), !grasp)
+        } else if t < PHASES[1] {
+            carry(self.above.lerp(self.target, phase(1)), !grasp)
+        } else if t < PHASES[2] {
+            let p = phase(2);
+            if grasp {
+                (self.target, open + (closed - open) * p, false, spot)
+            } else {
+                let r = held(self.target).lerp(&spot, p);
+                (self.target, closed + (open - closed) * p, false, r)
+            }
+        } else if t < PHASES[3] {
+            carry(self.target.lerp(self.above, phase(3)), grasp)
+        } else {
+            carry(self.above.lerp(self.home, phase(4)), grasp)
+        }
+    }
+}
+
+/// Where `arm` rests in `world`: over the column of the zone it is over
+/// when it travels, otherwise its home ([`SceneGeometry::home`]).
+pub fn home_in(world: &World, geo: &SceneGeometry, arm: ArmId) -> Pt {
+    let home = geo.home(arm);
+    match world.over(arm).and_then(|z| geo.columns.get(z.index())) {
+        Some(col) => Pt::new(col.centre().x, home.y),
+        None => home,
     }
 }
 
@@ -308,7 +369,14 @@ impl Animation {
     /// cross or meet over one zone).
     fn move_aside(&self, geo: &SceneGeometry, pose: &mut ScenePose) {
         let ws = self.before.workspace();
-        for rail in ws.rails() {
+        // A travelling rail's arms move only by their own moves.
+        for rail in ws
+            .rails()
+            .iter()
+            .enumerate()
+            .filter(|(r, _)| !ws.rail_travels(*r))
+            .map(|(_, rail)| rail)
+        {
             let mut fixed = vec![None; rail.arms.len()];
             for ev in &self.events {
                 if let Some(k) = rail.arms.iter().position(|&a| a == ev.arm()) {

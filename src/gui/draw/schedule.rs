@@ -86,7 +86,7 @@ pub(super) fn draw_schedule(fonts: &Fonts, app: &App, g: &GanttView) {
     let current = app.current_steps();
     for b in &g.bars {
         let op = plan.executor.operations()[b.step];
-        let blk = ws.block(op.block());
+        let blk = op.block().and_then(|b| ws.block(b));
         let colour = blk.map_or(STEEL, |k| Rgba::from_model(k.colour));
         let future = b.time >= now && !current.contains(&b.step);
         let bg = if future {
@@ -102,9 +102,15 @@ pub(super) fn draw_schedule(fonts: &Fonts, app: &App, g: &GanttView) {
         }
         let arrow = match op.kind() {
             ActionKind::PickUp | ActionKind::Unstack => "↑",
+            ActionKind::Move => "→",
             _ => "↓",
         };
-        let label = format!("{arrow}{}", block_label(&ws.block_name(op.block())));
+        // A move is labelled with the zone the arm arrives over.
+        let name = match op.block() {
+            Some(block) => block_label(&ws.block_name(block)),
+            None => ws.zone_name(op.zone()),
+        };
+        let label = format!("{arrow}{name}");
         let size = (b.rect.h * 0.62).min(f);
         if fonts.width(&label, size, true) <= b.rect.w - 2.0 {
             fonts.centred(&label, b.rect, size, ink_on(colour), true);

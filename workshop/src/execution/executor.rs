@@ -352,23 +352,34 @@ fn operation_of(
                 Some(w) if zoneless => tower_zone(w, arm, block),
                 _ => named_zone()?,
             };
-            if kind == ActionKind::Stack {
-                Operation::Stack {
-                    arm,
-                    top: block,
-                    bottom,
-                    zone,
-                }
-            } else {
-                Operation::Unstack {
-                    arm,
-                    top: block,
-                    bottom,
-                    zone,
-                }
-            }
+            tower_operation(kind, arm, block, bottom, zone)
         }
     })
+}
+
+/// A `stack` or `unstack` of `top` on or off `bottom` in `zone`.
+fn tower_operation(
+    kind: ActionKind,
+    arm: ArmId,
+    top: BlockId,
+    bottom: BlockId,
+    zone: ZoneId,
+) -> Operation {
+    if kind == ActionKind::Stack {
+        Operation::Stack {
+            arm,
+            top,
+            bottom,
+            zone,
+        }
+    } else {
+        Operation::Unstack {
+            arm,
+            top,
+            bottom,
+            zone,
+        }
+    }
 }
 
 /// A `pick-up-slotted` or `put-down-slotted` step: arm, block, zone, the

@@ -471,10 +471,8 @@ pub fn rail_positions(
                 .map(|a| now[a.index()].map_or(0, |z| z.index()))
                 .collect();
             let travels = ws.rail_travels(r);
-            let mut fixed: Vec<Option<usize>> = previous
-                .iter()
-                .map(|&p| travels.then_some(p))
-                .collect();
+            let mut fixed: Vec<Option<usize>> =
+                previous.iter().map(|&p| travels.then_some(p)).collect();
             for &i in step {
                 if let Some(k) = rail.arms.iter().position(|&a| a == ops[i].arm()) {
                     fixed[k] = Some(ops[i].zone().index());
@@ -825,8 +823,8 @@ mod tests {
             name: name.into(),
             reach,
             grippers: 1,
-        travel: None,
-};
+            travel: None,
+        };
         // arm1 reaches everything, arm2 only t3 and t4.
         let ws = Workspace::new(
             zones,

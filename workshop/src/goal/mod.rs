@@ -427,15 +427,15 @@ mod tests {
                 name: "arm1".into(),
                 reach: vec![ZoneId(0), ZoneId(1)],
                 grippers: 1,
-            travel: None,
-},
+                travel: None,
+            },
             RobotArm {
                 id: ArmId(1),
                 name: "arm2".into(),
                 reach: vec![ZoneId(1), ZoneId(2)],
                 grippers: 1,
-            travel: None,
-},
+                travel: None,
+            },
         ];
         let mut blocks: Vec<Block> = ["a", "b", "c", "d", "e"]
             .iter()

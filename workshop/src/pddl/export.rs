@@ -204,7 +204,10 @@ fn fact_atom(world: &World, f: &Fact) -> Atom {
         Fact::InGripper(arm, g, blk) => atom(&format!("in-{}", g.name()), &[&a(arm), &b(blk)]),
         Fact::LeftBusy(arm) => atom("busy-left", &[&a(arm)]),
         Fact::Over(arm, zone) => atom("over", &[&a(arm), &z(zone)]),
-        Fact::Vacant(r, zone) => atom("vacant", &[&crate::world::state::rail_name(ws, r), &z(zone)]),
+        Fact::Vacant(r, zone) => atom(
+            "vacant",
+            &[&crate::world::state::rail_name(ws, r), &z(zone)],
+        ),
     }
 }
 
@@ -274,7 +277,10 @@ fn travel_statics(ws: &Workspace) -> Vec<InitEntry> {
     for arm in ws.arms() {
         if !arm.travels() {
             for &z in &arm.reach {
-                init.push(InitEntry::Atom(atom("over", &[&arm.name, &ws.zone_name(z)])));
+                init.push(InitEntry::Atom(atom(
+                    "over",
+                    &[&arm.name, &ws.zone_name(z)],
+                )));
             }
         } else if let Some(r) = ws.travel_rail_of(arm.id) {
             init.push(InitEntry::Atom(atom(
@@ -293,32 +299,12 @@ fn travel_statics(ws: &Workspace) -> Vec<InitEntry> {
     init
 }
 
-/// The problem of reaching `goal` from `world`, named `name` (made a valid
-/// PDDL name by [`pddl_name`]).
-pub fn problem(world: &World, goal: &Goal, name: &str) -> Problem {
-    let ws = world.workspace();
-    let mut objects = Vec::new();
-    objects.extend(ws.arms().iter().map(|a| TypedName::new(&a.name, "arm")));
-    objects.extend(ws.blocks().iter().map(|b| TypedName::new(&b.name, "block")));
-    objects.extend(
-        ws.zones()
-            .iter()
-            .map(|z| TypedName::new(&z.name, "location")),
-    );
+/// The static `:init` entries of `ws`'s problem: reach, placement,
+/// sizes, fragility, small blocks, the slot counts, travel, and the costs
+/// (ending with `(= (total-cost) 0)`).
+fn static_facts(ws: &Workspace) -> Vec<InitEntry> {
     let slotted = ws.has_slots();
-    if slotted {
-        objects.extend((0..=ws.max_slots()).map(|n| TypedName::new(count_name(n), "count")));
-    }
-    for (r, rail) in ws.rails().iter().enumerate() {
-        if ws.rail_travels(r) {
-            objects.push(TypedName::new(&rail.name, "rail"));
-        }
-    }
-
-    let mut init: Vec<InitEntry> = ordered_facts(world)
-        .iter()
-        .map(|f| InitEntry::Atom(fact_atom(world, f)))
-        .collect();
+    let mut init = Vec::new();
     for arm in ws.arms() {
         for &z in &arm.reach {
             init.push(InitEntry::Atom(atom(
@@ -376,6 +362,36 @@ pub fn problem(world: &World, goal: &Goal, name: &str) -> Problem {
         }
     }
     init.push(value("total-cost", &[], 0));
+    init
+}
+
+/// The problem of reaching `goal` from `world`, named `name` (made a valid
+/// PDDL name by [`pddl_name`]).
+pub fn problem(world: &World, goal: &Goal, name: &str) -> Problem {
+    let ws = world.workspace();
+    let mut objects = Vec::new();
+    objects.extend(ws.arms().iter().map(|a| TypedName::new(&a.name, "arm")));
+    objects.extend(ws.blocks().iter().map(|b| TypedName::new(&b.name, "block")));
+    objects.extend(
+        ws.zones()
+            .iter()
+            .map(|z| TypedName::new(&z.name, "location")),
+    );
+    let slotted = ws.has_slots();
+    if slotted {
+        objects.extend((0..=ws.max_slots()).map(|n| TypedName::new(count_name(n), "count")));
+    }
+    for (r, rail) in ws.rails().iter().enumerate() {
+        if ws.rail_travels(r) {
+            objects.push(TypedName::new(&rail.name, "rail"));
+        }
+    }
+
+    let mut init: Vec<InitEntry> = ordered_facts(world)
+        .iter()
+        .map(|f| InitEntry::Atom(fact_atom(world, f)))
+        .collect();
+    init.extend(static_facts(ws));
 
     // Goal atoms in the order the relations were written, without repeats.
     let mut seen = std::collections::HashSet::new();

@@ -64,6 +64,15 @@ fn invalid<T>(message: String) -> Result<T, ImportError> {
     Err(ImportError::Invalid(message))
 }
 
+/// The atom `text` has `n` arguments.
+fn want(text: &str, xs: &[&str], n: usize) -> Result<(), ImportError> {
+    if xs.len() == n {
+        Ok(())
+    } else {
+        invalid(format!("{text} has {} arguments, not {n}", xs.len()))
+    }
+}
+
 /// Which domain a problem is written for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Dialect {
@@ -155,6 +164,7 @@ fn import_problem_as(problem: &Problem, dialect: Dialect) -> Result<Scenario, Im
     let right = init.right_grippers();
     let world = World::with_right_grippers(ws, stacks, init.left_grippers(), right)
         .map_err(|e| ImportError::Invalid(format!("the initial state is not possible: {e}")))?;
+    init.check_vacant(&objects, &world)?;
     let goal = read_goal(&objects, &problem.goal)?;
     Ok(Scenario {
         name: problem.name.text.clone(),
@@ -181,6 +191,8 @@ struct Objects {
     /// The count objects of `domains/slots.pddl` (`count0`, `count1`...),
     /// by name, with the number each one names.
     counts: HashMap<String, u32>,
+    /// The rail objects of `domains/travel.pddl`, in declaration order.
+    rails: Vec<String>,
 }
 
 impl Objects {
@@ -189,6 +201,7 @@ impl Objects {
         let mut arm_names = Vec::new();
         let mut block_names = Vec::new();
         let mut counts = HashMap::new();
+        let mut rails = Vec::new();
         for o in &problem.objects {
             let ty = o.ty.names().first().map_or("object", |n| n.as_str());
             match ty {
@@ -212,6 +225,7 @@ impl Objects {
                     };
                     counts.insert(o.name.text.clone(), n);
                 }
+                "rail" => rails.push(o.name.text.clone()),
                 other => {
                     return invalid(format!(
                         "object `{}` has type `{other}`; objects must be arms, blocks or locations",
@@ -232,6 +246,7 @@ impl Objects {
             arm_names,
             block_names,
             counts,
+            rails,
         })
     }
 
@@ -249,6 +264,13 @@ impl Objects {
             .get(n)
             .copied()
             .ok_or_else(|| ImportError::Invalid(format!("`{n}` is not a location")))
+    }
+
+    fn rail(&self, n: &str) -> Result<usize, ImportError> {
+        self.rails
+            .iter()
+            .position(|r| r == n)
+            .ok_or_else(|| ImportError::Invalid(format!("`{n}` is not a rail")))
     }
 
     fn arm(&self, n: &str) -> Result<ArmId, ImportError> {
@@ -301,6 +323,18 @@ struct InitFacts {
     busy_left: Vec<bool>,
     /// Per block, `(small b)`.
     small: Vec<bool>,
+    /// Per arm, the zones of `(over a z)` (`domains/travel.pddl`).
+    over: Vec<Vec<ZoneId>>,
+    /// `(vacant r z)` pairs, by rail index.
+    vacant: BTreeSet<(usize, ZoneId)>,
+    /// `(adjacent z1 z2)` pairs.
+    adjacent: BTreeSet<(ZoneId, ZoneId)>,
+    /// Per arm, `(own-track a)`.
+    own_track: Vec<bool>,
+    /// Per arm, the rail of `(on-rail a r)`.
+    on_rail: Vec<Option<usize>>,
+    /// Per arm, `(= (hop-cost a) n)`.
+    hop_cost: Vec<Option<u64>>,
 }
 
 impl InitFacts {
@@ -335,6 +369,12 @@ impl InitFacts {
             in_gripper: vec![[None; 2]; na],
             busy_left: vec![false; na],
             small: vec![false; nb],
+            over: vec![Vec::new(); na],
+            vacant: BTreeSet::new(),
+            adjacent: BTreeSet::new(),
+            own_track: vec![false; na],
+            on_rail: vec![None; na],
+            hop_cost: vec![None; na],
         };
         if dialect == Dialect::Assignment {
             init.assume_assignment_statics(nz);
@@ -372,22 +412,17 @@ impl InitFacts {
         self.cost.iter_mut().for_each(|c| *c = Some(1));
     }
 
+    /// One `:init` atom: the fluents of blocks and one-gripper arms here,
+    /// the other predicates by group ([`InitFacts::static_atom`] and on).
     fn atom(&mut self, o: &Objects, predicate: &str, xs: &[&str]) -> Result<(), ImportError> {
         let text = atom_text(predicate, xs);
-        let want = |n: usize| -> Result<(), ImportError> {
-            if xs.len() == n {
-                Ok(())
-            } else {
-                invalid(format!("{text} has {} arguments, not {n}", xs.len()))
-            }
-        };
         match predicate {
             "arm-empty" => {
-                want(1)?;
+                want(&text, xs, 1)?;
                 self.arm_empty[o.arm(xs[0])?.index()] = true;
             }
             "holding" => {
-                want(2)?;
+                want(&text, xs, 2)?;
                 let (r, b) = (o.arm(xs[0])?, o.block(xs[1])?);
                 if let Some(prev) = self.holding[r.index()].filter(|&p| p != b) {
                     return invalid(format!(
@@ -407,14 +442,14 @@ impl InitFacts {
                 self.held_by[b.index()] = Some(r);
             }
             "on-table" => {
-                want(1)?;
+                want(&text, xs, 1)?;
                 let b = o.block(xs[0])?;
                 if !self.on_table.contains(&b) {
                     self.on_table.push(b);
                 }
             }
             "on" => {
-                want(2)?;
+                want(&text, xs, 2)?;
                 let (x, y) = (o.block(xs[0])?, o.block(xs[1])?);
                 if x == y {
                     return invalid(format!("{text}: a block cannot be on itself"));
@@ -437,11 +472,11 @@ impl InitFacts {
                 self.above[y.index()] = Some(x);
             }
             "clear" => {
-                want(1)?;
+                want(&text, xs, 1)?;
                 self.clear[o.block(xs[0])?.index()] = true;
             }
             "at" => {
-                want(2)?;
+                want(&text, xs, 2)?;
                 let (b, z) = (o.block(xs[0])?, o.zone(xs[1])?);
                 if let Some(prev) = self.at[b.index()].filter(|&p| p != z) {
                     return invalid(format!(
@@ -452,40 +487,68 @@ impl InitFacts {
                 }
                 self.at[b.index()] = Some(z);
             }
+            _ => return self.static_atom(o, predicate, xs, &text),
+        }
+        Ok(())
+    }
+
+    /// The static facts of `domain.pddl` (and `small`).
+    fn static_atom(
+        &mut self,
+        o: &Objects,
+        predicate: &str,
+        xs: &[&str],
+        text: &str,
+    ) -> Result<(), ImportError> {
+        match predicate {
             "can-reach" => {
-                want(2)?;
+                want(text, xs, 2)?;
                 self.reach[o.arm(xs[0])?.index()].push(o.zone(xs[1])?);
             }
             "can-place" => {
-                want(2)?;
+                want(text, xs, 2)?;
                 self.can_place[o.block(xs[0])?.index()][o.zone(xs[1])?.index()] = true;
             }
             "fits-on" => {
-                want(2)?;
+                want(text, xs, 2)?;
                 let (x, y) = (o.block(xs[0])?, o.block(xs[1])?);
                 if x != y {
                     self.fits.insert((x, y));
                 }
             }
             "fragile" => {
-                want(1)?;
+                want(text, xs, 1)?;
                 self.fragile[o.block(xs[0])?.index()] = true;
             }
             "small" => {
-                want(1)?;
+                want(text, xs, 1)?;
                 self.small[o.block(xs[0])?.index()] = true;
             }
+            _ => return self.gripper_atom(o, predicate, xs, text),
+        }
+        Ok(())
+    }
+
+    /// The gripper facts of `domains/grippers.pddl`.
+    fn gripper_atom(
+        &mut self,
+        o: &Objects,
+        predicate: &str,
+        xs: &[&str],
+        text: &str,
+    ) -> Result<(), ImportError> {
+        match predicate {
             "free-left" | "free-right" => {
-                want(1)?;
+                want(text, xs, 1)?;
                 let side = usize::from(predicate == "free-right");
                 self.free[o.arm(xs[0])?.index()][side] = true;
             }
             "busy-left" => {
-                want(1)?;
+                want(text, xs, 1)?;
                 self.busy_left[o.arm(xs[0])?.index()] = true;
             }
             "in-left" | "in-right" => {
-                want(2)?;
+                want(text, xs, 2)?;
                 let side = usize::from(predicate == "in-right");
                 let (r, b) = (o.arm(xs[0])?, o.block(xs[1])?);
                 if let Some(prev) = self.in_gripper[r.index()][side].filter(|&p| p != b) {
@@ -505,8 +568,22 @@ impl InitFacts {
                 self.in_gripper[r.index()][side] = Some(b);
                 self.held_by[b.index()] = Some(r);
             }
+            _ => return self.slot_atom(o, predicate, xs, text),
+        }
+        Ok(())
+    }
+
+    /// The slot facts of `domains/slots.pddl`.
+    fn slot_atom(
+        &mut self,
+        o: &Objects,
+        predicate: &str,
+        xs: &[&str],
+        text: &str,
+    ) -> Result<(), ImportError> {
+        match predicate {
             "free-slots" => {
-                want(2)?;
+                want(text, xs, 2)?;
                 let (z, n) = (o.zone(xs[0])?, o.count(xs[1])?);
                 if let Some(prev) = self.free_slots[z.index()].filter(|&p| p != n) {
                     return invalid(format!("{text}: {} already has {prev} free slots", xs[0]));
@@ -514,11 +591,11 @@ impl InitFacts {
                 self.free_slots[z.index()] = Some(n);
             }
             "unlimited" => {
-                want(1)?;
+                want(text, xs, 1)?;
                 self.unlimited[o.zone(xs[0])?.index()] = true;
             }
             "next" => {
-                want(2)?;
+                want(text, xs, 2)?;
                 let (m, n) = (o.count(xs[0])?, o.count(xs[1])?);
                 if n != m + 1 {
                     return invalid(format!(
@@ -527,6 +604,48 @@ impl InitFacts {
                     ));
                 }
                 self.next.insert((m, n));
+            }
+            _ => return self.travel_atom(o, predicate, xs, text),
+        }
+        Ok(())
+    }
+
+    /// The travel facts of `domains/travel.pddl`.
+    fn travel_atom(
+        &mut self,
+        o: &Objects,
+        predicate: &str,
+        xs: &[&str],
+        text: &str,
+    ) -> Result<(), ImportError> {
+        match predicate {
+            "over" => {
+                want(text, xs, 2)?;
+                self.over[o.arm(xs[0])?.index()].push(o.zone(xs[1])?);
+            }
+            "vacant" => {
+                want(text, xs, 2)?;
+                let r = o.rail(xs[0])?;
+                self.vacant.insert((r, o.zone(xs[1])?));
+            }
+            "adjacent" => {
+                want(text, xs, 2)?;
+                self.adjacent.insert((o.zone(xs[0])?, o.zone(xs[1])?));
+            }
+            "own-track" => {
+                want(text, xs, 1)?;
+                self.own_track[o.arm(xs[0])?.index()] = true;
+            }
+            "on-rail" => {
+                want(text, xs, 2)?;
+                let (a, r) = (o.arm(xs[0])?, o.rail(xs[1])?);
+                if let Some(prev) = self.on_rail[a.index()].filter(|&p| p != r) {
+                    return invalid(format!(
+                        "{text}: {} already hangs on rail {}",
+                        xs[0], o.rails[prev]
+                    ));
+                }
+                self.on_rail[a.index()] = Some(r);
             }
             other => return invalid(format!("unknown predicate `{other}` in {text}")),
         }
@@ -554,6 +673,17 @@ impl InitFacts {
                     ))
                 })?;
                 self.cost[b.index()] = Some(v);
+                Ok(())
+            }
+            "hop-cost" => {
+                let name = xs.first().copied().unwrap_or("");
+                let a = o.arm(name)?;
+                let v = u64::try_from(value).map_err(|_| {
+                    ImportError::Invalid(format!(
+                        "(= (hop-cost {name}) {value}): costs cannot be negative"
+                    ))
+                })?;
+                self.hop_cost[a.index()] = Some(v);
                 Ok(())
             }
             other => invalid(format!("unknown function `{other}`")),
@@ -790,19 +920,144 @@ fn workspace(
             .collect();
         blocks.push(b);
     }
-    let arms = o
-        .arm_names
-        .iter()
-        .enumerate()
-        .map(|(i, n)| RobotArm {
+    let mut arms = Vec::new();
+    for (i, n) in o.arm_names.iter().enumerate() {
+        arms.push(RobotArm {
             id: ArmId(i as u32),
             name: n.clone(),
             reach: init.reach[i].clone(),
             grippers: if init.two_grippers(i) { 2 } else { 1 },
-        travel: None,
-})
+            travel: init.travel_of(o, i)?,
+        });
+    }
+    init.check_adjacent(o, arms.iter().any(|a| a.travel.is_some()))?;
+    let ws = Workspace::new(zones, arms, blocks)?;
+    let rails: Vec<crate::world::rail::RailSpec> = (0..o.rails.len())
+        .map(|r| {
+            let on: Vec<(ArmId, Option<ZoneId>)> = (0..o.arm_names.len())
+                .filter(|&i| init.on_rail[i] == Some(r))
+                .map(|i| (ArmId(i as u32), init.over[i].first().copied()))
+                .collect();
+            (o.rails[r].clone(), on)
+        })
         .collect();
-    Ok(Workspace::new(zones, arms, blocks)?)
+    if let Some((name, _)) = rails.iter().find(|(_, arms)| arms.is_empty()) {
+        return invalid(format!(
+            "rail {name} carries no arm; give (on-rail ARM {name}) for its arms"
+        ));
+    }
+    Ok(ws.with_rails(rails)?)
+}
+
+impl InitFacts {
+    /// The travel of arm `i`: it travels when it is `(own-track a)` or
+    /// `(on-rail a r)`, and is then over exactly one zone and has a hop
+    /// cost; an arm that does not travel is, in a problem of
+    /// `domains/travel.pddl`, over every zone of its reach.
+    fn travel_of(
+        &self,
+        o: &Objects,
+        i: usize,
+    ) -> Result<Option<crate::world::Travel>, ImportError> {
+        let name = &o.arm_names[i];
+        let travels = self.own_track[i] || self.on_rail[i].is_some();
+        if self.own_track[i] && self.on_rail[i].is_some() {
+            return invalid(format!(
+                "{name} is both (own-track {name}) and on a rail; give one"
+            ));
+        }
+        if !travels {
+            let travel_domain =
+                !self.adjacent.is_empty() || self.over.iter().any(|v| !v.is_empty());
+            let mut over = self.over[i].clone();
+            over.sort();
+            over.dedup();
+            let mut reach = self.reach[i].clone();
+            reach.sort();
+            reach.dedup();
+            if travel_domain && over != reach {
+                return invalid(format!(
+                    "{name} does not travel (neither (own-track {name}) nor (on-rail {name} R)), so it must be over every zone of its reach and no other: give (over {name} Z) for exactly its can-reach zones"
+                ));
+            }
+            if self.hop_cost[i].is_some() {
+                return invalid(format!(
+                    "(= (hop-cost {name}) N) is given but {name} does not travel"
+                ));
+            }
+            return Ok(None);
+        }
+        let [start] = self.over[i][..] else {
+            return invalid(format!(
+                "{name} travels, so it is over exactly one zone, but {} (over {name} Z) facts are given",
+                self.over[i].len()
+            ));
+        };
+        let hop_cost = self.hop_cost[i].ok_or_else(|| {
+            ImportError::Invalid(format!(
+                "(= (hop-cost {name}) N) is missing; every travelling arm needs a hop cost"
+            ))
+        })?;
+        Ok(Some(crate::world::Travel { start, hop_cost }))
+    }
+
+    /// With travel, `adjacent` links exactly the neighbouring zones in
+    /// declaration order, both ways (distance is the zones' order).
+    fn check_adjacent(&self, o: &Objects, travel: bool) -> Result<(), ImportError> {
+        if !travel && self.adjacent.is_empty() {
+            return Ok(());
+        }
+        let expected: BTreeSet<(ZoneId, ZoneId)> = (1..o.zones.len())
+            .flat_map(|z| {
+                let (a, b) = (ZoneId(z as u32 - 1), ZoneId(z as u32));
+                [(a, b), (b, a)]
+            })
+            .collect();
+        let zone = |z: ZoneId| o.zones[z.index()].name.as_str();
+        if let Some(&(a, b)) = expected.difference(&self.adjacent).next() {
+            return invalid(format!(
+                "(adjacent {} {}) is missing; with travel the zones lie in their declaration order, each next to the one before and after it, both ways",
+                zone(a),
+                zone(b)
+            ));
+        }
+        if let Some(&(a, b)) = self.adjacent.difference(&expected).next() {
+            return invalid(format!(
+                "(adjacent {} {}): with travel the zones lie in their declaration order, and only neighbours are adjacent",
+                zone(a),
+                zone(b)
+            ));
+        }
+        Ok(())
+    }
+
+    /// The `vacant` facts are those of the world's rails: every zone that
+    /// no arm of the rail is over.
+    fn check_vacant(&self, o: &Objects, world: &World) -> Result<(), ImportError> {
+        let ws = world.workspace();
+        let expected: BTreeSet<(usize, ZoneId)> = world
+            .travel_facts()
+            .into_iter()
+            .filter_map(|f| match f {
+                crate::world::Fact::Vacant(r, z) => {
+                    let name = &ws.rails()[r as usize].name;
+                    o.rails.iter().position(|n| n == name).map(|r| (r, z))
+                }
+                _ => None,
+            })
+            .collect();
+        let zone = |z: ZoneId| o.zones[z.index()].name.as_str();
+        if let Some(&(r, z)) = expected.symmetric_difference(&self.vacant).next() {
+            let given = self.vacant.contains(&(r, z));
+            return invalid(format!(
+                "(vacant {} {}) {}: a rail's zone is vacant exactly when none of its arms is over it",
+                o.rails[r],
+                zone(z),
+                if given { "is given but an arm of the rail is over it" } else { "is missing" }
+            ));
+        }
+        Ok(())
+    }
 }
 
 /// The zones with their slots: in a problem of `domains/slots.pddl` a zone

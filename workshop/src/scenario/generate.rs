@@ -157,8 +157,8 @@ fn random_workspace(p: &GenParams, rng: &mut StdRng) -> Arc<Workspace> {
             name: format!("arm{}", i + 1),
             reach,
             grippers: 1,
-        travel: None,
-})
+            travel: None,
+        })
         .collect();
     let blocks: Vec<Block> = (0..p.blocks)
         .map(|i| {

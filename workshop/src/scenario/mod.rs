@@ -5,6 +5,7 @@
 //! ```toml
 //! name = "reverse-a-stack"
 //! description = "one arm turns a three-block tower upside down"
+//! # travel = true             # every arm travels: moving costs and takes time
 //!
 //! [[zones]]
 //! name = "table1"
@@ -16,7 +17,9 @@
 //! reach = ["table1"]          # omitted: every zone
 //! # holding = "block_d"       # a block in the gripper at the start
 //! # rail = "main"             # a shared rail: its arms keep their order
-//! # position = "table1"       # where an arm on a rail starts
+//! # position = "table1"       # where an arm on a rail, or one that travels, starts
+//! # travel = true             # this arm travels (zone by zone, in file order)
+//! # travel_cost = 2           # what one hop of a travelling arm costs; omitted: 1
 //! # grippers = 2              # two grippers on one wrist; omitted: 1
 //! # holding_right = "block_e" # a two-gripper arm's right gripper (small)
 //!
@@ -154,6 +157,8 @@ struct ScenarioFile {
     name: String,
     #[serde(default, skip_serializing_if = "String::is_empty")]
     description: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    travel: Option<bool>,
     zones: Vec<ZoneFile>,
     arms: Vec<ArmFile>,
     #[serde(default)]
@@ -186,6 +191,10 @@ struct ArmFile {
     rail: Option<String>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     position: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    travel: Option<bool>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    travel_cost: Option<u64>,
     holding_right: Option<String>,
 }
 
@@ -308,15 +317,45 @@ impl ScenarioFile {
                 }
                 .into());
             }
+            let travel = self.resolve_travel(a, &reach)?;
             arms.push(RobotArm {
                 id: ArmId(i as u32),
                 name: a.name.clone(),
                 reach,
                 grippers: grippers as u8,
-            travel: None,
-});
+                travel,
+            });
         }
         Ok(arms)
+    }
+
+    /// The travel of arm `a`: its own `travel`, else the file's; its start
+    /// is its `position`, else the first zone of its reach (on a rail,
+    /// [`Workspace::with_rails`] derives it); `travel_cost` only with
+    /// travel.
+    fn resolve_travel(
+        &self,
+        a: &ArmFile,
+        reach: &[ZoneId],
+    ) -> Result<Option<crate::world::Travel>, ScenarioError> {
+        let travels = a.travel.or(self.travel).unwrap_or(false);
+        if !travels {
+            if a.travel_cost.is_some() {
+                return Err(invalid(format!(
+                    "arm {} has `travel_cost` but does not travel; give `travel = true` (for the arm or the whole file)",
+                    a.name
+                )));
+            }
+            return Ok(None);
+        }
+        let start = match &a.position {
+            Some(n) => self.zone_id(n, &format!("the position of arm {}", a.name))?,
+            None => reach.iter().copied().min().unwrap_or(ZoneId(0)),
+        };
+        Ok(Some(crate::world::Travel {
+            start,
+            hop_cost: a.travel_cost.unwrap_or(1),
+        }))
     }
 
     /// The shared rails, in the order of their first arm, each with its
@@ -328,8 +367,9 @@ impl ScenarioFile {
                 Some(n) => Some(self.zone_id(n, &format!("the position of arm {}", a.name))?),
                 None => None,
             };
+            let travels = a.travel.or(self.travel).unwrap_or(false);
             let Some(rail) = &a.rail else {
-                if position.is_some() {
+                if position.is_some() && !travels {
                     return Err(WorkspaceError::from(
                         crate::world::RailError::PositionWithoutRail(a.name.clone()),
                     )
@@ -538,6 +578,7 @@ impl ScenarioFile {
                     .collect(),
             })
             .collect();
+        let every_arm_travels = ws.arms().iter().all(|a| a.travels());
         let arms = ws
             .arms()
             .iter()
@@ -548,9 +589,14 @@ impl ScenarioFile {
                 grippers: a.has_two_grippers().then_some(2),
                 holding: s.world.held(a.id).map(|b| ws.block_name(b)),
                 rail: ws.rail_of(a.id).map(|(r, _)| ws.rails()[r].name.clone()),
-                position: ws
-                    .rail_of(a.id)
-                    .map(|(r, k)| ws.zone_name(ws.rails()[r].start[k])),
+                position: match s.world.over(a.id) {
+                    Some(z) => Some(ws.zone_name(z)),
+                    None => ws
+                        .rail_of(a.id)
+                        .map(|(r, k)| ws.zone_name(ws.rails()[r].start[k])),
+                },
+                travel: (a.travels() && !every_arm_travels).then_some(true),
+                travel_cost: a.travel.map(|t| t.hop_cost).filter(|&c| c != 1),
                 holding_right: s.world.held_right(a.id).map(|b| ws.block_name(b)),
             })
             .collect();
@@ -573,6 +619,7 @@ impl ScenarioFile {
         ScenarioFile {
             name: s.name.clone(),
             description: s.description.clone(),
+            travel: every_arm_travels.then_some(true),
             zones,
             arms,
             blocks,

@@ -233,7 +233,11 @@ pub enum Operation {
     /// `(move arm from to)`: a travelling arm goes one hop, from over
     /// `from` to over `to` (for an arm on a shared rail the PDDL step also
     /// names the rail, which the workspace knows).
-    Move { arm: ArmId, from: ZoneId, to: ZoneId },
+    Move {
+        arm: ArmId,
+        from: ZoneId,
+        to: ZoneId,
+    },
 }
 
 impl Operation {

@@ -74,7 +74,7 @@ pub enum RailError {
         zones_left: usize,
         zones_right: usize,
     },
-    #[error("arm {0} has a `position` but no `rail`; only arms on a rail have a position")]
+    #[error("arm {0} has a `position` but neither a `rail` nor `travel`; only arms on a rail or arms that travel have a position")]
     PositionWithoutRail(String),
 }
 

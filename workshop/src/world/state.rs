@@ -678,7 +678,10 @@ impl World {
                 None => self.grasps(arm, &tops, &mut candidates),
             }
             if let Some(from) = self.over(arm.id) {
-                for to in [from.0.checked_sub(1), Some(from.0 + 1)].into_iter().flatten() {
+                for to in [from.0.checked_sub(1), Some(from.0 + 1)]
+                    .into_iter()
+                    .flatten()
+                {
                     candidates.push(Operation::Move {
                         arm: arm.id,
                         from,
@@ -916,7 +919,12 @@ impl World {
     /// `move`'s preconditions (`move-on-rail`'s for an arm on a
     /// travelling rail), in the domain's order; the hand moves with what it
     /// holds, so the event's ends are the arm's gripper.
-    fn check_move(&self, arm: ArmId, from: ZoneId, to: ZoneId) -> Result<(Spot, Spot), ActionError> {
+    fn check_move(
+        &self,
+        arm: ArmId,
+        from: ZoneId,
+        to: ZoneId,
+    ) -> Result<(Spot, Spot), ActionError> {
         let ws = &*self.workspace;
         let Some(over) = self.over(arm) else {
             return Err(ActionError::DoesNotTravel {
@@ -944,7 +952,10 @@ impl World {
         }
         if let Some(r) = ws.travel_rail_of(arm) {
             let mates = &ws.rails()[r].arms;
-            if let Some(&other) = mates.iter().find(|&&b| b != arm && self.over(b) == Some(to)) {
+            if let Some(&other) = mates
+                .iter()
+                .find(|&&b| b != arm && self.over(b) == Some(to))
+            {
                 return Err(ActionError::ZoneOccupied {
                     arm: ws.arm_name(arm),
                     zone: ws.zone_name(to),
@@ -1126,7 +1137,10 @@ impl World {
                     )))
                 }
                 (true, None) => {
-                    return Err(InvariantError(format!("{} travels but is over no zone", arm.name)))
+                    return Err(InvariantError(format!(
+                        "{} travels but is over no zone",
+                        arm.name
+                    )))
                 }
                 (false, Some(_)) => {
                     return Err(InvariantError(format!(
@@ -1602,15 +1616,15 @@ mod tests {
                 name: "arm1".into(),
                 reach: vec![ZoneId(0), ZoneId(1)],
                 grippers: 1,
-            travel: None,
-},
+                travel: None,
+            },
             RobotArm {
                 id: ArmId(1),
                 name: "arm2".into(),
                 reach: vec![ZoneId(1), ZoneId(2)],
                 grippers: 1,
-            travel: None,
-},
+                travel: None,
+            },
         ];
         let mut blocks: Vec<Block> = ["a", "b", "c", "d"]
             .iter()
@@ -1886,8 +1900,8 @@ mod tests {
             name: "arm1".into(),
             reach: vec![ZoneId(0)],
             grippers: 1,
-        travel: None,
-}];
+            travel: None,
+        }];
         let mut big = Block::new(BlockId(0), "big");
         big.size = 5;
         big.fragile = true;

@@ -195,7 +195,11 @@ fn check_travel(zones: &[Zone], arm: &RobotArm) -> Result<(), WorkspaceError> {
             arm: arm.name.clone(),
         });
     }
-    if let Some(w) = arm.reach.windows(2).find(|w| w[1].index() != w[0].index() + 1) {
+    if let Some(w) = arm
+        .reach
+        .windows(2)
+        .find(|w| w[1].index() != w[0].index() + 1)
+    {
         let gap = ZoneId(w[0].0 + 1);
         return Err(WorkspaceError::TravelReachGap {
             arm: arm.name.clone(),
@@ -629,8 +633,8 @@ mod tests {
             name: name.into(),
             reach: reach.iter().map(|&z| ZoneId(z)).collect(),
             grippers: 1,
-        travel: None,
-}
+            travel: None,
+        }
     }
 
     #[test]
