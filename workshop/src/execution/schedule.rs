@@ -387,7 +387,17 @@ pub fn gantt(ws: &Workspace, ops: &[Operation], schedule: &Schedule) -> String {
         };
         let name = match op.block() {
             Some(b) => ws.block_name(b),
-            None => ws.zone_name(op.zone()),
+            // A move names the zone it arrives over by its number
+            // (`table3`: M3), or in full when it has none.
+            None => {
+                let zone = ws.zone_name(op.zone());
+                let digits = zone.trim_start_matches(|c: char| !c.is_ascii_digit());
+                if digits.is_empty() || !digits.bytes().all(|c| c.is_ascii_digit()) {
+                    zone
+                } else {
+                    digits.to_string()
+                }
+            }
         };
         let tail = name.rsplit('_').next().unwrap_or(&name).to_string();
         format!("{letter}{tail}")
