@@ -438,3 +438,171 @@ proptest! {
         prop_assert!(s.goal.holds(&end));
     }
 }
+
+/// `s` with every arm travelling (`travel = true` for the file): each arm
+/// starts over the first zone of its reach (generated reaches are runs of
+/// adjacent zones) and hops at cost 1; with `rail`, every arm on the rail
+/// `main` with the rail's default reach and starts.
+fn travelling(s: &Scenario, rail: bool) -> Scenario {
+    let mut text = String::new();
+    for (i, line) in s.to_toml().lines().enumerate() {
+        if rail && line.starts_with("reach = ") {
+            continue;
+        }
+        text.push_str(line);
+        text.push('\n');
+        if i == 0 {
+            text.push_str("travel = true\n");
+        }
+        if rail && line == "[[arms]]" {
+            text.push_str("rail = \"main\"\n");
+        }
+    }
+    Scenario::from_toml(&text).unwrap()
+}
+
+/// A random well-typed operation of `w`'s workspace, one in three a move
+/// from or to a random zone.
+fn random_op_or_move(w: &World, rng: &mut StdRng) -> Operation {
+    let ws = w.workspace();
+    if rng.gen_range(0..3) == 0 {
+        let zone = |rng: &mut StdRng| ZoneId(rng.gen_range(0..ws.zones().len()) as u32);
+        let arm = ArmId(rng.gen_range(0..ws.arms().len()) as u32);
+        let from = match w.over(arm) {
+            Some(z) if rng.gen_bool(0.8) => z,
+            _ => zone(rng),
+        };
+        return Operation::Move {
+            arm,
+            from,
+            to: zone(rng),
+        };
+    }
+    let mut op = random_op(w, rng);
+    while op.block().is_some_and(|b| b.index() >= ws.blocks().len())
+        || op.arm().index() >= ws.arms().len()
+        || op.zone().index() >= ws.zones().len()
+    {
+        op = random_op(w, rng);
+    }
+    op
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(96))]
+
+    /// domains/travel.pddl and the simulation are the same rules: on
+    /// random workshops whose arms travel (on their own tracks or on one
+    /// rail), after a random valid walk (moves included), a random
+    /// operation or move is accepted by the simulation exactly when the
+    /// validator applies its step, a refusal names one of the validator's
+    /// false preconditions, and a refused operation changes nothing.
+    #[test]
+    fn the_simulation_and_the_travel_domain_agree_on_every_operation(
+        arms in 1usize..4,
+        extra_zones in 0usize..4,
+        blocks in 1usize..7,
+        seed in any::<u64>(),
+        rail in any::<bool>(),
+        walk_seed in any::<u64>(),
+        len in 0usize..16,
+    ) {
+        let p = GenParams { blocks, arms, zones: arms + extra_zones, seed };
+        let s = travelling(&generate(&p).unwrap(), rail);
+        let ws = s.world.workspace();
+        prop_assert!(ws.arms().iter().all(|a| a.travels()));
+        let mut rng = StdRng::seed_from_u64(walk_seed);
+        let walk = random_walk(&s.world, len, &mut rng);
+        let mut w = s.world.clone();
+        for op in &walk {
+            w.apply(op).unwrap();
+        }
+        let problem = problem(&s.world, &s.goal, &s.name);
+        let domain = workshop::pddl::export::travel_domain();
+        let steps = workshop::execution::executor::plan_steps(&s.world, &walk);
+        let walk_plan = planners::Plan { cost: 0, steps: steps.clone(), general_cost: true };
+        let verdict = planners::validate(domain, &problem, &walk_plan);
+        prop_assert!(
+            matches!(verdict, planners::Validation::Valid { .. } | planners::Validation::GoalNotReached { .. }),
+            "{:?}", verdict
+        );
+        for _ in 0..8 {
+            let op = random_op_or_move(&w, &mut rng);
+            let mut plan_steps = steps.clone();
+            plan_steps.push(workshop::execution::executor::to_plan_step_in(&w, &op));
+            let plan = planners::Plan { cost: 0, steps: plan_steps, general_cost: true };
+            let verdict = planners::validate(domain, &problem, &plan);
+            let refused_by_pddl = match &verdict {
+                planners::Validation::StepFailed(f) => {
+                    prop_assert_eq!(f.index, walk.len() + 1, "{:?}", verdict);
+                    match &f.reason {
+                        planners::FailureReason::PreconditionFalse { unsatisfied } => Some(unsatisfied.clone()),
+                        other => panic!("{other:?}"),
+                    }
+                }
+                _ => None,
+            };
+            let before = w.clone();
+            match (w.clone().apply(&op), refused_by_pddl) {
+                (Ok(_), None) => {}
+                (Err(e), Some(false_pres)) => {
+                    let named = workshop::execution::executor::precondition_in(&w, &op, &e).unwrap();
+                    prop_assert!(false_pres.contains(&named), "{} not in {:?} ({})", named, false_pres, e);
+                }
+                (sim, pddl) => panic!("disagreement on {op:?}: simulation {sim:?}, validator {pddl:?}"),
+            }
+            prop_assert_eq!(&w, &before);
+        }
+    }
+
+    /// Plans of travelling arms (random walks with moves) schedule into
+    /// time steps that replay in any order within a step, with every move
+    /// taking its arm for a whole time step; the exact schedule is no
+    /// longer than the greedy one; on a rail no time step has two arms
+    /// crossed or over one zone.
+    #[test]
+    fn travel_schedules_replay_in_any_order_and_keep_the_rail(
+        arms in 1usize..4,
+        extra_zones in 0usize..4,
+        blocks in 1usize..7,
+        seed in any::<u64>(),
+        rail in any::<bool>(),
+        walk_seed in any::<u64>(),
+        len in 0usize..20,
+    ) {
+        let p = GenParams { blocks, arms, zones: arms + extra_zones, seed };
+        let s = travelling(&generate(&p).unwrap(), rail);
+        let ws = s.world.workspace();
+        let mut rng = StdRng::seed_from_u64(walk_seed);
+        let ops = random_walk(&s.world, len, &mut rng);
+        let all: Vec<usize> = (0..ops.len()).collect();
+        let sequential = replay(&s.world, &ops, &all).unwrap();
+        let deadline = std::time::Instant::now() + std::time::Duration::from_millis(200);
+        let exact = workshop::execution::exact::schedule_exact(ws, &ops, Some(deadline));
+        let (greedy_ops, _, greedy) = Schedule::best_of(ws, &ops);
+        prop_assert!(exact.schedule.makespan() <= greedy.makespan());
+        for (plan, schedule) in [(&greedy_ops, &greedy), (&exact.ops, &exact.schedule)] {
+            for step in &schedule.time_steps {
+                let mut arms_busy: Vec<ArmId> = step.iter().map(|&i| plan[i].arm()).collect();
+                arms_busy.sort();
+                arms_busy.dedup();
+                prop_assert_eq!(arms_busy.len(), step.len(), "one action per arm and time step");
+            }
+            let positions = workshop::execution::schedule::rail_positions(ws, plan, schedule);
+            prop_assert!(positions.is_ok(), "{:?}", positions);
+            for _ in 0..6 {
+                let mut l = Vec::new();
+                for step in &schedule.time_steps {
+                    let mut st = step.clone();
+                    st.shuffle(&mut rng);
+                    l.extend(st);
+                }
+                let end = replay(&s.world, plan, &l);
+                prop_assert!(end.is_ok(), "{:?}", end);
+                let end = end.unwrap();
+                prop_assert!(end.same_arrangement(&sequential));
+                prop_assert_eq!(end.positions(), sequential.positions());
+            }
+        }
+    }
+}
