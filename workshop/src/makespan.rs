@@ -20,7 +20,15 @@
 //! action); distinct blocks need distinct actions, and a time step holds at
 //! most one action per arm and per zone. So the first goal state taken from
 //! the open list ends a makespan-optimal plan. States are arrangements
-//! (where every block is), so towers listed in another order are one state.
+//! (where every block is, and where every travelling arm is), so towers
+//! listed in another order are one state.
+//!
+//! Travel: a travelling arm's moves are operations like the others (one
+//! time step per hop, one action per arm per step), so a makespan-optimal
+//! plan counts the time its arms spend travelling; the bound ignores
+//! moves and stays admissible. Moves into one zone never share a step (the
+//! collision rule), and every operation of a step is applicable before it,
+//! so arms of one travelling rail never pass.
 //!
 //! The search stops when its caller says so, or after [`MAX_STATES`] states; the
 //! caller then falls back to the cost objective and the exact scheduler,
@@ -31,9 +39,9 @@ use std::collections::{BinaryHeap, HashMap};
 
 use planners::task::Cost;
 
-use crate::execution::schedule::interference;
+use crate::execution::schedule::interference_in;
 use crate::goal::{Goal, Relation};
-use crate::world::{BlockId, Operation, Position, World};
+use crate::world::{BlockId, Operation, Position, World, ZoneId};
 
 /// The most states the search keeps before it gives up.
 pub const MAX_STATES: usize = 500_000;
@@ -130,11 +138,16 @@ pub fn makespan_bound(world: &World, goal: &Goal) -> usize {
     longest.max(actions.div_ceil(per_step)).max(1)
 }
 
-/// The state key: where every block is.
-fn key(world: &World) -> Vec<Option<Position>> {
-    (0..world.workspace().blocks().len())
+/// A search state: where every block is, and where every travelling arm
+/// is (`None` for the others).
+type Key = (Vec<Option<Position>>, Vec<Option<ZoneId>>);
+
+/// The state key of `world`.
+fn key(world: &World) -> Key {
+    let blocks = (0..world.workspace().blocks().len())
         .map(|b| world.position(BlockId(b as u32)))
-        .collect()
+        .collect();
+    (blocks, world.positions().to_vec())
 }
 
 /// Every allowed set of operations for one time step from `world` (see the
@@ -160,8 +173,8 @@ fn steps(world: &World) -> Vec<Vec<Operation>> {
         let fits = chosen.iter().all(|c| {
             c.arm() != op.arm()
                 && c.zone() != op.zone()
-                && interference(c, &op).is_none()
-                && interference(&op, c).is_none()
+                && interference_in(ws, c, &op).is_none()
+                && interference_in(ws, &op, c).is_none()
         });
         if fits {
             chosen.push(op);
@@ -194,7 +207,7 @@ pub fn plan_makespan(world: &World, goal: &Goal, stop: &dyn Fn() -> bool) -> Mak
         cost: 0,
         parent: None,
     }];
-    let mut best: HashMap<Vec<Option<Position>>, (usize, Cost)> = HashMap::new();
+    let mut best: HashMap<Key, (usize, Cost)> = HashMap::new();
     best.insert(key(world), (0, 0));
     // (f, g descending, cost, node): pop the smallest f, then the deepest
     // node, then the cheapest.
