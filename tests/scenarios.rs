@@ -65,6 +65,13 @@ const OPTIMAL: &[(&str, u64)] = &[
     // See the file: block_a and block_b each moved once, held together in
     // the two grippers, and the crate once with both.
     ("two-grippers", 6),
+    // See the files: moves cost by distance. Two deliveries of two small
+    // blocks (8 actions, 6 hops out, 3 back).
+    ("travel-two-grippers", 17),
+    // Each block to the arm next to it: 4 actions, 4 hops.
+    ("travel-nearer-arm", 8),
+    // A hand-over at table2 with arm2 moving out of the way and back.
+    ("travel-rail", 10),
 ];
 
 /// Scenarios with two or more arms that share the work, where the
