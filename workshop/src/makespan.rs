@@ -297,7 +297,7 @@ mod tests {
     /// The optimal makespan by breadth-first search over the same steps.
     fn bfs(world: &World, goal: &Goal, limit: usize) -> Option<usize> {
         let mut layer = vec![world.clone()];
-        let mut seen: HashSet<Vec<Option<Position>>> = HashSet::from([key(world)]);
+        let mut seen: HashSet<Key> = HashSet::from([key(world)]);
         for depth in 0..=limit {
             if layer.iter().any(|w| goal.unsatisfied(w).is_empty()) {
                 return Some(depth);

@@ -35,7 +35,7 @@ use crate::world::{ArmId, BlockId, Workspace, ZoneId};
 /// Why a plan step does not name an operation of this workspace.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum StepError {
-    #[error("unknown action `{action}`; the domain has pick-up, put-down, stack and unstack (and move for travelling arms)")]
+    #[error("unknown action `{action}`; the domain has pick-up, put-down, stack and unstack")]
     UnknownAction { action: String },
     #[error("`{action}` takes {expected} arguments, not {found}")]
     Arity {

@@ -488,6 +488,27 @@ mod tests {
     }
 
     #[test]
+    fn the_travel_domain_adds_the_moves_to_the_gripper_domain() {
+        let d = travel_domain();
+        assert_eq!(d.name.text, TRAVEL_DOMAIN_NAME);
+        let names: Vec<&str> = d.actions.iter().map(|a| a.name.as_str()).collect();
+        let grippers: Vec<&str> = grippers_domain()
+            .actions
+            .iter()
+            .map(|a| a.name.as_str())
+            .collect();
+        assert_eq!(names[..grippers.len()], grippers[..]);
+        assert_eq!(names[grippers.len()..], ["move", "move-on-rail"]);
+        assert_eq!(domain_named(TRAVEL_DOMAIN_NAME), Some(d));
+        let s = Scenario::from_toml(
+            "name = \"t\"\ntravel = true\n[[zones]]\nname = \"t1\"\n[[arms]]\nname = \"arm1\"\n",
+        )
+        .unwrap();
+        assert_eq!(domain_for(s.workspace()), d);
+        assert_eq!(domain_file_for(s.workspace()), "domains/travel.pddl");
+    }
+
+    #[test]
     fn names_become_pddl_names() {
         assert_eq!(pddl_name("Five blocks, two arms"), "five-blocks--two-arms");
         assert_eq!(pddl_name("3-stack"), "p-3-stack");
