@@ -213,25 +213,17 @@ impl Animation {
 
     /// A travelling arm's move: over the whole step it slides along the
     /// rail from the column it was over to the next one, at the pace every
-    /// arm of the step keeps, carrying what it holds.
+    /// arm of the step keeps. What it holds needs nothing more: its still
+    /// pictures before and after hang the blocks under the arm's column,
+    /// and blocks are interpolated at the same pace.
     fn travel_event(&self, geo: &SceneGeometry, ev: &Event, pose: &mut ScenePose) {
         let arm = ev.arm();
         let (from, to) = (
             home_in(&self.before, geo, arm),
             home_in(&self.after, geo, arm),
         );
-        let Some(p) = pose.arms.get_mut(arm.index()) else {
-            return;
-        };
-        let grip = from.lerp(to, smoothstep(self.t));
-        let dx = grip.x - p.grip.x;
-        p.grip = grip;
-        if self.t < 1.0 {
-            for b in self.before.held_all(arm) {
-                if let Some(r) = pose.blocks.get_mut(b.index()) {
-                    r.x += dx;
-                }
-            }
+        if let Some(p) = pose.arms.get_mut(arm.index()) {
+            p.grip = from.lerp(to, smoothstep(self.t));
         }
     }
 
@@ -520,6 +512,59 @@ mod tests {
     /// (between travel and return) and at the ends of each step they are
     /// over different zones.
     #[test]
+    fn a_travelling_arm_slides_to_the_next_column_with_its_block() {
+        let sc = Scenario::load(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/scenarios/travel-nearer-arm.toml"
+        ))
+        .unwrap();
+        let ws = sc.workspace();
+        let l = Layout::new(1280.0, 800.0);
+        let geo = SceneGeometry::new(l.workspace, ws.zones().len(), 6.0, ws, true, l.font);
+        let (arm, b) = (ws.arm_id("arm2").unwrap(), ws.block_id("block_a").unwrap());
+        let mut w = sc.world.clone();
+        let (t5, t4) = (ws.zone_id("table5").unwrap(), ws.zone_id("table4").unwrap());
+        w.apply(&Operation::Move {
+            arm,
+            from: t5,
+            to: t4,
+        })
+        .unwrap();
+        w.apply(&Operation::PickUp {
+            arm,
+            block: b,
+            zone: t4,
+        })
+        .unwrap();
+        let before = w.clone();
+        let ev = w
+            .apply(&Operation::Move {
+                arm,
+                from: t4,
+                to: t5,
+            })
+            .unwrap();
+        let mut anim = Animation::new(before, w, vec![ev]);
+        let (x4, x5) = (geo.columns[3].centre().x, geo.columns[4].centre().x);
+        let mut last = f32::MIN;
+        for f in 0..=20 {
+            anim.t = f as f32 / 20.0;
+            let p = anim.pose(&geo);
+            let g = p.arms[arm.index()].grip;
+            assert!(
+                g.x >= last - 1e-3 && g.x >= x4 - 1e-3 && g.x <= x5 + 1e-3,
+                "{g:?}"
+            );
+            last = g.x;
+            // The held block rides under the gripper.
+            let r = p.blocks[b.index()];
+            assert!((r.centre().x - g.x).abs() < 1.0, "{r:?} {g:?}");
+        }
+        assert!((last - x5).abs() < 1e-3);
+        assert!((still(&anim.before, &geo).arms[arm.index()].grip.x - x4).abs() < 1e-3);
+    }
+
+    #[test]
     fn arms_on_one_rail_are_never_drawn_crossed() {
         use rand::seq::SliceRandom;
         use rand::{Rng, SeedableRng};
@@ -528,7 +573,9 @@ mod tests {
         let l = Layout::new(1280.0, 800.0);
         let mut rng = rand::rngs::StdRng::seed_from_u64(16);
         let mut moments = 0;
-        for case in 0..60 {
+        // Without travel idle arms move aside; with travel every arm moves
+        // by its own moves, one zone per time step.
+        for (case, travel) in (0..60).flat_map(|c| [(c, false), (c, true)]) {
             let arms = rng.gen_range(2..4);
             let p = GenParams {
                 blocks: rng.gen_range(1..8),
@@ -537,10 +584,13 @@ mod tests {
                 seed: case,
             };
             let mut text = String::new();
-            for line in generate(&p).unwrap().to_toml().lines() {
+            for (n, line) in generate(&p).unwrap().to_toml().lines().enumerate() {
                 if !line.starts_with("reach = ") {
                     text.push_str(line);
                     text.push('\n');
+                }
+                if n == 0 && travel {
+                    text.push_str("travel = true\n");
                 }
                 if line == "[[arms]]" {
                     text.push_str("rail = \"main\"\n");
@@ -578,11 +628,11 @@ mod tests {
                         .collect();
                     assert!(
                         xs.windows(2).all(|p| p[0] < p[1]),
-                        "case {case}: crossed at {}: {xs:?}",
+                        "case {case} (travel {travel}): crossed at {}: {xs:?}",
                         anim.t
                     );
                     let still = anim.t <= 0.0 || anim.t >= 1.0;
-                    if still || (PHASES[0] <= anim.t && anim.t < PHASES[3]) {
+                    if still || (!travel && PHASES[0] <= anim.t && anim.t < PHASES[3]) {
                         let cols: Vec<Option<usize>> = xs.iter().map(|&x| column(x)).collect();
                         assert!(
                             cols.windows(2).all(|p| p[0].is_some() && p[0] < p[1]),

@@ -334,7 +334,8 @@ impl SceneGeometry {
     }
 
     /// Every block's rectangle in a still picture of `world`: blocks in
-    /// towers stand in their slots, held blocks hang from their arm's home.
+    /// towers stand in their slots, held blocks hang from their arm's home
+    /// (for a travelling arm: over the zone it is over).
     pub fn world_rects(&self, world: &World) -> Vec<Rect> {
         let ws = world.workspace();
         let mut rects = vec![Rect::default(); ws.blocks().len()];
@@ -394,7 +395,12 @@ impl SceneGeometry {
         match spot {
             Spot::Gripper(arm) | Spot::RightGripper(arm) => {
                 let g = self.arms.get(arm.index())?;
-                let grip = self.grip_point(ws, spot, block, g.home);
+                // A travelling arm holds its blocks over the zone it is over.
+                let home = match world.over(arm).and_then(|z| self.columns.get(z.index())) {
+                    Some(col) => Pt::new(col.centre().x, g.home.y),
+                    None => g.home,
+                };
+                let grip = self.grip_point(ws, spot, block, home);
                 Some(self.held_rect(ws.block(block)?, grip))
             }
             Spot::Zone { zone, stack, level } => {

@@ -185,7 +185,20 @@ fn draw_arms(fonts: &Fonts, app: &App, ui: &Ui, shown: &World) {
         let names: Vec<String> = arm.reach.iter().map(|z| ws.zone_name(*z)).collect();
         // Zones in a row as a range, so every arm's row fits the panel.
         let reach = reach_range(&arm.reach, &names).unwrap_or_else(|| names.join(", "));
-        let text = format!("{}: {state}   (reaches {reach})", arm.name);
+        // A travelling arm says where it is and what a hop costs.
+        let text = match (shown.over(arm.id), arm.travel) {
+            (Some(z), Some(t)) => format!(
+                "{}: {state}, over {}   (travels {reach}{})",
+                arm.name,
+                ws.zone_name(z),
+                if t.hop_cost == 1 {
+                    String::new()
+                } else {
+                    format!(", hop cost {}", t.hop_cost)
+                }
+            ),
+            _ => format!("{}: {state}   (reaches {reach})", arm.name),
+        };
         let t = fonts.fit(&text, small, p.arms.w - small * 1.2, false);
         fonts.text(&t, x + small * 1.1, y + small, small, INK, false);
         y += p.line_h;

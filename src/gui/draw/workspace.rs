@@ -384,7 +384,7 @@ fn draw_finger_pair(geo: &SceneGeometry, wrist: Pt, jaw: f32) {
 /// `shown` is the world as the picture shows it ([`App::shown_world`]).
 pub(super) fn draw_badge(fonts: &Fonts, shown: &World, geo: &SceneGeometry, i: usize) {
     let ws = shown.workspace();
-    let (Some(arm), Some(g)) = (ws.arms().get(i), geo.arms.get(i)) else {
+    let (Some(arm), Some(_)) = (ws.arms().get(i), geo.arms.get(i)) else {
         return;
     };
     let hand = super::panel::arm_state(shown, arm.id);
@@ -399,10 +399,16 @@ pub(super) fn draw_badge(fonts: &Fonts, shown: &World, geo: &SceneGeometry, i: u
         ),
         None => (format!("{} · free", arm.name), OK),
     };
+    // A travelling arm's badge says where it is, and rides with it.
+    let text = match shown.over(arm.id) {
+        Some(z) => format!("{text} · over {}", ws.zone_name(z)),
+        None => text,
+    };
+    let home = crate::gui::animation::home_in(shown, geo, arm.id);
     let size = geo.font * 0.88;
     let h = size * 1.75;
     let w = fonts.width(&text, size, true) + h * 1.3;
-    let x = (g.home.x - w / 2.0).clamp(geo.area.x + 4.0, geo.area.right() - w - 4.0);
+    let x = (home.x - w / 2.0).clamp(geo.area.x + 4.0, geo.area.right() - w - 4.0);
     let r = Rect::new(x, geo.area.y + (geo.rail - geo.area.y - h) * 0.45, w, h);
     rounded(r, h / 2.0, arm_colour(i));
     rounded(r.inset(1.5), h / 2.0 - 1.5, Rgba::new(1.0, 1.0, 1.0, 1.0));
