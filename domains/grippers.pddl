@@ -28,7 +28,8 @@
 ; removes the mirror states from the search. The simulation follows the same
 ; rule, so a plan step's gripper is always the one the simulation uses.
 ;
-; What two grippers buy. Arms do not move in this model (no travel cost),
+; What two grippers buy. Arms do not move in this model (no travel cost;
+; domains/travel.pddl has travelling arms, where two grippers save trips),
 ; so carrying two blocks in one hand costs what carrying them one after the
 ; other costs: the optimal cost never drops. A second gripper holds a block
 ; while the arm works with the other one, so a swap or a reorder needs fewer
