@@ -444,6 +444,12 @@ proptest! {
 /// adjacent zones) and hops at cost 1; with `rail`, every arm on the rail
 /// `main` with the rail's default reach and starts.
 fn travelling(s: &Scenario, rail: bool) -> Scenario {
+    travelling_with(s, rail, false)
+}
+
+/// [`travelling`], and with `two` every arm has two grippers and every
+/// block is small.
+fn travelling_with(s: &Scenario, rail: bool, two: bool) -> Scenario {
     let mut text = String::new();
     for (i, line) in s.to_toml().lines().enumerate() {
         if rail && line.starts_with("reach = ") {
@@ -456,6 +462,12 @@ fn travelling(s: &Scenario, rail: bool) -> Scenario {
         }
         if rail && line == "[[arms]]" {
             text.push_str("rail = \"main\"\n");
+        }
+        if two && line == "[[arms]]" {
+            text.push_str("grippers = 2\n");
+        }
+        if two && line == "[[blocks]]" {
+            text.push_str("small = true\n");
         }
     }
     Scenario::from_toml(&text).unwrap()
@@ -559,7 +571,7 @@ proptest! {
     /// time steps that replay in any order within a step, with every move
     /// taking its arm for a whole time step; the exact schedule is no
     /// longer than the greedy one; on a rail no time step has two arms
-    /// crossed or over one zone.
+    /// crossed or over one zone. With `two`, the arms have two grippers.
     #[test]
     fn travel_schedules_replay_in_any_order_and_keep_the_rail(
         arms in 1usize..4,
@@ -567,11 +579,12 @@ proptest! {
         blocks in 1usize..7,
         seed in any::<u64>(),
         rail in any::<bool>(),
+        two in any::<bool>(),
         walk_seed in any::<u64>(),
         len in 0usize..20,
     ) {
         let p = GenParams { blocks, arms, zones: arms + extra_zones, seed };
-        let s = travelling(&generate(&p).unwrap(), rail);
+        let s = travelling_with(&generate(&p).unwrap(), rail, two);
         let ws = s.world.workspace();
         let mut rng = StdRng::seed_from_u64(walk_seed);
         let ops = random_walk(&s.world, len, &mut rng);

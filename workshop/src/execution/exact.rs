@@ -11,8 +11,8 @@
 //! where it is) and of a two-gripper arm (its grasps and places need not
 //! alternate). A travelling arm's moves and a two-gripper arm's steps are
 //! *solo* steps: they keep their arm and leave what the search tracks of
-//! the arm's gripper unchanged; their order comes from the travel and
-//! gripper facts of the block order.
+//! the arm's gripper unchanged; a move's order comes from the travel facts
+//! of the block order, and a two-gripper arm's steps keep their plan order.
 //!
 //! **The rules of a schedule**, with every action lasting one time step:
 //! - the *block order*: step `j` acts after step `i` when `i` comes first in
@@ -158,6 +158,19 @@ impl Problem {
                 if block_interference(ws, &ops[i], &ops[j]) {
                     preds[j] |= 1 << i;
                 }
+            }
+        }
+        // A two-gripper arm's steps keep their plan order (its grippers'
+        // load is not tracked by the search, and the greedy schedule keeps
+        // that order too).
+        let mut last_of_arm: Vec<Option<usize>> = vec![None; arms];
+        for (j, op) in ops.iter().enumerate() {
+            let a = op.arm().index();
+            if ws.two_grippers(op.arm()) {
+                if let Some(i) = last_of_arm[a] {
+                    preds[j] |= 1 << i;
+                }
+                last_of_arm[a] = Some(j);
             }
         }
         let mut tail = vec![1; n];
