@@ -505,3 +505,21 @@ fn the_nearer_arm_takes_each_block() {
         assert_eq!(arm, expected, "{block}");
     }
 }
+
+/// `--objective makespan` plans travel: moves are time steps, the
+/// search's states include the arms' positions, and its plans execute.
+#[test]
+fn the_makespan_objective_counts_travel_time() {
+    for (name, makespan) in [("travel-nearer-arm", 4), ("travel-rail", 9)] {
+        let s = load(name);
+        let (planned, search) =
+            workshop::planning::plan_for_makespan(&s.world, &s.goal, &s.name, &Limits::default())
+                .unwrap();
+        let sol = planned.solution.unwrap();
+        assert!(search.optimal, "{name}");
+        assert_eq!(sol.schedule.makespan(), makespan, "{name}");
+        assert!(s.goal.holds(&sol.final_world));
+        assert!(sol.operations.iter().any(|op| op.is_move()), "{name}");
+        assert!(rail_positions(s.workspace(), &sol.operations, &sol.schedule).is_ok());
+    }
+}
