@@ -2,9 +2,9 @@
 //! with their words and PDDL atoms, plan steps of `domains/travel.pddl`
 //! (`move`, `move-on-rail`) and their refusals, plan files with moves, the
 //! PDDL round trip, import refusals, schedules that give a move its time
-//! step and refuse arms of a rail that cross, and the travel scenarios'
+//! step and refuse arms of a rail that cross, the travel scenarios'
 //! optima (the one-gripper variant of `travel-two-grippers` with both
-//! backends).
+//! backends), and the makespan objective with travel.
 
 use planners::{Limits, NativePlanner, Plan, PlanStep, Planner, SearchConfig};
 use workshop::execution::executor::{plan_steps, resolve, to_operation, to_plan_step};

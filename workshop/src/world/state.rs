@@ -21,7 +21,9 @@
 //! Invariants ([`World::check_invariants`], run after every operation in
 //! debug builds and tests): each block is in exactly one place (one tower
 //! position or one gripper); no tower is empty; a zone with slots has at
-//! most that many towers; the derived facts are
+//! most that many towers; each travelling arm is over one zone of its
+//! reach, and the arms of a travelling rail stand left to right; the
+//! derived facts are
 //! consistent (each arm is either empty or holds one block; each block is
 //! exactly one of on the table, on a block, held; `clear` holds exactly for
 //! blocks that nothing is on and no gripper holds; every block in a tower has
@@ -421,20 +423,6 @@ impl World {
 
     pub fn workspace(&self) -> &Workspace {
         &self.workspace
-    }
-
-    /// The world with its travelling arms over `over[arm]` (entries of
-    /// arms that do not travel are ignored) instead of their start zones.
-    /// Fails when a travelling arm is not over a zone of its reach, or two
-    /// arms of a travelling rail are over one zone or out of order.
-    pub fn with_positions(mut self, over: &[Option<ZoneId>]) -> Result<World, InvariantError> {
-        for (a, arm) in self.workspace.arms().iter().enumerate() {
-            if arm.travels() {
-                self.over[a] = over.get(a).copied().flatten();
-            }
-        }
-        self.check_positions()?;
-        Ok(self)
     }
 
     /// The zone the travelling arm `arm` is over; `None` for an arm that
