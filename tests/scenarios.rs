@@ -65,6 +65,13 @@ const OPTIMAL: &[(&str, u64)] = &[
     // See the file: block_a and block_b each moved once, held together in
     // the two grippers, and the crate once with both.
     ("two-grippers", 6),
+    // See the files: moves cost by distance. Two deliveries of two small
+    // blocks (8 actions, 6 hops out, 3 back).
+    ("travel-two-grippers", 17),
+    // Each block to the arm next to it: 4 actions, 4 hops.
+    ("travel-nearer-arm", 8),
+    // A hand-over at table2 with arm2 moving out of the way and back.
+    ("travel-rail", 10),
 ];
 
 /// Scenarios with two or more arms that share the work, where the
@@ -219,7 +226,7 @@ fn the_cheapest_plan_of_the_cost_scenario_is_not_the_shortest() {
         .unwrap()
         .operations
         .iter()
-        .filter(|op| op.block() == heavy)
+        .filter(|op| op.block() == Some(heavy))
         .count();
     assert_eq!(heavy_moves, 4);
 }

@@ -93,8 +93,9 @@ pub enum RailError {
         /// How many lie right of it.
         zones_right: usize,
     },
-    /// The arm of this name has a starting position but is on no rail.
-    #[error("arm {0} has a `position` but no `rail`; only arms on a rail have a position")]
+    /// The arm of this name has a starting position but is on no rail and
+    /// does not travel.
+    #[error("arm {0} has a `position` but neither a `rail` nor `travel`; only arms on a rail or arms that travel have a position")]
     PositionWithoutRail(String),
 }
 
@@ -163,7 +164,10 @@ pub fn allows(fixed: &[Option<usize>], zones: usize) -> bool {
 }
 
 /// Whether the operations `ops`, acting in one time step, keep the rule on
-/// every rail of `ws` (arms not on a rail are not constrained).
+/// every rail of `ws` (arms not on a rail are not constrained). Rails whose
+/// arms travel are left out: their positions are state, and a plan's
+/// partial order keeps them in order (a move into a zone waits for the
+/// rail's arm leaving it, [`crate::execution::schedule::effects_in`]).
 pub fn step_allowed<'a>(ws: &Workspace, ops: impl IntoIterator<Item = &'a Operation>) -> bool {
     if ws.rails().is_empty() {
         return true;
@@ -178,7 +182,10 @@ pub fn step_allowed<'a>(ws: &Workspace, ops: impl IntoIterator<Item = &'a Operat
             fixed[r][k] = Some(op.zone().index());
         }
     }
-    fixed.iter().all(|f| allows(f, ws.zones().len()))
+    fixed
+        .iter()
+        .enumerate()
+        .all(|(r, f)| ws.rail_travels(r) || allows(f, ws.zones().len()))
 }
 
 #[cfg(test)]
