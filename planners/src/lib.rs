@@ -21,6 +21,7 @@
 
 #![warn(missing_docs, unreachable_pub)]
 
+pub mod bound;
 pub mod config;
 pub mod fast_downward;
 pub mod ground;
@@ -37,6 +38,7 @@ mod successor;
 pub mod task;
 mod validate;
 
+pub use bound::{lower_bound, BoundSource, LowerBound};
 pub use config::{ConfigError, SearchConfig};
 pub use fast_downward::FastDownward;
 pub use native::NativePlanner;

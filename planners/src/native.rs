@@ -288,7 +288,7 @@ fn run_phase(
 /// Grounds with a watchdog: a helper thread polls the caller's cancel flag
 /// and the deadline every few milliseconds and raises the grounder's
 /// cancel flag when either fires.
-fn ground_watched(
+pub(crate) fn ground_watched(
     domain: &Domain,
     problem: &Problem,
     limits: &Limits,

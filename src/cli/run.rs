@@ -6,6 +6,12 @@
 //! search statistics, the schedule as a text Gantt chart (a row per arm), the
 //! final arrangement, and `goal reached` or why not.
 //!
+//! A satisficing search's plan comes with an admissible lower bound on the
+//! optimal cost and the gap (`plan cost 52, lower bound 44 (h^LM-cut of the
+//! initial state), gap 18%`); an anytime search (the default above 10
+//! blocks, `seq-sat-lama-2011`) prints a line for each cheaper plan as it
+//! finds it, runs until the time limit and executes the best one.
+//!
 //! | exit code | meaning |
 //! |---|---|
 //! | 0 | the plan was executed and the goal holds |
@@ -14,16 +20,17 @@
 
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::sync::atomic::AtomicBool;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Arc;
 use std::time::Duration;
 
 use anyhow::Context;
+use planners::config::SearchConfig;
 use planners::Limits;
 
 use crate::backend::Backend;
 use crate::cli::report::{report, GOAL_NOT_REACHED};
-use workshop::planning::{plan, plan_for_makespan, Planned, PlanningError};
+use workshop::planning::{plan_for_makespan, plan_reporting, Planned, PlanningError};
 use workshop::scenario::Scenario;
 
 #[derive(clap::Args, Debug)]
@@ -32,7 +39,9 @@ pub struct Args {
     #[arg(long, short)]
     pub scenario: PathBuf,
     /// The search configuration in Fast Downward's syntax, or an alias;
-    /// `auto` is astar(lmcut()) up to 10 blocks and lazy greedy FF above
+    /// `auto` is astar(lmcut()) up to 10 blocks and the anytime
+    /// seq-sat-lama-2011 above, which searches for cheaper plans until the
+    /// time limit
     #[arg(long, value_name = "CONFIG", default_value = "auto")]
     pub search: String,
     /// Which planner runs
@@ -108,14 +117,30 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             return Ok(code);
         }
     }
-    println!("planning with {} and {config}", planner.name());
-    let planned = match plan(
+    println!(
+        "planning with {} and {}",
+        planner.name(),
+        config_name(&config)
+    );
+    let limits = Limits {
+        progress: Some(print_improvements()),
+        ..limits
+    };
+    let planned = match plan_reporting(
         &s.world,
         &s.goal,
         &s.name,
         planner.as_ref(),
         &config,
         &limits,
+        &|b| {
+            println!(
+                "lower bound {} ({} of the initial state), computed in {:.3}s",
+                b.cost,
+                b.source.name(),
+                b.time.as_secs_f64()
+            )
+        },
     ) {
         Ok(p) => p,
         Err(PlanningError::Goal(e)) => {
@@ -130,7 +155,53 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         ""
     };
     print!("{}", report(&s, &planned, optimal, ""));
+    if let Some(line) = quality_line(&planned, &config) {
+        println!("{line}");
+    }
     Ok(exit_code(&s, &planned))
+}
+
+/// The configuration as the user named it: an alias by its name (its
+/// expansion is long), anything else as Fast Downward's syntax.
+fn config_name(config: &SearchConfig) -> String {
+    config.alias.clone().unwrap_or_else(|| config.to_string())
+}
+
+/// A progress callback that prints a line for each plan an anytime search
+/// reports, as it arrives.
+fn print_improvements() -> planners::ProgressFn {
+    let count = AtomicUsize::new(0);
+    Arc::new(move |p: &planners::Progress| {
+        if let Some(plan) = &p.plan {
+            let n = count.fetch_add(1, Ordering::Relaxed) + 1;
+            println!(
+                "new plan {n}: cost {}, {} steps, found after {:.3}s ({} states expanded)",
+                plan.cost,
+                plan.len(),
+                p.elapsed.as_secs_f64(),
+                p.expanded
+            );
+        }
+    })
+}
+
+/// For a satisficing search's plan: which of the anytime plans it is, and
+/// its cost against the lower bound (`plan cost 52, lower bound 44 (...),
+/// gap 18%`).
+fn quality_line(planned: &Planned, config: &SearchConfig) -> Option<String> {
+    let plan = planned.solution.as_ref()?;
+    if config.is_optimal() {
+        return None;
+    }
+    let quality = planned.quality(config)?.describe(plan.plan.cost);
+    Some(match planned.improvements.last() {
+        Some(best) => format!(
+            "best plan: new plan {}, found after {:.3}s; {quality}",
+            planned.improvements.len(),
+            best.elapsed.as_secs_f64()
+        ),
+        None => quality,
+    })
 }
 
 /// The scenario's size and goal, as `run` prints them first.

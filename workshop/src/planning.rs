@@ -23,9 +23,13 @@
 
 use planners::config::SearchConfig;
 use planners::pddl::ast::Problem;
+use planners::task::Cost;
 use planners::Plan;
-use planners::{Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Stats, Unsolvability};
+use planners::{
+    Limit, Limits, LowerBound, Outcome, PlanError, Planner, PlanningInput, Stats, Unsolvability,
+};
 
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use crate::execution::exact::schedule_exact;
@@ -113,11 +117,88 @@ pub struct Planned {
     pub outcome: Outcome,
     /// `Some` exactly when the outcome is [`Outcome::Solved`].
     pub solution: Option<Solution>,
+    /// The plans an anytime search reported as it improved on them, in
+    /// the order found (each cheaper than the one before, the last being
+    /// the outcome's plan); empty for a single search, and for a backend
+    /// that does not report its plans as it finds them (Fast Downward).
+    pub improvements: Vec<Improvement>,
+    /// An admissible lower bound on the cost of every plan, computed for a
+    /// satisficing configuration ([`SearchConfig::is_optimal`] false) on
+    /// the same problem; `None` for an optimal one, whose plan is its own
+    /// bound, and when it could not be computed in time.
+    pub lower_bound: Option<LowerBound>,
+}
+
+/// A plan an anytime search found and reported before its end.
+#[derive(Clone, Debug)]
+pub struct Improvement {
+    /// The plan, as the backend reported it.
+    pub plan: Arc<Plan>,
+    /// When it was found, from the start of the backend's call.
+    pub elapsed: Duration,
+    /// States expanded until then.
+    pub expanded: u64,
 }
 
 impl Planned {
     pub fn stats(&self) -> &Stats {
         self.outcome.stats()
+    }
+
+    /// The outcome's plan with its bound: `Optimal` when the configuration
+    /// is optimal, else its [`Planned::lower_bound`].
+    pub fn quality(&self, config: &SearchConfig) -> Option<Quality> {
+        let plan = self.outcome.plan()?;
+        Some(Quality::of(
+            plan.cost,
+            config.is_optimal(),
+            self.lower_bound,
+        ))
+    }
+}
+
+/// How good a plan is known to be.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Quality {
+    /// An optimal search found it: its cost is the optimum.
+    Optimal,
+    /// A satisficing search found it; the bound is admissible and below
+    /// its cost.
+    Bounded(LowerBound),
+    /// A satisficing search found it and no bound was computed.
+    Unknown,
+}
+
+impl Quality {
+    /// The quality of a plan of cost `cost`.
+    pub fn of(cost: Cost, optimal: bool, bound: Option<LowerBound>) -> Quality {
+        match bound {
+            _ if optimal => Quality::Optimal,
+            Some(bound) if bound.cost >= cost => Quality::Optimal,
+            Some(bound) => Quality::Bounded(bound),
+            None => Quality::Unknown,
+        }
+    }
+
+    /// `plan cost 52, lower bound 44 (h^LM-cut of the initial state), gap
+    /// 18%` (the gap relative to the bound), `plan cost 10, optimal`
+    /// (proved by the search, or by a bound equal to the cost), or `plan
+    /// cost 52, no lower bound computed`.
+    pub fn describe(&self, cost: Cost) -> String {
+        match self {
+            Quality::Optimal => format!("plan cost {cost}, optimal"),
+            Quality::Bounded(bound) => {
+                let gap = bound
+                    .gap(cost)
+                    .map_or("unbounded".to_string(), |g| format!("{:.0}%", g * 100.0));
+                format!(
+                    "plan cost {cost}, lower bound {} ({} of the initial state), gap {gap}",
+                    bound.cost,
+                    bound.source.name(),
+                )
+            }
+            Quality::Unknown => format!("plan cost {cost}, no lower bound computed"),
+        }
     }
 }
 
@@ -135,11 +216,11 @@ pub const ALIASES: [planners::config::Alias; 1] = [planners::config::Alias {
 }];
 
 /// The default search of `armplan run` and of the window: optimal search
-/// (`astar(lmcut())`) where it finishes quickly, lazy greedy FF with
-/// preferred operators otherwise (on the large warehouse its plans are
-/// cheaper than `lama-first`'s, 52 steps against 110, and nothing improves
-/// either yet); the block count decides, as a proxy for the size of the
-/// state space.
+/// (`astar(lmcut())`) where it finishes quickly, the anytime
+/// `seq-sat-lama-2011` otherwise, which reports each cheaper plan as it
+/// finds it and keeps searching until the time limit (or until a bound
+/// proves its plan optimal); the block count decides, as a proxy for the
+/// size of the state space.
 pub fn default_config(world: &World) -> &'static str {
     if world.workspace().blocks().len() <= OPTIMAL_DEFAULT_MAX_BLOCKS {
         OPTIMAL_DEFAULT
@@ -153,7 +234,7 @@ pub const OPTIMAL_DEFAULT_MAX_BLOCKS: usize = 10;
 /// [`default_config`]'s optimal search.
 pub const OPTIMAL_DEFAULT: &str = "astar(lmcut())";
 /// [`default_config`]'s satisficing search.
-pub const SATISFICING_DEFAULT: &str = "lazy_greedy([ff()], preferred=[ff()])";
+pub const SATISFICING_DEFAULT: &str = "seq-sat-lama-2011";
 
 /// Name prefix of Fast Downward's per-call working directories.
 pub const FD_TEMP_PREFIX: &str = "armplan-fd-";
@@ -205,24 +286,103 @@ pub fn plan(
     config: &SearchConfig,
     limits: &Limits,
 ) -> Result<Planned, PlanningError> {
+    plan_reporting(world, goal, name, planner, config, limits, &|_| {})
+}
+
+/// [`plan`], calling `on_bound` with the lower bound as soon as it is
+/// known, before the search (the window shows it beside each plan of an
+/// anytime search as it arrives).
+///
+/// For a satisficing configuration the bound
+/// ([`planners::lower_bound`] on the problem, with the landmark heuristic
+/// when [`BOUND_WITH_LANDMARKS`]) is computed first, within [`BOUND_TIME`]
+/// and `limits`; its time counts towards `limits.time`, the search gets
+/// the rest. Each plan the backend reports through `limits.progress` is
+/// recorded as an [`Improvement`].
+pub fn plan_reporting(
+    world: &World,
+    goal: &Goal,
+    name: &str,
+    planner: &dyn Planner,
+    config: &SearchConfig,
+    limits: &Limits,
+    on_bound: &dyn Fn(&LowerBound),
+) -> Result<Planned, PlanningError> {
     goal.validate(world)?;
+    let started = Instant::now();
     let domain = crate::pddl::export::domain_for(world.workspace());
     let problem = crate::pddl::export::problem(world, goal, name);
+    let lower_bound = if config.is_optimal() {
+        None
+    } else {
+        let bound_limits = Limits {
+            time: Some(limits.time.map_or(BOUND_TIME, |t| t.min(BOUND_TIME))),
+            ..limits.clone()
+        };
+        // A task our grounder refuses fails the native search with the
+        // reason; for another backend the plan is then only unbounded.
+        planners::lower_bound(domain, &problem, &bound_limits, BOUND_WITH_LANDMARKS)
+            .ok()
+            .flatten()
+    };
+    if let Some(b) = &lower_bound {
+        on_bound(b);
+    }
+    let improvements = Arc::new(Mutex::new(Vec::new()));
+    let search_limits = Limits {
+        time: limits.time.map(|t| t.saturating_sub(started.elapsed())),
+        progress: Some(recording(limits.progress.clone(), improvements.clone())),
+        ..limits.clone()
+    };
     let outcome = planner.solve(
         PlanningInput {
             domain,
             problem: &problem,
         },
         config,
-        limits,
+        &search_limits,
     )?;
     let backend = planner.name().to_string();
     let solution = checked_solution(world, goal, &problem, &outcome, &backend)?;
+    let improvements = improvements
+        .lock()
+        .map(|mut v| std::mem::take(&mut *v))
+        .unwrap_or_default();
     Ok(Planned {
         backend,
         problem,
         outcome,
         solution,
+        improvements,
+        lower_bound,
+    })
+}
+
+/// The most [`plan_reporting`] spends on the lower bound.
+pub const BOUND_TIME: Duration = Duration::from_secs(5);
+/// Whether the lower bound also takes the optimal landmark cost
+/// partitioning (besides LM-cut).
+pub const BOUND_WITH_LANDMARKS: bool = true;
+
+/// A progress callback that records each reported plan in `into`, then
+/// passes the report on to `inner`.
+fn recording(
+    inner: Option<planners::ProgressFn>,
+    into: Arc<Mutex<Vec<Improvement>>>,
+) -> planners::ProgressFn {
+    Arc::new(move |p: &planners::Progress| {
+        if let Some(plan) = &p.plan {
+            if let Ok(mut v) = into.lock() {
+                v.push(Improvement {
+                    plan: plan.clone(),
+                    elapsed: p.elapsed,
+                    expanded: p.expanded,
+                });
+            }
+        }
+        if let Some(f) = &inner {
+            f(p);
+        }
     })
 }
 
@@ -322,6 +482,8 @@ pub fn plan_for_makespan(
         problem,
         outcome,
         solution,
+        improvements: Vec::new(),
+        lower_bound: None,
     };
     Ok((planned, search))
 }
