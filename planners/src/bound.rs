@@ -10,8 +10,10 @@
 //!   effects; `hmax()` on the others, which LM-cut does not support;
 //! - with [`BoundOptions::landmarks`], also
 //!   `landmark_cost_partitioning(lm_rhw(), cost_partitioning=optimal)`
-//!   (Karpas & Domshlak 2009), whose landmark generation costs more; it is
-//!   skipped when the deadline has passed once LM-cut is done.
+//!   (Karpas & Domshlak 2009), whose landmark generation costs more (about
+//!   twenty times LM-cut's evaluation on IPC blocksworld and depots); it
+//!   is skipped when that estimate would pass the deadline. Neither
+//!   evaluation can be interrupted once started.
 //!
 //! Each heuristic is one evaluation of one state, computed on the same
 //! ground task the search plans on ([`lower_bound`] grounds a parsed task
@@ -78,13 +80,18 @@ impl LowerBound {
     }
 }
 
+/// How many times LM-cut's time on the initial state the landmark
+/// heuristic is expected to take (graph and evaluation).
+const LANDMARK_FACTOR: u32 = 20;
+
 /// What [`initial_lower_bound`] computes.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct BoundOptions {
     /// Also compute the optimal landmark cost partitioning (more expensive
     /// than LM-cut; see the module documentation).
     pub landmarks: bool,
-    /// No heuristic after LM-cut starts once this has passed.
+    /// The landmark heuristic does not start when it is expected to end
+    /// after this.
     pub deadline: Option<Instant>,
 }
 
@@ -106,7 +113,12 @@ pub fn initial_lower_bound(task: &Task, options: &BoundOptions) -> Option<LowerB
         source,
         time: Duration::ZERO,
     };
-    let in_time = options.deadline.is_none_or(|d| Instant::now() < d);
+    // The landmark heuristic's graph costs about LANDMARK_FACTOR times
+    // LM-cut's evaluation; it is skipped when that would pass the deadline.
+    let estimate = start.elapsed().saturating_mul(LANDMARK_FACTOR);
+    let in_time = options
+        .deadline
+        .is_none_or(|d| Instant::now() + estimate < d);
     if options.landmarks && in_time {
         let mut h = LandmarkCostPartitioning::new(
             task,

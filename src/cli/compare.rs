@@ -84,24 +84,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         .map(|s| workshop::planning::parse_config(s).map_err(|e| anyhow::anyhow!("--search: {e}")))
         .collect::<anyhow::Result<Vec<_>>>()?;
     let backends = make_backends(args.backends.as_deref(), args.fd_path.as_deref())?;
-    let (base_backend, base_config) = match &args.baseline {
-        Some(b) => {
-            let (backend, config) = b
-                .split_once(':')
-                .context("--baseline must be BACKEND:CONFIG, e.g. fast-downward:astar(lmcut())")?;
-            let config = workshop::planning::parse_config(config)
-                .map_err(|e| anyhow::anyhow!("--baseline: {e}"))?
-                .to_string();
-            if !backends.iter().any(|x| x.name == backend) {
-                bail!("--baseline names backend `{backend}`, which is not in --backends");
-            }
-            if !configs.iter().any(|c| c.to_string() == config) {
-                bail!("--baseline names configuration `{config}`, which is not a --search");
-            }
-            (backend.to_string(), config)
-        }
-        None => (backends[0].name.clone(), configs[0].to_string()),
-    };
+    let (base_backend, base_config) = baseline(args.baseline.as_deref(), &backends, &configs)?;
     let tasks = compare::tasks::load(&args.tasks)?;
 
     let limits = Limits {
@@ -138,33 +121,68 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     bar.finish_and_clear();
     compare::apply_baseline(&mut rows, &base_backend, &base_config);
 
-    let baseline = format!("{base_backend}:{base_config}");
-    print!("{}", report::markdown(&rows, &baseline));
-    println!();
-    print!("{}", report::coverage_by_domain(&rows));
-    let names: Vec<&str> = backends.iter().map(|b| b.name.as_str()).collect();
-    if names.len() >= 2 {
-        println!();
-        print!("{}", report::ratio_summary(&rows, names[0], names[1]));
-    }
-    let errors = report::errors(&rows);
-    for e in &errors {
-        eprintln!("armplan compare: {e}");
-    }
-    if let Some(path) = &args.csv {
-        report::write_atomically(path, report::csv(&rows).as_bytes())?;
-    }
-    if let Some(stem) = &args.plot {
-        let written = compare::plot::write(&rows, stem, limits.time.unwrap_or_default())?;
-        let names: Vec<String> = written.iter().map(|p| p.display().to_string()).collect();
-        eprintln!("armplan compare: wrote {}", names.join(", "));
-    }
+    print_reports(&rows, &format!("{base_backend}:{base_config}"), &backends);
+    write_outputs(&args, &rows, limits.time.unwrap_or_default())?;
     let any_error = rows.iter().any(|r| matches!(r.status, Status::Error(_)));
     Ok(if any_error {
         ExitCode::from(1)
     } else {
         ExitCode::SUCCESS
     })
+}
+
+/// The baseline of `--baseline BACKEND:CONFIG`, or the first backend with
+/// the first configuration, as (backend name, configuration label).
+fn baseline(
+    arg: Option<&str>,
+    backends: &[Backend],
+    configs: &[planners::SearchConfig],
+) -> anyhow::Result<(String, String)> {
+    let Some(b) = arg else {
+        return Ok((backends[0].name.clone(), compare::config_label(&configs[0])));
+    };
+    let (backend, config) = b
+        .split_once(':')
+        .context("--baseline must be BACKEND:CONFIG, e.g. fast-downward:astar(lmcut())")?;
+    let config = workshop::planning::parse_config(config)
+        .map(|c| compare::config_label(&c))
+        .map_err(|e| anyhow::anyhow!("--baseline: {e}"))?;
+    if !backends.iter().any(|x| x.name == backend) {
+        bail!("--baseline names backend `{backend}`, which is not in --backends");
+    }
+    if !configs.iter().any(|c| compare::config_label(c) == config) {
+        bail!("--baseline names configuration `{config}`, which is not a --search");
+    }
+    Ok((backend.to_string(), config))
+}
+
+/// The Markdown table, the coverage by domain, the ratio summary of the
+/// first two backends on stdout, and the errors on stderr.
+fn print_reports(rows: &[compare::Row], baseline: &str, backends: &[Backend]) {
+    print!("{}", report::markdown(rows, baseline));
+    println!();
+    print!("{}", report::coverage_by_domain(rows));
+    let names: Vec<&str> = backends.iter().map(|b| b.name.as_str()).collect();
+    if names.len() >= 2 {
+        println!();
+        print!("{}", report::ratio_summary(rows, names[0], names[1]));
+    }
+    for e in &report::errors(rows) {
+        eprintln!("armplan compare: {e}");
+    }
+}
+
+/// The CSV and plot files asked for.
+fn write_outputs(args: &Args, rows: &[compare::Row], time_limit: Duration) -> anyhow::Result<()> {
+    if let Some(path) = &args.csv {
+        report::write_atomically(path, report::csv(rows).as_bytes())?;
+    }
+    if let Some(stem) = &args.plot {
+        let written = compare::plot::write(rows, stem, time_limit)?;
+        let names: Vec<String> = written.iter().map(|p| p.display().to_string()).collect();
+        eprintln!("armplan compare: wrote {}", names.join(", "));
+    }
+    Ok(())
 }
 
 /// The backends of `--backends`, or the default set without the ones this

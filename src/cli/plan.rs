@@ -158,101 +158,30 @@ fn search_string(args: &Args) -> Result<String, String> {
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let start = Instant::now();
-    let config_text = match search_string(&args) {
-        Ok(s) => s,
-        Err(message) => {
-            eprintln!("armplan plan: {message}");
-            return Ok(ExitCode::from(exit::SEARCH_INPUT_ERROR));
-        }
+    let (config, domain_text, problem_text) = match read_inputs(&args) {
+        Ok(inputs) => inputs,
+        Err(code) => return Ok(code),
     };
-    let config = match workshop::planning::parse_config(&config_text) {
-        Ok(c) => c,
-        Err(e) => {
-            eprintln!("armplan plan: {}", describe_config_error(&e));
-            return Ok(ExitCode::from(exit::SEARCH_INPUT_ERROR));
-        }
-    };
-    let texts = crate::input::read_pddl(&args.domain, "domain")
-        .and_then(|d| crate::input::read_pddl(&args.problem, "problem").map(|p| (d, p)));
-    let (domain_text, problem_text) = match texts {
-        Ok(t) => t,
-        Err(e) => {
-            eprintln!("armplan plan: {e}");
-            return Ok(ExitCode::from(match e {
-                crate::input::ReadError::Io(_) => exit::DRIVER_INPUT_ERROR,
-                crate::input::ReadError::Bytes(_) => exit::PDDL_INPUT_ERROR,
-            }));
-        }
-    };
-    if let Err(e) = remove_stale_plan(&args.plan_file) {
-        eprintln!("armplan plan: {e:#}");
-        return Ok(ExitCode::from(exit::DRIVER_INPUT_ERROR));
-    }
-
     let cancel = Arc::new(AtomicBool::new(false));
     install_ctrl_c(cancel.clone());
     let resolved = crate::backend::or_native("plan", args.backend, args.fd_path.as_deref());
     let printer = std::io::stderr().is_terminal().then(progress_printer);
     let anytime = (config.is_anytime() && resolved.backend == Backend::Native)
         .then(|| Arc::new(AnytimeWriter::new(&args.plan_file, printer.is_some())));
-    let progress = match (&anytime, &printer) {
-        (None, p) => p.clone(),
-        (Some(writer), p) => {
-            let writer = writer.clone();
-            let p = p.clone();
-            let f: planners::ProgressFn = Arc::new(move |progress: &Progress| {
-                writer.report(progress);
-                if let Some(p) = &p {
-                    p(progress);
-                }
-            });
-            Some(f)
-        }
-    };
     let limits = Limits {
         time: args.time_limit,
         memory_mb: args.memory_limit,
         cancel: Some(cancel.clone()),
-        progress: progress.clone(),
+        progress: progress_callback(anytime.clone(), printer.clone()),
     };
-    match (&config.non_unit, &config.alias) {
-        // An alias with Fast Downward's --if-unit-cost branches: the
-        // grounded task decides which one runs.
-        (Some(other), Some(alias)) => {
-            println!("Search configuration: {alias}");
-            println!(
-                "  if every operator costs 1: {}",
-                config.for_task_costs(true)
-            );
-            println!("  otherwise: {other}");
-        }
-        _ => println!("Search configuration: {config}"),
-    }
-    let domain_file = args.domain.display().to_string();
-    let problem_file = args.problem.display().to_string();
-    let result = match resolved.backend {
-        Backend::Native => planners::solve_text(
-            planners::PddlText {
-                domain: &domain_text,
-                domain_file: &domain_file,
-                problem: &problem_text,
-                problem_file: &problem_file,
-            },
-            &config,
-            &limits,
-        ),
-        // The project's parser reads the files first, so input errors get
-        // the same located messages whichever backend runs.
-        _ => planners::pddl::parse_task(&domain_text, &domain_file, &problem_text, &problem_file)
-            .map_err(PlanError::from)
-            .and_then(|(domain, problem)| {
-                let input = planners::PlanningInput {
-                    domain: &domain,
-                    problem: &problem,
-                };
-                resolved.planner.solve(input, &config, &limits)
-            }),
+    print_config(&config);
+    let text = planners::PddlText {
+        domain: &domain_text,
+        domain_file: &args.domain.display().to_string(),
+        problem: &problem_text,
+        problem_file: &args.problem.display().to_string(),
     };
+    let result = solve(&resolved, text, &config, &limits);
     if printer.is_some() {
         // End the progress line.
         eprint!("\r\x1b[K");
@@ -267,6 +196,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     }
     let mut out = String::new();
     let code = report_outcome(&mut out, &config, &outcome, start);
+    if let Some(plan) = outcome.plan() {
+        out.push_str(&quality_line(text, &config, plan.cost));
+    }
     // An anytime search wrote each of its plans as it found them (the best
     // one last), as Fast Downward does, and no unnumbered plan file.
     let written = anytime.as_ref().is_some_and(|w| w.count() > 0);
@@ -279,6 +211,129 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     }
     print!("{out}");
     Ok(ExitCode::from(code))
+}
+
+/// The configuration and the two PDDL texts of `args`, with the stale
+/// plan files removed; or the exit code of the input error, said on
+/// stderr.
+fn read_inputs(args: &Args) -> Result<(SearchConfig, String, String), ExitCode> {
+    let fail = |message: String, code: u8| {
+        eprintln!("armplan plan: {message}");
+        ExitCode::from(code)
+    };
+    let config_text = search_string(args).map_err(|m| fail(m, exit::SEARCH_INPUT_ERROR))?;
+    let config = workshop::planning::parse_config(&config_text)
+        .map_err(|e| fail(describe_config_error(&e), exit::SEARCH_INPUT_ERROR))?;
+    let texts = crate::input::read_pddl(&args.domain, "domain")
+        .and_then(|d| crate::input::read_pddl(&args.problem, "problem").map(|p| (d, p)));
+    let (domain_text, problem_text) = texts.map_err(|e| {
+        let code = match e {
+            crate::input::ReadError::Io(_) => exit::DRIVER_INPUT_ERROR,
+            crate::input::ReadError::Bytes(_) => exit::PDDL_INPUT_ERROR,
+        };
+        fail(e.to_string(), code)
+    })?;
+    remove_stale_plan(&args.plan_file)
+        .map_err(|e| fail(format!("{e:#}"), exit::DRIVER_INPUT_ERROR))?;
+    Ok((config, domain_text, problem_text))
+}
+
+/// The progress callback: the anytime plan writer and the terminal's
+/// progress line, either, both or none.
+fn progress_callback(
+    anytime: Option<Arc<AnytimeWriter>>,
+    printer: Option<planners::ProgressFn>,
+) -> Option<planners::ProgressFn> {
+    let Some(writer) = anytime else {
+        return printer;
+    };
+    Some(Arc::new(move |progress: &Progress| {
+        writer.report(progress);
+        if let Some(p) = &printer {
+            p(progress);
+        }
+    }))
+}
+
+/// The `Search configuration:` lines.
+fn print_config(config: &SearchConfig) {
+    match (&config.non_unit, &config.alias) {
+        // An alias with Fast Downward's --if-unit-cost branches: the
+        // grounded task decides which one runs.
+        (Some(other), Some(alias)) => {
+            println!("Search configuration: {alias}");
+            println!(
+                "  if every operator costs 1: {}",
+                config.for_task_costs(true)
+            );
+            println!("  otherwise: {other}");
+        }
+        _ => println!("Search configuration: {config}"),
+    }
+}
+
+/// Runs the chosen backend on the PDDL texts.
+fn solve(
+    resolved: &crate::backend::Resolved,
+    text: planners::PddlText<'_>,
+    config: &SearchConfig,
+    limits: &Limits,
+) -> Result<Outcome, PlanError> {
+    match resolved.backend {
+        Backend::Native => planners::solve_text(text, config, limits),
+        // The project's parser reads the files first, so input errors get
+        // the same located messages whichever backend runs.
+        _ => planners::pddl::parse_task(
+            text.domain,
+            text.domain_file,
+            text.problem,
+            text.problem_file,
+        )
+        .map_err(PlanError::from)
+        .and_then(|(domain, problem)| {
+            let input = planners::PlanningInput {
+                domain: &domain,
+                problem: &problem,
+            };
+            resolved.planner.solve(input, config, limits)
+        }),
+    }
+}
+
+/// `Plan quality: plan cost 52, lower bound 44 (h^LM-cut of the initial
+/// state), gap 18%`, the bound computed on the native grounding of the same
+/// files within [`workshop::planning::BOUND_TIME`] (not counted in the
+/// times above), or `Plan quality: plan cost 10, optimal` for an optimal
+/// configuration.
+fn quality_line(
+    text: planners::PddlText<'_>,
+    config: &SearchConfig,
+    cost: planners::Cost,
+) -> String {
+    let bound = (!config.is_optimal())
+        .then(|| {
+            let (domain, problem) = planners::pddl::parse_task(
+                text.domain,
+                text.domain_file,
+                text.problem,
+                text.problem_file,
+            )
+            .ok()?;
+            let limits = Limits {
+                time: Some(workshop::planning::BOUND_TIME),
+                ..Limits::default()
+            };
+            let with_landmarks = workshop::planning::BOUND_WITH_LANDMARKS;
+            planners::lower_bound(&domain, &problem, &limits, with_landmarks)
+                .ok()
+                .flatten()
+        })
+        .flatten();
+    let quality = workshop::planning::Quality::of(cost, config.is_optimal(), bound);
+    let time = bound.map_or(String::new(), |b| {
+        format!(" (bound computed in {:.3}s)", b.time.as_secs_f64())
+    });
+    format!("Plan quality: {}{time}\n", quality.describe(cost))
 }
 
 fn describe_config_error(e: &ConfigError) -> String {

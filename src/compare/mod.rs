@@ -87,6 +87,20 @@ pub struct Row {
     /// schedule and the lower bound it proved (equal when it is optimal).
     pub makespan: Option<usize>,
     pub makespan_bound: Option<usize>,
+    /// For a plan: an admissible lower bound on the task's optimal cost,
+    /// the plan's cost when the configuration is optimal
+    /// ([`planners::lower_bound`] on the same task otherwise, not charged
+    /// to the row's times); with the heuristic that gave it (`None` for an
+    /// optimal configuration).
+    pub cost_bound: Option<Cost>,
+    pub cost_bound_source: Option<planners::BoundSource>,
+    /// For a plan: when the first plan and the returned (best) plan were
+    /// found, from the start of the call. A single search's only plan is
+    /// both, found at the end of its search; an anytime search reports
+    /// each of its plans (the native planner does; Fast Downward's are
+    /// read at the end, so both are its total time).
+    pub first_plan_at: Option<Duration>,
+    pub best_plan_at: Option<Duration>,
 }
 
 /// A backend in the grid, under the name the report uses.
@@ -117,13 +131,19 @@ pub fn run_cell(
         problem: &task.problem,
     };
     reset_peak_memory();
+    let found = std::sync::Arc::new(Mutex::new(Vec::new()));
+    let limits = &Limits {
+        progress: Some(plan_times(limits.progress.clone(), found.clone())),
+        ..limits.clone()
+    };
     let start = Instant::now();
     let result = backend.planner.solve(input, config, limits);
     let wall = start.elapsed() + task.load_time;
+    let found = found.lock().map(|v| v.clone()).unwrap_or_default();
     let mut row = Row {
         task: task.name.clone(),
         backend: backend.name.clone(),
-        config: config.to_string(),
+        config: config_label(config),
         status: Status::NoPlan,
         cost: None,
         length: None,
@@ -134,6 +154,10 @@ pub fn run_cell(
         ratio: None,
         makespan: None,
         makespan_bound: None,
+        cost_bound: None,
+        cost_bound_source: None,
+        first_plan_at: None,
+        best_plan_at: None,
     };
     let outcome = match result {
         Ok(o) => o,
@@ -155,6 +179,10 @@ pub fn run_cell(
                     row.makespan = Some(m);
                     row.makespan_bound = Some(bound);
                 }
+                let at_end = stats.total_time;
+                row.first_plan_at = Some(found.first().copied().unwrap_or(at_end));
+                row.best_plan_at = Some(found.last().copied().unwrap_or(at_end));
+                set_cost_bound(&mut row, task, config, plan.cost);
                 Status::Solved
             }
             Err(why) => Status::Error(format!("invalid plan: {why}")),
@@ -165,6 +193,48 @@ pub fn run_cell(
         Outcome::Cancelled { .. } => Status::Cancelled,
     };
     row
+}
+
+/// How a row names its configuration: an alias by its name (an alias's
+/// expansion runs to thousands of characters), anything else in Fast
+/// Downward's syntax.
+pub fn config_label(config: &SearchConfig) -> String {
+    config.alias.clone().unwrap_or_else(|| config.to_string())
+}
+
+/// A progress callback that records when each reported plan was found,
+/// then passes the report on to `inner`.
+fn plan_times(
+    inner: Option<planners::ProgressFn>,
+    into: std::sync::Arc<Mutex<Vec<Duration>>>,
+) -> planners::ProgressFn {
+    std::sync::Arc::new(move |p: &planners::Progress| {
+        if p.plan.is_some() {
+            if let Ok(mut v) = into.lock() {
+                v.push(p.elapsed);
+            }
+        }
+        if let Some(f) = &inner {
+            f(p);
+        }
+    })
+}
+
+/// Fills the row's lower bound on the optimal cost (see [`Row::cost_bound`]).
+fn set_cost_bound(row: &mut Row, task: &Task, config: &SearchConfig, cost: Cost) {
+    if config.is_optimal() {
+        row.cost_bound = Some(cost);
+        return;
+    }
+    let limits = Limits {
+        time: Some(workshop::planning::BOUND_TIME),
+        ..Limits::default()
+    };
+    let landmarks = workshop::planning::BOUND_WITH_LANDMARKS;
+    if let Ok(Some(b)) = planners::lower_bound(&task.domain, &task.problem, &limits, landmarks) {
+        row.cost_bound = Some(b.cost.min(cost));
+        row.cost_bound_source = Some(b.source);
+    }
 }
 
 /// The exact scheduler's makespan of `plan` on `world`'s arms and the
@@ -368,6 +438,10 @@ mod tests {
             ratio: None,
             makespan: None,
             makespan_bound: None,
+            cost_bound: None,
+            cost_bound_source: None,
+            first_plan_at: None,
+            best_plan_at: None,
         }
     }
 

@@ -60,29 +60,58 @@ pub fn markdown(rows: &[Row], baseline: &str) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "| task | backend | configuration | solved | cost | length | makespan | makespan lower bound | expanded | search time | total time | peak memory | time vs {baseline} |"
+        "| task | backend | configuration | solved | cost | cost lower bound | length | makespan | makespan lower bound | expanded | search time | total time | first / best plan at | peak memory | time vs {baseline} |"
     );
-    s.push_str("|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    s.push_str("|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for r in rows {
         let _ = writeln!(
             s,
-            "| {} | {} | `{}` | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | `{}` | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             r.task,
             r.backend,
             r.config,
             r.status,
             opt(r.cost, |c| c.to_string()),
+            cost_bound_cell(r),
             opt(r.length, |l| l.to_string()),
             opt(r.makespan, |m| m.to_string()),
             opt(r.makespan_bound, |m| m.to_string()),
             opt(r.expanded, |e| e.to_string()),
             opt(r.search_time, seconds),
             seconds(r.total_time),
+            plan_times_cell(r),
             opt(r.peak_memory_kb, memory),
             opt(r.ratio, ratio),
         );
     }
     s
+}
+
+/// `44 (optimal)` when the bound is the cost, `33 (h^LM-cut, gap 33%)`
+/// otherwise, `—` without a plan or a bound.
+fn cost_bound_cell(r: &Row) -> String {
+    match (r.cost, r.cost_bound) {
+        (Some(c), Some(b)) if b >= c => format!("{b} (optimal)"),
+        (Some(c), Some(b)) => {
+            let source = r.cost_bound_source.map_or("bound", |s| s.name());
+            let gap = if b == 0 {
+                "unbounded".to_string()
+            } else {
+                format!("{:.0}%", (c - b) as f64 / b as f64 * 100.0)
+            };
+            format!("{b} ({source}, gap {gap})")
+        }
+        _ => DASH.to_string(),
+    }
+}
+
+/// `0.912 s / 4.21 s`, or a single time when the first plan is the best.
+fn plan_times_cell(r: &Row) -> String {
+    match (r.first_plan_at, r.best_plan_at) {
+        (Some(f), Some(b)) if f == b => seconds(b),
+        (Some(f), Some(b)) => format!("{} / {}", seconds(f), seconds(b)),
+        _ => DASH.to_string(),
+    }
 }
 
 /// The domain of a task, for the coverage table: the PDDL domain of a
@@ -168,7 +197,7 @@ fn csv_field(s: &str) -> String {
 /// The CSV form: one header line, then one line per row.
 pub fn csv(rows: &[Row]) -> String {
     let mut s = String::from(
-        "task,backend,configuration,status,cost,length,makespan,makespan_lower_bound,expanded,search_time_s,total_time_s,peak_memory_kb,ratio,error\n",
+        "task,backend,configuration,status,cost,cost_lower_bound,cost_lower_bound_source,length,makespan,makespan_lower_bound,expanded,search_time_s,total_time_s,first_plan_s,best_plan_s,peak_memory_kb,ratio,error\n",
     );
     let num = |v: Option<String>| v.unwrap_or_default();
     for r in rows {
@@ -182,12 +211,16 @@ pub fn csv(rows: &[Row]) -> String {
             r.config.clone(),
             r.status.to_string(),
             num(r.cost.map(|c| c.to_string())),
+            num(r.cost_bound.map(|c| c.to_string())),
+            num(r.cost_bound_source.map(|s| s.name().to_string())),
             num(r.length.map(|l| l.to_string())),
             num(r.makespan.map(|m| m.to_string())),
             num(r.makespan_bound.map(|m| m.to_string())),
             num(r.expanded.map(|e| e.to_string())),
             num(r.search_time.map(|t| format!("{:.6}", t.as_secs_f64()))),
             format!("{:.6}", r.total_time.as_secs_f64()),
+            num(r.first_plan_at.map(|t| format!("{:.6}", t.as_secs_f64()))),
+            num(r.best_plan_at.map(|t| format!("{:.6}", t.as_secs_f64()))),
             num(r.peak_memory_kb.map(|m| m.to_string())),
             num(r.ratio.map(|x| format!("{x:.4}"))),
             error,

@@ -359,7 +359,7 @@ pub fn plan_reporting(
 }
 
 /// The most [`plan_reporting`] spends on the lower bound.
-pub const BOUND_TIME: Duration = Duration::from_secs(5);
+pub const BOUND_TIME: Duration = Duration::from_secs(3);
 /// Whether the lower bound also takes the optimal landmark cost
 /// partitioning (besides LM-cut).
 pub const BOUND_WITH_LANDMARKS: bool = true;
