@@ -52,7 +52,6 @@ const TO_SPLIT: &[(&str, &str)] = &[
     ("planners/src/landmarks/fdr.rs", "new"),
     ("planners/src/native.rs", "solve_from"),
     ("planners/src/search/lazy.rs", "visit"),
-    ("src/cli/gui.rs", "run"),
     ("src/compare/plot.rs", "draw_scatter"),
     ("src/fuzz/ui.rs", "act"),
     ("src/gui/animation.rs", "pose"),

@@ -64,6 +64,11 @@ pub struct Args {
     /// What Plan minimises: cost (the default) or makespan
     #[arg(long, value_name = "OBJECTIVE")]
     pub objective: Option<String>,
+    /// Planning time limit, in seconds (default 300); an anytime search
+    /// (seq-sat-lama-2011, the default above 10 blocks) runs until it, or
+    /// until Cancel, which keeps its best plan
+    #[arg(long, value_name = "SECONDS")]
+    pub time_limit: Option<f64>,
 }
 
 fn parse_size(s: &str) -> anyhow::Result<(u32, u32)> {
@@ -86,65 +91,7 @@ fn parse_size(s: &str) -> anyhow::Result<(u32, u32)> {
 }
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
-    let mut opts = GuiOptions::default();
-    for step in &args.after {
-        match step.trim() {
-            "plan" => opts.after_plan = true,
-            "execute" => {
-                opts.after_plan = true;
-                opts.after_execute = true;
-            }
-            "step" => {
-                opts.after_plan = true;
-                opts.after_step = true;
-            }
-            "compare" => opts.after_compare = true,
-            other => {
-                anyhow::bail!(
-                    "unknown --after step `{other}`; use plan, plan,execute, plan,step or compare"
-                )
-            }
-        }
-    }
-    if let Some(s) = &args.size {
-        (opts.width, opts.height) = parse_size(s)?;
-    }
-    if let Some(v) = &args.view {
-        opts.view = match v.trim() {
-            "goal" => View::Goal,
-            "schedule" => View::Schedule,
-            "compare" => View::Compare,
-            other => anyhow::bail!("unknown --view `{other}`; use goal, schedule or compare"),
-        };
-    }
-    if let Some(o) = &args.objective {
-        opts.objective = match o.trim() {
-            "cost" => Objective::Cost,
-            "makespan" => Objective::Makespan,
-            other => anyhow::bail!("unknown --objective `{other}`; use cost or makespan"),
-        };
-    }
-    opts.scenario = args.scenario;
-    opts.screenshot = args.screenshot;
-    opts.bench_frames = args.bench_frames;
-    opts.test_events = args.test_events;
-    opts.search = args.search;
-    opts.backend = args.backend;
-    if let Some(path) = &args.script {
-        let text = std::fs::read_to_string(path)
-            .with_context(|| format!("cannot read the script {}", path.display()))?;
-        let lines =
-            gui::script::parse(&text).map_err(|e| anyhow::anyhow!("{}:{e}", path.display()))?;
-        anyhow::ensure!(
-            opts.screenshot.is_none() && opts.bench_frames.is_none() && !opts.after_plan,
-            "--script plays on its own: it does not combine with --screenshot, --bench-frames or --after"
-        );
-        opts.script = Some(lines);
-    }
-    opts.record = args.record;
-    opts.record_fps = args.record_fps;
-    opts.record_scale = args.record_scale;
-    opts.control_stdin = args.control_stdin;
+    let opts = options(args)?;
     let scripted = opts.screenshot.clone();
     let execute = opts.after_execute;
     let report = gui::run(opts).context("cannot run the workshop window")?;
@@ -177,6 +124,84 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         return Ok(ExitCode::from(1));
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The window's options from the command line.
+fn options(args: Args) -> anyhow::Result<GuiOptions> {
+    let mut opts = GuiOptions::default();
+    set_after(&mut opts, &args.after)?;
+    if let Some(s) = &args.size {
+        (opts.width, opts.height) = parse_size(s)?;
+    }
+    if let Some(v) = &args.view {
+        opts.view = match v.trim() {
+            "goal" => View::Goal,
+            "schedule" => View::Schedule,
+            "compare" => View::Compare,
+            other => anyhow::bail!("unknown --view `{other}`; use goal, schedule or compare"),
+        };
+    }
+    if let Some(o) = &args.objective {
+        opts.objective = match o.trim() {
+            "cost" => Objective::Cost,
+            "makespan" => Objective::Makespan,
+            other => anyhow::bail!("unknown --objective `{other}`; use cost or makespan"),
+        };
+    }
+    if let Some(t) = args.time_limit {
+        opts.time_limit = Some(
+            std::time::Duration::try_from_secs_f64(t)
+                .ok()
+                .filter(|d| !d.is_zero())
+                .context("--time-limit must be a positive number of seconds")?,
+        );
+    }
+    opts.scenario = args.scenario;
+    opts.screenshot = args.screenshot;
+    opts.bench_frames = args.bench_frames;
+    opts.test_events = args.test_events;
+    opts.search = args.search;
+    opts.backend = args.backend;
+    if let Some(path) = &args.script {
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("cannot read the script {}", path.display()))?;
+        let lines =
+            gui::script::parse(&text).map_err(|e| anyhow::anyhow!("{}:{e}", path.display()))?;
+        anyhow::ensure!(
+            opts.screenshot.is_none() && opts.bench_frames.is_none() && !opts.after_plan,
+            "--script plays on its own: it does not combine with --screenshot, --bench-frames or --after"
+        );
+        opts.script = Some(lines);
+    }
+    opts.record = args.record;
+    opts.record_fps = args.record_fps;
+    opts.record_scale = args.record_scale;
+    opts.control_stdin = args.control_stdin;
+    Ok(opts)
+}
+
+/// The `--after` steps.
+fn set_after(opts: &mut GuiOptions, steps: &[String]) -> anyhow::Result<()> {
+    for step in steps {
+        match step.trim() {
+            "plan" => opts.after_plan = true,
+            "execute" => {
+                opts.after_plan = true;
+                opts.after_execute = true;
+            }
+            "step" => {
+                opts.after_plan = true;
+                opts.after_step = true;
+            }
+            "compare" => opts.after_compare = true,
+            other => {
+                anyhow::bail!(
+                    "unknown --after step `{other}`; use plan, plan,execute, plan,step or compare"
+                )
+            }
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]

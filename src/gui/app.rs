@@ -241,6 +241,56 @@ pub struct PlanInfo {
     pub makespan_optimal: bool,
     /// The plan came from the makespan search.
     pub makespan_search: bool,
+    /// How good its cost is known to be, and the search's earlier plans.
+    pub quality: PlanQuality,
+}
+
+/// How good a plan's cost is known to be, and the plans the anytime search
+/// found before it.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PlanQuality {
+    /// An optimal configuration found it: its cost is the optimum.
+    pub optimal: bool,
+    /// An admissible lower bound on the optimal cost (satisficing searches).
+    pub lower_bound: Option<planners::LowerBound>,
+    /// Each plan the search reported, as (cost, found after), this one
+    /// last; empty for a single search.
+    pub history: Vec<(Cost, Duration)>,
+    /// The search is still running: a cheaper plan may replace this one.
+    pub searching: bool,
+}
+
+impl PlanQuality {
+    /// `optimal`, `lower bound 42 (h^LM-opt), gap 10%`, or `` when
+    /// nothing is known (a plan file).
+    pub fn bound_text(&self, cost: Cost) -> String {
+        let quality = workshop::planning::Quality::of(cost, self.optimal, self.lower_bound);
+        match quality {
+            workshop::planning::Quality::Optimal if self.optimal => "optimal".to_string(),
+            workshop::planning::Quality::Optimal => "optimal (cost = lower bound)".to_string(),
+            workshop::planning::Quality::Bounded(b) => {
+                let gap = b
+                    .gap(cost)
+                    .map_or("unbounded".to_string(), |g| format!("{:.0}%", g * 100.0));
+                format!("lower bound {} ({}), gap {gap}", b.cost, b.source.name())
+            }
+            workshop::planning::Quality::Unknown => String::new(),
+        }
+    }
+
+    /// `plans 108 (0.9 s) → 50 (2.0 s) → 46 (3.1 s)`, or `` for a single
+    /// search.
+    pub fn history_text(&self) -> String {
+        if self.history.is_empty() {
+            return String::new();
+        }
+        let plans: Vec<String> = self
+            .history
+            .iter()
+            .map(|(c, t)| format!("{c} ({:.1} s)", t.as_secs_f64()))
+            .collect();
+        format!("plans {}", plans.join(" → "))
+    }
 }
 
 impl PlanInfo {
@@ -258,6 +308,7 @@ impl PlanInfo {
             makespan_bound: solution.makespan_lower_bound,
             makespan_optimal: solution.makespan_optimal,
             makespan_search: false,
+            quality: PlanQuality::default(),
             plan: solution.plan,
             schedule: solution.schedule,
             stats,
@@ -499,6 +550,14 @@ impl App {
         self.job
             .as_ref()
             .map(|j| (j.progress(), j.elapsed(), j.is_cancelled()))
+    }
+
+    /// The running search's lower bound and the cost of its newest plan,
+    /// as far as known.
+    pub fn planning_found(&self) -> (Option<planners::LowerBound>, Option<Cost>) {
+        self.job
+            .as_ref()
+            .map_or((None, None), PlanningJob::found_summary)
     }
 
     /// Whether an execution is in progress (running or paused, not done).
@@ -978,8 +1037,20 @@ impl App {
                 search.lower_bound
             ));
         }
-        let (outcome, solution) = match outcome {
-            Ok(planned) => (planned.outcome, planned.solution),
+        let (outcome, solution, quality) = match outcome {
+            Ok(planned) => {
+                let quality = PlanQuality {
+                    optimal: request.config.is_optimal() && makespan.is_none(),
+                    lower_bound: planned.lower_bound,
+                    history: planned
+                        .improvements
+                        .iter()
+                        .map(|i| (i.plan.cost, i.elapsed))
+                        .collect(),
+                    searching: false,
+                };
+                (planned.outcome, planned.solution, quality)
+            }
             Err(PlanningError::Planner(e)) => {
                 self.error(format!("planner error: {e}"));
                 return;
@@ -1000,8 +1071,12 @@ impl App {
                     Some((_, true)) => "makespan search".to_string(),
                     _ => request.config_text,
                 };
+                if self.keep_executed_interim(&quality, solution.plan.cost) {
+                    return;
+                }
                 let mut info =
                     PlanInfo::of(solution, stats, request.backend, config, &request.world);
+                info.quality = quality;
                 if let Some((search, true)) = makespan {
                     info.makespan_search = true;
                     info.makespan_optimal = search.optimal;
@@ -1028,6 +1103,73 @@ impl App {
             }
             Outcome::Cancelled { .. } => self.info("planning cancelled".into()),
         }
+    }
+
+    /// When the plan being executed (or executed) is an earlier plan of the
+    /// search that just ended, it stays: the final result only updates its
+    /// history and says how the best plan compares. True when it stayed.
+    fn keep_executed_interim(&mut self, quality: &PlanQuality, best_cost: Cost) -> bool {
+        let Some(plan) = &mut self.plan else {
+            return false;
+        };
+        if self.exec.is_none() || !plan.quality.searching {
+            return false;
+        }
+        plan.quality.searching = false;
+        plan.quality.lower_bound = quality.lower_bound;
+        let cost = plan.cost;
+        self.info(format!(
+            "planning ended with a plan of cost {best_cost}; the plan being executed (cost {cost}) stays"
+        ));
+        true
+    }
+
+    /// Shows the newest plan of a running anytime search, checked and
+    /// scheduled, so that Execute Plan can run it before the search ends;
+    /// not while a plan is being executed.
+    fn take_interim(&mut self) {
+        let Some(job) = &self.job else { return };
+        if self.exec.is_some() {
+            return;
+        }
+        let shown = self
+            .plan
+            .as_ref()
+            .filter(|p| p.quality.searching)
+            .map_or(0, |p| p.quality.history.len());
+        let Some(found) = job.found_if_newer(shown) else {
+            return;
+        };
+        let Some((index, solution)) = found.best else {
+            return;
+        };
+        let request = job.request();
+        let stats = Stats {
+            total_time: found.plans[index].1,
+            ..Stats::default()
+        };
+        let mut info = PlanInfo::of(
+            solution,
+            stats,
+            request.backend,
+            request.config_text.clone(),
+            &request.world,
+        );
+        info.quality = PlanQuality {
+            optimal: false,
+            lower_bound: found.bound,
+            history: found.plans[..=index].to_vec(),
+            searching: true,
+        };
+        self.info(format!(
+            "new plan {}: cost {}, found after {:.1} s; Execute Plan runs it, the search goes on",
+            index + 1,
+            info.cost,
+            found.plans[index].1.as_secs_f64()
+        ));
+        self.plan = Some(info);
+        self.selected = None;
+        self.plan_scroll = None;
     }
 
     fn execute(&mut self) {
@@ -1128,6 +1270,8 @@ impl App {
             if let Some(r) = job.poll() {
                 self.job = None;
                 self.take_result(r);
+            } else {
+                self.take_interim();
             }
         }
         let speed = self.speed;
@@ -1402,8 +1546,11 @@ mod tests {
         assert!(app.planning_progress().unwrap().2, "the flag is set");
         assert!(app.wait_for_planner(Duration::from_secs(120)));
         assert_eq!(last(&app).text, "planning cancelled");
-        // Plan twice with the fast configuration: the first is dropped.
-        app.config = 1;
+        // Plan twice with a fast single search: the first is dropped.
+        app.config = CONFIGS
+            .iter()
+            .position(|c| *c == "lazy_greedy([ff()], preferred=[ff()])")
+            .unwrap();
         app.handle(UiEvent::Press(ButtonId::Plan));
         app.handle(UiEvent::Press(ButtonId::Plan));
         assert!(app
@@ -1575,8 +1722,8 @@ relations = ["arm1 holds a"]
         assert_eq!(app.menu, Some(Menu::Configs));
         app.handle(UiEvent::Press(ButtonId::Config(0)));
         assert_eq!(app.config_text(), "astar(lmcut())");
-        // The large scenario defaults to the fast configuration unless the
-        // user chose one.
+        // The large scenario defaults to the anytime configuration unless
+        // the user chose one.
         let big = app_for("large-warehouse");
         assert_eq!(big.config, 1);
     }
@@ -1666,6 +1813,7 @@ relations = ["arm1 holds a"]
             makespan_bound: 0,
             makespan_optimal: false,
             makespan_search: false,
+            quality: PlanQuality::default(),
         });
         app.handle(UiEvent::Press(ButtonId::Execute));
         let l = Layout::new(1280.0, 800.0);

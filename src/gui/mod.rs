@@ -101,6 +101,8 @@ pub struct GuiOptions {
     pub record_scale: u32,
     /// Reads commands from stdin (`state`, `screenshot PATH`, `quit`).
     pub control_stdin: bool,
+    /// The planning time limit, instead of the window's default.
+    pub time_limit: Option<std::time::Duration>,
 }
 
 impl Default for GuiOptions {
@@ -125,6 +127,7 @@ impl Default for GuiOptions {
             record_fps: 10,
             record_scale: 1,
             control_stdin: false,
+            time_limit: None,
         }
     }
 }
@@ -182,6 +185,9 @@ pub fn build_app(opts: &GuiOptions, backends: Backends) -> anyhow::Result<App> {
     }
     app.view = opts.view;
     app.objective = opts.objective;
+    if let Some(t) = opts.time_limit {
+        app.time_limit = t;
+    }
     Ok(app)
 }
 

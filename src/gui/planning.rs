@@ -21,12 +21,13 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use planners::config::SearchConfig;
+use planners::task::Cost;
 use planners::NativePlanner;
-use planners::{Limits, Planner, Progress};
+use planners::{Limits, LowerBound, Planner, Progress};
 
 use workshop::goal::Goal;
 use workshop::pddl::export;
-use workshop::planning::{self, MakespanSearch, Planned, PlanningError};
+use workshop::planning::{self, MakespanSearch, Planned, PlanningError, Solution};
 use workshop::world::World;
 
 pub use crate::backend::Backend;
@@ -39,14 +40,14 @@ pub const OFFERED: [Backend; 2] = [Backend::Native, Backend::FastDownward];
 pub const CONFIGS: [&str; 9] = [
     // The defaults of `workshop::planning::default_config`, in this order.
     "astar(lmcut())",
-    "lazy_greedy([ff()], preferred=[ff()])",
+    "seq-sat-lama-2011",
     "lama-first",
+    "lazy_greedy([ff()], preferred=[ff()])",
     // The assignment's FAQ: "for fast plan" and "for good compromise".
     "lazy_greedy([ff()])",
     "lazy_wastar([hmax()], w=5)",
     "eager_greedy([ff()], preferred=[ff()])",
     "eager_wastar([ff()], w=3)",
-    "astar(hmax())",
     "astar(blind())",
 ];
 
@@ -153,8 +154,24 @@ pub struct PlanResult {
 pub struct PlanningJob {
     cancel: Arc<AtomicBool>,
     progress: Arc<Mutex<Progress>>,
+    found: Arc<Mutex<Found>>,
     rx: Receiver<PlanResult>,
     started: Instant,
+    request: PlanRequest,
+}
+
+/// What a running search has found so far: its lower bound and, for an
+/// anytime search, each plan it reported, the newest checked and scheduled
+/// so that the window can show and execute it before the search ends.
+#[derive(Clone, Debug, Default)]
+pub struct Found {
+    /// The admissible lower bound, once computed (satisficing searches).
+    pub bound: Option<LowerBound>,
+    /// Each plan reported so far: its cost and when it was found.
+    pub plans: Vec<(Cost, Duration)>,
+    /// The cheapest plan so far as a checked solution, with its index in
+    /// `plans`; `None` until the first one is checked.
+    pub best: Option<(usize, Solution)>,
 }
 
 impl PlanningJob {
@@ -162,14 +179,25 @@ impl PlanningJob {
     pub fn start(planner: Arc<dyn Planner>, request: PlanRequest) -> PlanningJob {
         let cancel = Arc::new(AtomicBool::new(false));
         let progress = Arc::new(Mutex::new(Progress::default()));
+        let found = Arc::new(Mutex::new(Found::default()));
         let (tx, rx) = mpsc::channel();
+        let checker = start_checker(&request, planner.name(), found.clone());
         let limits = Limits {
             time: request.time_limit,
             memory_mb: None,
             cancel: Some(cancel.clone()),
             progress: Some({
                 let progress = progress.clone();
+                let found = found.clone();
                 Arc::new(move |p: &Progress| {
+                    if let Some(plan) = &p.plan {
+                        if let Ok(mut f) = found.lock() {
+                            f.plans.push((plan.cost, p.elapsed));
+                        }
+                        if let Ok(checker) = checker.lock() {
+                            let _ = checker.send(plan.clone());
+                        }
+                    }
                     if let Ok(mut slot) = progress.lock() {
                         *slot = p.clone();
                     }
@@ -177,8 +205,15 @@ impl PlanningJob {
             }),
         };
         let started = Instant::now();
+        let on_bound = found.clone();
+        let copy = request.clone();
         std::thread::spawn(move || {
-            let result = run_request(planner.as_ref(), request, &limits);
+            let on_bound = move |b: &LowerBound| {
+                if let Ok(mut f) = on_bound.lock() {
+                    f.bound = Some(*b);
+                }
+            };
+            let result = run_request(planner.as_ref(), request, &limits, &on_bound);
             // The receiver is gone when the job was dropped: nobody wants
             // the result any more.
             let _ = tx.send(result);
@@ -186,9 +221,31 @@ impl PlanningJob {
         PlanningJob {
             cancel,
             progress,
+            found,
             rx,
             started,
+            request: copy,
         }
+    }
+
+    /// What was asked for.
+    pub fn request(&self) -> &PlanRequest {
+        &self.request
+    }
+
+    /// What the search has found so far, when its best checked plan is
+    /// newer than the first `shown` plans.
+    pub fn found_if_newer(&self, shown: usize) -> Option<Found> {
+        let f = self.found.lock().ok()?;
+        let (index, _) = f.best.as_ref()?;
+        (index + 1 > shown).then(|| f.clone())
+    }
+
+    /// The lower bound and the costs of the plans found so far.
+    pub fn found_summary(&self) -> (Option<LowerBound>, Option<Cost>) {
+        self.found
+            .lock()
+            .map_or((None, None), |f| (f.bound, f.plans.last().map(|(c, _)| *c)))
     }
 
     /// The result, if the planner has finished.
@@ -227,9 +284,46 @@ impl Drop for PlanningJob {
     }
 }
 
+/// A thread that checks and schedules each plan sent to it (an anytime
+/// search's improvements, in order) and keeps the newest in `found.best`;
+/// it ends when the sender is dropped with the search's limits. The
+/// scheduling (up to a second) runs beside the search, not in it.
+fn start_checker(
+    request: &PlanRequest,
+    backend: &str,
+    found: Arc<Mutex<Found>>,
+) -> Mutex<mpsc::Sender<Arc<planners::Plan>>> {
+    let (tx, rx) = mpsc::channel::<Arc<planners::Plan>>();
+    let world = request.world.clone();
+    let goal = request.goal.clone();
+    let backend = backend.to_string();
+    std::thread::spawn(move || {
+        let mut index = 0;
+        while let Ok(mut plan) = rx.recv() {
+            // Only the newest plan waiting is worth scheduling.
+            while let Ok(newer) = rx.try_recv() {
+                plan = newer;
+                index += 1;
+            }
+            if let Ok(solution) = planning::check_plan(&world, &goal, &plan, &backend) {
+                if let Ok(mut f) = found.lock() {
+                    f.best = Some((index, solution));
+                }
+            }
+            index += 1;
+        }
+    });
+    Mutex::new(tx)
+}
+
 /// Plans `request` on the calling thread: the makespan search first when
 /// the objective asks for it, then (or else) the configuration's search.
-fn run_request(planner: &dyn Planner, request: PlanRequest, limits: &Limits) -> PlanResult {
+fn run_request(
+    planner: &dyn Planner,
+    request: PlanRequest,
+    limits: &Limits,
+    on_bound: &dyn Fn(&LowerBound),
+) -> PlanResult {
     let mut makespan = None;
     if request.objective == Objective::Makespan {
         let share = Limits {
@@ -264,13 +358,14 @@ fn run_request(planner: &dyn Planner, request: PlanRequest, limits: &Limits) -> 
             }
         }
     }
-    let outcome = planning::plan(
+    let outcome = planning::plan_reporting(
         &request.world,
         &request.goal,
         &request.name,
         planner,
         &request.config,
         limits,
+        on_bound,
     );
     PlanResult {
         request,

@@ -709,7 +709,7 @@ fn panel_layout(app: &App, area: Rect, f: f32) -> PanelLayout {
     let blocks_h = hh + block_rows as f32 * blh;
     let last_h = hh + (LAST_LINES + usize::from(app.last_extract.is_some())) as f32 * lh;
     let (plan_h, list_min) = match &app.plan {
-        Some(_) => (hh + 3.0 * lh + small * 0.3, PLAN_ROWS as f32 * lh),
+        Some(_) => (hh + 4.0 * lh + small * 0.3, PLAN_ROWS as f32 * lh),
         None => (hh + lh, 0.0),
     };
     let top = area.y + f * 0.2;

@@ -65,8 +65,13 @@ fn draw_planner_status(fonts: &Fonts, app: &App, ui: &Ui) {
     match app.planning_progress() {
         Some((p, elapsed, cancelling)) => {
             let spin = ["◐", "◓", "◑", "◒"][((elapsed.as_millis() / 150) % 4) as usize];
+            let best = match app.planning_found() {
+                (_, Some(cost)) => format!(" · best cost {cost}"),
+                (Some(b), None) => format!(" · cost ≥ {}", b.cost),
+                (None, None) => String::new(),
+            };
             let text = format!(
-                "{spin} {} {:.1} s · {} expanded",
+                "{spin} {} {:.1} s · {} expanded{best}",
                 if cancelling {
                     "cancelling…"
                 } else {
@@ -261,6 +266,23 @@ fn draw_plan(fonts: &Fonts, app: &App, ui: &Ui) {
     let st = &plan.stats;
     let total = plan.plan.len();
     let shown_to = (p.first + p.rows).min(total);
+    let q = &plan.quality;
+    let planned = if q.searching {
+        format!(
+            "found after {:.1} s, searching on for cheaper",
+            st.total_time.as_secs_f64()
+        )
+    } else {
+        format!(
+            "planned in {:.3} s · {} expanded",
+            st.total_time.as_secs_f64(),
+            st.expanded
+        )
+    };
+    let quality: Vec<String> = [q.bound_text(plan.cost), q.history_text()]
+        .into_iter()
+        .filter(|t| !t.is_empty())
+        .collect();
     let stats = [
         format!("backend {} · {}", plan.backend.name(), plan.config),
         format!(
@@ -270,12 +292,11 @@ fn draw_plan(fonts: &Fonts, app: &App, ui: &Ui) {
             plan.makespan_text(),
         ),
         format!(
-            "planned in {:.3} s · {} expanded · rows {}–{} of {total} (wheel, PgUp/PgDn)",
-            st.total_time.as_secs_f64(),
-            st.expanded,
+            "{planned} · rows {}–{} of {total} (wheel, PgUp/PgDn)",
             (p.first + 1).min(total),
             shown_to,
         ),
+        quality.join(" · "),
     ];
     for s in &stats {
         let t = fonts.fit(s, small, w, false);
