@@ -278,18 +278,18 @@ impl PlanQuality {
         }
     }
 
-    /// `plans 108 (0.9 s) → 50 (2.0 s) → 46 (3.1 s)`, or `` for a single
-    /// search.
+    /// `5 plans, this one found after 4.2 s`, or `` for a single search
+    /// (each plan's cost and time are in the messages as they arrive).
     pub fn history_text(&self) -> String {
-        if self.history.is_empty() {
-            return String::new();
+        match self.history.last() {
+            Some((_, t)) if self.history.len() > 1 => format!(
+                "{} plans, this one found after {:.1} s",
+                self.history.len(),
+                t.as_secs_f64()
+            ),
+            Some((_, t)) => format!("first plan, found after {:.1} s", t.as_secs_f64()),
+            None => String::new(),
         }
-        let plans: Vec<String> = self
-            .history
-            .iter()
-            .map(|(c, t)| format!("{c} ({:.1} s)", t.as_secs_f64()))
-            .collect();
-        format!("plans {}", plans.join(" → "))
     }
 }
 

@@ -71,7 +71,7 @@ fn draw_planner_status(fonts: &Fonts, app: &App, ui: &Ui) {
                 (None, None) => String::new(),
             };
             let text = format!(
-                "{spin} {} {:.1} s · {} expanded{best}",
+                "{spin} {} {:.1} s{best} · {} expanded",
                 if cancelling {
                     "cancelling…"
                 } else {
@@ -80,6 +80,11 @@ fn draw_planner_status(fonts: &Fonts, app: &App, ui: &Ui) {
                 elapsed.as_secs_f64(),
                 p.expanded
             );
+            // Cut before the Cancel button beside it.
+            let room = ui
+                .widget(crate::gui::app::ButtonId::Cancel)
+                .map_or(pa.w, |w| w.rect.x - pa.x - f * 0.4);
+            let text = fonts.fit(&text, small, room, true);
             fonts.text(&text, pa.x, status_y, small, ACCENT, true);
         }
         None => {
