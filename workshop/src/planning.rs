@@ -807,6 +807,131 @@ mod tests {
         assert_eq!(planned.problem.name.text, "five-blocks-two-arms");
     }
 
+    /// A backend that reports `plans` (cost, steps) through the progress
+    /// callback as an anytime search does, and returns the last.
+    struct Anytime {
+        plans: Vec<Vec<&'static str>>,
+    }
+
+    impl Planner for Anytime {
+        fn name(&self) -> &str {
+            "anytime"
+        }
+
+        fn solve(
+            &self,
+            input: PlanningInput<'_>,
+            config: &SearchConfig,
+            limits: &Limits,
+        ) -> Result<Outcome, PlanError> {
+            let mut last = None;
+            for (i, steps) in self.plans.iter().enumerate() {
+                let Outcome::Solved { plan, .. } = canned(steps).solve(input, config, limits)?
+                else {
+                    unreachable!("canned always solves");
+                };
+                if let Some(report) = &limits.progress {
+                    report(&planners::Progress {
+                        expanded: i as u64 + 1,
+                        elapsed: Duration::from_millis(i as u64 + 1),
+                        plan: Some(Arc::new(plan.clone())),
+                        ..planners::Progress::default()
+                    });
+                }
+                last = Some(plan);
+            }
+            Ok(Outcome::Solved {
+                plan: last.unwrap_or_default(),
+                stats: Stats::default(),
+            })
+        }
+    }
+
+    #[test]
+    fn a_satisficing_plan_gets_an_admissible_bound_and_its_improvements() {
+        let s = Scenario::default_scenario();
+        // A detour of two more moves (d to table1 and back), then the
+        // optimal plan.
+        let mut detour = vec![
+            "unstack arm1 block_d block_e table2",
+            "put-down arm1 block_d table2",
+            "pick-up arm1 block_d table2",
+        ];
+        detour.extend_from_slice(&TWO_ARMS[1..]);
+        let backend = Anytime {
+            plans: vec![detour, TWO_ARMS.to_vec()],
+        };
+        let seen = Mutex::new(Vec::new());
+        let config = SearchConfig::lazy_greedy_ff();
+        let planned = plan_reporting(
+            &s.world,
+            &s.goal,
+            &s.name,
+            &backend,
+            &config,
+            &Limits::default(),
+            &|b| seen.lock().unwrap().push(b.cost),
+        )
+        .unwrap();
+        let costs: Vec<Cost> = planned.improvements.iter().map(|i| i.plan.cost).collect();
+        assert_eq!(costs, [12, 10]);
+        assert_eq!(planned.improvements[1].elapsed, Duration::from_millis(2));
+        let bound = planned
+            .lower_bound
+            .expect("a satisficing search is bounded");
+        // The optimum is 10 (TWO_ARMS, Fast Downward's astar(lmcut())).
+        assert!(bound.cost > 0 && bound.cost <= 10, "{bound:?}");
+        assert_eq!(*seen.lock().unwrap(), [bound.cost]);
+        let quality = planned.quality(&config).unwrap();
+        if bound.cost == 10 {
+            assert_eq!(quality, Quality::Optimal);
+        } else {
+            assert_eq!(quality, Quality::Bounded(bound));
+        }
+        // An optimal configuration needs no bound: its plan is optimal.
+        let optimal = SearchConfig::astar(planners::config::HeuristicKind::LmCut);
+        let planned = plan(
+            &s.world,
+            &s.goal,
+            &s.name,
+            &canned(&TWO_ARMS),
+            &optimal,
+            &Limits::default(),
+        )
+        .unwrap();
+        assert_eq!(planned.lower_bound, None);
+        assert!(planned.improvements.is_empty());
+        assert_eq!(planned.quality(&optimal), Some(Quality::Optimal));
+    }
+
+    #[test]
+    fn quality_says_the_bound_and_the_gap_relative_to_it() {
+        let bound = LowerBound {
+            cost: 44,
+            source: planners::BoundSource::LmCut,
+            time: Duration::ZERO,
+        };
+        // (52 - 44) / 44 = 18.2%, the example.
+        assert_eq!(
+            Quality::of(52, false, Some(bound)).describe(52),
+            "plan cost 52, lower bound 44 (h^LM-cut of the initial state), gap 18%"
+        );
+        assert_eq!(Quality::of(44, false, Some(bound)), Quality::Optimal);
+        assert_eq!(
+            Quality::of(52, true, None).describe(52),
+            "plan cost 52, optimal"
+        );
+        assert_eq!(
+            Quality::of(52, false, None).describe(52),
+            "plan cost 52, no lower bound computed"
+        );
+        let zero = LowerBound { cost: 0, ..bound };
+        assert_eq!(
+            Quality::of(3, false, Some(zero)).describe(3),
+            "plan cost 3, lower bound 0 (h^LM-cut of the initial state), gap unbounded"
+        );
+    }
+
     #[test]
     fn impossible_goals_never_reach_the_backend() {
         let s = Scenario::default_scenario();
