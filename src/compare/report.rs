@@ -348,20 +348,34 @@ mod tests {
         r.ratio = Some(0.25);
         r.makespan = Some(3);
         r.makespan_bound = Some(2);
+        let mut anytime = row("gripper/instance-3", "native", Status::Solved, 12);
+        anytime.cost = Some(12);
+        anytime.cost_bound = Some(8);
+        anytime.cost_bound_source = Some(planners::BoundSource::LmCut);
+        anytime.first_plan_at = Some(Duration::from_millis(100));
+        anytime.best_plan_at = Some(Duration::from_millis(2500));
         let mut unsolved = row("gripper/instance-2", "native", Status::NoPlan, 2000);
         unsolved.cost = None;
         unsolved.length = None;
         unsolved.peak_memory_kb = None;
-        let table = markdown(&[r, unsolved], "fast-downward:astar(lmcut())");
+        r.cost_bound = Some(2);
+        r.first_plan_at = Some(Duration::from_millis(11));
+        r.best_plan_at = r.first_plan_at;
+        let table = markdown(&[r, anytime, unsolved], "fast-downward:astar(lmcut())");
         let lines: Vec<&str> = table.lines().collect();
-        assert_eq!(lines.len(), 4);
+        assert_eq!(lines.len(), 5);
         assert_eq!(
             lines[2],
-            "| gripper/instance-1 | native | `astar(lmcut())` | yes | 2 | 2 | 3 | 2 | 10 | 0.006 s | 0.012 s | 2.0 MB | 0.25× |"
+            "| gripper/instance-1 | native | `astar(lmcut())` | yes | 2 | 2 (optimal) | 2 | 3 | 2 | 10 | 0.006 s | 0.012 s | 0.011 s | 2.0 MB | 0.25× |"
         );
+        // (12 - 8) / 8 = 50%.
         assert_eq!(
             lines[3],
-            "| gripper/instance-2 | native | `astar(lmcut())` | no plan | — | — | — | — | 10 | 1.00 s | 2.00 s | — | — |"
+            "| gripper/instance-3 | native | `astar(lmcut())` | yes | 12 | 8 (h^LM-cut, gap 50%) | 2 | — | — | 10 | 0.006 s | 0.012 s | 0.100 s / 2.50 s | 2.0 MB | — |"
+        );
+        assert_eq!(
+            lines[4],
+            "| gripper/instance-2 | native | `astar(lmcut())` | no plan | — | — | — | — | — | 10 | 1.00 s | 2.00 s | — | — | — |"
         );
     }
 
@@ -373,13 +387,27 @@ mod tests {
     }
 
     #[test]
+    fn csv_has_the_bound_and_the_plan_times_in_plain_units() {
+        let mut r = row("t", "native", Status::Solved, 1000);
+        r.cost_bound = Some(1);
+        r.cost_bound_source = Some(planners::BoundSource::LandmarkCostPartitioning);
+        r.first_plan_at = Some(Duration::from_millis(250));
+        r.best_plan_at = Some(Duration::from_millis(750));
+        let text = csv(&[r]);
+        assert_eq!(
+            text.lines().nth(1).unwrap(),
+            "t,native,astar(lmcut()),yes,2,1,h^LM-opt,2,,,10,0.500000,1.000000,0.250000,0.750000,2048,,"
+        );
+    }
+
+    #[test]
     fn csv_quotes_fields_with_commas() {
         let mut r = row("t", "native", Status::Error("bad, very bad".into()), 1000);
         r.config = "lazy_greedy([ff()], preferred=[ff()])".into();
         let text = csv(&[r]);
         assert_eq!(
             text.lines().nth(1).unwrap(),
-            "t,native,\"lazy_greedy([ff()], preferred=[ff()])\",error,2,2,,,10,0.500000,1.000000,2048,,\"bad, very bad\""
+            "t,native,\"lazy_greedy([ff()], preferred=[ff()])\",error,2,,,2,,,10,0.500000,1.000000,,,2048,,\"bad, very bad\""
         );
     }
 

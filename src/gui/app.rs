@@ -1716,7 +1716,7 @@ relations = ["arm1 holds a"]
         assert!(app
             .choose_config("lazy_greedy([ff()],preferred=[ff()])")
             .is_ok());
-        assert_eq!(app.config, 1);
+        assert_eq!(CONFIGS[app.config], "lazy_greedy([ff()], preferred=[ff()])");
         assert!(app.choose_config("astar(").is_err());
         app.handle(UiEvent::Press(ButtonId::Configs));
         assert_eq!(app.menu, Some(Menu::Configs));
@@ -1725,7 +1725,36 @@ relations = ["arm1 holds a"]
         // The large scenario defaults to the anytime configuration unless
         // the user chose one.
         let big = app_for("large-warehouse");
-        assert_eq!(big.config, 1);
+        assert_eq!(CONFIGS[big.config], "seq-sat-lama-2011");
+    }
+
+    #[test]
+    fn plan_quality_says_the_bound_the_gap_and_the_plans_found() {
+        let bound = planners::LowerBound {
+            cost: 42,
+            source: planners::BoundSource::LandmarkCostPartitioning,
+            time: Duration::ZERO,
+        };
+        let q = PlanQuality {
+            optimal: false,
+            lower_bound: Some(bound),
+            history: vec![
+                (108, Duration::from_millis(900)),
+                (46, Duration::from_millis(3100)),
+            ],
+            searching: true,
+        };
+        // (46 - 42) / 42 = 9.5%.
+        assert_eq!(q.bound_text(46), "lower bound 42 (h^LM-opt), gap 10%");
+        assert_eq!(q.history_text(), "2 plans, this one found after 3.1 s");
+        assert_eq!(q.bound_text(42), "optimal (cost = lower bound)");
+        let optimal = PlanQuality {
+            optimal: true,
+            ..PlanQuality::default()
+        };
+        assert_eq!(optimal.bound_text(10), "optimal");
+        assert_eq!(optimal.history_text(), "");
+        assert_eq!(PlanQuality::default().bound_text(10), "", "a plan file");
     }
 
     #[test]

@@ -441,6 +441,72 @@ mod tests {
         );
     }
 
+    /// A backend that reports the native planner's greedy plan, then its
+    /// optimal one, as an anytime search reports its improvements.
+    struct TwoPlans;
+
+    impl Planner for TwoPlans {
+        fn name(&self) -> &str {
+            "native"
+        }
+
+        fn solve(
+            &self,
+            input: planners::PlanningInput<'_>,
+            _config: &SearchConfig,
+            limits: &Limits,
+        ) -> Result<planners::Outcome, planners::PlanError> {
+            let greedy = SearchConfig::lazy_greedy_ff();
+            let optimal = SearchConfig::astar(planners::config::HeuristicKind::LmCut);
+            let mut last = None;
+            for (i, config) in [greedy, optimal].iter().enumerate() {
+                let outcome = NativePlanner.solve(input, config, &Limits::default())?;
+                let plan = outcome.plan().expect("solvable").clone();
+                if let Some(report) = &limits.progress {
+                    report(&Progress {
+                        elapsed: Duration::from_millis(10 * (i as u64 + 1)),
+                        plan: Some(Arc::new(plan)),
+                        ..Progress::default()
+                    });
+                }
+                last = Some(outcome);
+            }
+            Ok(last.expect("two searches ran"))
+        }
+    }
+
+    #[test]
+    fn each_reported_plan_is_checked_and_the_newest_is_ready_to_execute() {
+        let sc = Scenario::default_scenario();
+        let job = PlanningJob::start(Arc::new(TwoPlans), request(&sc, "seq-sat-lama-2011"));
+        let result = job
+            .wait(Duration::from_secs(120))
+            .expect("the planner answers");
+        let planned = result.outcome.expect("plans");
+        assert_eq!(planned.improvements.len(), 2);
+        // The checker thread may still be scheduling the second plan.
+        let started = Instant::now();
+        let found = loop {
+            if let Some(f) = job.found_if_newer(1) {
+                break f;
+            }
+            assert!(started.elapsed() < Duration::from_secs(60), "never checked");
+            std::thread::sleep(Duration::from_millis(10));
+        };
+        let (index, solution) = found.best.expect("the newest plan");
+        assert_eq!(index, 1);
+        assert_eq!(solution.plan.cost, 10, "the optimal plan, last");
+        assert!(sc.goal.holds(&solution.final_world));
+        let costs: Vec<_> = found.plans.iter().map(|(c, _)| *c).collect();
+        assert_eq!(costs[1], 10);
+        assert!(costs[0] >= 10);
+        assert_eq!(found.plans[1].1, Duration::from_millis(20));
+        let bound = found.bound.expect("a satisficing search is bounded");
+        assert!(bound.cost <= 10);
+        assert_eq!(job.found_summary(), (Some(bound), Some(10)));
+        assert!(job.found_if_newer(2).is_none(), "nothing newer than plan 2");
+    }
+
     #[test]
     fn a_cancelled_job_reports_cancelled() {
         let sc = Scenario::load(format!(
