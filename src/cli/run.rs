@@ -154,10 +154,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     } else {
         ""
     };
-    print!("{}", report(&s, &planned, optimal, ""));
     if let Some(line) = quality_line(&planned, &config) {
         println!("{line}");
     }
+    print!("{}", report(&s, &planned, optimal, ""));
     Ok(exit_code(&s, &planned))
 }
 

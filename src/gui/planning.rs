@@ -322,7 +322,7 @@ fn run_request(
     planner: &dyn Planner,
     request: PlanRequest,
     limits: &Limits,
-    on_bound: &dyn Fn(&LowerBound),
+    on_bound: &(dyn Fn(&LowerBound) + Sync),
 ) -> PlanResult {
     let mut makespan = None;
     if request.objective == Objective::Makespan {

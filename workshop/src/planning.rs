@@ -290,14 +290,15 @@ pub fn plan(
 }
 
 /// [`plan`], calling `on_bound` with the lower bound as soon as it is
-/// known, before the search (the window shows it beside each plan of an
-/// anytime search as it arrives).
+/// known (the window shows it beside each plan of an anytime search as it
+/// arrives; `armplan run` prints it).
 ///
-/// For a satisficing configuration the bound
-/// ([`planners::lower_bound`] on the problem, with the landmark heuristic
-/// when [`BOUND_WITH_LANDMARKS`]) is computed first, within [`BOUND_TIME`]
-/// and `limits`; its time counts towards `limits.time`, the search gets
-/// the rest. Each plan the backend reports through `limits.progress` is
+/// For a satisficing configuration the bound ([`planners::lower_bound`] on
+/// the problem, with the landmark heuristic when [`BOUND_WITH_LANDMARKS`])
+/// is computed on a second thread while the backend searches, within
+/// [`BOUND_TIME`] and `limits`' time and cancel flag, so that it delays
+/// neither the first plan nor the search; the call returns when both are
+/// done. Each plan the backend reports through `limits.progress` is
 /// recorded as an [`Improvement`].
 pub fn plan_reporting(
     world: &World,
@@ -306,42 +307,45 @@ pub fn plan_reporting(
     planner: &dyn Planner,
     config: &SearchConfig,
     limits: &Limits,
-    on_bound: &dyn Fn(&LowerBound),
+    on_bound: &(dyn Fn(&LowerBound) + Sync),
 ) -> Result<Planned, PlanningError> {
     goal.validate(world)?;
-    let started = Instant::now();
     let domain = crate::pddl::export::domain_for(world.workspace());
     let problem = crate::pddl::export::problem(world, goal, name);
-    let lower_bound = if config.is_optimal() {
-        None
-    } else {
-        let bound_limits = Limits {
-            time: Some(limits.time.map_or(BOUND_TIME, |t| t.min(BOUND_TIME))),
-            ..limits.clone()
-        };
-        // A task our grounder refuses fails the native search with the
-        // reason; for another backend the plan is then only unbounded.
-        planners::lower_bound(domain, &problem, &bound_limits, BOUND_WITH_LANDMARKS)
-            .ok()
-            .flatten()
-    };
-    if let Some(b) = &lower_bound {
-        on_bound(b);
-    }
     let improvements = Arc::new(Mutex::new(Vec::new()));
     let search_limits = Limits {
-        time: limits.time.map(|t| t.saturating_sub(started.elapsed())),
         progress: Some(recording(limits.progress.clone(), improvements.clone())),
         ..limits.clone()
     };
-    let outcome = planner.solve(
-        PlanningInput {
-            domain,
-            problem: &problem,
-        },
-        config,
-        &search_limits,
-    )?;
+    let input = PlanningInput {
+        domain,
+        problem: &problem,
+    };
+    let (outcome, lower_bound) = std::thread::scope(|scope| {
+        let bound = (!config.is_optimal()).then(|| {
+            scope.spawn(|| {
+                let bound_limits = Limits {
+                    time: Some(limits.time.map_or(BOUND_TIME, |t| t.min(BOUND_TIME))),
+                    progress: None,
+                    ..limits.clone()
+                };
+                // A task our grounder refuses fails the native search with
+                // the reason; for another backend the plan is then only
+                // unbounded.
+                let b =
+                    planners::lower_bound(domain, &problem, &bound_limits, BOUND_WITH_LANDMARKS)
+                        .ok()
+                        .flatten();
+                if let Some(b) = &b {
+                    on_bound(b);
+                }
+                b
+            })
+        });
+        let outcome = planner.solve(input, config, &search_limits);
+        (outcome, bound.and_then(|h| h.join().ok().flatten()))
+    });
+    let outcome = outcome?;
     let backend = planner.name().to_string();
     let solution = checked_solution(world, goal, &problem, &outcome, &backend)?;
     let improvements = improvements
