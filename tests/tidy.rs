@@ -49,9 +49,6 @@ const MAX_FUNCTION_LINES: usize = 80;
 const TO_SPLIT: &[(&str, &str)] = &[
     ("planners/src/landmarks/fdr.rs", "new"),
     ("planners/src/search/lazy.rs", "visit"),
-    ("src/cli/compare.rs", "run"),
-    ("src/cli/gui.rs", "run"),
-    ("src/cli/plan.rs", "run"),
     ("src/compare/plot.rs", "draw_scatter"),
     ("src/gui/draw/workspace.rs", "draw_block"),
     ("src/gui/draw/workspace.rs", "draw_workspace_still"),

@@ -60,29 +60,58 @@ pub fn markdown(rows: &[Row], baseline: &str) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "| task | backend | configuration | solved | cost | length | makespan | makespan lower bound | expanded | search time | total time | peak memory | time vs {baseline} |"
+        "| task | backend | configuration | solved | cost | cost lower bound | length | makespan | makespan lower bound | expanded | search time | total time | first / best plan at | peak memory | time vs {baseline} |"
     );
-    s.push_str("|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    s.push_str("|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for r in rows {
         let _ = writeln!(
             s,
-            "| {} | {} | `{}` | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | `{}` | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             r.task,
             r.backend,
             r.config,
             r.status,
             opt(r.cost, |c| c.to_string()),
+            cost_bound_cell(r),
             opt(r.length, |l| l.to_string()),
             opt(r.makespan, |m| m.to_string()),
             opt(r.makespan_bound, |m| m.to_string()),
             opt(r.expanded, |e| e.to_string()),
             opt(r.search_time, seconds),
             seconds(r.total_time),
+            plan_times_cell(r),
             opt(r.peak_memory_kb, memory),
             opt(r.ratio, ratio),
         );
     }
     s
+}
+
+/// `44 (optimal)` when the bound is the cost, `33 (h^LM-cut, gap 33%)`
+/// otherwise, `—` without a plan or a bound.
+fn cost_bound_cell(r: &Row) -> String {
+    match (r.cost, r.cost_bound) {
+        (Some(c), Some(b)) if b >= c => format!("{b} (optimal)"),
+        (Some(c), Some(b)) => {
+            let source = r.cost_bound_source.map_or("bound", |s| s.name());
+            let gap = if b == 0 {
+                "unbounded".to_string()
+            } else {
+                format!("{:.0}%", (c - b) as f64 / b as f64 * 100.0)
+            };
+            format!("{b} ({source}, gap {gap})")
+        }
+        _ => DASH.to_string(),
+    }
+}
+
+/// `0.912 s / 4.21 s`, or a single time when the first plan is the best.
+fn plan_times_cell(r: &Row) -> String {
+    match (r.first_plan_at, r.best_plan_at) {
+        (Some(f), Some(b)) if f == b => seconds(b),
+        (Some(f), Some(b)) => format!("{} / {}", seconds(f), seconds(b)),
+        _ => DASH.to_string(),
+    }
 }
 
 /// The domain of a task, for the coverage table: the PDDL domain of a
@@ -168,7 +197,7 @@ fn csv_field(s: &str) -> String {
 /// The CSV form: one header line, then one line per row.
 pub fn csv(rows: &[Row]) -> String {
     let mut s = String::from(
-        "task,backend,configuration,status,cost,length,makespan,makespan_lower_bound,expanded,search_time_s,total_time_s,peak_memory_kb,ratio,error\n",
+        "task,backend,configuration,status,cost,cost_lower_bound,cost_lower_bound_source,length,makespan,makespan_lower_bound,expanded,search_time_s,total_time_s,first_plan_s,best_plan_s,peak_memory_kb,ratio,error\n",
     );
     let num = |v: Option<String>| v.unwrap_or_default();
     for r in rows {
@@ -182,12 +211,16 @@ pub fn csv(rows: &[Row]) -> String {
             r.config.clone(),
             r.status.to_string(),
             num(r.cost.map(|c| c.to_string())),
+            num(r.cost_bound.map(|c| c.to_string())),
+            num(r.cost_bound_source.map(|s| s.name().to_string())),
             num(r.length.map(|l| l.to_string())),
             num(r.makespan.map(|m| m.to_string())),
             num(r.makespan_bound.map(|m| m.to_string())),
             num(r.expanded.map(|e| e.to_string())),
             num(r.search_time.map(|t| format!("{:.6}", t.as_secs_f64()))),
             format!("{:.6}", r.total_time.as_secs_f64()),
+            num(r.first_plan_at.map(|t| format!("{:.6}", t.as_secs_f64()))),
+            num(r.best_plan_at.map(|t| format!("{:.6}", t.as_secs_f64()))),
             num(r.peak_memory_kb.map(|m| m.to_string())),
             num(r.ratio.map(|x| format!("{x:.4}"))),
             error,
@@ -315,20 +348,34 @@ mod tests {
         r.ratio = Some(0.25);
         r.makespan = Some(3);
         r.makespan_bound = Some(2);
+        let mut anytime = row("gripper/instance-3", "native", Status::Solved, 12);
+        anytime.cost = Some(12);
+        anytime.cost_bound = Some(8);
+        anytime.cost_bound_source = Some(planners::BoundSource::LmCut);
+        anytime.first_plan_at = Some(Duration::from_millis(100));
+        anytime.best_plan_at = Some(Duration::from_millis(2500));
         let mut unsolved = row("gripper/instance-2", "native", Status::NoPlan, 2000);
         unsolved.cost = None;
         unsolved.length = None;
         unsolved.peak_memory_kb = None;
-        let table = markdown(&[r, unsolved], "fast-downward:astar(lmcut())");
+        r.cost_bound = Some(2);
+        r.first_plan_at = Some(Duration::from_millis(11));
+        r.best_plan_at = r.first_plan_at;
+        let table = markdown(&[r, anytime, unsolved], "fast-downward:astar(lmcut())");
         let lines: Vec<&str> = table.lines().collect();
-        assert_eq!(lines.len(), 4);
+        assert_eq!(lines.len(), 5);
         assert_eq!(
             lines[2],
-            "| gripper/instance-1 | native | `astar(lmcut())` | yes | 2 | 2 | 3 | 2 | 10 | 0.006 s | 0.012 s | 2.0 MB | 0.25× |"
+            "| gripper/instance-1 | native | `astar(lmcut())` | yes | 2 | 2 (optimal) | 2 | 3 | 2 | 10 | 0.006 s | 0.012 s | 0.011 s | 2.0 MB | 0.25× |"
         );
+        // (12 - 8) / 8 = 50%.
         assert_eq!(
             lines[3],
-            "| gripper/instance-2 | native | `astar(lmcut())` | no plan | — | — | — | — | 10 | 1.00 s | 2.00 s | — | — |"
+            "| gripper/instance-3 | native | `astar(lmcut())` | yes | 12 | 8 (h^LM-cut, gap 50%) | 2 | — | — | 10 | 0.006 s | 0.012 s | 0.100 s / 2.50 s | 2.0 MB | — |"
+        );
+        assert_eq!(
+            lines[4],
+            "| gripper/instance-2 | native | `astar(lmcut())` | no plan | — | — | — | — | — | 10 | 1.00 s | 2.00 s | — | — | — |"
         );
     }
 
@@ -340,13 +387,27 @@ mod tests {
     }
 
     #[test]
+    fn csv_has_the_bound_and_the_plan_times_in_plain_units() {
+        let mut r = row("t", "native", Status::Solved, 1000);
+        r.cost_bound = Some(1);
+        r.cost_bound_source = Some(planners::BoundSource::LandmarkCostPartitioning);
+        r.first_plan_at = Some(Duration::from_millis(250));
+        r.best_plan_at = Some(Duration::from_millis(750));
+        let text = csv(&[r]);
+        assert_eq!(
+            text.lines().nth(1).unwrap(),
+            "t,native,astar(lmcut()),yes,2,1,h^LM-opt,2,,,10,0.500000,1.000000,0.250000,0.750000,2048,,"
+        );
+    }
+
+    #[test]
     fn csv_quotes_fields_with_commas() {
         let mut r = row("t", "native", Status::Error("bad, very bad".into()), 1000);
         r.config = "lazy_greedy([ff()], preferred=[ff()])".into();
         let text = csv(&[r]);
         assert_eq!(
             text.lines().nth(1).unwrap(),
-            "t,native,\"lazy_greedy([ff()], preferred=[ff()])\",error,2,2,,,10,0.500000,1.000000,2048,,\"bad, very bad\""
+            "t,native,\"lazy_greedy([ff()], preferred=[ff()])\",error,2,,,2,,,10,0.500000,1.000000,,,2048,,\"bad, very bad\""
         );
     }
 

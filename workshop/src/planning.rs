@@ -23,9 +23,13 @@
 
 use planners::config::SearchConfig;
 use planners::pddl::ast::Problem;
+use planners::task::Cost;
 use planners::Plan;
-use planners::{Limit, Limits, Outcome, PlanError, Planner, PlanningInput, Stats, Unsolvability};
+use planners::{
+    Limit, Limits, LowerBound, Outcome, PlanError, Planner, PlanningInput, Stats, Unsolvability,
+};
 
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use crate::execution::exact::schedule_exact;
@@ -128,12 +132,89 @@ pub struct Planned {
     pub outcome: Outcome,
     /// `Some` exactly when the outcome is [`Outcome::Solved`].
     pub solution: Option<Solution>,
+    /// The plans an anytime search reported as it improved on them, in
+    /// the order found (each cheaper than the one before, the last being
+    /// the outcome's plan); empty for a single search, and for a backend
+    /// that does not report its plans as it finds them (Fast Downward).
+    pub improvements: Vec<Improvement>,
+    /// An admissible lower bound on the cost of every plan, computed for a
+    /// satisficing configuration ([`SearchConfig::is_optimal`] false) on
+    /// the same problem; `None` for an optimal one, whose plan is its own
+    /// bound, and when it could not be computed in time.
+    pub lower_bound: Option<LowerBound>,
+}
+
+/// A plan an anytime search found and reported before its end.
+#[derive(Clone, Debug)]
+pub struct Improvement {
+    /// The plan, as the backend reported it.
+    pub plan: Arc<Plan>,
+    /// When it was found, from the start of the backend's call.
+    pub elapsed: Duration,
+    /// States expanded until then.
+    pub expanded: u64,
 }
 
 impl Planned {
     /// The backend's statistics, whatever the outcome.
     pub fn stats(&self) -> &Stats {
         self.outcome.stats()
+    }
+
+    /// The outcome's plan with its bound: `Optimal` when the configuration
+    /// is optimal, else its [`Planned::lower_bound`].
+    pub fn quality(&self, config: &SearchConfig) -> Option<Quality> {
+        let plan = self.outcome.plan()?;
+        Some(Quality::of(
+            plan.cost,
+            config.is_optimal(),
+            self.lower_bound,
+        ))
+    }
+}
+
+/// How good a plan is known to be.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Quality {
+    /// An optimal search found it: its cost is the optimum.
+    Optimal,
+    /// A satisficing search found it; the bound is admissible and below
+    /// its cost.
+    Bounded(LowerBound),
+    /// A satisficing search found it and no bound was computed.
+    Unknown,
+}
+
+impl Quality {
+    /// The quality of a plan of cost `cost`.
+    pub fn of(cost: Cost, optimal: bool, bound: Option<LowerBound>) -> Quality {
+        match bound {
+            _ if optimal => Quality::Optimal,
+            Some(bound) if bound.cost >= cost => Quality::Optimal,
+            Some(bound) => Quality::Bounded(bound),
+            None => Quality::Unknown,
+        }
+    }
+
+    /// `plan cost 52, lower bound 44 (h^LM-cut of the initial state), gap
+    /// 18%` (the gap relative to the bound), `plan cost 10, optimal`
+    /// (proved by the search, or by a bound equal to the cost), or `plan
+    /// cost 52, no lower bound computed`.
+    pub fn describe(&self, cost: Cost) -> String {
+        match self {
+            Quality::Optimal => format!("plan cost {cost}, optimal"),
+            Quality::Bounded(bound) => {
+                let gap = bound
+                    .gap(cost)
+                    .map_or("unbounded".to_string(), |g| format!("{:.0}%", g * 100.0));
+                format!(
+                    "plan cost {cost}, lower bound {} ({} of the initial state), gap {gap}",
+                    bound.cost,
+                    bound.source.name(),
+                )
+            }
+            Quality::Unknown => format!("plan cost {cost}, no lower bound computed"),
+        }
     }
 }
 
@@ -151,11 +232,11 @@ pub const ALIASES: [planners::config::Alias; 1] = [planners::config::Alias {
 }];
 
 /// The default search of `armplan run` and of the window: optimal search
-/// (`astar(lmcut())`) where it finishes quickly, lazy greedy FF with
-/// preferred operators otherwise (on the large warehouse its plans are
-/// cheaper than `lama-first`'s, 52 steps against 110, and nothing improves
-/// either yet); the block count decides, as a proxy for the size of the
-/// state space.
+/// (`astar(lmcut())`) where it finishes quickly, the anytime
+/// `seq-sat-lama-2011` otherwise, which reports each cheaper plan as it
+/// finds it and keeps searching until the time limit (or until a bound
+/// proves its plan optimal); the block count decides, as a proxy for the
+/// size of the state space.
 pub fn default_config(world: &World) -> &'static str {
     if world.workspace().blocks().len() <= OPTIMAL_DEFAULT_MAX_BLOCKS {
         OPTIMAL_DEFAULT
@@ -169,7 +250,7 @@ pub const OPTIMAL_DEFAULT_MAX_BLOCKS: usize = 10;
 /// [`default_config`]'s optimal search.
 pub const OPTIMAL_DEFAULT: &str = "astar(lmcut())";
 /// [`default_config`]'s satisficing search.
-pub const SATISFICING_DEFAULT: &str = "lazy_greedy([ff()], preferred=[ff()])";
+pub const SATISFICING_DEFAULT: &str = "seq-sat-lama-2011";
 
 /// Name prefix of Fast Downward's per-call working directories.
 pub const FD_TEMP_PREFIX: &str = "armplan-fd-";
@@ -221,24 +302,107 @@ pub fn plan(
     config: &SearchConfig,
     limits: &Limits,
 ) -> Result<Planned, PlanningError> {
+    plan_reporting(world, goal, name, planner, config, limits, &|_| {})
+}
+
+/// [`plan`], calling `on_bound` with the lower bound as soon as it is
+/// known (the window shows it beside each plan of an anytime search as it
+/// arrives; `armplan run` prints it).
+///
+/// For a satisficing configuration the bound ([`planners::lower_bound`] on
+/// the problem, with the landmark heuristic when [`BOUND_WITH_LANDMARKS`])
+/// is computed on a second thread while the backend searches, within
+/// [`BOUND_TIME`] and `limits`' time and cancel flag, so that it delays
+/// neither the first plan nor the search; the call returns when both are
+/// done. Each plan the backend reports through `limits.progress` is
+/// recorded as an [`Improvement`].
+pub fn plan_reporting(
+    world: &World,
+    goal: &Goal,
+    name: &str,
+    planner: &dyn Planner,
+    config: &SearchConfig,
+    limits: &Limits,
+    on_bound: &(dyn Fn(&LowerBound) + Sync),
+) -> Result<Planned, PlanningError> {
     goal.validate(world)?;
     let domain = crate::pddl::export::domain_for(world.workspace());
     let problem = crate::pddl::export::problem(world, goal, name);
-    let outcome = planner.solve(
-        PlanningInput {
-            domain,
-            problem: &problem,
-        },
-        config,
-        limits,
-    )?;
+    let improvements = Arc::new(Mutex::new(Vec::new()));
+    let search_limits = Limits {
+        progress: Some(recording(limits.progress.clone(), improvements.clone())),
+        ..limits.clone()
+    };
+    let input = PlanningInput {
+        domain,
+        problem: &problem,
+    };
+    let (outcome, lower_bound) = std::thread::scope(|scope| {
+        let bound = (!config.is_optimal()).then(|| {
+            scope.spawn(|| {
+                let bound_limits = Limits {
+                    time: Some(limits.time.map_or(BOUND_TIME, |t| t.min(BOUND_TIME))),
+                    progress: None,
+                    ..limits.clone()
+                };
+                // A task our grounder refuses fails the native search with
+                // the reason; for another backend the plan is then only
+                // unbounded.
+                let b =
+                    planners::lower_bound(domain, &problem, &bound_limits, BOUND_WITH_LANDMARKS)
+                        .ok()
+                        .flatten();
+                if let Some(b) = &b {
+                    on_bound(b);
+                }
+                b
+            })
+        });
+        let outcome = planner.solve(input, config, &search_limits);
+        (outcome, bound.and_then(|h| h.join().ok().flatten()))
+    });
+    let outcome = outcome?;
     let backend = planner.name().to_string();
     let solution = checked_solution(world, goal, &problem, &outcome, &backend)?;
+    let improvements = improvements
+        .lock()
+        .map(|mut v| std::mem::take(&mut *v))
+        .unwrap_or_default();
     Ok(Planned {
         backend,
         problem,
         outcome,
         solution,
+        improvements,
+        lower_bound,
+    })
+}
+
+/// The most [`plan_reporting`] spends on the lower bound.
+pub const BOUND_TIME: Duration = Duration::from_secs(3);
+/// Whether the lower bound also takes the optimal landmark cost
+/// partitioning (besides LM-cut).
+pub const BOUND_WITH_LANDMARKS: bool = true;
+
+/// A progress callback that records each reported plan in `into`, then
+/// passes the report on to `inner`.
+fn recording(
+    inner: Option<planners::ProgressFn>,
+    into: Arc<Mutex<Vec<Improvement>>>,
+) -> planners::ProgressFn {
+    Arc::new(move |p: &planners::Progress| {
+        if let Some(plan) = &p.plan {
+            if let Ok(mut v) = into.lock() {
+                v.push(Improvement {
+                    plan: plan.clone(),
+                    elapsed: p.elapsed,
+                    expanded: p.expanded,
+                });
+            }
+        }
+        if let Some(f) = &inner {
+            f(p);
+        }
     })
 }
 
@@ -338,6 +502,8 @@ pub fn plan_for_makespan(
         problem,
         outcome,
         solution,
+        improvements: Vec::new(),
+        lower_bound: None,
     };
     Ok((planned, search))
 }
@@ -659,6 +825,131 @@ mod tests {
         assert!(sol.schedule.makespan() < 10, "{:?}", sol.schedule);
         assert_eq!(planned.backend, "canned");
         assert_eq!(planned.problem.name.text, "five-blocks-two-arms");
+    }
+
+    /// A backend that reports `plans` (cost, steps) through the progress
+    /// callback as an anytime search does, and returns the last.
+    struct Anytime {
+        plans: Vec<Vec<&'static str>>,
+    }
+
+    impl Planner for Anytime {
+        fn name(&self) -> &str {
+            "anytime"
+        }
+
+        fn solve(
+            &self,
+            input: PlanningInput<'_>,
+            config: &SearchConfig,
+            limits: &Limits,
+        ) -> Result<Outcome, PlanError> {
+            let mut last = None;
+            for (i, steps) in self.plans.iter().enumerate() {
+                let Outcome::Solved { plan, .. } = canned(steps).solve(input, config, limits)?
+                else {
+                    unreachable!("canned always solves");
+                };
+                if let Some(report) = &limits.progress {
+                    report(&planners::Progress {
+                        expanded: i as u64 + 1,
+                        elapsed: Duration::from_millis(i as u64 + 1),
+                        plan: Some(Arc::new(plan.clone())),
+                        ..planners::Progress::default()
+                    });
+                }
+                last = Some(plan);
+            }
+            Ok(Outcome::Solved {
+                plan: last.unwrap_or_default(),
+                stats: Stats::default(),
+            })
+        }
+    }
+
+    #[test]
+    fn a_satisficing_plan_gets_an_admissible_bound_and_its_improvements() {
+        let s = Scenario::default_scenario();
+        // A detour of two more moves (d to table1 and back), then the
+        // optimal plan.
+        let mut detour = vec![
+            "unstack arm1 block_d block_e table2",
+            "put-down arm1 block_d table2",
+            "pick-up arm1 block_d table2",
+        ];
+        detour.extend_from_slice(&TWO_ARMS[1..]);
+        let backend = Anytime {
+            plans: vec![detour, TWO_ARMS.to_vec()],
+        };
+        let seen = Mutex::new(Vec::new());
+        let config = SearchConfig::lazy_greedy_ff();
+        let planned = plan_reporting(
+            &s.world,
+            &s.goal,
+            &s.name,
+            &backend,
+            &config,
+            &Limits::default(),
+            &|b| seen.lock().unwrap().push(b.cost),
+        )
+        .unwrap();
+        let costs: Vec<Cost> = planned.improvements.iter().map(|i| i.plan.cost).collect();
+        assert_eq!(costs, [12, 10]);
+        assert_eq!(planned.improvements[1].elapsed, Duration::from_millis(2));
+        let bound = planned
+            .lower_bound
+            .expect("a satisficing search is bounded");
+        // The optimum is 10 (TWO_ARMS, Fast Downward's astar(lmcut())).
+        assert!(bound.cost > 0 && bound.cost <= 10, "{bound:?}");
+        assert_eq!(*seen.lock().unwrap(), [bound.cost]);
+        let quality = planned.quality(&config).unwrap();
+        if bound.cost == 10 {
+            assert_eq!(quality, Quality::Optimal);
+        } else {
+            assert_eq!(quality, Quality::Bounded(bound));
+        }
+        // An optimal configuration needs no bound: its plan is optimal.
+        let optimal = SearchConfig::astar(planners::config::HeuristicKind::LmCut);
+        let planned = plan(
+            &s.world,
+            &s.goal,
+            &s.name,
+            &canned(&TWO_ARMS),
+            &optimal,
+            &Limits::default(),
+        )
+        .unwrap();
+        assert_eq!(planned.lower_bound, None);
+        assert!(planned.improvements.is_empty());
+        assert_eq!(planned.quality(&optimal), Some(Quality::Optimal));
+    }
+
+    #[test]
+    fn quality_says_the_bound_and_the_gap_relative_to_it() {
+        let bound = LowerBound {
+            cost: 44,
+            source: planners::BoundSource::LmCut,
+            time: Duration::ZERO,
+        };
+        // (52 - 44) / 44 = 18.2%, the example.
+        assert_eq!(
+            Quality::of(52, false, Some(bound)).describe(52),
+            "plan cost 52, lower bound 44 (h^LM-cut of the initial state), gap 18%"
+        );
+        assert_eq!(Quality::of(44, false, Some(bound)), Quality::Optimal);
+        assert_eq!(
+            Quality::of(52, true, None).describe(52),
+            "plan cost 52, optimal"
+        );
+        assert_eq!(
+            Quality::of(52, false, None).describe(52),
+            "plan cost 52, no lower bound computed"
+        );
+        let zero = LowerBound { cost: 0, ..bound };
+        assert_eq!(
+            Quality::of(3, false, Some(zero)).describe(3),
+            "plan cost 3, lower bound 0 (h^LM-cut of the initial state), gap unbounded"
+        );
     }
 
     #[test]
