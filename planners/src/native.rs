@@ -83,9 +83,10 @@ pub(crate) fn solve_from(
     limits: &Limits,
     start: Instant,
 ) -> Result<Outcome, PlanError> {
-    if config.heuristics.is_empty() {
+    if config.heuristics.is_empty() && config.open.is_none() {
         // Only a configuration built in code can be like this; the parser
-        // requires a heuristic.
+        // requires a heuristic (except in `eager(OPEN)` and `lazy(OPEN)`,
+        // whose open list may order by g alone).
         return Err(UnsupportedConfig::NoHeuristic(config.to_string()).into());
     }
     let deadline = limits.time.map(|t| start + t);

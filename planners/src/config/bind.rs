@@ -15,7 +15,7 @@ use super::{
 fn accepted_searches(extra: &[Alias]) -> String {
     let aliases = alias_names(extra);
     format!(
-        "expected one of: astar(H), eager_greedy([H, ...]), lazy_greedy([H, ...]), eager_wastar([H, ...], w=N), lazy_wastar([H, ...], w=N), let(NAME, H, SEARCH), or an alias: {aliases}"
+        "expected one of: astar(H), eager_greedy([H, ...]), lazy_greedy([H, ...]), eager_wastar([H, ...], w=N), lazy_wastar([H, ...], w=N), eager(OPEN, ...), lazy(OPEN, ...), let(NAME, H, SEARCH), or an alias: {aliases}"
     )
 }
 
@@ -55,6 +55,9 @@ pub(super) fn search_config(
     if name == "iterated" {
         return iterated(input, extra, *col, args, env);
     }
+    if name == "eager" || name == "lazy" {
+        return super::bind_open::generic_engine(input, name, *col, args, env);
+    }
     let Some(&(engine_name, engine, params)) = ENGINES.iter().find(|(n, _, _)| n == name) else {
         let message = if HeuristicKind::ALL.iter().any(|h| h.name() == name) {
             format!("`{name}()` is a heuristic, not a search engine (try astar({name}()))")
@@ -73,6 +76,7 @@ pub(super) fn search_config(
         options: SearchOptions::default(),
         phases: Vec::new(),
         non_unit: None,
+        open: None,
     };
     for (param, value) in params.iter().zip(&bound) {
         if let Some(value) = value {
@@ -235,7 +239,7 @@ fn iterated(
     Ok(config)
 }
 
-fn cost_type(input: &str, value: &Expr) -> Result<CostType, ConfigError> {
+pub(super) fn cost_type(input: &str, value: &Expr) -> Result<CostType, ConfigError> {
     match value {
         Expr::Name(n, _) if n == "normal" => Ok(CostType::Normal),
         Expr::Name(n, _) if n == "one" => Ok(CostType::One),
@@ -249,7 +253,7 @@ fn cost_type(input: &str, value: &Expr) -> Result<CostType, ConfigError> {
     }
 }
 
-fn flag(input: &str, name: &str, value: &Expr) -> Result<bool, ConfigError> {
+pub(super) fn flag(input: &str, name: &str, value: &Expr) -> Result<bool, ConfigError> {
     match value {
         Expr::Name(n, _) if n == "true" => Ok(true),
         Expr::Name(n, _) if n == "false" => Ok(false),
@@ -262,7 +266,7 @@ fn flag(input: &str, name: &str, value: &Expr) -> Result<bool, ConfigError> {
     }
 }
 
-fn non_negative(input: &str, name: &str, value: &Expr) -> Result<u64, ConfigError> {
+pub(super) fn non_negative(input: &str, name: &str, value: &Expr) -> Result<u64, ConfigError> {
     match value {
         Expr::Int(v, _) if *v >= 0 => Ok(*v as u64),
         _ => Err(error(
@@ -407,7 +411,12 @@ fn check_plain_params(
 /// Checks `value` of a parameter that sets nothing: a `Def` must be Fast
 /// Downward's default, an `AnyStr` a string, a `Verbosity` a level; other
 /// kinds pass.
-fn check_plain(input: &str, name: &str, param: &Param, value: &Expr) -> Result<(), ConfigError> {
+pub(super) fn check_plain(
+    input: &str,
+    name: &str,
+    param: &Param,
+    value: &Expr,
+) -> Result<(), ConfigError> {
     match param.kind {
         Def(default) if render(value) != default => Err(error(
             input,
@@ -547,7 +556,7 @@ fn let_binding(
 
 /// Matches arguments to `params`: positional ones in order, then keyword
 /// ones by name. Returns one optional value per parameter.
-fn bind_args<'e>(
+pub(super) fn bind_args<'e>(
     input: &str,
     engine: &str,
     col: usize,
@@ -624,7 +633,7 @@ fn bind_args<'e>(
     Ok(bound)
 }
 
-fn heuristic(
+pub(super) fn heuristic(
     input: &str,
     expr: &Expr,
     env: &[(String, HeuristicKind)],

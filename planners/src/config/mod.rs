@@ -11,6 +11,7 @@ use std::fmt;
 
 pub use crate::landmarks::LandmarkFactoryKind;
 use crate::task::Cost;
+pub use open_list::{Evaluator, OpenListKind, GLOBAL_SEED};
 
 /// How operator costs are seen (Fast Downward's `cost_type`): as they are,
 /// all 1, or each plus 1.
@@ -265,6 +266,12 @@ pub enum Engine {
     EagerWAStar,
     /// `lazy_wastar([h...], w=W)`.
     LazyWAStar,
+    /// `eager(OPEN, ...)`: eager search on the open list
+    /// [`SearchConfig::open`].
+    Eager,
+    /// `lazy(OPEN, ...)`: lazy search on the open list
+    /// [`SearchConfig::open`].
+    Lazy,
 }
 
 /// Fast Downward's default boost for preferred-operator queues of lazy
@@ -287,7 +294,13 @@ impl Engine {
     pub fn default_boost(self) -> i64 {
         match self {
             Engine::LazyGreedy | Engine::LazyWAStar => LAZY_BOOST,
-            Engine::AStar | Engine::EagerGreedy | Engine::EagerWAStar => 0,
+            // The generic engines have no boost of their own: `alt(...,
+            // boost=)` has it.
+            Engine::AStar
+            | Engine::EagerGreedy
+            | Engine::EagerWAStar
+            | Engine::Eager
+            | Engine::Lazy => 0,
         }
     }
 }
@@ -298,7 +311,9 @@ pub struct SearchConfig {
     /// The search loop and its open-list ordering.
     pub engine: Engine,
     /// The evaluated heuristics (one for `astar`; several alternate in the
-    /// greedy and weighted searches, as Fast Downward's alternation open list).
+    /// greedy and weighted searches, as Fast Downward's alternation open
+    /// list; for `eager` and `lazy`, the distinct heuristics of
+    /// [`SearchConfig::open`] in the order written).
     pub heuristics: Vec<HeuristicKind>,
     /// Heuristics whose preferred operators are used (`preferred=[...]`).
     pub preferred: Vec<HeuristicKind>,
@@ -321,6 +336,10 @@ pub struct SearchConfig {
     /// operators all cost 1, and `non_unit` on every other task. `None`
     /// for a configuration that runs on every task.
     pub non_unit: Option<Box<SearchConfig>>,
+    /// The open list of the generic engines [`Engine::Eager`] and
+    /// [`Engine::Lazy`]; `None` for the others, whose open list follows
+    /// from the engine and [`SearchConfig::heuristics`].
+    pub open: Option<OpenListKind>,
 }
 
 /// Engine options of Fast Downward's searches; `None` (and
@@ -356,6 +375,7 @@ impl SearchConfig {
             options: SearchOptions::default(),
             phases: Vec::new(),
             non_unit: None,
+            open: None,
         }
     }
 
@@ -370,6 +390,7 @@ impl SearchConfig {
             options: SearchOptions::default(),
             phases: Vec::new(),
             non_unit: None,
+            open: None,
         }
     }
 
@@ -497,6 +518,17 @@ impl fmt::Display for SearchConfig {
                 write!(f, "eager_wastar([{hs}]{pref}, w={}{opts})", self.weight)
             }
             Engine::LazyWAStar => write!(f, "lazy_wastar([{hs}]{pref}, w={}{opts})", self.weight),
+            Engine::Eager | Engine::Lazy => {
+                let name = if self.engine == Engine::Eager {
+                    "eager"
+                } else {
+                    "lazy"
+                };
+                match &self.open {
+                    Some(open) => write!(f, "{name}({open}{pref}{opts})"),
+                    None => write!(f, "{name}(single({hs}){pref}{opts})"),
+                }
+            }
         }
     }
 }
@@ -516,7 +548,9 @@ pub struct ConfigError {
 }
 
 mod bind;
+mod bind_open;
 mod lexer;
+mod open_list;
 mod options;
 mod parser;
 #[cfg(test)]

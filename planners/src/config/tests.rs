@@ -24,6 +24,7 @@ fn config(engine: Engine, h: &[HeuristicKind], pref: &[HeuristicKind], w: u32) -
         options: Default::default(),
         phases: Vec::new(),
         non_unit: None,
+        open: None,
     }
 }
 

@@ -11,6 +11,7 @@ use super::control::Control;
 use super::evaluator::Evaluators;
 use super::node::SearchSpace;
 use super::open_list::OpenList;
+use super::open_tree::{Frontier, OpenTree};
 use super::registry::{StateId, StateRegistry};
 use super::{EngineSpec, SearchOutcome, SearchResult, SearchStats, Stop, REGISTRY_FULL};
 use crate::planner::Progress;
@@ -28,7 +29,7 @@ pub(crate) struct Core<'t, E> {
     /// The evaluators whose values key the open list, as indices into the
     /// [`Evaluators`]' values.
     pub(crate) open_evals: Vec<usize>,
-    pub(crate) open: OpenList<E>,
+    pub(crate) open: Frontier<E>,
     /// The best finite value seen of each open-list evaluator.
     pub(crate) best_h: Vec<Option<Cost>>,
     pub(crate) stats: SearchStats,
@@ -47,7 +48,21 @@ impl<'t, E: Copy> Core<'t, E> {
         let words = words_for(task.facts().len());
         let successors = SuccessorGenerator::new(task);
         let open_evals: Vec<usize> = evals.open().to_vec();
-        let open = OpenList::new(spec.key, &open_evals, evals.uses_preferred(), spec.boost);
+        let open = match &spec.tree {
+            None => Frontier::Fixed(OpenList::new(
+                spec.key,
+                &open_evals,
+                evals.uses_preferred(),
+                spec.boost,
+            )),
+            Some((kind, heuristics)) => {
+                let leaf = |h| {
+                    let pos = heuristics.iter().position(|&x| x == h).unwrap_or(0);
+                    open_evals[pos]
+                };
+                Frontier::Tree(OpenTree::new(kind, &leaf))
+            }
+        };
         Core {
             task,
             base_memory: successors.memory_bytes() as u64,
@@ -147,6 +162,11 @@ impl<'t, E: Copy> Core<'t, E> {
             }
         }
         improved
+    }
+
+    /// The best value seen of the first open-list evaluator.
+    pub(crate) fn first_best(&self) -> Option<Cost> {
+        self.best_h.first().copied().flatten()
     }
 
     /// The result of a search that ended with `ended` (`Err` for a stop).

@@ -72,7 +72,7 @@ pub(crate) fn run(
     let mut core = Core::new(task, spec, evals);
     let mut eager = Eager {
         cache: HCache {
-            per_state: if spec.reopen_closed {
+            per_state: if spec.reopen_closed || spec.tree.is_some() {
                 core.open_evals.len()
             } else {
                 0
@@ -80,7 +80,8 @@ pub(crate) fn run(
             values: CostVec::default(),
         },
         reopen_closed: spec.reopen_closed,
-        is_astar: spec.key == KeyKind::FThenH,
+        reinsert_open: spec.tree.is_some(),
+        is_astar: spec.key == KeyKind::FThenH && spec.tree.is_none(),
         last_f: None,
         child: vec![0; core.words],
         applicable: Vec::new(),
@@ -93,6 +94,11 @@ pub(crate) fn run(
 struct Eager {
     cache: HCache,
     reopen_closed: bool,
+    /// Whether an open state reached more cheaply goes into the open list
+    /// again with its new g also without `reopen_closed`, as the installed
+    /// Fast Downward's `eager` does (`update_open_node_parent`); the
+    /// named engines keep the parent update only, as older versions did.
+    reinsert_open: bool,
     /// A* reports progress by f-layer, the other engines by best h.
     is_astar: bool,
     /// The f-value of the last A* expansion.
@@ -122,7 +128,7 @@ impl Eager {
             return Ok(SearchOutcome::Exhausted);
         }
         core.space.open_initial(init_id);
-        if self.reopen_closed {
+        if self.cache.per_state > 0 {
             self.cache
                 .store(init_id, core.open_evals.iter().map(|&i| evals.values()[i]));
         }
@@ -134,7 +140,7 @@ impl Eager {
             let bound = if self.is_astar {
                 self.last_f
             } else {
-                core.best_h[0]
+                core.first_best()
             };
             core.tick(control, || self.cache.values.memory_bytes() as u64, bound)?;
 
@@ -216,7 +222,7 @@ impl Eager {
                         continue;
                     }
                     core.space.open(sid, id, op_id, new_g);
-                    if self.reopen_closed {
+                    if self.cache.per_state > 0 {
                         self.cache
                             .store(sid, core.open_evals.iter().map(|&i| evals.values()[i]));
                     }
@@ -224,7 +230,7 @@ impl Eager {
                     if core.note_progress(evals) {
                         core.open.boost_preferred();
                         if !self.is_astar {
-                            core.report(control, core.best_h[0]);
+                            core.report(control, core.first_best());
                         }
                     }
                 }
@@ -232,7 +238,7 @@ impl Eager {
                     if new_g >= core.space.g(sid) {
                         continue;
                     }
-                    if self.reopen_closed {
+                    if self.reopen_closed || (self.reinsert_open && status == Status::Open) {
                         if status == Status::Closed {
                             core.stats.reopened += 1;
                         }

@@ -100,7 +100,7 @@ impl Lazy {
         let initial = State::initial(core.task);
         self.current = core.register_initial(initial.words(), evals)?;
         loop {
-            core.tick(control, || 0, core.best_h[0])?;
+            core.tick(control, || 0, core.first_best())?;
             let status = core.space.status(self.current);
             let reopen = self.reopen_closed
                 && status == Status::Closed
@@ -176,7 +176,7 @@ impl Lazy {
         // improvements count as progress (and boost).
         if core.note_progress(evals) && self.edge.is_some() {
             core.open.boost_preferred();
-            core.report(control, core.best_h[0]);
+            core.report(control, core.first_best());
         }
         self.applicable.clear();
         core.successors.applicable(state, &mut self.applicable);

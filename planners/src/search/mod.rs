@@ -50,8 +50,10 @@ mod lazy;
 mod narrow;
 mod node;
 mod open_list;
+mod open_tree;
 pub(crate) mod reachability;
 mod registry;
+mod rng;
 
 pub(crate) use control::peak_memory_kb;
 pub use control::{Control, Stop};
@@ -59,7 +61,7 @@ pub(crate) use evaluator::CostTasks;
 pub use evaluator::Evaluators;
 pub use registry::StateId;
 
-use crate::config::{Engine, SearchConfig};
+use crate::config::{Engine, HeuristicKind, OpenListKind, SearchConfig};
 use crate::planner::Limit;
 use crate::task::{Cost, OpId, Task};
 use open_list::KeyKind;
@@ -67,7 +69,7 @@ use open_list::KeyKind;
 /// Which loop runs and how it orders and reopens states: the part of a
 /// [`SearchConfig`] the engines need, with Fast Downward's defaults filled
 /// in.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct EngineSpec {
     /// Lazy (deferred) evaluation rather than eager.
     pub(crate) lazy: bool,
@@ -79,6 +81,9 @@ pub struct EngineSpec {
     pub boost: i64,
     /// Successors whose g reaches this are not generated (`bound=`).
     pub bound: Option<Cost>,
+    /// For `eager(OPEN)` and `lazy(OPEN)`: the open list, and its
+    /// heuristics in the order of the evaluators' open-list indices.
+    pub(crate) tree: Option<(OpenListKind, Vec<HeuristicKind>)>,
 }
 
 impl EngineSpec {
@@ -87,7 +92,8 @@ impl EngineSpec {
     /// `eager_greedy` = eager, `single(h)`, no reopening, boost 0;
     /// `eager_wastar` = eager, `single(g + w h)`, reopening, boost 0;
     /// `lazy_greedy` = lazy, `single(h)`, no reopening, boost 1000;
-    /// `lazy_wastar` = lazy, `single(g + w h)`, reopening, boost 1000.
+    /// `lazy_wastar` = lazy, `single(g + w h)`, reopening, boost 1000;
+    /// `eager(OPEN)` and `lazy(OPEN)`: the open list `OPEN`, no reopening.
     /// Options the configuration sets ([`crate::config::SearchOptions`])
     /// override these defaults.
     pub fn for_config(config: &SearchConfig) -> EngineSpec {
@@ -111,13 +117,20 @@ impl EngineSpec {
             Engine::EagerWAStar => (false, KeyKind::WeightedF(w)),
             Engine::LazyGreedy => (true, KeyKind::H),
             Engine::LazyWAStar => (true, KeyKind::WeightedF(w)),
+            Engine::Eager => (false, KeyKind::H),
+            Engine::Lazy => (true, KeyKind::H),
         };
+        let tree = config
+            .open
+            .clone()
+            .map(|open| (open, config.heuristics.clone()));
         EngineSpec {
             lazy,
             key,
             reopen_closed: config.engine.reopens_closed_by_default(),
             boost: config.engine.default_boost(),
             bound: None,
+            tree,
         }
     }
 }

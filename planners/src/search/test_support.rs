@@ -283,6 +283,7 @@ pub(crate) fn run_config(
         options: Default::default(),
         phases: Vec::new(),
         non_unit: None,
+        open: None,
     };
     let spec = EngineSpec::for_config(&config);
     let mut evals = test_evaluators(t, open, preferred);
