@@ -414,6 +414,8 @@ impl Config {
             "lazy_greedy([ff()], 1000, false, [ff()])",
             "astar(lmcut(), pruning=null(), bound=infinity, description=\"x\")",
             "lazy_greedy([ff()], preferred=[ff()], boost=1000, reopen_closed=false, cost_type=normal, verbosity=silent)",
+            "lazy(alt([single(ff()), single(ff(), pref_only=true), type_based([ff(), g()])]), preferred=[ff()])",
+            "eager(tiebreaking([sum([g(), weight(add(), 3)]), add()], unsafe_pruning=false), reopen_closed=true)",
         ] {
             seeds.push(c.as_bytes().to_vec());
         }
@@ -450,6 +452,17 @@ const CONFIG_TOKENS: &[&str] = &[
     "infinity",
     "eval=",
     "h",
+    "lazy(",
+    "eager(",
+    "single(",
+    "alt([",
+    "type_based([",
+    "tiebreaking([",
+    "sum([",
+    "g()",
+    "weight(",
+    "pref_only=true",
+    "random_seed=",
 ];
 
 /// `c`, parsed from `text`, prints as a configuration that parses back

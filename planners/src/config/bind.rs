@@ -617,7 +617,9 @@ pub(super) fn bind_args<'e>(
     }
     for (param, value) in params.iter().zip(&bound) {
         if param.required && value.is_none() {
-            let example = if param.kind == Eval {
+            let example = if param.name == "open" {
+                "an open list, e.g. lazy(single(ff()))"
+            } else if param.kind == Eval {
                 "a heuristic, e.g. astar(lmcut())"
             } else {
                 "a list of heuristics, e.g. [ff()]"

@@ -410,3 +410,82 @@ fn seq_sat_lama_2011_has_fast_downwards_two_branches() {
         Some("seq-opt-lmcut")
     );
 }
+
+#[test]
+fn generic_engines_parse_their_open_lists_and_print_back() {
+    use super::{Evaluator as E, OpenListKind as O};
+    let c = ok(
+        "lazy(alt([single(ff()), single(ff(), pref_only=true), type_based([ff(), g()])]), preferred=[ff()])",
+    );
+    assert_eq!(c.engine, Engine::Lazy);
+    assert_eq!(c.heuristics, [Ff]);
+    assert_eq!(c.preferred, [Ff]);
+    assert_eq!(
+        c.open,
+        Some(O::Alt {
+            sublists: vec![
+                O::Single {
+                    eval: E::H(Ff),
+                    pref_only: false
+                },
+                O::Single {
+                    eval: E::H(Ff),
+                    pref_only: true
+                },
+                O::TypeBased {
+                    evals: vec![E::H(Ff), E::G],
+                    seed: -1
+                },
+            ],
+            boost: 0,
+        })
+    );
+    // Positional arguments in Fast Downward's order: eager(open,
+    // reopen_closed, f_eval, preferred); tiebreaking(evals,
+    // unsafe_pruning, pref_only); weight(eval, weight).
+    let c = ok("eager(tiebreaking([sum([g(), weight(add(), 3)]), goalcount()], false), true, sum([g(), add()]), [ff()])");
+    assert_eq!(c.engine, Engine::Eager);
+    assert_eq!(c.heuristics, [Add, GoalCount]);
+    assert_eq!(c.options.reopen_closed, Some(true));
+    assert_eq!(
+        c.to_string(),
+        "eager(tiebreaking([sum([g(), weight(add(), 3)]), goalcount()], unsafe_pruning=false), preferred=[ff()], reopen_closed=true)"
+    );
+    for s in [
+        "lazy(alt([single(ff()), single(ff(), pref_only=true), type_based([ff(), g()])]), preferred=[ff()])",
+        "eager(alt([tiebreaking([ff(), g()], pref_only=true), type_based([g()], random_seed=4)], boost=100), cost_type=one, bound=30)",
+        "let(h, ff(), lazy(alt([single(h), alt([single(goalcount())])], boost=7), preferred=[h], reopen_closed=true))",
+        "lazy(single(g()))",
+    ] {
+        let c = ok(s);
+        assert_eq!(ok(&c.to_string()), c, "{s} prints as {c}");
+    }
+}
+
+#[test]
+fn generic_engine_errors_are_located() {
+    let e = err("lazy(open_list(ff()))");
+    assert_eq!(
+        (e.column, e.message.as_str()),
+        (6, "unknown open list `open_list`")
+    );
+    assert!(e.accepted.contains("type_based([E, ...])"), "{e}");
+    let e = err("lazy(type_based([]))");
+    assert_eq!(e.column, 17);
+    assert!(e.message.contains("at least one"), "{e}");
+    let e = err("eager(single(ff(), pref_only=maybe))");
+    assert_eq!(e.column, 30);
+    let e = err("lazy(type_based([ff()], random_seed=-2))");
+    assert_eq!(e.column, 37);
+    let e = err("lazy(alt(single(ff())))");
+    assert!(e.message.contains("list in brackets"), "{e}");
+    let e = err("eager(single(weight(ff())))");
+    assert!(e.message.contains("weight needs the argument `weight`"), "{e}");
+    let e = err("lazy(single(ff()), randomize_successors=true)");
+    assert!(e.message.contains("randomize_successors=false"), "{e}");
+    let e = err("eager()");
+    assert_eq!(e.message, "eager needs the argument `open`");
+    assert!(e.accepted.contains("single(ff())"), "{e}");
+    let e = err("lazy(single(sum(g())))");
+    assert!(e.message.contains("list in brackets"), "{e}");
+}
