@@ -21,8 +21,8 @@ fn main() -> Result<(), String> {
         planners::pddl::parse_task(&dt, &args[1], &pt, &args[2]).map_err(|d| d.to_string())?;
     let task = planners::ground::ground(&domain, &problem).map_err(|e| e.to_string())?;
     let kind = match args.get(3).map(String::as_str) {
-        Some("rhw") => LandmarkFactoryKind::Rhw,
-        _ => LandmarkFactoryKind::RhwReasonable,
+        Some("rhw") => LandmarkFactoryKind::RHW,
+        _ => LandmarkFactoryKind::RHW_REASONABLE,
     };
     let t0 = std::time::Instant::now();
     let lms = landmarks::build(kind, &task);

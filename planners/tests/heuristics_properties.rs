@@ -293,7 +293,7 @@ fn check_ff(
 /// (the landmarks are the initial state's, so other states are outside
 /// the heuristic's definition): uniform <= optimal <= h*.
 fn check_landmark_cost_partitioning(task: &Task) -> Result<(), TestCaseError> {
-    let cp = |method| LandmarkCostPartitioning::new(task, LandmarkFactoryKind::Rhw, method);
+    let cp = |method| LandmarkCostPartitioning::new(task, LandmarkFactoryKind::RHW, method);
     let mut hs = [
         cp(CostPartitioning::Uniform { alm: true }),
         cp(CostPartitioning::Uniform { alm: false }),

@@ -11,6 +11,7 @@ use super::{
     alias_names, error, Alias, ConfigError, CostPartitioning, CostType, HeuristicKind,
     LandmarkFactoryKind, SearchConfig, SearchOptions,
 };
+use crate::landmarks::BaseFactory;
 
 fn accepted_searches(extra: &[Alias]) -> String {
     let aliases = alias_names(extra);
@@ -447,69 +448,183 @@ pub(super) fn check_plain(
     }
 }
 
-/// `lm_rhw()` or `lm_reasonable_orders_hps(lm_rhw())`.
+const ACCEPTED_FACTORIES: &str =
+    "expected lm_rhw(), lm_zg(), lm_hm(m=1), lm_merged([F, ...]) or lm_reasonable_orders_hps(F)";
+
+/// A landmark factory: `lm_rhw()`, `lm_zg()`, `lm_hm(m=1)`,
+/// `lm_merged([...])` of those, or `lm_reasonable_orders_hps(F)` of one
+/// of them.
 fn landmark_factory(input: &str, expr: &Expr) -> Result<LandmarkFactoryKind, ConfigError> {
-    const ACCEPTED: &str = "expected lm_rhw() or lm_reasonable_orders_hps(lm_rhw())";
     let Expr::Call { name, col, args } = expr else {
         return Err(error(
             input,
             expr.col(),
             "expected a landmark factory",
-            ACCEPTED,
+            ACCEPTED_FACTORIES,
         ));
     };
-    let only_options = |args: &[Arg], skip: usize| -> Result<(), ConfigError> {
-        for a in args.iter().skip(skip) {
-            let ok = match &a.key {
-                Some((k, _)) if k == "verbosity" => true,
-                Some((k, _)) if k == "use_orders" || k == "disjunctive_landmarks" => {
-                    render(&a.value) == "true"
-                }
-                _ => false,
-            };
-            if !ok {
-                return Err(error(
-                    input,
-                    a.value.col(),
-                    format!("unsupported argument of {name}"),
-                    "expected only Fast Downward's defaults",
-                ));
+    if name != "lm_reasonable_orders_hps" {
+        return plain_factory(input, expr, false);
+    }
+    let Some(first) = args
+        .first()
+        .filter(|a| a.key.is_none() || a.key.as_ref().is_some_and(|(k, _)| k == "lm_factory"))
+    else {
+        return Err(error(
+            input,
+            *col,
+            "lm_reasonable_orders_hps needs a landmark factory",
+            ACCEPTED_FACTORIES,
+        ));
+    };
+    factory_options(input, name, &args[1..], &[])?;
+    plain_factory(input, &first.value, true)
+}
+
+/// Options of a factory call: `verbosity`, and `use_orders=true` and
+/// the other flags of `flags` at their default `true`.
+fn factory_options(
+    input: &str,
+    name: &str,
+    args: &[Arg],
+    flags: &[&str],
+) -> Result<(), ConfigError> {
+    for a in args {
+        let ok = match &a.key {
+            Some((k, _)) if k == "verbosity" => true,
+            Some((k, _)) if k == "use_orders" || flags.contains(&k.as_str()) => {
+                render(&a.value) == "true"
             }
+            _ => false,
+        };
+        if !ok {
+            return Err(error(
+                input,
+                a.value.col(),
+                format!("unsupported argument of {name}"),
+                "expected only Fast Downward's defaults",
+            ));
         }
-        Ok(())
+    }
+    Ok(())
+}
+
+/// A factory other than `lm_reasonable_orders_hps`, with reasonable
+/// orderings added if `reasonable`.
+fn plain_factory(
+    input: &str,
+    expr: &Expr,
+    reasonable: bool,
+) -> Result<LandmarkFactoryKind, ConfigError> {
+    let Expr::Call { name, col, args } = expr else {
+        return Err(error(
+            input,
+            expr.col(),
+            "expected a landmark factory",
+            ACCEPTED_FACTORIES,
+        ));
+    };
+    if name == "lm_merged" {
+        let Some(first) = args.first().filter(|a| {
+            a.key.is_none() || a.key.as_ref().is_some_and(|(k, _)| k == "lm_factories")
+        }) else {
+            return Err(error(
+                input,
+                *col,
+                "lm_merged needs a list of landmark factories",
+                "expected lm_merged([F, ...])",
+            ));
+        };
+        factory_options(input, name, &args[1..], &[])?;
+        let Expr::List { items, col: lc } = &first.value else {
+            return Err(error(
+                input,
+                first.value.col(),
+                "the factories of lm_merged must be a list in brackets",
+                "expected lm_merged([F, ...])",
+            ));
+        };
+        let parts = items
+            .iter()
+            .map(|e| base_factory(input, e))
+            .collect::<Result<Vec<_>, _>>()?;
+        return LandmarkFactoryKind::merged(&parts, reasonable).ok_or_else(|| {
+            error(
+                input,
+                *lc,
+                format!(
+                    "lm_merged takes 1 to {} factories, got {}",
+                    crate::landmarks::MAX_MERGED,
+                    parts.len()
+                ),
+                "expected lm_merged([F, ...])",
+            )
+        });
+    }
+    Ok(LandmarkFactoryKind::single(
+        base_factory(input, expr)?,
+        reasonable,
+    ))
+}
+
+/// `lm_rhw()`, `lm_zg()` or `lm_hm(m=1)`, with Fast Downward's default
+/// options.
+fn base_factory(input: &str, expr: &Expr) -> Result<BaseFactory, ConfigError> {
+    let Expr::Call { name, col, args } = expr else {
+        return Err(error(
+            input,
+            expr.col(),
+            "expected a landmark factory",
+            ACCEPTED_FACTORIES,
+        ));
     };
     match name.as_str() {
         "lm_rhw" => {
-            only_options(args, 0)?;
-            Ok(LandmarkFactoryKind::Rhw)
+            factory_options(input, name, args, &["disjunctive_landmarks"])?;
+            Ok(BaseFactory::Rhw)
         }
-        "lm_reasonable_orders_hps" => {
-            let Some(first) = args.first().filter(|a| {
-                a.key.is_none() || a.key.as_ref().is_some_and(|(k, _)| k == "lm_factory")
-            }) else {
+        "lm_zg" => {
+            factory_options(input, name, args, &[])?;
+            Ok(BaseFactory::Zg)
+        }
+        "lm_hm" => {
+            // m (default 2), conjunctive_landmarks, use_orders, verbosity.
+            let m_arg = args
+                .iter()
+                .enumerate()
+                .find(|(i, a)| match &a.key {
+                    Some((k, _)) => k == "m",
+                    None => *i == 0,
+                })
+                .map(|(_, a)| a);
+            let Some(m_arg) = m_arg.filter(|a| matches!(a.value, Expr::Int(1, _))) else {
+                let c = m_arg.map_or(*col, |a| a.value.col());
                 return Err(error(
                     input,
-                    *col,
-                    "lm_reasonable_orders_hps needs a landmark factory",
-                    ACCEPTED,
+                    c,
+                    "the native planner has lm_hm with m=1 only (Fast Downward's default is m=2)",
+                    "expected lm_hm(m=1)",
                 ));
             };
-            if landmark_factory(input, &first.value)? != LandmarkFactoryKind::Rhw {
-                return Err(error(
-                    input,
-                    first.value.col(),
-                    "unsupported landmark factory",
-                    ACCEPTED,
-                ));
-            }
-            only_options(args, 1)?;
-            Ok(LandmarkFactoryKind::RhwReasonable)
+            let rest: Vec<Arg> = args
+                .iter()
+                .filter(|a| !std::ptr::eq(*a, m_arg))
+                .cloned()
+                .collect();
+            factory_options(input, name, &rest, &["conjunctive_landmarks"])?;
+            Ok(BaseFactory::Hm1)
         }
+        "lm_reasonable_orders_hps" => Err(error(
+            input,
+            *col,
+            "lm_reasonable_orders_hps inside another factory is not supported",
+            "expected lm_reasonable_orders_hps(lm_merged([...])) around the whole factory",
+        )),
         _ => Err(error(
             input,
             *col,
             format!("unknown landmark factory `{name}`"),
-            ACCEPTED,
+            ACCEPTED_FACTORIES,
         )),
     }
 }

@@ -140,7 +140,7 @@ fn aliases_expand_and_remember_their_name() {
 fn lama_first_is_fast_downwards_alias() {
     let c = ok("lama-first");
     let hlm = LandmarkSum {
-        factory: LandmarkFactoryKind::RhwReasonable,
+        factory: LandmarkFactoryKind::RHW_REASONABLE,
         pref: false,
         cost_type: CostType::One,
     };
@@ -193,7 +193,7 @@ fn landmark_sum_and_search_options_parse() {
     assert_eq!(
         ok("astar(lmcount(lm_rhw(), pref=true))").heuristics,
         [LandmarkSum {
-            factory: LandmarkFactoryKind::Rhw,
+            factory: LandmarkFactoryKind::RHW,
             pref: true,
             cost_type: CostType::Normal,
         }]
@@ -337,7 +337,7 @@ fn seq_sat_lama_2011_has_fast_downwards_two_branches() {
     assert_eq!(c.fast_downward_alias(), Some("seq-sat-lama-2011"));
     assert!(c.is_anytime() && !c.is_optimal());
     let hlm = |cost_type| LandmarkSum {
-        factory: LandmarkFactoryKind::RhwReasonable,
+        factory: LandmarkFactoryKind::RHW_REASONABLE,
         pref: true,
         cost_type,
     };
@@ -480,7 +480,10 @@ fn generic_engine_errors_are_located() {
     let e = err("lazy(alt(single(ff())))");
     assert!(e.message.contains("list in brackets"), "{e}");
     let e = err("eager(single(weight(ff())))");
-    assert!(e.message.contains("weight needs the argument `weight`"), "{e}");
+    assert!(
+        e.message.contains("weight needs the argument `weight`"),
+        "{e}"
+    );
     let e = err("lazy(single(ff()), randomize_successors=true)");
     assert!(e.message.contains("randomize_successors=false"), "{e}");
     let e = err("eager()");

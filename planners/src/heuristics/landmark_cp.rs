@@ -345,7 +345,8 @@ mod tests {
     use crate::state::State;
 
     fn initial_h(task: &Task, method: CostPartitioning) -> HValue {
-        let mut h = LandmarkCostPartitioning::new(task, LandmarkFactoryKind::RhwReasonable, method);
+        let mut h =
+            LandmarkCostPartitioning::new(task, LandmarkFactoryKind::RHW_REASONABLE, method);
         let s = State::initial(task);
         h.notify_initial(StateId(0), s.as_ref());
         h.evaluate(s.as_ref(), false)

@@ -392,7 +392,7 @@ mod tests {
         // predecessors, so h(init) = 3. Plan load-a, drive-ab, unload-b:
         // each achieves one of the three, h = 2, 1, 0.
         let t = truck_and_package();
-        let mut h = LandmarkSum::new(&t, LandmarkFactoryKind::RhwReasonable, false);
+        let mut h = LandmarkSum::new(&t, LandmarkFactoryKind::RHW_REASONABLE, false);
         assert_eq!(h.landmark_stats().map(|s| s.landmarks), Some(5));
         let plan = [2, 0, 5];
         assert_eq!(
@@ -414,7 +414,7 @@ mod tests {
         // greedy-necessarily ordered before the goal, which is not past,
         // is false and needed again: h = (at p b) + (in p t) + (at t b) = 3.
         let t = truck_and_package();
-        let mut h = LandmarkSum::new(&t, LandmarkFactoryKind::RhwReasonable, false);
+        let mut h = LandmarkSum::new(&t, LandmarkFactoryKind::RHW_REASONABLE, false);
         assert_eq!(
             values_along(&mut h, &t, &[0, 1]),
             [3, 3, 3].map(HValue::Finite)
@@ -430,7 +430,7 @@ mod tests {
         // which also achieved (at t b). Past is intersected: (at t b) is
         // not past in state 1, since the first path did not achieve it.
         let t = truck_and_package();
-        let mut h = LandmarkSum::new(&t, LandmarkFactoryKind::RhwReasonable, false);
+        let mut h = LandmarkSum::new(&t, LandmarkFactoryKind::RHW_REASONABLE, false);
         let init = State::initial(&t);
         h.notify_initial(StateId(0), init.as_ref());
         // Path A: load-a to state 1 (package in truck).
@@ -470,7 +470,7 @@ mod tests {
         // In the initial state load-a achieves (in p t) and drive-ab
         // achieves (at t b), both future: both preferred.
         let t = truck_and_package();
-        let mut h = LandmarkSum::new(&t, LandmarkFactoryKind::Rhw, true);
+        let mut h = LandmarkSum::new(&t, LandmarkFactoryKind::RHW, true);
         let init = State::initial(&t);
         h.notify_initial(StateId(0), init.as_ref());
         assert_eq!(h.evaluate(init.as_ref(), true), HValue::Finite(3));
@@ -478,7 +478,7 @@ mod tests {
         pref.sort();
         assert_eq!(pref, [OpId(0), OpId(2)]);
         // Without pref=true there are none.
-        let mut h = LandmarkSum::new(&t, LandmarkFactoryKind::Rhw, false);
+        let mut h = LandmarkSum::new(&t, LandmarkFactoryKind::RHW, false);
         h.notify_initial(StateId(0), init.as_ref());
         h.evaluate(init.as_ref(), true);
         assert!(h.preferred_operators().is_empty());
@@ -489,7 +489,7 @@ mod tests {
         // Without unload-b the goal (at p b) has no achiever at all.
         let mut t = truck_and_package();
         t.operators_mut().truncate(5);
-        let mut h = LandmarkSum::new(&t, LandmarkFactoryKind::Rhw, false);
+        let mut h = LandmarkSum::new(&t, LandmarkFactoryKind::RHW, false);
         let init = State::initial(&t);
         h.notify_initial(StateId(0), init.as_ref());
         assert_eq!(h.evaluate(init.as_ref(), false), HValue::DeadEnd);

@@ -144,12 +144,23 @@ pub enum HeuristicError {
 
 /// Builds the heuristic named by `kind` for `task`.
 ///
-/// Fails only for `lmcut()` on a task with conditional effects, which
-/// LM-cut does not support (as in Fast Downward).
+/// Fails only for `lmcut()`, and the landmark heuristics with `lm_hm`, on
+/// a task with conditional effects, which they do not support (as in Fast
+/// Downward).
 pub fn create<'t>(
     kind: HeuristicKind,
     task: &'t Task,
 ) -> Result<Box<dyn Heuristic + 't>, HeuristicError> {
+    if let HeuristicKind::LandmarkSum { factory, .. }
+    | HeuristicKind::LandmarkCostPartitioning { factory, .. } = kind
+    {
+        if !factory.supports_conditional_effects() && task.has_conditional_effects() {
+            return Err(HeuristicError::Unsupported {
+                heuristic: kind.name(),
+                feature: "conditional effects with lm_hm (Fast Downward refuses them too)",
+            });
+        }
+    }
     Ok(match kind {
         HeuristicKind::Blind => Box::new(Blind::new(task)),
         HeuristicKind::GoalCount => Box::new(GoalCount::new(task)),

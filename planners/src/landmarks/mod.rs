@@ -15,8 +15,11 @@
 
 mod fdr;
 mod graph;
+mod hm;
+mod merged;
 mod reasonable;
 mod rhw;
+mod zg;
 
 use std::fmt;
 
@@ -38,20 +41,110 @@ pub struct LandmarkStats {
     pub orderings: usize,
 }
 
-/// A landmark factory named in a configuration.
+/// A landmark factory that finds landmarks itself (the parts of
+/// `lm_merged`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum LandmarkFactoryKind {
+pub enum BaseFactory {
     /// `lm_rhw()`.
     Rhw,
+    /// `lm_zg()`.
+    Zg,
+    /// `lm_hm(m=1)`.
+    Hm1,
+}
+
+impl BaseFactory {
+    /// Whether the factory handles conditional effects; `lm_hm` treats
+    /// them as unconditional, so the landmark heuristics refuse it on
+    /// tasks that have them, as Fast Downward does.
+    pub fn supports_conditional_effects(self) -> bool {
+        self != BaseFactory::Hm1
+    }
+}
+
+impl fmt::Display for BaseFactory {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            BaseFactory::Rhw => "lm_rhw()",
+            BaseFactory::Zg => "lm_zg()",
+            BaseFactory::Hm1 => "lm_hm(m=1)",
+        })
+    }
+}
+
+/// Most factories `lm_merged([...])` takes.
+pub const MAX_MERGED: usize = 4;
+
+/// A landmark factory named in a configuration: one [`BaseFactory`] or
+/// `lm_merged` of several, optionally inside
+/// `lm_reasonable_orders_hps(...)`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct LandmarkFactoryKind {
+    parts: [Option<BaseFactory>; MAX_MERGED],
+    /// Whether reasonable orderings are added (`lm_reasonable_orders_hps`).
+    pub reasonable: bool,
+}
+
+impl LandmarkFactoryKind {
+    /// `lm_rhw()`.
+    pub const RHW: LandmarkFactoryKind = LandmarkFactoryKind::single(BaseFactory::Rhw, false);
     /// `lm_reasonable_orders_hps(lm_rhw())`.
-    RhwReasonable,
+    pub const RHW_REASONABLE: LandmarkFactoryKind =
+        LandmarkFactoryKind::single(BaseFactory::Rhw, true);
+    /// `lm_reasonable_orders_hps(lm_merged([lm_rhw(), lm_hm(m=1)]))`, the
+    /// factory of `seq-opt-bjolp`.
+    pub const BJOLP: LandmarkFactoryKind = LandmarkFactoryKind {
+        parts: [Some(BaseFactory::Rhw), Some(BaseFactory::Hm1), None, None],
+        reasonable: true,
+    };
+
+    /// The factory `base`, with reasonable orderings if `reasonable`.
+    pub const fn single(base: BaseFactory, reasonable: bool) -> LandmarkFactoryKind {
+        LandmarkFactoryKind {
+            parts: [Some(base), None, None, None],
+            reasonable,
+        }
+    }
+
+    /// `lm_merged(parts)` (just the factory when there is one part);
+    /// `None` for no part or more than [`MAX_MERGED`].
+    pub fn merged(parts: &[BaseFactory], reasonable: bool) -> Option<LandmarkFactoryKind> {
+        if parts.is_empty() || parts.len() > MAX_MERGED {
+            return None;
+        }
+        let mut k = LandmarkFactoryKind {
+            parts: [None; MAX_MERGED],
+            reasonable,
+        };
+        for (slot, &p) in k.parts.iter_mut().zip(parts) {
+            *slot = Some(p);
+        }
+        Some(k)
+    }
+
+    /// The factories merged, in order (one for a plain factory).
+    pub fn parts(&self) -> impl Iterator<Item = BaseFactory> + '_ {
+        self.parts.iter().flatten().copied()
+    }
+
+    /// Whether every part handles conditional effects.
+    pub fn supports_conditional_effects(&self) -> bool {
+        self.parts().all(BaseFactory::supports_conditional_effects)
+    }
 }
 
 impl fmt::Display for LandmarkFactoryKind {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            LandmarkFactoryKind::Rhw => f.write_str("lm_rhw()"),
-            LandmarkFactoryKind::RhwReasonable => f.write_str("lm_reasonable_orders_hps(lm_rhw())"),
+        let parts: Vec<String> = self.parts().map(|p| p.to_string()).collect();
+        let inner = if parts.len() == 1 {
+            parts[0].clone()
+        } else {
+            format!("lm_merged([{}])", parts.join(", "))
+        };
+        if self.reasonable {
+            write!(f, "lm_reasonable_orders_hps({inner})")
+        } else {
+            f.write_str(&inner)
         }
     }
 }
@@ -65,11 +158,25 @@ pub struct Landmarks {
     pub graph: LandmarkGraph,
 }
 
-/// Runs the factory `kind` on `task`.
+/// Runs the factory `kind` on `task`: each part, merged as Fast
+/// Downward's `lm_merged` merges (see `merged`), then reasonable
+/// orderings when asked for.
 pub fn build(kind: LandmarkFactoryKind, task: &Task) -> Landmarks {
     let fdr = Fdr::new(task);
-    let mut graph = rhw::lm_rhw(task, &fdr);
-    if kind == LandmarkFactoryKind::RhwReasonable {
+    let graphs: Vec<LandmarkGraph> = kind
+        .parts()
+        .map(|part| match part {
+            BaseFactory::Rhw => rhw::lm_rhw(task, &fdr),
+            BaseFactory::Zg => zg::lm_zg(task, &fdr),
+            BaseFactory::Hm1 => hm::lm_hm1(task, &fdr),
+        })
+        .collect();
+    let mut graph = if graphs.len() == 1 {
+        graphs.into_iter().next().unwrap_or_default()
+    } else {
+        merged::merge(&graphs)
+    };
+    if kind.reasonable {
         reasonable::add_reasonable_orders(&fdr, &mut graph);
     }
     Landmarks { fdr, graph }
@@ -218,7 +325,7 @@ mod tests {
         // through (at p a) itself: a natural ordering (the one to (in p t)
         // is greedy necessary already, which is stronger).
         let t = testing::truck_and_package();
-        let lms = build(LandmarkFactoryKind::Rhw, &t);
+        let lms = build(LandmarkFactoryKind::RHW, &t);
         let (nodes, edges) = describe(&t, &lms);
         assert_eq!(
             nodes,
@@ -245,7 +352,7 @@ mod tests {
         assert_eq!(g.landmark(in_truck).first_achievers, [OpId(2)]);
         // Every candidate for a reasonable ordering here is already
         // ordered more strongly (or does not interfere).
-        let with_r = build(LandmarkFactoryKind::RhwReasonable, &t);
+        let with_r = build(LandmarkFactoryKind::RHW_REASONABLE, &t);
         assert_eq!(describe(&t, &with_r), (nodes, edges));
     }
 
@@ -259,7 +366,7 @@ mod tests {
         // value of variable 3, Fast Downward's NegatedAtom) when g is first
         // achieved: a greedy-necessary landmark, true initially.
         let t = testing::two_ways();
-        let lms = build(LandmarkFactoryKind::RhwReasonable, &t);
+        let lms = build(LandmarkFactoryKind::RHW_REASONABLE, &t);
         let (nodes, edges) = describe(&t, &lms);
         assert_eq!(nodes, ["!(g)", "(a)", "(x 1)|(x 2)", "none3"]);
         assert_eq!(
@@ -289,8 +396,8 @@ mod tests {
             (:goal (and (on a b) (on b c))))";
         let (d, p) = crate::pddl::parse_task(domain, "d.pddl", problem, "p.pddl").expect("parses");
         let t = crate::ground::ground(&d, &p).expect("grounds");
-        let rhw = build(LandmarkFactoryKind::Rhw, &t);
-        let lms = build(LandmarkFactoryKind::RhwReasonable, &t);
+        let rhw = build(LandmarkFactoryKind::RHW, &t);
+        let lms = build(LandmarkFactoryKind::RHW_REASONABLE, &t);
         let (_, edges) = describe(&t, &lms);
         assert!(
             edges.contains(&"!(on b c) -r-> !(on a b)".to_string()),
@@ -357,4 +464,120 @@ mod tests {
     :precondition (and (on ?x ?y) (clear ?x) (handempty))
     :effect (and (holding ?x) (clear ?y) (not (clear ?x)) (not (handempty)) (not (on ?x ?y)))))
 "#;
+
+    #[test]
+    fn zg_labels_give_every_prop_before_the_goal_natural_orderings_only() {
+        // Labels: (at t b) {(at t a)}, (in p t) {(at t a), (at p a)} from
+        // load-a; unload-b gives (at p b) all four plus itself. Only
+        // natural orderings into the goal.
+        let t = testing::truck_and_package();
+        let lms = build(LandmarkFactoryKind::single(BaseFactory::Zg, false), &t);
+        let (nodes, edges) = describe(&t, &lms);
+        assert_eq!(
+            nodes,
+            ["!(at p b)", "(at p a)", "(at t a)", "(at t b)", "(in p t)"]
+        );
+        assert_eq!(
+            edges,
+            [
+                "(at p a) -nat-> !(at p b)",
+                "(at t a) -nat-> !(at p b)",
+                "(at t b) -nat-> !(at p b)",
+                "(in p t) -nat-> !(at p b)",
+            ]
+        );
+        // Two ways to (g): the labels of (x 1) and (x 2) intersect to
+        // {(a)}; no disjunctive landmark, unlike lm_rhw.
+        let t = testing::two_ways();
+        let lms = build(LandmarkFactoryKind::single(BaseFactory::Zg, false), &t);
+        assert_eq!(
+            describe(&t, &lms),
+            (
+                vec!["!(g)".into(), "(a)".into()],
+                vec!["(a) -nat-> !(g)".into()]
+            )
+        );
+        let g = lms
+            .graph
+            .simple(lms.fdr.fact_prop[3])
+            .expect("goal landmark");
+        assert_eq!(lms.graph.landmark(g).first_achievers, [OpId(0), OpId(1)]);
+    }
+
+    #[test]
+    fn hm1_orders_shared_preconditions_greedy_necessarily_and_reduces_the_rest() {
+        // h^1 landmarks: LM(at t b) = {(at t a)}, LM(in p t) = {(at t a),
+        // (at p a)}, LM(at p b) = all four. First achievers: drive-ab,
+        // load-a (load-b needs (at p b), a landmark of (in p t) there),
+        // unload-b. Their preconditions are greedy-necessary; reducing
+        // LM(at p b) by them and by what (at t b) and (in p t) imply leaves
+        // (at t a) and (at p a) as natural orderings.
+        let t = testing::truck_and_package();
+        let lms = build(LandmarkFactoryKind::single(BaseFactory::Hm1, false), &t);
+        let (nodes, edges) = describe(&t, &lms);
+        assert_eq!(
+            nodes,
+            ["!(at p b)", "(at p a)", "(at t a)", "(at t b)", "(in p t)"]
+        );
+        assert_eq!(
+            edges,
+            [
+                "(at p a) -gn-> (in p t)",
+                "(at p a) -nat-> !(at p b)",
+                "(at t a) -gn-> (at t b)",
+                "(at t a) -gn-> (in p t)",
+                "(at t a) -nat-> !(at p b)",
+                "(at t b) -gn-> !(at p b)",
+                "(in p t) -gn-> !(at p b)",
+            ]
+        );
+        let g = &lms.graph;
+        let in_truck = g.simple(lms.fdr.fact_prop[3]).expect("(in p t)");
+        assert_eq!(g.landmark(in_truck).first_achievers, [OpId(2)]);
+        assert_eq!(g.landmark(in_truck).possible_achievers, [OpId(2), OpId(3)]);
+        let t = testing::two_ways();
+        let lms = build(LandmarkFactoryKind::single(BaseFactory::Hm1, false), &t);
+        assert_eq!(
+            describe(&t, &lms),
+            (
+                vec!["!(g)".into(), "(a)".into()],
+                vec!["(a) -nat-> !(g)".into()]
+            )
+        );
+    }
+
+    #[test]
+    fn merged_takes_the_union_of_landmarks_and_orderings() {
+        // lm_rhw's six orderings on the truck task plus h^1's natural
+        // (at t a) -> (at p b); on two ways, lm_rhw's disjunctive landmark
+        // (no prop of it is a simple landmark of either) with its
+        // orderings, and both factories' ordering from (a) to (g), the
+        // greedy-necessary one of lm_rhw being none.
+        let t = testing::truck_and_package();
+        let lms = build(LandmarkFactoryKind::BJOLP, &t);
+        let rhw = build(LandmarkFactoryKind::RHW_REASONABLE, &t);
+        let (nodes, edges) = describe(&t, &lms);
+        assert_eq!(nodes, describe(&t, &rhw).0);
+        assert_eq!(edges.len(), 7, "{edges:?}");
+        assert!(edges.contains(&"(at t a) -nat-> !(at p b)".to_string()));
+        let t = testing::two_ways();
+        let kind = LandmarkFactoryKind::merged(&[BaseFactory::Zg, BaseFactory::Rhw], false)
+            .expect("two parts");
+        let (nodes, edges) = describe(&t, &build(kind, &t));
+        assert_eq!(nodes, ["!(g)", "(a)", "(x 1)|(x 2)", "none3"]);
+        assert_eq!(
+            edges,
+            [
+                "(a) -gn-> (x 1)|(x 2)",
+                "(a) -nat-> !(g)",
+                "(x 1)|(x 2) -gn-> !(g)",
+                "none3 -gn-> !(g)"
+            ]
+        );
+        assert_eq!(kind.to_string(), "lm_merged([lm_zg(), lm_rhw()])");
+        assert_eq!(
+            LandmarkFactoryKind::BJOLP.to_string(),
+            "lm_reasonable_orders_hps(lm_merged([lm_rhw(), lm_hm(m=1)]))"
+        );
+    }
 }
