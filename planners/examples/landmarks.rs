@@ -1,19 +1,21 @@
 //! Prints the landmark graph of a task, to compare with Fast Downward's
 //! log ("Landmark graph contains N landmarks ... O orderings").
 //!
-//! `cargo run --release -p planners --example landmarks -- DOMAIN PROBLEM [rhw|hps] [list]`
+//! `cargo run --release -p planners --example landmarks -- DOMAIN PROBLEM [rhw|hps|zg|hm1|bjolp] [list]`
 //!
-//! `rhw` is `lm_rhw()`, `hps` (the default) `lm_reasonable_orders_hps(lm_rhw())`.
+//! `rhw` is `lm_rhw()`, `hps` (the default) `lm_reasonable_orders_hps(lm_rhw())`,
+//! `zg` `lm_zg()`, `hm1` `lm_hm(m=1)`, `bjolp` seq-opt-bjolp's
+//! `lm_reasonable_orders_hps(lm_merged([lm_rhw(), lm_hm(m=1)]))`.
 //! With `list`, every landmark (its props, `!` marking a goal) and every
 //! ordering (`gn`, `nat`, `r`) is printed, one a line, sorted, so that two
 //! runs can be compared with `diff`.
 
-use planners::landmarks::{self, LandmarkFactoryKind, Ordering};
+use planners::landmarks::{self, BaseFactory, LandmarkFactoryKind, Ordering};
 
 fn main() -> Result<(), String> {
     let args: Vec<String> = std::env::args().collect();
     if args.len() < 3 {
-        return Err("usage: landmarks DOMAIN PROBLEM [rhw|hps] [list]".into());
+        return Err("usage: landmarks DOMAIN PROBLEM [rhw|hps|zg|hm1|bjolp] [list]".into());
     }
     let read = |p: &str| std::fs::read_to_string(p).map_err(|e| format!("cannot read {p}: {e}"));
     let (dt, pt) = (read(&args[1])?, read(&args[2])?);
@@ -22,6 +24,9 @@ fn main() -> Result<(), String> {
     let task = planners::ground::ground(&domain, &problem).map_err(|e| e.to_string())?;
     let kind = match args.get(3).map(String::as_str) {
         Some("rhw") => LandmarkFactoryKind::RHW,
+        Some("zg") => LandmarkFactoryKind::single(BaseFactory::Zg, false),
+        Some("hm1") => LandmarkFactoryKind::single(BaseFactory::Hm1, false),
+        Some("bjolp") => LandmarkFactoryKind::BJOLP,
         _ => LandmarkFactoryKind::RHW_REASONABLE,
     };
     let t0 = std::time::Instant::now();

@@ -291,9 +291,30 @@ fn check_ff(
 /// landmarks, optimal) in the initial state and in each successor of it,
 /// reached through the path-dependent accounting as a search reaches it
 /// (the landmarks are the initial state's, so other states are outside
-/// the heuristic's definition): uniform <= optimal <= h*.
+/// the heuristic's definition): uniform <= optimal <= h*, for the
+/// landmarks of every factory (`lm_hm` only on tasks without conditional
+/// effects, which it does not support).
 fn check_landmark_cost_partitioning(task: &Task) -> Result<(), TestCaseError> {
-    let cp = |method| LandmarkCostPartitioning::new(task, LandmarkFactoryKind::RHW, method);
+    use planners::landmarks::BaseFactory;
+    let factories = [
+        LandmarkFactoryKind::RHW,
+        LandmarkFactoryKind::single(BaseFactory::Zg, false),
+        LandmarkFactoryKind::single(BaseFactory::Hm1, false),
+        LandmarkFactoryKind::BJOLP,
+    ];
+    for factory in factories {
+        if factory.supports_conditional_effects() || !task.has_conditional_effects() {
+            check_factory_cost_partitioning(task, factory)?;
+        }
+    }
+    Ok(())
+}
+
+fn check_factory_cost_partitioning(
+    task: &Task,
+    factory: LandmarkFactoryKind,
+) -> Result<(), TestCaseError> {
+    let cp = |method| LandmarkCostPartitioning::new(task, factory, method);
     let mut hs = [
         cp(CostPartitioning::Uniform { alm: true }),
         cp(CostPartitioning::Uniform { alm: false }),
@@ -310,10 +331,14 @@ fn check_landmark_cost_partitioning(task: &Task) -> Result<(), TestCaseError> {
     };
     let check = |s: &State, v: Vec<Cost>| {
         let star = h_star(task, s);
-        prop_assert!(v[0] <= v[2] && v[1] <= v[2], "uniform {:?} > optimal", v);
+        prop_assert!(
+            v[0] <= v[2] && v[1] <= v[2],
+            "{factory}: uniform {:?} > optimal",
+            v
+        );
         prop_assert!(
             v[2] <= star,
-            "optimal cost partitioning {} > h* {}",
+            "{factory}: optimal cost partitioning {} > h* {}",
             v[2],
             star
         );

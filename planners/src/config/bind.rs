@@ -2,7 +2,7 @@
 //! [`SearchConfig`] it stands for.
 
 use super::options::ParamKind::{
-    AnyInt, AnyStr, Boost, Bound, CostTypeP, Default as Def, Eval, EvalList, Flag, Unsupported,
+    AnyInt, AnyStr, Boost, Bound, CostTypeP, Default as Def, Eval, EvalList, Flag, LazyEval,
     Verbosity, Weight,
 };
 use super::options::{p, req, Param, ENGINES};
@@ -151,13 +151,17 @@ fn apply_arg(
                 ));
             }
         }
-        Unsupported => {
-            return Err(error(
-                input,
-                value.col(),
-                format!("{} is not supported by the native planner", param.name),
-                &format!("expected no {} argument", param.name),
-            ));
+        LazyEval => {
+            let h = heuristic(input, value, env)?;
+            if config.heuristics.first() != Some(&h) {
+                return Err(error(
+                    input,
+                    value.col(),
+                    "the native planner's lazy_evaluator must be the search's heuristic",
+                    "expected astar(H, lazy_evaluator=H), as in seq-opt-bjolp",
+                ));
+            }
+            config.options.lazy_evaluator = true;
         }
         CostTypeP => config.options.cost_type = cost_type(input, value)?,
         Flag => config.options.reopen_closed = Some(flag(input, param.name, value)?),

@@ -355,6 +355,11 @@ pub struct SearchOptions {
     pub boost: Option<i64>,
     /// `bound=`: only plans cheaper than this (in the search's costs).
     pub bound: Option<Cost>,
+    /// `astar(H, lazy_evaluator=H)`: `H` is evaluated again before a
+    /// state is expanded, and the state goes back into the open list if
+    /// its value changed (path-dependent heuristics such as
+    /// `landmark_cost_partitioning` learn from later paths).
+    pub lazy_evaluator: bool,
     /// `iterated(..., repeat_last=)`: run the last search again while it
     /// finds better plans.
     pub repeat_last: bool,
@@ -510,7 +515,14 @@ impl fmt::Display for SearchConfig {
         if let Some(b) = o.bound {
             opts += &format!(", bound={b}");
         }
+
         match self.engine {
+            // One heuristic object in both roles, as Fast Downward's
+            // seq-opt-bjolp binds it.
+            Engine::AStar if o.lazy_evaluator => write!(
+                f,
+                "let(lazy_h, {hs}, astar(lazy_h{opts}, lazy_evaluator=lazy_h))"
+            ),
             Engine::AStar => write!(f, "astar({hs}{opts})"),
             Engine::EagerGreedy => write!(f, "eager_greedy([{hs}]{pref}{opts})"),
             Engine::LazyGreedy => write!(f, "lazy_greedy([{hs}]{pref}{opts})"),
@@ -578,10 +590,10 @@ pub struct Alias {
 }
 
 /// The aliases every parse accepts: Fast Downward's own aliases that the
-/// native planner can run (`seq-opt-lmcut`, `lama-first`; and those of
+/// native planner can run (`seq-opt-lmcut`, `lama-first`, `seq-opt-bjolp`; and those of
 /// [`COST_ALIASES`]). Applications add theirs with
 /// [`SearchConfig::parse_with`].
-pub const ALIASES: [Alias; 2] = [
+pub const ALIASES: [Alias; 3] = [
     Alias {
         name: "seq-opt-lmcut",
         expansion: "astar(lmcut())",
@@ -590,7 +602,16 @@ pub const ALIASES: [Alias; 2] = [
         name: "lama-first",
         expansion: LAMA_FIRST,
     },
+    Alias {
+        name: "seq-opt-bjolp",
+        expansion: SEQ_OPT_BJOLP,
+    },
 ];
+
+/// Fast Downward's `seq-opt-bjolp` (`driver/aliases.py`): A* with the
+/// admissible landmark heuristic over the merged RHW and h^1 landmarks
+/// with reasonable orderings, re-evaluated before each expansion.
+pub const SEQ_OPT_BJOLP: &str = "let(lmc, landmark_cost_partitioning(lm_reasonable_orders_hps(lm_merged([lm_rhw(),lm_hm(m=1)]))),astar(lmc,lazy_evaluator=lmc))";
 
 /// Fast Downward's `lama-first`, as its driver defines it: lazy greedy
 /// search alternating FF and the landmark-sum heuristic with RHW landmarks
@@ -647,11 +668,7 @@ pub const LAMA_UNIT: &str = "let(hlm, landmark_sum(lm_reasonable_orders_hps(lm_r
 pub const LAMA_NON_UNIT: &str = "let(hlm1, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=false),cost_type=one), let(hff1, eval_modify_costs(ff(),cost_type=one), let(hlm2, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=false),cost_type=plusone), let(hff2, eval_modify_costs(ff(),cost_type=plusone), iterated([lazy_greedy([hff1,hlm1],preferred=[hff1,hlm1],cost_type=one,reopen_closed=false), lazy_greedy([hff2,hlm2],preferred=[hff2,hlm2],reopen_closed=false), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=5), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=3), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=2), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=1)],repeat_last=true,continue_on_fail=true)))))";
 
 /// Fast Downward aliases that need components the native planner lacks.
-const FAST_DOWNWARD_ONLY_ALIASES: [&str; 3] = [
-    "seq-opt-bjolp",
-    "seq-sat-fd-autotune-1",
-    "seq-sat-fd-autotune-2",
-];
+const FAST_DOWNWARD_ONLY_ALIASES: [&str; 2] = ["seq-sat-fd-autotune-1", "seq-sat-fd-autotune-2"];
 
 impl SearchConfig {
     /// The configuration of an alias of [`ALIASES`].

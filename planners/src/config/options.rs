@@ -23,8 +23,9 @@ pub(super) enum ParamKind {
     /// `silent`, `normal`, `verbose` or `debug` (the native planner does
     /// not log, so any level is accepted).
     Verbosity,
-    /// Not supported at all (`lazy_evaluator`).
-    Unsupported,
+    /// `lazy_evaluator` of `astar`: the search's own heuristic, evaluated
+    /// again before expansion.
+    LazyEval,
     /// `normal`, `one` or `plusone`.
     CostTypeP,
     /// `true` or `false` (`reopen_closed`).
@@ -59,13 +60,13 @@ pub(super) const fn req(name: &'static str, kind: ParamKind) -> Param {
 }
 
 use ParamKind::{
-    AnyInt, AnyStr, Boost, Bound, CostTypeP, Default as Def, Eval, EvalList, Flag, Unsupported,
+    AnyInt, AnyStr, Boost, Bound, CostTypeP, Default as Def, Eval, EvalList, Flag, LazyEval,
     Verbosity, Weight,
 };
 
 const ASTAR_PARAMS: &[Param] = &[
     req("eval", Eval),
-    p("lazy_evaluator", Unsupported),
+    p("lazy_evaluator", LazyEval),
     p("pruning", Def("null()")),
     p("cost_type", CostTypeP),
     p("bound", Bound),

@@ -126,10 +126,11 @@ fn aliases_expand_and_remember_their_name() {
     assert_eq!(err("app-sat").message, "unknown alias `app-sat`");
     let e = SearchConfig::parse_with("astar", &app).unwrap_err();
     assert!(
-        e.accepted.contains("seq-opt-lmcut, lama-first, app-sat"),
+        e.accepted
+            .contains("seq-opt-lmcut, lama-first, seq-opt-bjolp, app-sat"),
         "{e}"
     );
-    let e = err("seq-opt-bjolp");
+    let e = err("seq-sat-fd-autotune-1");
     assert!(e.message.contains("Fast Downward backend"), "{e}");
     let e = err("seq-opt-foo");
     assert_eq!(e.message, "unknown alias `seq-opt-foo`");

@@ -72,7 +72,7 @@ pub(crate) fn run(
     let mut core = Core::new(task, spec, evals);
     let mut eager = Eager {
         cache: HCache {
-            per_state: if spec.reopen_closed || spec.tree.is_some() {
+            per_state: if spec.reopen_closed || spec.tree.is_some() || spec.lazy_evaluator {
                 core.open_evals.len()
             } else {
                 0
@@ -81,6 +81,7 @@ pub(crate) fn run(
         },
         reopen_closed: spec.reopen_closed,
         reinsert_open: spec.tree.is_some(),
+        lazy_evaluator: spec.lazy_evaluator,
         is_astar: spec.key == KeyKind::FThenH && spec.tree.is_none(),
         last_f: None,
         child: vec![0; core.words],
@@ -99,6 +100,8 @@ struct Eager {
     /// Fast Downward's `eager` does (`update_open_node_parent`); the
     /// named engines keep the parent update only, as older versions did.
     reinsert_open: bool,
+    /// `astar(H, lazy_evaluator=H)`: see [`Eager::reevaluate`].
+    lazy_evaluator: bool,
     /// A* reports progress by f-layer, the other engines by best h.
     is_astar: bool,
     /// The f-value of the last A* expansion.
@@ -153,11 +156,14 @@ impl Eager {
                     Some(_) => continue,
                 }
             };
-            core.space.set_status(id, Status::Closed);
-            core.stats.expanded += 1;
             let g = core.space.g(id);
             parent.copy_from_slice(core.registry.get(id).words());
             let state = StateRef::new(&parent);
+            if self.lazy_evaluator && !self.reevaluate(core, evals, id, g, state) {
+                continue;
+            }
+            core.space.set_status(id, Status::Closed);
+            core.stats.expanded += 1;
 
             if self.is_astar {
                 let f = g + self.cache.get(id, 0).finite().unwrap_or(0);
@@ -175,6 +181,34 @@ impl Eager {
             }
             self.expand(core, evals, control, id, state)?;
         }
+    }
+
+    /// `lazy_evaluator`: evaluates the open state `id` (path cost `g`,
+    /// packed in `state`) again before its expansion, as Fast Downward
+    /// does. A dead end is marked and dropped; a changed value puts the
+    /// state back into the open list with it. True if the state is to be
+    /// expanded now.
+    fn reevaluate(
+        &mut self,
+        core: &mut Core<'_, StateId>,
+        evals: &mut Evaluators<'_>,
+        id: StateId,
+        g: Cost,
+        state: StateRef<'_>,
+    ) -> bool {
+        let old = self.cache.get(id, 0);
+        if evals.evaluate_at(id, state, Want::Values) {
+            core.space.set_status(id, Status::DeadEnd);
+            core.stats.dead_ends += 1;
+            return false;
+        }
+        let values = core.open_evals.iter().map(|&i| evals.values()[i]);
+        if values.clone().next() == Some(old) {
+            return true;
+        }
+        self.cache.store(id, values);
+        core.open.insert(g, evals.values(), false, id);
+        false
     }
 
     /// Generates the successors of the closed state `id` (packed in

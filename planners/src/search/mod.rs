@@ -84,6 +84,8 @@ pub struct EngineSpec {
     /// For `eager(OPEN)` and `lazy(OPEN)`: the open list, and its
     /// heuristics in the order of the evaluators' open-list indices.
     pub(crate) tree: Option<(OpenListKind, Vec<HeuristicKind>)>,
+    /// `astar(H, lazy_evaluator=H)`: re-evaluate `H` before expansion.
+    pub(crate) lazy_evaluator: bool,
 }
 
 impl EngineSpec {
@@ -131,6 +133,7 @@ impl EngineSpec {
             boost: config.engine.default_boost(),
             bound: None,
             tree,
+            lazy_evaluator: config.options.lazy_evaluator,
         }
     }
 }
