@@ -222,8 +222,40 @@ fn landmark_sum_and_search_options_parse() {
         (spec.reopen_closed, spec.boost, spec.bound),
         (false, 100, Some(40))
     );
-    let e = err("astar(landmark_sum(lm_zg()))");
-    assert_eq!(e.message, "unknown landmark factory `lm_zg`");
+    let e = err("astar(landmark_sum(lm_exhaust()))");
+    assert_eq!(e.message, "unknown landmark factory `lm_exhaust`");
+    assert!(e.accepted.contains("lm_merged([F, ...])"), "{e}");
+    let e = err("astar(landmark_sum(lm_hm()))");
+    assert!(e.message.contains("m=1 only"), "{e}");
+    let e = err("astar(landmark_sum(lm_hm(m=2)))");
+    assert_eq!(e.column, 28, "at the 2");
+    let e = err("astar(landmark_sum(lm_merged([lm_reasonable_orders_hps(lm_rhw())])))");
+    assert!(e.message.contains("inside another factory"), "{e}");
+    let e = err("astar(landmark_sum(lm_merged([])))");
+    assert!(e.message.contains("1 to 4 factories"), "{e}");
+    let e = err("astar(lmcut(), lazy_evaluator=ff())");
+    assert!(e.message.contains("lazy_evaluator must be"), "{e}");
+    // The factories and lazy_evaluator print back as they parse.
+    for s in [
+        "astar(landmark_sum(lm_zg()))",
+        "astar(landmark_cost_partitioning(lm_hm(m=1, conjunctive_landmarks=true)))",
+        "astar(landmark_sum(lm_reasonable_orders_hps(lm_merged([lm_zg(), lm_rhw(), lm_hm(1)]))))",
+        "seq-opt-bjolp",
+        "astar(lmcut(), lazy_evaluator=lmcut())",
+    ] {
+        let c = ok(s);
+        assert_eq!(
+            ok(&c.to_string()).to_string(),
+            c.to_string(),
+            "{s} prints as {c}"
+        );
+    }
+    assert!(ok("seq-opt-bjolp").options.lazy_evaluator);
+    assert_eq!(
+        ok("seq-opt-bjolp").to_string(),
+        "let(lazy_h, landmark_cost_partitioning(lm_factory=lm_reasonable_orders_hps(lm_merged([lm_rhw(), lm_hm(m=1)])), cost_partitioning=uniform, alm=true), astar(lazy_h, lazy_evaluator=lazy_h))"
+    );
+    let e = err("astar(landmark_sum(lm_exhaust()))");
     assert_eq!(e.column, 20);
     let e = err("astar(landmark_sum(lm_rhw(), prog_gn=false))");
     assert!(e.message.contains("only prog_gn=true"), "{e}");
