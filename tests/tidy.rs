@@ -51,7 +51,6 @@ const TO_SPLIT: &[(&str, &str)] = &[
     ("planners/src/heuristics/relaxed.rs", "build"),
     ("planners/src/landmarks/fdr.rs", "new"),
     ("planners/src/native.rs", "solve_from"),
-    ("planners/src/search/lazy.rs", "visit"),
     ("src/cli/compare.rs", "run"),
     ("src/cli/gui.rs", "run"),
     ("src/cli/plan.rs", "run"),

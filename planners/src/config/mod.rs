@@ -703,10 +703,17 @@ impl SearchConfig {
     /// `lmcut()`, `landmark_sum(lm_factory=F, pref=B)` (or `lmcount`),
     /// `landmark_cost_partitioning(lm_factory=F,
     /// cost_partitioning=uniform|optimal, alm=B)`, with
-    /// `F` `lm_rhw()` or `lm_reasonable_orders_hps(lm_rhw())`,
+    /// `F` `lm_rhw()`, `lm_zg()`, `lm_hm(m=1)`, `lm_merged([F, ...])` of
+    /// those, or `lm_reasonable_orders_hps(F)`,
     /// `eval_modify_costs(H, cost_type=C)`, or a name bound by `let`; the
     /// searches also take `cost_type=`, `reopen_closed=`, `boost=` and
-    /// `bound=`; arguments by position (in Fast Downward's order) or by
+    /// `bound=`, and `astar` `lazy_evaluator=` (its own heuristic); the
+    /// generic engines `eager(OPEN, reopen_closed=, f_eval=, preferred=)`
+    /// and `lazy(OPEN, reopen_closed=, preferred=)` with `OPEN` one of
+    /// `single(E, pref_only=)`, `tiebreaking([E, ...], unsafe_pruning=,
+    /// pref_only=)`, `alt([OPEN, ...], boost=)`, `type_based([E, ...],
+    /// random_seed=)` and `E` a heuristic, `g()`, `sum([E, ...])` or
+    /// `weight(E, N)`; arguments by position (in Fast Downward's order) or by
     /// keyword; names case-insensitive; whitespace anywhere between tokens.
     /// The aliases are those of [`ALIASES`] and [`COST_ALIASES`].
     pub fn parse(input: &str) -> Result<SearchConfig, ConfigError> {

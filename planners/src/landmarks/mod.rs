@@ -6,8 +6,11 @@
 //! |---|---|---|---|
 //! | `lm_rhw()` | `rhw` | goal facts; shared needed props of first achievers (greedy-necessary orderings); domain-transition-graph cut values (natural); disjunctive landmarks of one predicate, 2 to 4 props (greedy-necessary); natural orderings to landmarks unreachable before | the "effect always happens" test for conditional effects; landmark ids follow our order, not its hash-set order |
 //! | `lm_reasonable_orders_hps(F)` | `reasonable` | `F`'s landmarks plus reasonable orderings (Hoffmann, Porteous, Sebastia 2004) | the same conditional-effect test |
+//! | `lm_zg()` | `zg` | goal facts and every prop their relaxed planning graph labels hold (Zhu and Givan 2003), naturally ordered before the goal; conditional effects exactly in the relaxation | nothing; next to `lm_rhw`: no disjunctive landmarks, no greedy-necessary orderings, no orderings between non-goal landmarks, no domain-transition-graph landmarks |
+//! | `lm_hm(m=1)` | `hm` | the h^1 fixpoint's landmarks (Keyder, Richter, Helmert 2010) with greedy-necessary orderings from shared preconditions of first achievers and reduced natural orderings | `m` other than 1 (no conjunctive landmarks); next to `lm_rhw`: no disjunctive or domain-transition-graph landmarks; conditional effects read as unconditional, so the landmark heuristics refuse it on tasks with them, as Fast Downward does |
+//! | `lm_merged([F, ...])` | `merged` | the union of the factories' landmarks and orderings, as Fast Downward merges them (`seq-opt-bjolp` merges `lm_rhw` and `lm_hm(m=1)`) | more than four factories, reasonable orderings inside the list |
 //!
-//! Both run on the finite-domain view of `fdr` ([`Fdr`]): the translator's
+//! They run on the finite-domain view of `fdr` ([`Fdr`]): the translator's
 //! variables, from [`crate::task::Task::fact_var`], and its mutex groups,
 //! from [`crate::task::Task::mutex_groups`]. On a hand-built task without
 //! them every fact is a binary variable and only facts of one variable

@@ -130,16 +130,8 @@ impl Lazy {
         let current = self.current;
         self.buf.copy_from_slice(core.registry.get(current).words());
         let state = StateRef::new(&self.buf);
-        if let Some(e) = self.edge {
-            if evals.has_path_dependent() {
-                evals.notify_transition(
-                    e.parent,
-                    core.registry.get(e.parent),
-                    e.op,
-                    current,
-                    state,
-                );
-            }
+        if let Some(e) = self.edge.filter(|_| evals.has_path_dependent()) {
+            evals.notify_transition(e.parent, core.registry.get(e.parent), e.op, current, state);
         }
         let want = if reopen && self.want == Want::Both {
             Want::Reopened
@@ -178,26 +170,8 @@ impl Lazy {
             core.open.boost_preferred();
             core.report(control, core.first_best());
         }
-        self.applicable.clear();
-        core.successors.applicable(state, &mut self.applicable);
-        core.stats.generated += self.applicable.len() as u64;
-        for &op in &self.applicable {
-            let new_g = self.g.saturating_add(task.operator(op).cost);
-            if core.beyond_bound(new_g) {
-                continue;
-            }
-            let preferred = evals.is_preferred_op(op);
-            core.open.insert(
-                new_g,
-                evals.values(),
-                preferred,
-                Edge {
-                    parent: current,
-                    op,
-                },
-            );
-        }
-        core.stats.expanded += 1;
+        let from = (self.current, self.g);
+        expand(core, evals, state, from, &mut self.applicable);
         None
     }
 
@@ -214,6 +188,32 @@ impl Lazy {
         self.edge = Some(e);
         Ok(true)
     }
+}
+
+/// Inserts an edge per applicable operator (found into `applicable`) of
+/// the state `from` = (id, g), packed in `state`, keyed by its values and
+/// the successor's g.
+fn expand(
+    core: &mut Core<'_, Edge>,
+    evals: &Evaluators<'_>,
+    state: StateRef<'_>,
+    (parent, g): (StateId, Cost),
+    applicable: &mut Vec<OpId>,
+) {
+    let task = core.task;
+    applicable.clear();
+    core.successors.applicable(state, applicable);
+    core.stats.generated += applicable.len() as u64;
+    for &op in applicable.iter() {
+        let new_g = g.saturating_add(task.operator(op).cost);
+        if core.beyond_bound(new_g) {
+            continue;
+        }
+        let preferred = evals.is_preferred_op(op);
+        core.open
+            .insert(new_g, evals.values(), preferred, Edge { parent, op });
+    }
+    core.stats.expanded += 1;
 }
 
 #[cfg(test)]

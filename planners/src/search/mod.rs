@@ -1,6 +1,7 @@
 //! Heuristic search engines: eager best-first search (A*, greedy, weighted
 //! A*) and lazy best-first search (greedy, weighted A*), as in Fast
-//! Downward, on a ground [`Task`].
+//! Downward, on a ground [`Task`]; and Fast Downward's generic `eager(OPEN)`
+//! and `lazy(OPEN)` on any tree of its open lists.
 //!
 //! The pieces, one file each:
 //! - `registry`: packed states in one arena, deduplicated by a hash table
@@ -10,6 +11,9 @@
 //! - `successor`: a decision tree that yields the applicable operators;
 //! - `open_list`: bucket queues with Fast Downward's tie-breaking, and its
 //!   alternation open list with preferred-operator boosting;
+//! - `open_tree`: the generic engines' open lists (`single`,
+//!   `tiebreaking`, `alt`, `type_based`) and evaluators (`g`, `sum`,
+//!   `weight`); `rng`: Fast Downward's random numbers for `type_based`;
 //! - `evaluator`: the configured heuristics and their roles;
 //! - `core`: what the two loops share: registry, search space, open list,
 //!   statistics and the per-expansion check of limits and progress;
