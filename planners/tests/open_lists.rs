@@ -153,3 +153,26 @@ fn generic_engines_expand_as_fast_downward_on_ipc_tasks() {
     }
     assert!(differences.is_empty(), "{}", differences.join("\n"));
 }
+
+#[test]
+fn bfws_finds_valid_plans_and_reads_as_eager_search_on_its_novelty() {
+    // Best-first width search (novelty over the goal and landmark
+    // counts): a native engine, spelled eager(single(bfws_novelty())).
+    let a = solve(BLOCKS, FOUR, "bfws()", &Limits::default());
+    let b = solve(
+        BLOCKS,
+        FOUR,
+        "eager(single(bfws_novelty()))",
+        &Limits::default(),
+    );
+    assert_eq!(pinned(&a, "bfws()"), pinned(&b, "eager"));
+    let [expanded, .., cost] = pinned(&a, "bfws()");
+    assert!(
+        cost >= 6 && expanded >= 6,
+        "cost {cost}, expanded {expanded}"
+    );
+    assert_eq!(
+        config("bfws()").to_string(),
+        "eager(single(bfws_novelty()))"
+    );
+}

@@ -59,6 +59,19 @@ pub(super) fn search_config(
     if name == "eager" || name == "lazy" {
         return super::bind_open::generic_engine(input, name, *col, args, env);
     }
+    if name == "bfws" {
+        // Best-first width search: eager search on bfws_novelty().
+        if let Some(a) = args.first() {
+            return Err(error(
+                input,
+                a.value.col(),
+                "bfws() takes no arguments",
+                "expected bfws()",
+            ));
+        }
+        let bfws = "eager(single(bfws_novelty()))";
+        return super::bind_open::generic_engine_of(input, bfws);
+    }
     let Some(&(engine_name, engine, params)) = ENGINES.iter().find(|(n, _, _)| n == name) else {
         let message = if HeuristicKind::ALL.iter().any(|h| h.name() == name) {
             format!("`{name}()` is a heuristic, not a search engine (try astar({name}()))")
@@ -772,7 +785,12 @@ pub(super) fn heuristic(
             parameterized_heuristic(input, name, *col, args, env)
         }
         Expr::Call { name, col, args } => {
-            let Some(kind) = HeuristicKind::ALL.into_iter().find(|h| h.name() == name) else {
+            let native_only = [HeuristicKind::BfwsNovelty];
+            let Some(kind) = HeuristicKind::ALL
+                .into_iter()
+                .chain(native_only)
+                .find(|h| h.name() == name)
+            else {
                 let message = if ENGINES.iter().any(|(n, _, _)| n == name) {
                     format!("`{name}` is a search engine, not a heuristic")
                 } else {

@@ -98,6 +98,19 @@ pub(super) fn generic_engine(
     })
 }
 
+/// The generic engine `text` stands for (a fixed expansion such as
+/// `bfws()`'s), with errors reported against `input`.
+pub(super) fn generic_engine_of(input: &str, text: &str) -> Result<SearchConfig, ConfigError> {
+    let expr = super::parser::parse(text)?;
+    let Expr::Call { name, col, args } = &expr else {
+        return Err(error(input, 1, "bad expansion", text));
+    };
+    generic_engine(input, name, *col, args, &[]).map_err(|mut e| {
+        e.input = input.to_string();
+        e
+    })
+}
+
 fn heuristics(
     input: &str,
     engine: &str,

@@ -128,6 +128,9 @@ pub enum HeuristicKind {
         /// The costs the heuristic sees.
         cost_type: CostType,
     },
+    /// `bfws_novelty()`: best-first width search's novelty over the goal
+    /// and landmark counts (native only; see `heuristics::novelty`).
+    BfwsNovelty,
     /// `eval_modify_costs(H, cost_type=C)` of a heuristic without
     /// parameters, `C` not normal.
     CostAdapted {
@@ -160,6 +163,7 @@ impl HeuristicKind {
             HeuristicKind::LmCut => "lmcut",
             HeuristicKind::LandmarkSum { .. } => "landmark_sum",
             HeuristicKind::LandmarkCostPartitioning { .. } => "landmark_cost_partitioning",
+            HeuristicKind::BfwsNovelty => "bfws_novelty",
             HeuristicKind::CostAdapted { of, .. } => of.kind().name(),
         }
     }
@@ -184,9 +188,9 @@ impl HeuristicKind {
             HeuristicKind::Ff => PlainHeuristic::Ff,
             HeuristicKind::LmCut => PlainHeuristic::LmCut,
             HeuristicKind::CostAdapted { of, .. } => of,
-            HeuristicKind::LandmarkSum { .. } | HeuristicKind::LandmarkCostPartitioning { .. } => {
-                return None
-            }
+            HeuristicKind::LandmarkSum { .. }
+            | HeuristicKind::LandmarkCostPartitioning { .. }
+            | HeuristicKind::BfwsNovelty => return None,
         })
     }
 

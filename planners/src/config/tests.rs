@@ -519,6 +519,11 @@ fn generic_engine_errors_are_located() {
     );
     let e = err("lazy(single(ff()), randomize_successors=true)");
     assert!(e.message.contains("randomize_successors=false"), "{e}");
+    let e = err("bfws(ff())");
+    assert_eq!(
+        (e.column, e.message.as_str()),
+        (6, "bfws() takes no arguments")
+    );
     let e = err("eager()");
     assert_eq!(e.message, "eager needs the argument `open`");
     assert!(e.accepted.contains("single(ff())"), "{e}");

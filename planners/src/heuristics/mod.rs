@@ -18,8 +18,9 @@
 //! | `lmcut()` | `lmcut` | yes | no | yes | no | Helmert & Domshlak 2009 |
 //! | `landmark_sum(F, pref)` | `landmark_sum` | no | no | yes | with `pref=true` | Richter, Helmert & Westphal 2008 |
 //! | `landmark_cost_partitioning(F, cost_partitioning)` | `landmark_cp` | yes | no | yes | no | Karpas & Domshlak 2009 |
+//! | `bfws_novelty()` (native only; the engine `bfws()`) | `novelty` | no | no | yes | no | Lipovetzky & Geffner 2017 |
 //!
-//! `landmark_sum` and `landmark_cost_partitioning` are path-dependent: it keeps per-state data that the
+//! `landmark_sum`, `landmark_cost_partitioning` and `bfws_novelty` are path-dependent: it keeps per-state data that the
 //! search feeds through [`Heuristic::notify_initial`] and
 //! [`Heuristic::notify_transition`], and reads it for the state named by
 //! [`Heuristic::set_state_id`]. `eval_modify_costs(H, cost_type=one)`
@@ -38,6 +39,7 @@ mod hmax;
 mod landmark_cp;
 mod landmark_sum;
 mod lmcut;
+mod novelty;
 mod relaxed;
 
 use crate::config::HeuristicKind;
@@ -174,6 +176,7 @@ pub fn create<'t>(
         HeuristicKind::LandmarkCostPartitioning {
             factory, method, ..
         } => Box::new(LandmarkCostPartitioning::new(task, factory, method)),
+        HeuristicKind::BfwsNovelty => Box::new(novelty::BfwsNovelty::new(task)),
         HeuristicKind::CostAdapted { of, .. } => return create(of.kind(), task),
     })
 }
