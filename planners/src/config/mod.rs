@@ -717,7 +717,8 @@ impl SearchConfig {
     /// `single(E, pref_only=)`, `tiebreaking([E, ...], unsafe_pruning=,
     /// pref_only=)`, `alt([OPEN, ...], boost=)`, `type_based([E, ...],
     /// random_seed=)` and `E` a heuristic, `g()`, `sum([E, ...])` or
-    /// `weight(E, N)`; arguments by position (in Fast Downward's order) or by
+    /// `weight(E, N)`; `bfws()` (best-first width search, native only);
+    /// arguments by position (in Fast Downward's order) or by
     /// keyword; names case-insensitive; whitespace anywhere between tokens.
     /// The aliases are those of [`ALIASES`] and [`COST_ALIASES`].
     pub fn parse(input: &str) -> Result<SearchConfig, ConfigError> {
