@@ -48,7 +48,6 @@ const MAX_FUNCTION_LINES: usize = 80;
 /// that is split must leave it, and no other long function may join it.
 const TO_SPLIT: &[(&str, &str)] = &[
     ("planners/src/landmarks/fdr.rs", "new"),
-    ("planners/src/search/lazy.rs", "visit"),
     ("src/compare/plot.rs", "draw_scatter"),
     ("src/gui/draw/workspace.rs", "draw_block"),
     ("src/gui/draw/workspace.rs", "draw_workspace_still"),

@@ -2,7 +2,7 @@
 //! [`SearchConfig`] it stands for.
 
 use super::options::ParamKind::{
-    AnyInt, AnyStr, Boost, Bound, CostTypeP, Default as Def, Eval, EvalList, Flag, Unsupported,
+    AnyInt, AnyStr, Boost, Bound, CostTypeP, Default as Def, Eval, EvalList, Flag, LazyEval,
     Verbosity, Weight,
 };
 use super::options::{p, req, Param, ENGINES};
@@ -11,11 +11,12 @@ use super::{
     alias_names, error, Alias, ConfigError, CostPartitioning, CostType, HeuristicKind,
     LandmarkFactoryKind, SearchConfig, SearchOptions,
 };
+use crate::landmarks::BaseFactory;
 
 fn accepted_searches(extra: &[Alias]) -> String {
     let aliases = alias_names(extra);
     format!(
-        "expected one of: astar(H), eager_greedy([H, ...]), lazy_greedy([H, ...]), eager_wastar([H, ...], w=N), lazy_wastar([H, ...], w=N), let(NAME, H, SEARCH), or an alias: {aliases}"
+        "expected one of: astar(H), eager_greedy([H, ...]), lazy_greedy([H, ...]), eager_wastar([H, ...], w=N), lazy_wastar([H, ...], w=N), eager(OPEN, ...), lazy(OPEN, ...), let(NAME, H, SEARCH), or an alias: {aliases}"
     )
 }
 
@@ -55,6 +56,22 @@ pub(super) fn search_config(
     if name == "iterated" {
         return iterated(input, extra, *col, args, env);
     }
+    if name == "eager" || name == "lazy" {
+        return super::bind_open::generic_engine(input, name, *col, args, env);
+    }
+    if name == "bfws" {
+        // Best-first width search: eager search on bfws_novelty().
+        if let Some(a) = args.first() {
+            return Err(error(
+                input,
+                a.value.col(),
+                "bfws() takes no arguments",
+                "expected bfws()",
+            ));
+        }
+        let bfws = "eager(single(bfws_novelty()))";
+        return super::bind_open::generic_engine_of(input, bfws);
+    }
     let Some(&(engine_name, engine, params)) = ENGINES.iter().find(|(n, _, _)| n == name) else {
         let message = if HeuristicKind::ALL.iter().any(|h| h.name() == name) {
             format!("`{name}()` is a heuristic, not a search engine (try astar({name}()))")
@@ -73,6 +90,7 @@ pub(super) fn search_config(
         options: SearchOptions::default(),
         phases: Vec::new(),
         non_unit: None,
+        open: None,
     };
     for (param, value) in params.iter().zip(&bound) {
         if let Some(value) = value {
@@ -146,13 +164,17 @@ fn apply_arg(
                 ));
             }
         }
-        Unsupported => {
-            return Err(error(
-                input,
-                value.col(),
-                format!("{} is not supported by the native planner", param.name),
-                &format!("expected no {} argument", param.name),
-            ));
+        LazyEval => {
+            let h = heuristic(input, value, env)?;
+            if config.heuristics.first() != Some(&h) {
+                return Err(error(
+                    input,
+                    value.col(),
+                    "the native planner's lazy_evaluator must be the search's heuristic",
+                    "expected astar(H, lazy_evaluator=H), as in seq-opt-bjolp",
+                ));
+            }
+            config.options.lazy_evaluator = true;
         }
         CostTypeP => config.options.cost_type = cost_type(input, value)?,
         Flag => config.options.reopen_closed = Some(flag(input, param.name, value)?),
@@ -235,7 +257,7 @@ fn iterated(
     Ok(config)
 }
 
-fn cost_type(input: &str, value: &Expr) -> Result<CostType, ConfigError> {
+pub(super) fn cost_type(input: &str, value: &Expr) -> Result<CostType, ConfigError> {
     match value {
         Expr::Name(n, _) if n == "normal" => Ok(CostType::Normal),
         Expr::Name(n, _) if n == "one" => Ok(CostType::One),
@@ -249,7 +271,7 @@ fn cost_type(input: &str, value: &Expr) -> Result<CostType, ConfigError> {
     }
 }
 
-fn flag(input: &str, name: &str, value: &Expr) -> Result<bool, ConfigError> {
+pub(super) fn flag(input: &str, name: &str, value: &Expr) -> Result<bool, ConfigError> {
     match value {
         Expr::Name(n, _) if n == "true" => Ok(true),
         Expr::Name(n, _) if n == "false" => Ok(false),
@@ -262,7 +284,7 @@ fn flag(input: &str, name: &str, value: &Expr) -> Result<bool, ConfigError> {
     }
 }
 
-fn non_negative(input: &str, name: &str, value: &Expr) -> Result<u64, ConfigError> {
+pub(super) fn non_negative(input: &str, name: &str, value: &Expr) -> Result<u64, ConfigError> {
     match value {
         Expr::Int(v, _) if *v >= 0 => Ok(*v as u64),
         _ => Err(error(
@@ -407,7 +429,12 @@ fn check_plain_params(
 /// Checks `value` of a parameter that sets nothing: a `Def` must be Fast
 /// Downward's default, an `AnyStr` a string, a `Verbosity` a level; other
 /// kinds pass.
-fn check_plain(input: &str, name: &str, param: &Param, value: &Expr) -> Result<(), ConfigError> {
+pub(super) fn check_plain(
+    input: &str,
+    name: &str,
+    param: &Param,
+    value: &Expr,
+) -> Result<(), ConfigError> {
     match param.kind {
         Def(default) if render(value) != default => Err(error(
             input,
@@ -438,69 +465,183 @@ fn check_plain(input: &str, name: &str, param: &Param, value: &Expr) -> Result<(
     }
 }
 
-/// `lm_rhw()` or `lm_reasonable_orders_hps(lm_rhw())`.
+const ACCEPTED_FACTORIES: &str =
+    "expected lm_rhw(), lm_zg(), lm_hm(m=1), lm_merged([F, ...]) or lm_reasonable_orders_hps(F)";
+
+/// A landmark factory: `lm_rhw()`, `lm_zg()`, `lm_hm(m=1)`,
+/// `lm_merged([...])` of those, or `lm_reasonable_orders_hps(F)` of one
+/// of them.
 fn landmark_factory(input: &str, expr: &Expr) -> Result<LandmarkFactoryKind, ConfigError> {
-    const ACCEPTED: &str = "expected lm_rhw() or lm_reasonable_orders_hps(lm_rhw())";
     let Expr::Call { name, col, args } = expr else {
         return Err(error(
             input,
             expr.col(),
             "expected a landmark factory",
-            ACCEPTED,
+            ACCEPTED_FACTORIES,
         ));
     };
-    let only_options = |args: &[Arg], skip: usize| -> Result<(), ConfigError> {
-        for a in args.iter().skip(skip) {
-            let ok = match &a.key {
-                Some((k, _)) if k == "verbosity" => true,
-                Some((k, _)) if k == "use_orders" || k == "disjunctive_landmarks" => {
-                    render(&a.value) == "true"
-                }
-                _ => false,
-            };
-            if !ok {
-                return Err(error(
-                    input,
-                    a.value.col(),
-                    format!("unsupported argument of {name}"),
-                    "expected only Fast Downward's defaults",
-                ));
+    if name != "lm_reasonable_orders_hps" {
+        return plain_factory(input, expr, false);
+    }
+    let Some(first) = args
+        .first()
+        .filter(|a| a.key.is_none() || a.key.as_ref().is_some_and(|(k, _)| k == "lm_factory"))
+    else {
+        return Err(error(
+            input,
+            *col,
+            "lm_reasonable_orders_hps needs a landmark factory",
+            ACCEPTED_FACTORIES,
+        ));
+    };
+    factory_options(input, name, &args[1..], &[])?;
+    plain_factory(input, &first.value, true)
+}
+
+/// Options of a factory call: `verbosity`, and `use_orders=true` and
+/// the other flags of `flags` at their default `true`.
+fn factory_options(
+    input: &str,
+    name: &str,
+    args: &[Arg],
+    flags: &[&str],
+) -> Result<(), ConfigError> {
+    for a in args {
+        let ok = match &a.key {
+            Some((k, _)) if k == "verbosity" => true,
+            Some((k, _)) if k == "use_orders" || flags.contains(&k.as_str()) => {
+                render(&a.value) == "true"
             }
+            _ => false,
+        };
+        if !ok {
+            return Err(error(
+                input,
+                a.value.col(),
+                format!("unsupported argument of {name}"),
+                "expected only Fast Downward's defaults",
+            ));
         }
-        Ok(())
+    }
+    Ok(())
+}
+
+/// A factory other than `lm_reasonable_orders_hps`, with reasonable
+/// orderings added if `reasonable`.
+fn plain_factory(
+    input: &str,
+    expr: &Expr,
+    reasonable: bool,
+) -> Result<LandmarkFactoryKind, ConfigError> {
+    let Expr::Call { name, col, args } = expr else {
+        return Err(error(
+            input,
+            expr.col(),
+            "expected a landmark factory",
+            ACCEPTED_FACTORIES,
+        ));
+    };
+    if name == "lm_merged" {
+        let Some(first) = args.first().filter(|a| {
+            a.key.is_none() || a.key.as_ref().is_some_and(|(k, _)| k == "lm_factories")
+        }) else {
+            return Err(error(
+                input,
+                *col,
+                "lm_merged needs a list of landmark factories",
+                "expected lm_merged([F, ...])",
+            ));
+        };
+        factory_options(input, name, &args[1..], &[])?;
+        let Expr::List { items, col: lc } = &first.value else {
+            return Err(error(
+                input,
+                first.value.col(),
+                "the factories of lm_merged must be a list in brackets",
+                "expected lm_merged([F, ...])",
+            ));
+        };
+        let parts = items
+            .iter()
+            .map(|e| base_factory(input, e))
+            .collect::<Result<Vec<_>, _>>()?;
+        return LandmarkFactoryKind::merged(&parts, reasonable).ok_or_else(|| {
+            error(
+                input,
+                *lc,
+                format!(
+                    "lm_merged takes 1 to {} factories, got {}",
+                    crate::landmarks::MAX_MERGED,
+                    parts.len()
+                ),
+                "expected lm_merged([F, ...])",
+            )
+        });
+    }
+    Ok(LandmarkFactoryKind::single(
+        base_factory(input, expr)?,
+        reasonable,
+    ))
+}
+
+/// `lm_rhw()`, `lm_zg()` or `lm_hm(m=1)`, with Fast Downward's default
+/// options.
+fn base_factory(input: &str, expr: &Expr) -> Result<BaseFactory, ConfigError> {
+    let Expr::Call { name, col, args } = expr else {
+        return Err(error(
+            input,
+            expr.col(),
+            "expected a landmark factory",
+            ACCEPTED_FACTORIES,
+        ));
     };
     match name.as_str() {
         "lm_rhw" => {
-            only_options(args, 0)?;
-            Ok(LandmarkFactoryKind::Rhw)
+            factory_options(input, name, args, &["disjunctive_landmarks"])?;
+            Ok(BaseFactory::Rhw)
         }
-        "lm_reasonable_orders_hps" => {
-            let Some(first) = args.first().filter(|a| {
-                a.key.is_none() || a.key.as_ref().is_some_and(|(k, _)| k == "lm_factory")
-            }) else {
+        "lm_zg" => {
+            factory_options(input, name, args, &[])?;
+            Ok(BaseFactory::Zg)
+        }
+        "lm_hm" => {
+            // m (default 2), conjunctive_landmarks, use_orders, verbosity.
+            let m_arg = args
+                .iter()
+                .enumerate()
+                .find(|(i, a)| match &a.key {
+                    Some((k, _)) => k == "m",
+                    None => *i == 0,
+                })
+                .map(|(_, a)| a);
+            let Some(m_arg) = m_arg.filter(|a| matches!(a.value, Expr::Int(1, _))) else {
+                let c = m_arg.map_or(*col, |a| a.value.col());
                 return Err(error(
                     input,
-                    *col,
-                    "lm_reasonable_orders_hps needs a landmark factory",
-                    ACCEPTED,
+                    c,
+                    "the native planner has lm_hm with m=1 only (Fast Downward's default is m=2)",
+                    "expected lm_hm(m=1)",
                 ));
             };
-            if landmark_factory(input, &first.value)? != LandmarkFactoryKind::Rhw {
-                return Err(error(
-                    input,
-                    first.value.col(),
-                    "unsupported landmark factory",
-                    ACCEPTED,
-                ));
-            }
-            only_options(args, 1)?;
-            Ok(LandmarkFactoryKind::RhwReasonable)
+            let rest: Vec<Arg> = args
+                .iter()
+                .filter(|a| !std::ptr::eq(*a, m_arg))
+                .cloned()
+                .collect();
+            factory_options(input, name, &rest, &["conjunctive_landmarks"])?;
+            Ok(BaseFactory::Hm1)
         }
+        "lm_reasonable_orders_hps" => Err(error(
+            input,
+            *col,
+            "lm_reasonable_orders_hps inside another factory is not supported",
+            "expected lm_reasonable_orders_hps(lm_merged([...])) around the whole factory",
+        )),
         _ => Err(error(
             input,
             *col,
             format!("unknown landmark factory `{name}`"),
-            ACCEPTED,
+            ACCEPTED_FACTORIES,
         )),
     }
 }
@@ -547,7 +688,7 @@ fn let_binding(
 
 /// Matches arguments to `params`: positional ones in order, then keyword
 /// ones by name. Returns one optional value per parameter.
-fn bind_args<'e>(
+pub(super) fn bind_args<'e>(
     input: &str,
     engine: &str,
     col: usize,
@@ -608,7 +749,9 @@ fn bind_args<'e>(
     }
     for (param, value) in params.iter().zip(&bound) {
         if param.required && value.is_none() {
-            let example = if param.kind == Eval {
+            let example = if param.name == "open" {
+                "an open list, e.g. lazy(single(ff()))"
+            } else if param.kind == Eval {
                 "a heuristic, e.g. astar(lmcut())"
             } else {
                 "a list of heuristics, e.g. [ff()]"
@@ -624,7 +767,7 @@ fn bind_args<'e>(
     Ok(bound)
 }
 
-fn heuristic(
+pub(super) fn heuristic(
     input: &str,
     expr: &Expr,
     env: &[(String, HeuristicKind)],
@@ -642,7 +785,12 @@ fn heuristic(
             parameterized_heuristic(input, name, *col, args, env)
         }
         Expr::Call { name, col, args } => {
-            let Some(kind) = HeuristicKind::ALL.into_iter().find(|h| h.name() == name) else {
+            let native_only = [HeuristicKind::BfwsNovelty];
+            let Some(kind) = HeuristicKind::ALL
+                .into_iter()
+                .chain(native_only)
+                .find(|h| h.name() == name)
+            else {
                 let message = if ENGINES.iter().any(|(n, _, _)| n == name) {
                     format!("`{name}` is a search engine, not a heuristic")
                 } else {

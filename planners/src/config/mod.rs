@@ -11,6 +11,7 @@ use std::fmt;
 
 pub use crate::landmarks::LandmarkFactoryKind;
 use crate::task::Cost;
+pub use open_list::{Evaluator, OpenListKind, GLOBAL_SEED};
 
 /// How operator costs are seen (Fast Downward's `cost_type`): as they are,
 /// all 1, or each plus 1.
@@ -127,6 +128,9 @@ pub enum HeuristicKind {
         /// The costs the heuristic sees.
         cost_type: CostType,
     },
+    /// `bfws_novelty()`: best-first width search's novelty over the goal
+    /// and landmark counts (native only; see `heuristics::novelty`).
+    BfwsNovelty,
     /// `eval_modify_costs(H, cost_type=C)` of a heuristic without
     /// parameters, `C` not normal.
     CostAdapted {
@@ -159,6 +163,7 @@ impl HeuristicKind {
             HeuristicKind::LmCut => "lmcut",
             HeuristicKind::LandmarkSum { .. } => "landmark_sum",
             HeuristicKind::LandmarkCostPartitioning { .. } => "landmark_cost_partitioning",
+            HeuristicKind::BfwsNovelty => "bfws_novelty",
             HeuristicKind::CostAdapted { of, .. } => of.kind().name(),
         }
     }
@@ -183,9 +188,9 @@ impl HeuristicKind {
             HeuristicKind::Ff => PlainHeuristic::Ff,
             HeuristicKind::LmCut => PlainHeuristic::LmCut,
             HeuristicKind::CostAdapted { of, .. } => of,
-            HeuristicKind::LandmarkSum { .. } | HeuristicKind::LandmarkCostPartitioning { .. } => {
-                return None
-            }
+            HeuristicKind::LandmarkSum { .. }
+            | HeuristicKind::LandmarkCostPartitioning { .. }
+            | HeuristicKind::BfwsNovelty => return None,
         })
     }
 
@@ -265,6 +270,12 @@ pub enum Engine {
     EagerWAStar,
     /// `lazy_wastar([h...], w=W)`.
     LazyWAStar,
+    /// `eager(OPEN, ...)`: eager search on the open list
+    /// [`SearchConfig::open`].
+    Eager,
+    /// `lazy(OPEN, ...)`: lazy search on the open list
+    /// [`SearchConfig::open`].
+    Lazy,
 }
 
 /// Fast Downward's default boost for preferred-operator queues of lazy
@@ -287,7 +298,13 @@ impl Engine {
     pub fn default_boost(self) -> i64 {
         match self {
             Engine::LazyGreedy | Engine::LazyWAStar => LAZY_BOOST,
-            Engine::AStar | Engine::EagerGreedy | Engine::EagerWAStar => 0,
+            // The generic engines have no boost of their own: `alt(...,
+            // boost=)` has it.
+            Engine::AStar
+            | Engine::EagerGreedy
+            | Engine::EagerWAStar
+            | Engine::Eager
+            | Engine::Lazy => 0,
         }
     }
 }
@@ -298,7 +315,9 @@ pub struct SearchConfig {
     /// The search loop and its open-list ordering.
     pub engine: Engine,
     /// The evaluated heuristics (one for `astar`; several alternate in the
-    /// greedy and weighted searches, as Fast Downward's alternation open list).
+    /// greedy and weighted searches, as Fast Downward's alternation open
+    /// list; for `eager` and `lazy`, the distinct heuristics of
+    /// [`SearchConfig::open`] in the order written).
     pub heuristics: Vec<HeuristicKind>,
     /// Heuristics whose preferred operators are used (`preferred=[...]`).
     pub preferred: Vec<HeuristicKind>,
@@ -321,6 +340,10 @@ pub struct SearchConfig {
     /// operators all cost 1, and `non_unit` on every other task. `None`
     /// for a configuration that runs on every task.
     pub non_unit: Option<Box<SearchConfig>>,
+    /// The open list of the generic engines [`Engine::Eager`] and
+    /// [`Engine::Lazy`]; `None` for the others, whose open list follows
+    /// from the engine and [`SearchConfig::heuristics`].
+    pub open: Option<OpenListKind>,
 }
 
 /// Engine options of Fast Downward's searches; `None` (and
@@ -336,6 +359,11 @@ pub struct SearchOptions {
     pub boost: Option<i64>,
     /// `bound=`: only plans cheaper than this (in the search's costs).
     pub bound: Option<Cost>,
+    /// `astar(H, lazy_evaluator=H)`: `H` is evaluated again before a
+    /// state is expanded, and the state goes back into the open list if
+    /// its value changed (path-dependent heuristics such as
+    /// `landmark_cost_partitioning` learn from later paths).
+    pub lazy_evaluator: bool,
     /// `iterated(..., repeat_last=)`: run the last search again while it
     /// finds better plans.
     pub repeat_last: bool,
@@ -356,6 +384,7 @@ impl SearchConfig {
             options: SearchOptions::default(),
             phases: Vec::new(),
             non_unit: None,
+            open: None,
         }
     }
 
@@ -370,6 +399,7 @@ impl SearchConfig {
             options: SearchOptions::default(),
             phases: Vec::new(),
             non_unit: None,
+            open: None,
         }
     }
 
@@ -489,7 +519,14 @@ impl fmt::Display for SearchConfig {
         if let Some(b) = o.bound {
             opts += &format!(", bound={b}");
         }
+
         match self.engine {
+            // One heuristic object in both roles, as Fast Downward's
+            // seq-opt-bjolp binds it.
+            Engine::AStar if o.lazy_evaluator => write!(
+                f,
+                "let(lazy_h, {hs}, astar(lazy_h{opts}, lazy_evaluator=lazy_h))"
+            ),
             Engine::AStar => write!(f, "astar({hs}{opts})"),
             Engine::EagerGreedy => write!(f, "eager_greedy([{hs}]{pref}{opts})"),
             Engine::LazyGreedy => write!(f, "lazy_greedy([{hs}]{pref}{opts})"),
@@ -497,6 +534,17 @@ impl fmt::Display for SearchConfig {
                 write!(f, "eager_wastar([{hs}]{pref}, w={}{opts})", self.weight)
             }
             Engine::LazyWAStar => write!(f, "lazy_wastar([{hs}]{pref}, w={}{opts})", self.weight),
+            Engine::Eager | Engine::Lazy => {
+                let name = if self.engine == Engine::Eager {
+                    "eager"
+                } else {
+                    "lazy"
+                };
+                match &self.open {
+                    Some(open) => write!(f, "{name}({open}{pref}{opts})"),
+                    None => write!(f, "{name}(single({hs}){pref}{opts})"),
+                }
+            }
         }
     }
 }
@@ -516,7 +564,9 @@ pub struct ConfigError {
 }
 
 mod bind;
+mod bind_open;
 mod lexer;
+mod open_list;
 mod options;
 mod parser;
 #[cfg(test)]
@@ -544,10 +594,10 @@ pub struct Alias {
 }
 
 /// The aliases every parse accepts: Fast Downward's own aliases that the
-/// native planner can run (`seq-opt-lmcut`, `lama-first`; and those of
+/// native planner can run (`seq-opt-lmcut`, `lama-first`, `seq-opt-bjolp`; and those of
 /// [`COST_ALIASES`]). Applications add theirs with
 /// [`SearchConfig::parse_with`].
-pub const ALIASES: [Alias; 2] = [
+pub const ALIASES: [Alias; 3] = [
     Alias {
         name: "seq-opt-lmcut",
         expansion: "astar(lmcut())",
@@ -556,7 +606,16 @@ pub const ALIASES: [Alias; 2] = [
         name: "lama-first",
         expansion: LAMA_FIRST,
     },
+    Alias {
+        name: "seq-opt-bjolp",
+        expansion: SEQ_OPT_BJOLP,
+    },
 ];
+
+/// Fast Downward's `seq-opt-bjolp` (`driver/aliases.py`): A* with the
+/// admissible landmark heuristic over the merged RHW and h^1 landmarks
+/// with reasonable orderings, re-evaluated before each expansion.
+pub const SEQ_OPT_BJOLP: &str = "let(lmc, landmark_cost_partitioning(lm_reasonable_orders_hps(lm_merged([lm_rhw(),lm_hm(m=1)]))),astar(lmc,lazy_evaluator=lmc))";
 
 /// Fast Downward's `lama-first`, as its driver defines it: lazy greedy
 /// search alternating FF and the landmark-sum heuristic with RHW landmarks
@@ -613,11 +672,7 @@ pub const LAMA_UNIT: &str = "let(hlm, landmark_sum(lm_reasonable_orders_hps(lm_r
 pub const LAMA_NON_UNIT: &str = "let(hlm1, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=false),cost_type=one), let(hff1, eval_modify_costs(ff(),cost_type=one), let(hlm2, eval_modify_costs(landmark_sum(lm_reasonable_orders_hps(lm_rhw()),pref=false),cost_type=plusone), let(hff2, eval_modify_costs(ff(),cost_type=plusone), iterated([lazy_greedy([hff1,hlm1],preferred=[hff1,hlm1],cost_type=one,reopen_closed=false), lazy_greedy([hff2,hlm2],preferred=[hff2,hlm2],reopen_closed=false), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=5), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=3), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=2), lazy_wastar([hff2,hlm2],preferred=[hff2,hlm2],w=1)],repeat_last=true,continue_on_fail=true)))))";
 
 /// Fast Downward aliases that need components the native planner lacks.
-const FAST_DOWNWARD_ONLY_ALIASES: [&str; 3] = [
-    "seq-opt-bjolp",
-    "seq-sat-fd-autotune-1",
-    "seq-sat-fd-autotune-2",
-];
+const FAST_DOWNWARD_ONLY_ALIASES: [&str; 2] = ["seq-sat-fd-autotune-1", "seq-sat-fd-autotune-2"];
 
 impl SearchConfig {
     /// The configuration of an alias of [`ALIASES`].
@@ -652,10 +707,18 @@ impl SearchConfig {
     /// `lmcut()`, `landmark_sum(lm_factory=F, pref=B)` (or `lmcount`),
     /// `landmark_cost_partitioning(lm_factory=F,
     /// cost_partitioning=uniform|optimal, alm=B)`, with
-    /// `F` `lm_rhw()` or `lm_reasonable_orders_hps(lm_rhw())`,
+    /// `F` `lm_rhw()`, `lm_zg()`, `lm_hm(m=1)`, `lm_merged([F, ...])` of
+    /// those, or `lm_reasonable_orders_hps(F)`,
     /// `eval_modify_costs(H, cost_type=C)`, or a name bound by `let`; the
     /// searches also take `cost_type=`, `reopen_closed=`, `boost=` and
-    /// `bound=`; arguments by position (in Fast Downward's order) or by
+    /// `bound=`, and `astar` `lazy_evaluator=` (its own heuristic); the
+    /// generic engines `eager(OPEN, reopen_closed=, f_eval=, preferred=)`
+    /// and `lazy(OPEN, reopen_closed=, preferred=)` with `OPEN` one of
+    /// `single(E, pref_only=)`, `tiebreaking([E, ...], unsafe_pruning=,
+    /// pref_only=)`, `alt([OPEN, ...], boost=)`, `type_based([E, ...],
+    /// random_seed=)` and `E` a heuristic, `g()`, `sum([E, ...])` or
+    /// `weight(E, N)`; `bfws()` (best-first width search, native only);
+    /// arguments by position (in Fast Downward's order) or by
     /// keyword; names case-insensitive; whitespace anywhere between tokens.
     /// The aliases are those of [`ALIASES`] and [`COST_ALIASES`].
     pub fn parse(input: &str) -> Result<SearchConfig, ConfigError> {

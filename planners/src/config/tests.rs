@@ -24,6 +24,7 @@ fn config(engine: Engine, h: &[HeuristicKind], pref: &[HeuristicKind], w: u32) -
         options: Default::default(),
         phases: Vec::new(),
         non_unit: None,
+        open: None,
     }
 }
 
@@ -125,10 +126,11 @@ fn aliases_expand_and_remember_their_name() {
     assert_eq!(err("app-sat").message, "unknown alias `app-sat`");
     let e = SearchConfig::parse_with("astar", &app).unwrap_err();
     assert!(
-        e.accepted.contains("seq-opt-lmcut, lama-first, app-sat"),
+        e.accepted
+            .contains("seq-opt-lmcut, lama-first, seq-opt-bjolp, app-sat"),
         "{e}"
     );
-    let e = err("seq-opt-bjolp");
+    let e = err("seq-sat-fd-autotune-1");
     assert!(e.message.contains("Fast Downward backend"), "{e}");
     let e = err("seq-opt-foo");
     assert_eq!(e.message, "unknown alias `seq-opt-foo`");
@@ -139,7 +141,7 @@ fn aliases_expand_and_remember_their_name() {
 fn lama_first_is_fast_downwards_alias() {
     let c = ok("lama-first");
     let hlm = LandmarkSum {
-        factory: LandmarkFactoryKind::RhwReasonable,
+        factory: LandmarkFactoryKind::RHW_REASONABLE,
         pref: false,
         cost_type: CostType::One,
     };
@@ -192,7 +194,7 @@ fn landmark_sum_and_search_options_parse() {
     assert_eq!(
         ok("astar(lmcount(lm_rhw(), pref=true))").heuristics,
         [LandmarkSum {
-            factory: LandmarkFactoryKind::Rhw,
+            factory: LandmarkFactoryKind::RHW,
             pref: true,
             cost_type: CostType::Normal,
         }]
@@ -220,8 +222,40 @@ fn landmark_sum_and_search_options_parse() {
         (spec.reopen_closed, spec.boost, spec.bound),
         (false, 100, Some(40))
     );
-    let e = err("astar(landmark_sum(lm_zg()))");
-    assert_eq!(e.message, "unknown landmark factory `lm_zg`");
+    let e = err("astar(landmark_sum(lm_exhaust()))");
+    assert_eq!(e.message, "unknown landmark factory `lm_exhaust`");
+    assert!(e.accepted.contains("lm_merged([F, ...])"), "{e}");
+    let e = err("astar(landmark_sum(lm_hm()))");
+    assert!(e.message.contains("m=1 only"), "{e}");
+    let e = err("astar(landmark_sum(lm_hm(m=2)))");
+    assert_eq!(e.column, 28, "at the 2");
+    let e = err("astar(landmark_sum(lm_merged([lm_reasonable_orders_hps(lm_rhw())])))");
+    assert!(e.message.contains("inside another factory"), "{e}");
+    let e = err("astar(landmark_sum(lm_merged([])))");
+    assert!(e.message.contains("1 to 4 factories"), "{e}");
+    let e = err("astar(lmcut(), lazy_evaluator=ff())");
+    assert!(e.message.contains("lazy_evaluator must be"), "{e}");
+    // The factories and lazy_evaluator print back as they parse.
+    for s in [
+        "astar(landmark_sum(lm_zg()))",
+        "astar(landmark_cost_partitioning(lm_hm(m=1, conjunctive_landmarks=true)))",
+        "astar(landmark_sum(lm_reasonable_orders_hps(lm_merged([lm_zg(), lm_rhw(), lm_hm(1)]))))",
+        "seq-opt-bjolp",
+        "astar(lmcut(), lazy_evaluator=lmcut())",
+    ] {
+        let c = ok(s);
+        assert_eq!(
+            ok(&c.to_string()).to_string(),
+            c.to_string(),
+            "{s} prints as {c}"
+        );
+    }
+    assert!(ok("seq-opt-bjolp").options.lazy_evaluator);
+    assert_eq!(
+        ok("seq-opt-bjolp").to_string(),
+        "let(lazy_h, landmark_cost_partitioning(lm_factory=lm_reasonable_orders_hps(lm_merged([lm_rhw(), lm_hm(m=1)])), cost_partitioning=uniform, alm=true), astar(lazy_h, lazy_evaluator=lazy_h))"
+    );
+    let e = err("astar(landmark_sum(lm_exhaust()))");
     assert_eq!(e.column, 20);
     let e = err("astar(landmark_sum(lm_rhw(), prog_gn=false))");
     assert!(e.message.contains("only prog_gn=true"), "{e}");
@@ -336,7 +370,7 @@ fn seq_sat_lama_2011_has_fast_downwards_two_branches() {
     assert_eq!(c.fast_downward_alias(), Some("seq-sat-lama-2011"));
     assert!(c.is_anytime() && !c.is_optimal());
     let hlm = |cost_type| LandmarkSum {
-        factory: LandmarkFactoryKind::RhwReasonable,
+        factory: LandmarkFactoryKind::RHW_REASONABLE,
         pref: true,
         cost_type,
     };
@@ -408,4 +442,91 @@ fn seq_sat_lama_2011_has_fast_downwards_two_branches() {
         ok("seq-opt-lmcut").fast_downward_alias(),
         Some("seq-opt-lmcut")
     );
+}
+
+#[test]
+fn generic_engines_parse_their_open_lists_and_print_back() {
+    use super::{Evaluator as E, OpenListKind as O};
+    let c = ok(
+        "lazy(alt([single(ff()), single(ff(), pref_only=true), type_based([ff(), g()])]), preferred=[ff()])",
+    );
+    assert_eq!(c.engine, Engine::Lazy);
+    assert_eq!(c.heuristics, [Ff]);
+    assert_eq!(c.preferred, [Ff]);
+    assert_eq!(
+        c.open,
+        Some(O::Alt {
+            sublists: vec![
+                O::Single {
+                    eval: E::H(Ff),
+                    pref_only: false
+                },
+                O::Single {
+                    eval: E::H(Ff),
+                    pref_only: true
+                },
+                O::TypeBased {
+                    evals: vec![E::H(Ff), E::G],
+                    seed: -1
+                },
+            ],
+            boost: 0,
+        })
+    );
+    // Positional arguments in Fast Downward's order: eager(open,
+    // reopen_closed, f_eval, preferred); tiebreaking(evals,
+    // unsafe_pruning, pref_only); weight(eval, weight).
+    let c = ok("eager(tiebreaking([sum([g(), weight(add(), 3)]), goalcount()], false), true, sum([g(), add()]), [ff()])");
+    assert_eq!(c.engine, Engine::Eager);
+    assert_eq!(c.heuristics, [Add, GoalCount]);
+    assert_eq!(c.options.reopen_closed, Some(true));
+    assert_eq!(
+        c.to_string(),
+        "eager(tiebreaking([sum([g(), weight(add(), 3)]), goalcount()], unsafe_pruning=false), preferred=[ff()], reopen_closed=true)"
+    );
+    for s in [
+        "lazy(alt([single(ff()), single(ff(), pref_only=true), type_based([ff(), g()])]), preferred=[ff()])",
+        "eager(alt([tiebreaking([ff(), g()], pref_only=true), type_based([g()], random_seed=4)], boost=100), cost_type=one, bound=30)",
+        "let(h, ff(), lazy(alt([single(h), alt([single(goalcount())])], boost=7), preferred=[h], reopen_closed=true))",
+        "lazy(single(g()))",
+    ] {
+        let c = ok(s);
+        assert_eq!(ok(&c.to_string()), c, "{s} prints as {c}");
+    }
+}
+
+#[test]
+fn generic_engine_errors_are_located() {
+    let e = err("lazy(open_list(ff()))");
+    assert_eq!(
+        (e.column, e.message.as_str()),
+        (6, "unknown open list `open_list`")
+    );
+    assert!(e.accepted.contains("type_based([E, ...])"), "{e}");
+    let e = err("lazy(type_based([]))");
+    assert_eq!(e.column, 17);
+    assert!(e.message.contains("at least one"), "{e}");
+    let e = err("eager(single(ff(), pref_only=maybe))");
+    assert_eq!(e.column, 30);
+    let e = err("lazy(type_based([ff()], random_seed=-2))");
+    assert_eq!(e.column, 37);
+    let e = err("lazy(alt(single(ff())))");
+    assert!(e.message.contains("list in brackets"), "{e}");
+    let e = err("eager(single(weight(ff())))");
+    assert!(
+        e.message.contains("weight needs the argument `weight`"),
+        "{e}"
+    );
+    let e = err("lazy(single(ff()), randomize_successors=true)");
+    assert!(e.message.contains("randomize_successors=false"), "{e}");
+    let e = err("bfws(ff())");
+    assert_eq!(
+        (e.column, e.message.as_str()),
+        (6, "bfws() takes no arguments")
+    );
+    let e = err("eager()");
+    assert_eq!(e.message, "eager needs the argument `open`");
+    assert!(e.accepted.contains("single(ff())"), "{e}");
+    let e = err("lazy(single(sum(g())))");
+    assert!(e.message.contains("list in brackets"), "{e}");
 }

@@ -72,7 +72,7 @@ pub(crate) fn run(
     let mut core = Core::new(task, spec, evals);
     let mut eager = Eager {
         cache: HCache {
-            per_state: if spec.reopen_closed {
+            per_state: if spec.reopen_closed || spec.tree.is_some() || spec.lazy_evaluator {
                 core.open_evals.len()
             } else {
                 0
@@ -80,7 +80,9 @@ pub(crate) fn run(
             values: CostVec::default(),
         },
         reopen_closed: spec.reopen_closed,
-        is_astar: spec.key == KeyKind::FThenH,
+        reinsert_open: spec.tree.is_some(),
+        lazy_evaluator: spec.lazy_evaluator,
+        is_astar: spec.key == KeyKind::FThenH && spec.tree.is_none(),
         last_f: None,
         child: vec![0; core.words],
         applicable: Vec::new(),
@@ -93,6 +95,13 @@ pub(crate) fn run(
 struct Eager {
     cache: HCache,
     reopen_closed: bool,
+    /// Whether an open state reached more cheaply goes into the open list
+    /// again with its new g also without `reopen_closed`, as the installed
+    /// Fast Downward's `eager` does (`update_open_node_parent`); the
+    /// named engines keep the parent update only, as older versions did.
+    reinsert_open: bool,
+    /// `astar(H, lazy_evaluator=H)`: see [`Eager::reevaluate`].
+    lazy_evaluator: bool,
     /// A* reports progress by f-layer, the other engines by best h.
     is_astar: bool,
     /// The f-value of the last A* expansion.
@@ -122,7 +131,7 @@ impl Eager {
             return Ok(SearchOutcome::Exhausted);
         }
         core.space.open_initial(init_id);
-        if self.reopen_closed {
+        if self.cache.per_state > 0 {
             self.cache
                 .store(init_id, core.open_evals.iter().map(|&i| evals.values()[i]));
         }
@@ -134,7 +143,7 @@ impl Eager {
             let bound = if self.is_astar {
                 self.last_f
             } else {
-                core.best_h[0]
+                core.first_best()
             };
             core.tick(control, || self.cache.values.memory_bytes() as u64, bound)?;
 
@@ -147,11 +156,14 @@ impl Eager {
                     Some(_) => continue,
                 }
             };
-            core.space.set_status(id, Status::Closed);
-            core.stats.expanded += 1;
             let g = core.space.g(id);
             parent.copy_from_slice(core.registry.get(id).words());
             let state = StateRef::new(&parent);
+            if self.lazy_evaluator && !self.reevaluate(core, evals, id, g, state) {
+                continue;
+            }
+            core.space.set_status(id, Status::Closed);
+            core.stats.expanded += 1;
 
             if self.is_astar {
                 let f = g + self.cache.get(id, 0).finite().unwrap_or(0);
@@ -169,6 +181,34 @@ impl Eager {
             }
             self.expand(core, evals, control, id, state)?;
         }
+    }
+
+    /// `lazy_evaluator`: evaluates the open state `id` (path cost `g`,
+    /// packed in `state`) again before its expansion, as Fast Downward
+    /// does. A dead end is marked and dropped; a changed value puts the
+    /// state back into the open list with it. True if the state is to be
+    /// expanded now.
+    fn reevaluate(
+        &mut self,
+        core: &mut Core<'_, StateId>,
+        evals: &mut Evaluators<'_>,
+        id: StateId,
+        g: Cost,
+        state: StateRef<'_>,
+    ) -> bool {
+        let old = self.cache.get(id, 0);
+        if evals.evaluate_at(id, state, Want::Values) {
+            core.space.set_status(id, Status::DeadEnd);
+            core.stats.dead_ends += 1;
+            return false;
+        }
+        let values = core.open_evals.iter().map(|&i| evals.values()[i]);
+        if values.clone().next() == Some(old) {
+            return true;
+        }
+        self.cache.store(id, values);
+        core.open.insert(g, evals.values(), false, id);
+        false
     }
 
     /// Generates the successors of the closed state `id` (packed in
@@ -216,7 +256,7 @@ impl Eager {
                         continue;
                     }
                     core.space.open(sid, id, op_id, new_g);
-                    if self.reopen_closed {
+                    if self.cache.per_state > 0 {
                         self.cache
                             .store(sid, core.open_evals.iter().map(|&i| evals.values()[i]));
                     }
@@ -224,7 +264,7 @@ impl Eager {
                     if core.note_progress(evals) {
                         core.open.boost_preferred();
                         if !self.is_astar {
-                            core.report(control, core.best_h[0]);
+                            core.report(control, core.first_best());
                         }
                     }
                 }
@@ -232,7 +272,7 @@ impl Eager {
                     if new_g >= core.space.g(sid) {
                         continue;
                     }
-                    if self.reopen_closed {
+                    if self.reopen_closed || (self.reinsert_open && status == Status::Open) {
                         if status == Status::Closed {
                             core.stats.reopened += 1;
                         }
