@@ -122,7 +122,7 @@ pub fn initial_lower_bound(task: &Task, options: &BoundOptions) -> Option<LowerB
     if options.landmarks && in_time {
         let mut h = LandmarkCostPartitioning::new(
             task,
-            LandmarkFactoryKind::Rhw,
+            LandmarkFactoryKind::RHW,
             CostPartitioning::Optimal,
         );
         let id = StateId(0);

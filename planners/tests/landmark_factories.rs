@@ -83,9 +83,13 @@ fn landmark_factories_match_fast_downward_on_ipc_tasks() {
         let problem_text =
             std::fs::read_to_string(dir.join(format!("instances/instance-{instance}.pddl")))
                 .unwrap();
-        let (d, p) =
-            planners::pddl::parse_task(&domain_text, "domain.pddl", &problem_text, "problem.pddl")
-                .unwrap();
+        let (d, p) = planners::pddl::parse_task(planners::PddlText {
+            domain: &domain_text,
+            domain_file: "domain.pddl",
+            problem: &problem_text,
+            problem_file: "problem.pddl",
+        })
+        .unwrap();
         for f in FACTORIES {
             for c in [
                 format!("lazy_greedy([landmark_sum({f})])"),
@@ -154,9 +158,13 @@ fn seq_opt_bjolp_is_optimal_and_expands_as_fast_downward() {
         let problem_text =
             std::fs::read_to_string(dir.join(format!("instances/instance-{instance}.pddl")))
                 .unwrap();
-        let (d, p) =
-            planners::pddl::parse_task(&domain_text, "domain.pddl", &problem_text, "problem.pddl")
-                .unwrap();
+        let (d, p) = planners::pddl::parse_task(planners::PddlText {
+            domain: &domain_text,
+            domain_file: "domain.pddl",
+            problem: &problem_text,
+            problem_file: "problem.pddl",
+        })
+        .unwrap();
         let native = solve(
             &domain_text,
             &problem_text,

@@ -122,9 +122,13 @@ fn generic_engines_expand_as_fast_downward_on_ipc_tasks() {
         let problem_text =
             std::fs::read_to_string(dir.join(format!("instances/instance-{instance}.pddl")))
                 .unwrap();
-        let (d, p) =
-            planners::pddl::parse_task(&domain_text, "domain.pddl", &problem_text, "problem.pddl")
-                .unwrap();
+        let (d, p) = planners::pddl::parse_task(planners::PddlText {
+            domain: &domain_text,
+            domain_file: "domain.pddl",
+            problem: &problem_text,
+            problem_file: "problem.pddl",
+        })
+        .unwrap();
         for c in configs {
             let native = solve(&domain_text, &problem_text, c, &Limits::default());
             let theirs = fd

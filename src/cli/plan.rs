@@ -285,13 +285,13 @@ fn solve(
         // the same located messages whichever backend runs.
         _ => planners::pddl::parse_task(text)
             .map_err(PlanError::from)
-        .and_then(|(domain, problem)| {
-            let input = planners::PlanningInput {
-                domain: &domain,
-                problem: &problem,
-            };
-            resolved.planner.solve(input, config, limits)
-        }),
+            .and_then(|(domain, problem)| {
+                let input = planners::PlanningInput {
+                    domain: &domain,
+                    problem: &problem,
+                };
+                resolved.planner.solve(input, config, limits)
+            }),
     }
 }
 
@@ -307,13 +307,7 @@ fn quality_line(
 ) -> String {
     let bound = (!config.is_optimal())
         .then(|| {
-            let (domain, problem) = planners::pddl::parse_task(
-                text.domain,
-                text.domain_file,
-                text.problem,
-                text.problem_file,
-            )
-            .ok()?;
+            let (domain, problem) = planners::pddl::parse_task(text).ok()?;
             let limits = Limits {
                 time: Some(workshop::planning::BOUND_TIME),
                 ..Limits::default()

@@ -100,8 +100,11 @@ pub enum StepError {
     /// `move-on-rail` for an arm on its own track or naming another rail.
     #[error("{arm} {why}; use `{expected}`")]
     MoveForm {
+        /// The moving arm.
         arm: String,
+        /// What is wrong with the step's form.
         why: String,
+        /// The action name to use instead.
         expected: String,
     },
     /// The free-slot counts of a slotted step are not those of the state.

@@ -340,28 +340,53 @@ pub enum ActionError {
         /// What its grippers hold, as a phrase.
         holding: String,
     },
+    /// A move by an arm that does not travel.
+    #[error("{arm} does not travel: it works in every zone of its reach without moving")]
+    DoesNotTravel {
+        /// The arm asked to move.
+        arm: String,
+    },
+    /// A move from a zone the arm is not over.
+    #[error("{arm} is over {over}, not over {zone}")]
+    NotOver {
+        /// The arm asked to move.
+        arm: String,
+        /// The zone the move starts from.
+        zone: String,
+        /// The zone the arm is over.
+        over: String,
+    },
+    /// A move between zones that are not neighbours.
+    #[error("{from} and {to} are not next to each other; an arm travels one zone at a time")]
+    NotAdjacent {
+        /// The zone the move starts from.
+        from: String,
+        /// The zone it goes to.
+        to: String,
+    },
+    /// A move to a zone outside the arm's reach.
+    #[error("{arm} cannot travel to {zone}: it is outside its reach")]
+    MoveOutOfReach {
+        /// The arm asked to move.
+        arm: String,
+        /// The zone it cannot reach.
+        zone: String,
+    },
+    /// A move onto a zone another arm of the same rail is over.
+    #[error("{other} is over {zone} on rail {rail}; arms of one rail never share a zone or pass each other")]
+    ZoneOccupied {
+        /// The arm asked to move.
+        arm: String,
+        /// The zone it would move over.
+        zone: String,
+        /// The arm of the rail already over it.
+        other: String,
+        /// Their rail.
+        rail: String,
+    },
     /// A grasp of a block that is not small by a two-gripper arm that
     /// holds a small block in its `busy` gripper (the left one when both
     /// are busy, as that is the precondition the domain checks first).
-    #[error("{arm} does not travel: it works in every zone of its reach without moving")]
-    DoesNotTravel { arm: String },
-    #[error("{arm} is over {over}, not over {zone}")]
-    NotOver {
-        arm: String,
-        zone: String,
-        over: String,
-    },
-    #[error("{from} and {to} are not next to each other; an arm travels one zone at a time")]
-    NotAdjacent { from: String, to: String },
-    #[error("{arm} cannot travel to {zone}: it is outside its reach")]
-    MoveOutOfReach { arm: String, zone: String },
-    #[error("{other} is over {zone} on rail {rail}; arms of one rail never share a zone or pass each other")]
-    ZoneOccupied {
-        arm: String,
-        zone: String,
-        other: String,
-        rail: String,
-    },
     #[error("{block} is not small and needs both grippers of {arm}, which holds {holding}")]
     NeedsBothGrippers {
         /// The block to grasp.
