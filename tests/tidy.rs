@@ -9,10 +9,11 @@
 //! - no placeholder or debugging macro (`todo`, `unimplemented`, `dbg`)
 //!   anywhere, and no `.unwrap()`
 //!   outside tests;
+//! - every Rust file of the three crates is named in `ARCHITECTURE.md`'s
+//!   code map (see [`names_file`]);
 //! - no function outside tests is longer than [`MAX_FUNCTION_LINES`]
 //!   unless its doc comment says why it is kept whole (the words "kept
-//!   whole"), or it is on the list [`TO_SPLIT`] of functions still to be
-//!   split, which may only shrink.
+//!   whole").
 //!
 //! Test code (a `#[cfg(test)] mod NAME { ... }` block, a `tests.rs` file
 //! that a `#[cfg(test)] mod tests;` declares, and the libraries'
@@ -42,18 +43,6 @@ const APP_ONLY: [&str; 6] = [
 /// The longest function, in lines from `fn` to its closing brace, that a
 /// reader is asked to hold in their head.
 const MAX_FUNCTION_LINES: usize = 80;
-
-/// Functions longer than [`MAX_FUNCTION_LINES`] that are still to be
-/// split, as `(file, function)`. The list may only shrink: a function
-/// that is split must leave it, and no other long function may join it.
-const TO_SPLIT: &[(&str, &str)] = &[
-    ("planners/src/landmarks/fdr.rs", "new"),
-    ("src/compare/plot.rs", "draw_scatter"),
-    ("src/gui/draw/workspace.rs", "draw_block"),
-    ("src/gui/draw/workspace.rs", "draw_workspace_still"),
-    ("src/gui/ui.rs", "goal_view"),
-    ("workshop/src/planning.rs", "plan_for_makespan"),
-];
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
@@ -209,8 +198,99 @@ fn fn_name(code: &str) -> Option<String> {
     (!name.is_empty()).then_some(name)
 }
 
+/// The sections of a Markdown text: each heading line with the lines up to
+/// the next heading.
+fn sections(text: &str) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for line in text.lines() {
+        if line.starts_with('#') || out.is_empty() {
+            out.push(String::new());
+        }
+        if let Some(last) = out.last_mut() {
+            last.push_str(line);
+            last.push('\n');
+        }
+    }
+    out
+}
+
+/// Whether one of `sections` names `file`, a path such as
+/// `workshop/src/pddl/import.rs`: a section holds the whole path, or the
+/// path below the crate's `src/` in backticks (`` `pddl/import.rs` ``), or
+/// it names the file's folder (`workshop/src/pddl/`, `` `pddl/` ``) and the
+/// file by its name or module name in backticks (`` `import.rs` ``,
+/// `` `import` ``); a folder's `mod.rs` is named with its folder.
+fn names_file(sections: &[String], file: &str) -> bool {
+    let Some(at) = file.find("src/") else {
+        return false;
+    };
+    let (root, below) = file.split_at(at + "src/".len());
+    let (folder, name) = below.rsplit_once('/').unwrap_or(("", below));
+    let module = name.trim_end_matches(".rs");
+    let mut folder_names = vec![format!("{root}{folder}/")];
+    if folder.is_empty() {
+        folder_names[0] = root.to_string();
+    } else {
+        folder_names.push(format!("`{folder}/`"));
+        if let Some((_, last)) = folder.rsplit_once('/') {
+            folder_names.push(format!("`{last}/`"));
+        }
+    }
+    sections.iter().any(|s| {
+        if s.contains(file) || s.contains(&format!("`{below}`")) {
+            return true;
+        }
+        folder_names.iter().any(|f| s.contains(f.as_str()))
+            && ((name == "mod.rs" && !folder.is_empty())
+                || s.contains(&format!("`{name}`"))
+                || s.contains(&format!("`{module}`")))
+    })
+}
+
 fn relative(p: &Path) -> String {
     p.strip_prefix(ROOT).unwrap_or(p).display().to_string()
+}
+
+#[test]
+fn every_file_is_in_the_code_map() {
+    let map = sections(&read(&Path::new(ROOT).join("ARCHITECTURE.md")));
+    let mut missing = Vec::new();
+    for (krate, _) in CRATES {
+        for f in files_of(krate) {
+            let file = relative(&f);
+            if !names_file(&map, &file) {
+                missing.push(file);
+            }
+        }
+    }
+    assert!(
+        missing.is_empty(),
+        "files ARCHITECTURE.md's code map does not name (give each a one-line purpose): {missing:#?}"
+    );
+}
+
+#[test]
+fn the_code_map_check_reads_paths_folders_and_names() {
+    let map = sections(
+        "# Map\n## `planners/src/search/` (`eager`)\n`lazy.rs`: lazy.\n## Model\n`pddl/import.rs` and `workshop/src/lib.rs`\n",
+    );
+    for named in [
+        "planners/src/search/eager.rs",
+        "planners/src/search/lazy.rs",
+        "planners/src/search/mod.rs",
+        "workshop/src/pddl/import.rs",
+        "workshop/src/lib.rs",
+    ] {
+        assert!(names_file(&map, named), "{named}");
+    }
+    for unnamed in [
+        "planners/src/search/node.rs",
+        "planners/src/heuristics/lazy.rs",
+        "workshop/src/pddl/export.rs",
+        "workshop/src/world/mod.rs",
+    ] {
+        assert!(!names_file(&map, unnamed), "{unnamed}");
+    }
 }
 
 #[test]
@@ -315,34 +395,20 @@ fn no_placeholders_and_no_unwrap_outside_tests() {
 #[test]
 fn functions_are_short_or_say_why() {
     let mut found = Vec::new();
-    let mut listed_and_long = Vec::new();
     for (krate, _) in CRATES {
         for f in files_of(krate) {
             if is_test_file(&f) {
                 continue;
             }
             let text = read(&f);
-            let file = relative(&f);
             for (n, name, length) in long_functions(&non_test_lines(&text), MAX_FUNCTION_LINES) {
-                if TO_SPLIT.contains(&(file.as_str(), name.as_str())) {
-                    listed_and_long.push((file.clone(), name));
-                } else {
-                    found.push(format!("{file}:{n}: fn {name}, {length} lines"));
-                }
+                found.push(format!("{}:{n}: fn {name}, {length} lines", relative(&f)));
             }
         }
     }
     assert!(
         found.is_empty(),
         "functions longer than {MAX_FUNCTION_LINES} lines whose doc comment does not say why they are kept whole: {found:#?}"
-    );
-    let split: Vec<_> = TO_SPLIT
-        .iter()
-        .filter(|(f, n)| !listed_and_long.iter().any(|(lf, ln)| lf == f && ln == n))
-        .collect();
-    assert!(
-        split.is_empty(),
-        "no longer long (or gone): take them off TO_SPLIT: {split:?}"
     );
 }
 

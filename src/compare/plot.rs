@@ -24,7 +24,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Once;
 use std::time::Duration;
 
-use anyhow::{anyhow, Context};
+use anyhow::Context;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -334,20 +334,14 @@ pub fn render(figure: &impl Figure) -> anyhow::Result<(String, Vec<u8>)> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
-        figure
-            .draw(&root)
-            .map_err(|e| anyhow!("cannot draw the svg plot: {e}"))?;
-        root.present()
-            .map_err(|e| anyhow!("cannot draw the svg plot: {e}"))?;
+        figure.draw(&root).context("cannot draw the svg plot")?;
+        root.present().context("cannot draw the svg plot")?;
     }
     let mut rgb = vec![0u8; (w * h * 3) as usize];
     {
         let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
-        figure
-            .draw(&root)
-            .map_err(|e| anyhow!("cannot draw the png plot: {e}"))?;
-        root.present()
-            .map_err(|e| anyhow!("cannot draw the png plot: {e}"))?;
+        figure.draw(&root).context("cannot draw the png plot")?;
+        root.present().context("cannot draw the png plot")?;
     }
     let mut png = Vec::new();
     {
@@ -530,12 +524,21 @@ fn draw_scatter<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &Scatter) 
             marker(&plot, k, (at.0 - base.0, at.1 - base.1))?;
         }
     }
+    draw_scatter_legend(&legend_area, s)
+}
+
+/// The scatter plot's legend: a marker per category with its task count,
+/// and how to read the diagonal and the border of unsolved tasks.
+fn draw_scatter_legend<DB: DrawingBackend>(
+    legend_area: &DrawingArea<DB, Shift>,
+    s: &Scatter,
+) -> DrawResult<DB> {
     let entries: Vec<String> = s
         .categories
         .iter()
         .map(|c| format!("{} ({} tasks)", c.name, c.points.len()))
         .collect();
-    legend(&legend_area, &entries, false)?;
+    legend(legend_area, &entries, false)?;
     legend_area.draw_text(
         "below the diagonal: the y axis side is better;",
         &(FONT, 12).into_font().color(&BLACK),

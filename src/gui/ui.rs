@@ -820,7 +820,28 @@ fn goal_view(app: &App, l: &Layout) -> GoalView {
     let (scene_area, tray) = l.goal_scene.split_left(l.goal_scene.w * 0.78);
     let cap = layout::towers_capacity(ws, draft.towers.iter().map(|t| t.blocks.as_slice()));
     let geo = SceneGeometry::new(scene_area, columns, cap.max(2.0), ws, false, l.font * 0.85);
-    // Group the towers by column, keeping their order.
+    let blocks = goal_tower_blocks(app, &draft, &geo, columns, any_column);
+    let tray_blocks = tray_blocks(app, &draft, &geo, tray, l.font);
+    GoalView {
+        geo,
+        any_column,
+        blocks,
+        tray,
+        tray_blocks,
+    }
+}
+
+/// Every block of the goal's towers with its rectangle in `geo` (towers
+/// grouped by column in their order, those without a zone in
+/// `any_column`) and whether its own goal relation holds in the world.
+fn goal_tower_blocks(
+    app: &App,
+    draft: &GoalDraft,
+    geo: &SceneGeometry,
+    columns: usize,
+    any_column: Option<usize>,
+) -> Vec<(BlockId, Rect, bool)> {
+    let ws = app.world.workspace();
     let col_of =
         |t: &super::goal_edit::DraftTower| t.zone.map_or(any_column.unwrap_or(0), |z| z.index());
     let mut blocks = Vec::new();
@@ -830,16 +851,7 @@ fn goal_view(app: &App, l: &Layout) -> GoalView {
             let rects = geo.tower_rects(ws, col, s, here.len(), &t.blocks);
             for (level, (&b, r)) in t.blocks.iter().zip(rects).enumerate() {
                 let rel_holds = if level == 0 {
-                    match t.zone {
-                        _ if !t.on_table => true,
-                        Some(z) => {
-                            app.world.position(b) == Some(workshop::world::Position::OnTable(z))
-                        }
-                        None => matches!(
-                            app.world.position(b),
-                            Some(workshop::world::Position::OnTable(_))
-                        ),
-                    }
+                    base_holds(app, t, b)
                 } else {
                     app.world.below(b) == Some(t.blocks[level - 1])
                 };
@@ -849,29 +861,45 @@ fn goal_view(app: &App, l: &Layout) -> GoalView {
             }
         }
     }
+    blocks
+}
+
+/// Whether the bottom block `b` of goal tower `t` stands where the tower
+/// wants it: on its zone's table, on any table, or anywhere if the tower
+/// need not stand on a table.
+fn base_holds(app: &App, t: &super::goal_edit::DraftTower, b: BlockId) -> bool {
+    match t.zone {
+        _ if !t.on_table => true,
+        Some(z) => app.world.position(b) == Some(workshop::world::Position::OnTable(z)),
+        None => matches!(
+            app.world.position(b),
+            Some(workshop::world::Position::OnTable(_))
+        ),
+    }
+}
+
+/// The blocks no goal tower places, in a grid in the tray (below its
+/// label), each scaled by its size.
+fn tray_blocks(
+    app: &App,
+    draft: &GoalDraft,
+    geo: &SceneGeometry,
+    tray: Rect,
+    font: f32,
+) -> Vec<(BlockId, Rect)> {
+    let ws = app.world.workspace();
     let tray_list = draft.tray(&app.world);
-    let tray_inner = tray.inset(l.font * 0.6);
-    let label_h = l.font * 1.4;
+    let tray_inner = tray.inset(font * 0.6);
+    let label_h = font * 1.4;
     let area = Rect::new(
         tray_inner.x,
         tray_inner.y + label_h,
         tray_inner.w,
         (tray_inner.h - label_h).max(1.0),
     );
-    let n = tray_list.len().max(1);
-    // The largest square grid cell that fits every tray block.
-    let mut cell = area.w.min(area.h).max(1.0);
-    while cell > 6.0 {
-        let per_row = (area.w / cell).floor().max(1.0) as usize;
-        let rows = n.div_ceil(per_row);
-        if rows as f32 * cell <= area.h {
-            break;
-        }
-        cell *= 0.9;
-    }
-    let cell = cell.min(geo.unit * 1.2);
+    let cell = tray_cell(area, tray_list.len()).min(geo.unit * 1.2);
     let per_row = ((area.w / cell).floor() as usize).max(1);
-    let tray_blocks = tray_list
+    tray_list
         .iter()
         .enumerate()
         .map(|(i, &b)| {
@@ -885,14 +913,24 @@ fn goal_view(app: &App, l: &Layout) -> GoalView {
             );
             (b, Rect::centred(centre, side, side))
         })
-        .collect();
-    GoalView {
-        geo,
-        any_column,
-        blocks,
-        tray,
-        tray_blocks,
+        .collect()
+}
+
+/// The side of the square grid cell in which `count` blocks fit `area`:
+/// the largest that fits, shrunk by a tenth at a time, and no smaller
+/// than about 6 pixels.
+fn tray_cell(area: Rect, count: usize) -> f32 {
+    let n = count.max(1);
+    let mut cell = area.w.min(area.h).max(1.0);
+    while cell > 6.0 {
+        let per_row = (area.w / cell).floor().max(1.0) as usize;
+        let rows = n.div_ceil(per_row);
+        if rows as f32 * cell <= area.h {
+            break;
+        }
+        cell *= 0.9;
     }
+    cell
 }
 
 /// A key press, independent of the windowing library.

@@ -431,13 +431,36 @@ pub fn plan_for_makespan(
     };
     let found = crate::makespan::plan_makespan(world, goal, &stop);
     let backend = MAKESPAN_BACKEND.to_string();
+    let (outcome, search) = makespan_outcome(world, found, limits, started);
+    let solution = checked_solution(world, goal, &problem, &outcome, &backend)?;
+    let planned = Planned {
+        backend,
+        problem,
+        outcome,
+        solution,
+        improvements: Vec::new(),
+        lower_bound: None,
+    };
+    Ok((planned, search))
+}
+
+/// The [`Outcome`] and [`MakespanSearch`] of the makespan search's result
+/// `found` on `world`, with its statistics since `started`; a search
+/// stopped at its limit is [`Outcome::Cancelled`] if `limits`' cancel flag
+/// is set, else [`Outcome::LimitReached`].
+fn makespan_outcome(
+    world: &World,
+    found: MakespanOutcome,
+    limits: &Limits,
+    started: Instant,
+) -> (Outcome, MakespanSearch) {
     let stats = |expanded: usize| Stats {
         expanded: expanded as u64,
         search_time: started.elapsed(),
         total_time: started.elapsed(),
         ..Stats::default()
     };
-    let (outcome, search) = match found {
+    match found {
         MakespanOutcome::Solved {
             plan: parallel,
             expanded,
@@ -495,17 +518,7 @@ pub fn plan_for_makespan(
                 },
             )
         }
-    };
-    let solution = checked_solution(world, goal, &problem, &outcome, &backend)?;
-    let planned = Planned {
-        backend,
-        problem,
-        outcome,
-        solution,
-        improvements: Vec::new(),
-        lower_bound: None,
-    };
-    Ok((planned, search))
+    }
 }
 
 /// The name [`plan_for_makespan`]'s results carry as their backend.

@@ -135,24 +135,7 @@ fn apply_arg(
                 config.preferred = list;
             }
         }
-        Weight => {
-            let Expr::Int(w, c) = value else {
-                return Err(error(
-                    input,
-                    value.col(),
-                    "the weight must be a number",
-                    "expected a non-negative integer, e.g. w=5",
-                ));
-            };
-            config.weight = u32::try_from(*w).map_err(|_| {
-                error(
-                    input,
-                    *c,
-                    format!("weight {w} is out of range"),
-                    "expected a non-negative integer below 2^32",
-                )
-            })?;
-        }
+        Weight => config.weight = weight(input, value)?,
         Def(_) | AnyStr | Verbosity => check_plain(input, engine_name, param, value)?,
         AnyInt => {
             if !matches!(value, Expr::Int(..)) {
@@ -190,6 +173,26 @@ fn apply_arg(
         }
     }
     Ok(())
+}
+
+/// The weight `w=` of a weighted search: a non-negative integer below 2^32.
+fn weight(input: &str, value: &Expr) -> Result<u32, ConfigError> {
+    let Expr::Int(w, c) = value else {
+        return Err(error(
+            input,
+            value.col(),
+            "the weight must be a number",
+            "expected a non-negative integer, e.g. w=5",
+        ));
+    };
+    u32::try_from(*w).map_err(|_| {
+        error(
+            input,
+            *c,
+            format!("weight {w} is out of range"),
+            "expected a non-negative integer below 2^32",
+        )
+    })
 }
 
 /// `iterated([S1, ...], repeat_last=, continue_on_fail=)`.

@@ -68,148 +68,31 @@ pub struct Fdr {
 impl Fdr {
     /// The finite-domain view of `task`.
     pub(crate) fn new(task: &Task) -> Fdr {
-        let n = task.facts().len();
-        // Variables in order of their first fact.
-        let mut var_of_key: rustc_hash::FxHashMap<u32, usize> = Default::default();
-        let mut var_facts: Vec<Vec<FactId>> = Vec::new();
-        for f in 0..n {
-            let key = task.fact_var().get(f).copied().unwrap_or(u32::MAX);
-            let v = if key == u32::MAX {
-                var_facts.push(Vec::new());
-                var_facts.len() - 1
-            } else {
-                *var_of_key.entry(key).or_insert_with(|| {
-                    var_facts.push(Vec::new());
-                    var_facts.len() - 1
-                })
-            };
-            var_facts[v].push(FactId(f as u32));
-        }
-        let mut fact_var = vec![0usize; n];
-        for (v, fs) in var_facts.iter().enumerate() {
-            for f in fs {
-                fact_var[f.index()] = v;
-            }
-        }
-        let mut in_init = vec![false; n];
-        for f in task.init() {
-            in_init[f.index()] = true;
-        }
-        // Which variables need a none value.
-        let mut has_none: Vec<bool> = var_facts
-            .iter()
-            .map(|fs| fs.len() == 1 || !fs.iter().any(|f| in_init[f.index()]))
-            .collect();
-        for o in task.operators() {
-            let mut groups: Vec<(&[FactId], &[FactId])> = vec![(&o.add, &o.del)];
-            for ce in &o.cond_effects {
-                groups.push((&ce.add, &ce.del));
-            }
-            for (add, del) in &groups {
-                for d in *del {
-                    let v = fact_var[d.index()];
-                    let re_added = add.iter().chain(&o.add).any(|a| fact_var[a.index()] == v);
-                    if !re_added {
-                        has_none[v] = true;
-                    }
-                }
-            }
-        }
-        let mut var_start = Vec::with_capacity(var_facts.len() + 1);
-        let mut prop_var = Vec::new();
-        let mut prop_fact = Vec::new();
-        let mut fact_prop = vec![0; n];
-        let mut class = Vec::new();
-        let mut predicates: rustc_hash::FxHashMap<&str, i32> = Default::default();
-        let mut class_of = |f: FactId| -> i32 {
-            let name = task.facts()[f.index()].predicate.as_str();
-            let next = predicates.len() as i32;
-            *predicates.entry(name).or_insert(next)
-        };
-        for (v, fs) in var_facts.iter().enumerate() {
-            var_start.push(prop_var.len() as Prop);
-            for &f in fs {
-                fact_prop[f.index()] = prop_var.len() as Prop;
-                prop_var.push(v as u32);
-                prop_fact.push(Some(f));
-                class.push(class_of(f));
-            }
-            if has_none[v] {
-                prop_var.push(v as u32);
-                prop_fact.push(None);
-                class.push(if fs.len() == 1 { class_of(fs[0]) } else { -1 });
-            }
-        }
-        var_start.push(prop_var.len() as Prop);
-        let none_of = |v: usize| -> Prop { var_start[v + 1] - 1 };
-        let init: Vec<Prop> = var_facts
+        let vars = Variables::of(task);
+        let props = Props::number(task, &vars);
+        let none_of = |v: usize| -> Prop { props.var_start[v + 1] - 1 };
+        let init: Vec<Prop> = vars
+            .facts
             .iter()
             .enumerate()
-            .map(|(v, fs)| match fs.iter().find(|f| in_init[f.index()]) {
-                Some(f) => fact_prop[f.index()],
-                None => none_of(v),
-            })
+            .map(
+                |(v, fs)| match fs.iter().find(|f| vars.in_init[f.index()]) {
+                    Some(f) => props.fact_prop[f.index()],
+                    None => none_of(v),
+                },
+            )
             .collect();
-        let effects_of = |add: &[FactId], del: &[FactId], also_add: &[FactId]| -> Vec<Prop> {
-            let mut out: Vec<Prop> = add.iter().map(|f| fact_prop[f.index()]).collect();
-            for d in del {
-                let v = fact_var[d.index()];
-                let re_added = add.iter().chain(also_add).any(|a| fact_var[a.index()] == v);
-                if !re_added && has_none[v] {
-                    out.push(none_of(v));
-                }
-            }
-            out.sort_unstable();
-            out.dedup();
-            out
-        };
-        let mut ops = Vec::with_capacity(task.operators().len());
-        let mut achievers = vec![Vec::new(); prop_var.len()];
-        for (oi, o) in task.operators().iter().enumerate() {
-            let pre: Vec<Prop> = o.pre.iter().map(|f| fact_prop[f.index()]).collect();
-            let mut effects: Vec<Effect> = effects_of(&o.add, &o.del, &[])
-                .into_iter()
-                .map(|prop| Effect {
-                    prop,
-                    cond: Vec::new(),
-                })
-                .collect();
-            for ce in &o.cond_effects {
-                let cond: Vec<Prop> = ce.condition.iter().map(|f| fact_prop[f.index()]).collect();
-                for prop in effects_of(&ce.add, &ce.del, &o.add) {
-                    effects.push(Effect {
-                        prop,
-                        cond: cond.clone(),
-                    });
-                }
-            }
-            for e in &effects {
-                let a = &mut achievers[e.prop as usize];
-                if a.last() != Some(&OpId(oi as u32)) {
-                    a.push(OpId(oi as u32));
-                }
-            }
-            ops.push(FdrOp { pre, effects });
-        }
-        let mut mutex = FxHashSet::default();
-        for g in task.mutex_groups() {
-            for (i, a) in g.iter().enumerate() {
-                for b in &g[i + 1..] {
-                    let (x, y) = (a.0.min(b.0), a.0.max(b.0));
-                    mutex.insert((x, y));
-                }
-            }
-        }
+        let (ops, achievers) = translate_operators(task, &vars, &props);
         Fdr {
-            var_start,
-            prop_var,
-            prop_fact,
-            fact_prop,
+            var_start: props.var_start,
+            prop_var: props.prop_var,
+            prop_fact: props.prop_fact,
+            fact_prop: props.fact_prop,
             init,
             ops,
             achievers,
-            class,
-            mutex,
+            class: props.class,
+            mutex: mutex_pairs(task),
         }
     }
 
@@ -341,4 +224,211 @@ impl Fdr {
                 .iter()
                 .any(|e| lm.contains(&e.prop) && e.cond.iter().all(|&p| reached[p as usize]))
     }
+}
+
+/// The task's facts grouped into finite-domain variables, before their
+/// values are numbered.
+struct Variables {
+    /// Per variable: its facts, in fact-id order; variables are in order
+    /// of their first fact.
+    facts: Vec<Vec<FactId>>,
+    /// Per fact: its variable.
+    of_fact: Vec<usize>,
+    /// Per fact: whether it holds initially.
+    in_init: Vec<bool>,
+    /// Per variable: whether it has a none value (see the module
+    /// documentation).
+    has_none: Vec<bool>,
+}
+
+impl Variables {
+    /// The variables of `task` (its [`Task::fact_var`] groups, a binary
+    /// variable for every fact outside them) and which need a none value.
+    fn of(task: &Task) -> Variables {
+        let n = task.facts().len();
+        let mut var_of_key: rustc_hash::FxHashMap<u32, usize> = Default::default();
+        let mut facts: Vec<Vec<FactId>> = Vec::new();
+        for f in 0..n {
+            let key = task.fact_var().get(f).copied().unwrap_or(u32::MAX);
+            let v = if key == u32::MAX {
+                facts.push(Vec::new());
+                facts.len() - 1
+            } else {
+                *var_of_key.entry(key).or_insert_with(|| {
+                    facts.push(Vec::new());
+                    facts.len() - 1
+                })
+            };
+            facts[v].push(FactId(f as u32));
+        }
+        let mut of_fact = vec![0usize; n];
+        for (v, fs) in facts.iter().enumerate() {
+            for f in fs {
+                of_fact[f.index()] = v;
+            }
+        }
+        let mut in_init = vec![false; n];
+        for f in task.init() {
+            in_init[f.index()] = true;
+        }
+        let has_none = needs_none(task, &facts, &of_fact, &in_init);
+        Variables {
+            facts,
+            of_fact,
+            in_init,
+            has_none,
+        }
+    }
+}
+
+/// Per variable: whether it needs a none value: it has one fact, the
+/// initial state holds none of its facts, or some effect deletes one of
+/// its facts without adding another.
+fn needs_none(
+    task: &Task,
+    facts: &[Vec<FactId>],
+    of_fact: &[usize],
+    in_init: &[bool],
+) -> Vec<bool> {
+    let mut has_none: Vec<bool> = facts
+        .iter()
+        .map(|fs| fs.len() == 1 || !fs.iter().any(|f| in_init[f.index()]))
+        .collect();
+    for o in task.operators() {
+        let mut groups: Vec<(&[FactId], &[FactId])> = vec![(&o.add, &o.del)];
+        for ce in &o.cond_effects {
+            groups.push((&ce.add, &ce.del));
+        }
+        for (add, del) in &groups {
+            for d in *del {
+                let v = of_fact[d.index()];
+                let re_added = add.iter().chain(&o.add).any(|a| of_fact[a.index()] == v);
+                if !re_added {
+                    has_none[v] = true;
+                }
+            }
+        }
+    }
+    has_none
+}
+
+/// The props of the variables, numbered densely variable by variable
+/// (the fields of the same names of [`Fdr`]).
+struct Props {
+    var_start: Vec<Prop>,
+    prop_var: Vec<u32>,
+    prop_fact: Vec<Option<FactId>>,
+    fact_prop: Vec<Prop>,
+    class: Vec<i32>,
+}
+
+impl Props {
+    /// Numbers the values of `vars`: each variable's facts, then its none
+    /// value if it has one; classes are predicates in order of first use.
+    fn number(task: &Task, vars: &Variables) -> Props {
+        let mut var_start = Vec::with_capacity(vars.facts.len() + 1);
+        let mut prop_var = Vec::new();
+        let mut prop_fact = Vec::new();
+        let mut fact_prop = vec![0; task.facts().len()];
+        let mut class = Vec::new();
+        let mut predicates: rustc_hash::FxHashMap<&str, i32> = Default::default();
+        let mut class_of = |f: FactId| -> i32 {
+            let name = task.facts()[f.index()].predicate.as_str();
+            let next = predicates.len() as i32;
+            *predicates.entry(name).or_insert(next)
+        };
+        for (v, fs) in vars.facts.iter().enumerate() {
+            var_start.push(prop_var.len() as Prop);
+            for &f in fs {
+                fact_prop[f.index()] = prop_var.len() as Prop;
+                prop_var.push(v as u32);
+                prop_fact.push(Some(f));
+                class.push(class_of(f));
+            }
+            if vars.has_none[v] {
+                prop_var.push(v as u32);
+                prop_fact.push(None);
+                class.push(if fs.len() == 1 { class_of(fs[0]) } else { -1 });
+            }
+        }
+        var_start.push(prop_var.len() as Prop);
+        Props {
+            var_start,
+            prop_var,
+            prop_fact,
+            fact_prop,
+            class,
+        }
+    }
+}
+
+/// The task's operators over props, and per prop the operators with an
+/// effect on it (the [`Fdr::ops`] and [`Fdr::achievers`] fields).
+fn translate_operators(
+    task: &Task,
+    vars: &Variables,
+    props: &Props,
+) -> (Vec<FdrOp>, Vec<Vec<OpId>>) {
+    let fact_prop = &props.fact_prop;
+    let none_of = |v: usize| -> Prop { props.var_start[v + 1] - 1 };
+    let effects_of = |add: &[FactId], del: &[FactId], also_add: &[FactId]| -> Vec<Prop> {
+        let mut out: Vec<Prop> = add.iter().map(|f| fact_prop[f.index()]).collect();
+        for d in del {
+            let v = vars.of_fact[d.index()];
+            let re_added = add
+                .iter()
+                .chain(also_add)
+                .any(|a| vars.of_fact[a.index()] == v);
+            if !re_added && vars.has_none[v] {
+                out.push(none_of(v));
+            }
+        }
+        out.sort_unstable();
+        out.dedup();
+        out
+    };
+    let mut ops = Vec::with_capacity(task.operators().len());
+    let mut achievers = vec![Vec::new(); props.prop_var.len()];
+    for (oi, o) in task.operators().iter().enumerate() {
+        let pre: Vec<Prop> = o.pre.iter().map(|f| fact_prop[f.index()]).collect();
+        let mut effects: Vec<Effect> = effects_of(&o.add, &o.del, &[])
+            .into_iter()
+            .map(|prop| Effect {
+                prop,
+                cond: Vec::new(),
+            })
+            .collect();
+        for ce in &o.cond_effects {
+            let cond: Vec<Prop> = ce.condition.iter().map(|f| fact_prop[f.index()]).collect();
+            for prop in effects_of(&ce.add, &ce.del, &o.add) {
+                effects.push(Effect {
+                    prop,
+                    cond: cond.clone(),
+                });
+            }
+        }
+        for e in &effects {
+            let a = &mut achievers[e.prop as usize];
+            if a.last() != Some(&OpId(oi as u32)) {
+                a.push(OpId(oi as u32));
+            }
+        }
+        ops.push(FdrOp { pre, effects });
+    }
+    (ops, achievers)
+}
+
+/// The fact pairs `(a, b)`, `a < b`, that share one of the task's mutex
+/// groups.
+fn mutex_pairs(task: &Task) -> FxHashSet<(u32, u32)> {
+    let mut mutex = FxHashSet::default();
+    for g in task.mutex_groups() {
+        for (i, a) in g.iter().enumerate() {
+            for b in &g[i + 1..] {
+                let (x, y) = (a.0.min(b.0), a.0.max(b.0));
+                mutex.insert((x, y));
+            }
+        }
+    }
+    mutex
 }

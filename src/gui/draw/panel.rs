@@ -321,6 +321,15 @@ fn draw_plan(fonts: &Fonts, app: &App, ui: &Ui) {
         fonts.text(&t, x, y + small, small, MUTED, false);
         y += lh;
     }
+    draw_plan_rows(fonts, app, plan, ui);
+}
+
+/// The rows of the plan shown in the panel's list (as scrolled), the
+/// executing steps and the selected one highlighted, the executed ones
+/// muted.
+fn draw_plan_rows(fonts: &Fonts, app: &App, plan: &crate::gui::app::PlanInfo, ui: &Ui) {
+    let p = &ui.panel;
+    let (x, w, small, lh) = (p.plan.x, p.plan.w, p.small, p.line_h);
     let current = app.current_steps();
     let next = app.exec.as_ref().map(|e| e.next);
     let schedule = &plan.schedule;

@@ -8,48 +8,68 @@ pub(super) fn draw_block(fonts: &Fonts, block: &Block, r: Rect, alpha: f32, goal
     let base = Rgba::from_model(block.colour).with_alpha(alpha);
     let edge = base.shade(-0.45);
     match block.shape {
-        Shape::Cube => {
-            fill(r, base);
-            let bevel = (r.h * 0.14).max(2.0);
-            fill(Rect::new(r.x, r.y, r.w, bevel), base.shade(0.35));
-            fill(
-                Rect::new(r.right() - bevel, r.y + bevel, bevel, r.h - bevel),
-                base.shade(-0.18),
-            );
-            outline(r, 1.5, edge);
-        }
-        Shape::Cylinder => {
-            let ry = (r.h * 0.14).max(2.0);
-            let body = Rect::new(r.x, r.y + ry, r.w, r.h - 2.0 * ry);
-            // Bottom cap, body with a highlight band, top cap.
-            draw_ellipse(r.centre().x, r.bottom() - ry, r.w / 2.0, ry, 0.0, c(edge));
-            draw_ellipse(
-                r.centre().x,
-                r.bottom() - ry - 1.0,
-                r.w / 2.0 - 0.5,
-                ry,
-                0.0,
-                c(base.shade(-0.12)),
-            );
-            fill(body, base.shade(-0.12));
-            fill(Rect::new(r.x + r.w * 0.12, body.y, r.w * 0.5, body.h), base);
-            fill(
-                Rect::new(r.x + r.w * 0.24, body.y, r.w * 0.14, body.h),
-                base.shade(0.3),
-            );
-            draw_line(r.x, body.y, r.x, body.bottom(), 1.5, c(edge));
-            draw_line(r.right(), body.y, r.right(), body.bottom(), 1.5, c(edge));
-            draw_ellipse(r.centre().x, body.y, r.w / 2.0, ry, 0.0, c(edge));
-            draw_ellipse(
-                r.centre().x,
-                body.y,
-                r.w / 2.0 - 1.2,
-                ry - 1.0,
-                0.0,
-                c(base.shade(0.3)),
-            );
-        }
+        Shape::Cube => draw_cube(r, base, edge),
+        Shape::Cylinder => draw_cylinder(r, base, edge),
     }
+    draw_block_label(fonts, block, r, base, alpha);
+    if block.fragile {
+        draw_fragile_mark(r, alpha);
+    }
+    if goal_ok == Some(true) {
+        draw_goal_tick(r);
+    }
+}
+
+/// A cube in `r`: its face in `base`, a lit top bevel, a shaded right
+/// one, and an `edge` outline.
+fn draw_cube(r: Rect, base: Rgba, edge: Rgba) {
+    fill(r, base);
+    let bevel = (r.h * 0.14).max(2.0);
+    fill(Rect::new(r.x, r.y, r.w, bevel), base.shade(0.35));
+    fill(
+        Rect::new(r.right() - bevel, r.y + bevel, bevel, r.h - bevel),
+        base.shade(-0.18),
+    );
+    outline(r, 1.5, edge);
+}
+
+/// A cylinder standing in `r`, seen slightly from above, in `base` with
+/// `edge` lines.
+fn draw_cylinder(r: Rect, base: Rgba, edge: Rgba) {
+    let ry = (r.h * 0.14).max(2.0);
+    let body = Rect::new(r.x, r.y + ry, r.w, r.h - 2.0 * ry);
+    // Bottom cap, body with a highlight band, top cap.
+    draw_ellipse(r.centre().x, r.bottom() - ry, r.w / 2.0, ry, 0.0, c(edge));
+    draw_ellipse(
+        r.centre().x,
+        r.bottom() - ry - 1.0,
+        r.w / 2.0 - 0.5,
+        ry,
+        0.0,
+        c(base.shade(-0.12)),
+    );
+    fill(body, base.shade(-0.12));
+    fill(Rect::new(r.x + r.w * 0.12, body.y, r.w * 0.5, body.h), base);
+    fill(
+        Rect::new(r.x + r.w * 0.24, body.y, r.w * 0.14, body.h),
+        base.shade(0.3),
+    );
+    draw_line(r.x, body.y, r.x, body.bottom(), 1.5, c(edge));
+    draw_line(r.right(), body.y, r.right(), body.bottom(), 1.5, c(edge));
+    draw_ellipse(r.centre().x, body.y, r.w / 2.0, ry, 0.0, c(edge));
+    draw_ellipse(
+        r.centre().x,
+        body.y,
+        r.w / 2.0 - 1.2,
+        ry - 1.0,
+        0.0,
+        c(base.shade(0.3)),
+    );
+}
+
+/// The block's short name centred on it, dark on a light `base` and white
+/// on a dark one.
+fn draw_block_label(fonts: &Fonts, block: &Block, r: Rect, base: Rgba, alpha: f32) {
     let label = block_label(&block.name);
     let size = (r.h * 0.42).clamp(7.0, 30.0);
     let ink = if base.luminance() > 0.6 {
@@ -64,45 +84,47 @@ pub(super) fn draw_block(fonts: &Fonts, block: &Block, r: Rect, alpha: f32, goal
         ink,
         true,
     );
-    if block.fragile {
-        // A warning triangle in the top-left corner.
-        let s = (r.w * 0.3).clamp(6.0, 16.0);
-        let (x, y) = (r.x + 2.0, r.y + 2.0);
-        draw_triangle(
-            Vec2::new(x + s / 2.0, y),
-            Vec2::new(x, y + s),
-            Vec2::new(x + s, y + s),
-            c(Rgba::rgb8(255, 214, 0).with_alpha(alpha)),
-        );
-        draw_line(
-            x + s / 2.0,
-            y + s * 0.3,
-            x + s / 2.0,
-            y + s * 0.7,
-            (s * 0.14).max(1.0),
-            c(INK),
-        );
-        draw_circle(x + s / 2.0, y + s * 0.85, (s * 0.07).max(0.8), c(INK));
-    }
-    if let Some(ok) = goal_ok {
-        if ok {
-            let rad = (r.w * 0.17).clamp(4.0, 10.0);
-            let (cx, cy) = (r.right() - rad * 0.6, r.y + rad * 0.6);
-            draw_circle(cx, cy, rad, c(OK));
-            line(
-                Pt::new(cx - rad * 0.5, cy),
-                Pt::new(cx - rad * 0.1, cy + rad * 0.45),
-                (rad * 0.3).max(1.2),
-                Rgba::new(1.0, 1.0, 1.0, 1.0),
-            );
-            line(
-                Pt::new(cx - rad * 0.15, cy + rad * 0.45),
-                Pt::new(cx + rad * 0.55, cy - rad * 0.4),
-                (rad * 0.3).max(1.2),
-                Rgba::new(1.0, 1.0, 1.0, 1.0),
-            );
-        }
-    }
+}
+
+/// A fragile block's warning triangle in the top-left corner of `r`.
+fn draw_fragile_mark(r: Rect, alpha: f32) {
+    let s = (r.w * 0.3).clamp(6.0, 16.0);
+    let (x, y) = (r.x + 2.0, r.y + 2.0);
+    draw_triangle(
+        Vec2::new(x + s / 2.0, y),
+        Vec2::new(x, y + s),
+        Vec2::new(x + s, y + s),
+        c(Rgba::rgb8(255, 214, 0).with_alpha(alpha)),
+    );
+    draw_line(
+        x + s / 2.0,
+        y + s * 0.3,
+        x + s / 2.0,
+        y + s * 0.7,
+        (s * 0.14).max(1.0),
+        c(INK),
+    );
+    draw_circle(x + s / 2.0, y + s * 0.85, (s * 0.07).max(0.8), c(INK));
+}
+
+/// The tick in the top-right corner of `r` of a block where the goal
+/// wants it.
+fn draw_goal_tick(r: Rect) {
+    let rad = (r.w * 0.17).clamp(4.0, 10.0);
+    let (cx, cy) = (r.right() - rad * 0.6, r.y + rad * 0.6);
+    draw_circle(cx, cy, rad, c(OK));
+    line(
+        Pt::new(cx - rad * 0.5, cy),
+        Pt::new(cx - rad * 0.1, cy + rad * 0.45),
+        (rad * 0.3).max(1.2),
+        Rgba::new(1.0, 1.0, 1.0, 1.0),
+    );
+    line(
+        Pt::new(cx - rad * 0.15, cy + rad * 0.45),
+        Pt::new(cx + rad * 0.55, cy - rad * 0.4),
+        (rad * 0.3).max(1.2),
+        Rgba::new(1.0, 1.0, 1.0, 1.0),
+    );
 }
 
 /// Whether block `b` is carried by an arm or in flight in `pose`.
@@ -138,10 +160,23 @@ pub(super) fn draw_workspace_still(
     live: &[bool],
 ) {
     let ws = app.world.workspace();
-    let font = geo.font;
     // The wall is the frame's clear colour (`WALL`): no fill, which the
     // software renderer would pay for per pixel.
-    // Floor.
+    draw_floor(geo);
+    for zi in 0..ws.zones().len() {
+        let label_y = draw_table(fonts, app, geo, zi);
+        draw_reach_chips(fonts, app, geo, zi, label_y);
+    }
+    draw_rail(geo);
+    for b in ws.blocks() {
+        if !live.get(b.id.index()).copied().unwrap_or(true) {
+            draw_block(fonts, b, pose.blocks[b.id.index()], 1.0, None);
+        }
+    }
+}
+
+/// The floor, from the tables' level to the bottom of the workspace.
+fn draw_floor(geo: &SceneGeometry) {
     fill(
         Rect::new(
             geo.area.x,
@@ -151,63 +186,77 @@ pub(super) fn draw_workspace_still(
         ),
         WALL.shade(-0.05),
     );
-    // Tables with legs, their names, and a chip for every arm that
-    // reaches them.
-    for (zi, zone) in ws.zones().iter().enumerate() {
-        let t = geo.tables[zi];
-        let leg = (t.w * 0.035).clamp(3.0, 8.0);
-        let leg_h = font * 0.5;
-        for lx in [t.x + t.w * 0.06, t.right() - t.w * 0.06 - leg] {
-            fill(Rect::new(lx, t.bottom(), leg, leg_h), WOOD.shade(-0.3));
-        }
-        rounded(t, 2.0, WOOD);
-        fill(
-            Rect::new(t.x, t.y, t.w, (t.h * 0.35).max(1.0)),
-            WOOD.shade(0.25),
-        );
-        let label_y = t.bottom() + leg_h + font * 0.95;
-        let name_w = fonts.width(&zone.name, font, true);
-        fonts.text(
-            &zone.name,
-            t.centre().x - name_w / 2.0,
-            label_y,
-            font,
-            INK,
-            true,
-        );
-        if let Some(slots) = zone.slots {
-            draw_slots(
-                t,
-                label_y,
-                name_w,
-                font,
-                slots,
-                app.world.stacks(zone.id).len(),
-            );
-        }
-        let chip = font * 0.72;
-        let reaching: Vec<(usize, &str)> = ws
-            .arms()
-            .iter()
-            .enumerate()
-            .filter(|(_, a)| a.can_reach(zone.id))
-            .map(|(i, a)| (i, a.name.as_str()))
-            .collect();
-        let widths: Vec<f32> = reaching
-            .iter()
-            .map(|(_, n)| fonts.width(n, chip, true) + chip * 1.1)
-            .collect();
-        let total: f32 = widths.iter().sum::<f32>() + chip * 0.4 * (widths.len().max(1) - 1) as f32;
-        let mut x = t.centre().x - total / 2.0;
-        let y = label_y + font * 0.45;
-        for ((i, name), w) in reaching.iter().zip(&widths) {
-            let r = Rect::new(x, y, *w, chip * 1.45);
-            rounded(r, r.h / 2.0, arm_colour(*i));
-            fonts.centred(name, r, chip, Rgba::new(1.0, 1.0, 1.0, 1.0), true);
-            x += w + chip * 0.4;
-        }
+}
+
+/// Table `zi` with its legs, its name under it and, for a slotted zone,
+/// its slots; returns the baseline of the name.
+fn draw_table(fonts: &Fonts, app: &App, geo: &SceneGeometry, zi: usize) -> f32 {
+    let zone = &app.world.workspace().zones()[zi];
+    let font = geo.font;
+    let t = geo.tables[zi];
+    let leg = (t.w * 0.035).clamp(3.0, 8.0);
+    let leg_h = font * 0.5;
+    for lx in [t.x + t.w * 0.06, t.right() - t.w * 0.06 - leg] {
+        fill(Rect::new(lx, t.bottom(), leg, leg_h), WOOD.shade(-0.3));
     }
-    // The rail, with each arm's travel marked in its colour.
+    rounded(t, 2.0, WOOD);
+    fill(
+        Rect::new(t.x, t.y, t.w, (t.h * 0.35).max(1.0)),
+        WOOD.shade(0.25),
+    );
+    let label_y = t.bottom() + leg_h + font * 0.95;
+    let name_w = fonts.width(&zone.name, font, true);
+    fonts.text(
+        &zone.name,
+        t.centre().x - name_w / 2.0,
+        label_y,
+        font,
+        INK,
+        true,
+    );
+    if let Some(slots) = zone.slots {
+        draw_slots(
+            t,
+            label_y,
+            name_w,
+            font,
+            slots,
+            app.world.stacks(zone.id).len(),
+        );
+    }
+    label_y
+}
+
+/// Under the name of table `zi` (baseline `label_y`), a chip in its
+/// colour for every arm that reaches the table.
+fn draw_reach_chips(fonts: &Fonts, app: &App, geo: &SceneGeometry, zi: usize, label_y: f32) {
+    let ws = app.world.workspace();
+    let (zone, t, font) = (&ws.zones()[zi], geo.tables[zi], geo.font);
+    let chip = font * 0.72;
+    let reaching: Vec<(usize, &str)> = ws
+        .arms()
+        .iter()
+        .enumerate()
+        .filter(|(_, a)| a.can_reach(zone.id))
+        .map(|(i, a)| (i, a.name.as_str()))
+        .collect();
+    let widths: Vec<f32> = reaching
+        .iter()
+        .map(|(_, n)| fonts.width(n, chip, true) + chip * 1.1)
+        .collect();
+    let total: f32 = widths.iter().sum::<f32>() + chip * 0.4 * (widths.len().max(1) - 1) as f32;
+    let mut x = t.centre().x - total / 2.0;
+    let y = label_y + font * 0.45;
+    for ((i, name), w) in reaching.iter().zip(&widths) {
+        let r = Rect::new(x, y, *w, chip * 1.45);
+        rounded(r, r.h / 2.0, arm_colour(*i));
+        fonts.centred(name, r, chip, Rgba::new(1.0, 1.0, 1.0, 1.0), true);
+        x += w + chip * 0.4;
+    }
+}
+
+/// The rail, with each arm's travel marked in its colour.
+fn draw_rail(geo: &SceneGeometry) {
     fill(
         Rect::new(geo.area.x + 6.0, geo.rail - 4.0, geo.area.w - 12.0, 7.0),
         STEEL.shade(-0.35),
@@ -219,11 +268,6 @@ pub(super) fn draw_workspace_still(
             Rect::new(lo + 2.0, geo.rail + 3.0 + off, hi - lo - 4.0, 2.0),
             arm_colour(i),
         );
-    }
-    for b in ws.blocks() {
-        if !live.get(b.id.index()).copied().unwrap_or(true) {
-            draw_block(fonts, b, pose.blocks[b.id.index()], 1.0, None);
-        }
     }
 }
 
