@@ -35,8 +35,8 @@
 //! reachable state, so a group node finds the variable's true fact with a
 //! bit scan over its (contiguous) facts and jumps straight to the sibling
 //! that tests it, and whoever arrives at a further sibling after that
-//! sibling's subtree jumps past the group. Blocksworld's variables have up
-//! to 16 values, each of which used to cost one test per visit. Variables
+//! sibling's subtree jumps past the group: one bit scan instead of a test
+//! per value (Blocksworld's variables have up to 16 values). Variables
 //! holding a complement fact (`not p`, which may hold beside another value)
 //! are not grouped.
 //!

@@ -108,10 +108,13 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         ));
         bar.inc(1);
     };
+    let grid = compare::Grid {
+        tasks: &tasks,
+        backends: &backends,
+        configs: &configs,
+    };
     let mut rows = compare::run_grid(
-        &tasks,
-        &backends,
-        &configs,
+        grid,
         &limits,
         args.jobs.max(1),
         args.repeat,

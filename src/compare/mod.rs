@@ -296,9 +296,8 @@ fn keep_faster(best: &mut Row, run: impl FnOnce() -> Row) -> bool {
 /// the heap that earlier cells freed but the allocator kept, and glibc
 /// behaves differently after a large block was freed (see below). With
 /// glibc, the allocator is first put back in a fresh process's state, so
-/// the peak is this cell's own: `astar(blind())` on blocks instance 15
-/// after the large warehouse peaks at 36.3 MB instead of 51.1 MB, the
-/// 36.4 MB of a separate `armplan plan` process.
+/// the peak is this cell's own, as a separate `armplan plan` process would
+/// report it (README, "Performance").
 fn reset_peak_memory() {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     // SAFETY: `malloc_trim` only returns free heap pages to the kernel; it
@@ -314,6 +313,15 @@ fn reset_peak_memory() {
     let _ = std::fs::write("/proc/self/clear_refs", "5");
 }
 
+/// What [`run_grid`] runs: every task with every backend and every
+/// configuration, one cell each.
+#[derive(Clone, Copy)]
+pub struct Grid<'a> {
+    pub tasks: &'a [Task],
+    pub backends: &'a [Backend],
+    pub configs: &'a [SearchConfig],
+}
+
 /// Runs the whole grid, `jobs` cells at a time (1: sequentially, in order),
 /// each cell `repeat` times (see [`run_cell_repeated`]), calling `done`
 /// after each cell. Rows are returned in grid order.
@@ -321,23 +329,23 @@ fn reset_peak_memory() {
 /// Sequentially, the repeats are interleaved: a first pass runs every
 /// cell once, and each further pass runs every cell that solved its task
 /// again, so the runs of one cell are spread over the whole measurement.
-/// The speed of this shared machine drifts by up to 1.7× over minutes
-/// (the same binary searched gripper instance 3 with LM-cut in 0.053 s
-/// and, a few minutes later, 0.086 s); back-to-back repeats could then
-/// catch one backend's cells in a slow phase and the other's in a fast
-/// one, which interleaving evens out. `done` sees each cell once, after
-/// the first pass.
-#[allow(clippy::too_many_arguments)]
+/// A shared machine's speed drifts over minutes (README, "Performance");
+/// back-to-back repeats could then catch one backend's cells in a slow
+/// phase and the other's in a fast one, which interleaving evens out.
+/// `done` sees each cell once, after the first pass.
 pub fn run_grid(
-    tasks: &[Task],
-    backends: &[Backend],
-    configs: &[SearchConfig],
+    grid: Grid<'_>,
     limits: &Limits,
     jobs: usize,
     repeat: usize,
     check: &PlanCheck,
     done: &(dyn Fn(&Row) + Sync),
 ) -> Vec<Row> {
+    let Grid {
+        tasks,
+        backends,
+        configs,
+    } = grid;
     let cells: Vec<(usize, usize, usize)> = (0..tasks.len())
         .flat_map(|t| {
             (0..backends.len()).flat_map(move |b| (0..configs.len()).map(move |c| (t, b, c)))
@@ -590,9 +598,11 @@ mod tests {
         ];
         let (backend, calls) = scheduled(&[60, 60, 1, 1], true);
         let rows = run_grid(
-            std::slice::from_ref(&task),
-            std::slice::from_ref(&backend),
-            &configs,
+            Grid {
+                tasks: std::slice::from_ref(&task),
+                backends: std::slice::from_ref(&backend),
+                configs: &configs,
+            },
             &Limits::default(),
             1,
             2,
@@ -613,9 +623,11 @@ mod tests {
         let config = workshop::planning::parse_config("astar(blind())").expect("config");
         let (backend, calls) = scheduled(&[0], false);
         let rows = run_grid(
-            std::slice::from_ref(&task),
-            std::slice::from_ref(&backend),
-            std::slice::from_ref(&config),
+            Grid {
+                tasks: std::slice::from_ref(&task),
+                backends: std::slice::from_ref(&backend),
+                configs: std::slice::from_ref(&config),
+            },
             &Limits::default(),
             1,
             5,

@@ -176,8 +176,7 @@ pub fn build_app(opts: &GuiOptions, backends: Backends) -> anyhow::Result<App> {
         });
     }
     if let Some(b) = &opts.backend {
-        let be = Backend::parse(b)
-            .ok_or_else(|| anyhow::anyhow!("unknown backend `{b}`; use native or fast-downward"))?;
+        let be = Backend::parse_or_error(b)?;
         app.handle(UiEvent::Press(app::ButtonId::Backend(be)));
     }
     if let Some(s) = &opts.search {
