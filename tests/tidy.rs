@@ -11,9 +11,7 @@
 //!   outside tests;
 //! - every Rust file of the three crates is named in `ARCHITECTURE.md`'s
 //!   code map (see [`names_file`]);
-//! - no function outside tests is longer than [`MAX_FUNCTION_LINES`]
-//!   unless its doc comment says why it is kept whole (the words "kept
-//!   whole").
+//! - no function outside tests is longer than [`MAX_FUNCTION_LINES`].
 //!
 //! Test code (a `#[cfg(test)] mod NAME { ... }` block, a `tests.rs` file
 //! that a `#[cfg(test)] mod tests;` declares, and the libraries'
@@ -124,8 +122,7 @@ fn uses(line: &str, token: &str) -> bool {
 }
 
 /// The functions of `lines` (numbered, as [`non_test_lines`] returns
-/// them) longer than `max` lines whose doc comment and attributes do not
-/// say "kept whole": `(line, name, length)`. Code is as rustfmt writes it,
+/// them) longer than `max` lines: `(line, name, length)`. Code is as rustfmt writes it,
 /// so a body ends at the first `}` line at the indentation of its `fn`.
 fn long_functions(lines: &[(usize, &str)], max: usize) -> Vec<(usize, String, usize)> {
     let mut out = Vec::new();
@@ -156,13 +153,7 @@ fn long_functions(lines: &[(usize, &str)], max: usize) -> Vec<(usize, String, us
             continue;
         };
         let length = lines[i + open + end].0 - n + 1;
-        let said = lines[..i]
-            .iter()
-            .rev()
-            .map(|(_, l)| l.trim_start())
-            .take_while(|l| l.starts_with("///") || l.starts_with("#[") || l.starts_with("//"))
-            .any(|l| l.contains("kept whole"));
-        if length > max && !said {
+        if length > max {
             out.push((n, name, length));
         }
     }
@@ -393,7 +384,7 @@ fn no_placeholders_and_no_unwrap_outside_tests() {
 }
 
 #[test]
-fn functions_are_short_or_say_why() {
+fn functions_are_short() {
     let mut found = Vec::new();
     for (krate, _) in CRATES {
         for f in files_of(krate) {
@@ -408,12 +399,12 @@ fn functions_are_short_or_say_why() {
     }
     assert!(
         found.is_empty(),
-        "functions longer than {MAX_FUNCTION_LINES} lines whose doc comment does not say why they are kept whole: {found:#?}"
+        "functions longer than {MAX_FUNCTION_LINES} lines (split them into named steps): {found:#?}"
     );
 }
 
 #[test]
-fn long_functions_are_found_and_a_reason_exempts_them() {
+fn long_functions_are_found_whatever_their_doc_comment_says() {
     let body = |name: &str, doc: &str| {
         let mut t = format!("{doc}pub(crate) fn {name}(\n    a: u32,\n) -> u32 {{\n");
         t += &"    a;\n".repeat(5);
@@ -421,13 +412,13 @@ fn long_functions_are_found_and_a_reason_exempts_them() {
         t
     };
     let text = body("long", "/// Adds.\n")
-        + &body(
-            "whole",
-            "/// One loop, kept whole: it is the kernel.\n#[inline]\n",
-        )
+        + &body("kernel", "/// One loop, kept whole.\n#[inline]\n")
         + "fn short() {}\ntrait T {\n    fn decl(&self);\n}\n";
     let lines: Vec<(usize, &str)> = text.lines().enumerate().map(|(i, l)| (i + 1, l)).collect();
-    assert_eq!(long_functions(&lines, 8), [(2, "long".to_string(), 9)]);
+    assert_eq!(
+        long_functions(&lines, 8),
+        [(2, "long".to_string(), 9), (13, "kernel".to_string(), 9)]
+    );
     assert!(long_functions(&lines, 9).is_empty());
     assert_eq!(fn_name("pub(crate) const fn x<T>()"), Some("x".to_string()));
     assert_eq!(fn_name("let f = 1;"), None);

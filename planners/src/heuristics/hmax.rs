@@ -164,12 +164,8 @@ impl FactLayers {
 
     /// With `UNIT` (every operator costs 1), only the next layer can
     /// receive facts, so it is kept in registers (`next`) and `ring` is not
-    /// used.
-    ///
-    /// The search kernel of h^max, kept whole: its two inner steps are
-    /// already the inlined `count_down` and `settle_layer`, and the rest
-    /// is the state they share, which splitting would pass around in
-    /// every call of the heuristic.
+    /// used. Its inner steps are the inlined `count_down`, `settle_layer`
+    /// and `settle_next_layer`.
     fn run_words<const W: usize, const UNIT: bool>(&mut self, state: &[u64]) -> Cost {
         debug_assert_eq!((state.len(), self.words), (W, W));
         let mut reached = [0u64; W];
@@ -237,26 +233,48 @@ impl FactLayers {
                 // The next facts to settle: the current layer again
                 // (zero-cost operators may have added to it), else the
                 // next non-empty one.
-                let mut empty_layers = 0;
-                loop {
-                    let layer = &mut ring[cur * W..cur * W + W];
-                    let any = settle_layer(&mut fresh, &mut reached, layer);
-                    layer.fill(0);
-                    if any {
-                        break;
-                    }
-                    empty_layers += 1;
-                    if empty_layers >= self.span {
-                        return INF; // nothing left to settle: a dead end
-                    }
-                    cur = (cur + 1) & mask;
-                    key += 1;
-                }
+                let Some(skipped) =
+                    settle_next_layer(&mut fresh, &mut reached, ring, cur, mask, self.span)
+                else {
+                    return INF; // nothing left to settle: a dead end
+                };
+                cur = (cur + skipped) & mask;
+                key += skipped as Cost;
             }
             if covers(&reached, &goal) {
                 return key;
             }
         }
+    }
+}
+
+/// Settles the first non-empty layer of the ring from slot `cur` on
+/// (`cur` itself first: zero-cost operators may have added to it) into
+/// `fresh` and `reached`, clearing each layer it reads. Returns how many
+/// slots it moved past, or `None` when `span` layers in a row are empty
+/// (a dead end).
+#[inline(always)]
+fn settle_next_layer<const W: usize>(
+    fresh: &mut [u64; W],
+    reached: &mut [u64; W],
+    ring: &mut [u64],
+    mut cur: usize,
+    mask: usize,
+    span: usize,
+) -> Option<usize> {
+    let mut empty_layers = 0;
+    loop {
+        let layer = &mut ring[cur * W..cur * W + W];
+        let any = settle_layer(fresh, reached, layer);
+        layer.fill(0);
+        if any {
+            return Some(empty_layers);
+        }
+        empty_layers += 1;
+        if empty_layers >= span {
+            return None;
+        }
+        cur = (cur + 1) & mask;
     }
 }
 
