@@ -10,6 +10,9 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+#[path = "../planners/tests/skip/mod.rs"]
+mod skip;
+
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
 const DOMAIN: &str = "(define (domain roads)
@@ -51,11 +54,12 @@ fn lab_python() -> Result<PathBuf, String> {
 fn the_lab_experiment_runs_two_tiny_tasks_and_reports() {
     let python = match lab_python() {
         Ok(p) => p,
-        Err(why) if std::env::var_os("ARMPLAN_REQUIRE_LAB").is_some_and(|v| v == "1") => {
-            panic!("ARMPLAN_REQUIRE_LAB=1 but Lab is not available: {why}")
-        }
         Err(why) => {
-            eprintln!("SKIPPED: the Lab experiment test needs Lab: {why}");
+            skip::skip(
+                "the_lab_experiment_runs_two_tiny_tasks_and_reports",
+                "ARMPLAN_REQUIRE_LAB",
+                &format!("Lab is not available: {why}"),
+            );
             return;
         }
     };

@@ -31,10 +31,8 @@
 //! never run (it creates a venv in the repository and downloads from PyPI);
 //! [`NOT_RUN`] names it and the test checks that it is still there.
 
-#[path = "../planners/tests/skip/mod.rs"]
-mod skip;
-
 mod gui_support;
+use gui_support::skip;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};

@@ -21,6 +21,11 @@
 
 #![warn(missing_docs, unreachable_pub)]
 
+// Lets unit tests share the integration tests' modules, which name the
+// crate `planners` (the skip policy of `tests/skip/mod.rs`).
+#[cfg(test)]
+extern crate self as planners;
+
 pub mod bound;
 pub mod config;
 pub mod fast_downward;

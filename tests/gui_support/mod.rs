@@ -11,6 +11,11 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
+/// The shared skip policy, also for the test files that include this
+/// module (a file may load it only once).
+#[path = "../../planners/tests/skip/mod.rs"]
+pub mod skip;
+
 /// Whether `tool` is on PATH.
 pub fn have(tool: &str) -> bool {
     Command::new("sh")
@@ -29,14 +34,14 @@ pub fn gui_tools_present(tools: &[&str]) -> bool {
     if missing.is_empty() {
         return true;
     }
-    let msg = format!(
+    let why = format!(
         "{} not found (apt-get install xvfb xauth xdotool libgl1-mesa-dri libglx-mesa0)",
         missing.join(", ")
     );
-    if std::env::var("ARMPLAN_REQUIRE_GUI").is_ok_and(|v| v == "1") {
-        panic!("ARMPLAN_REQUIRE_GUI=1 but {msg}");
-    }
-    eprintln!("SKIPPED: {msg}");
+    // The test harness names each test's thread after the test.
+    let thread = std::thread::current();
+    let test = thread.name().unwrap_or("a window test");
+    skip::skip(test, "ARMPLAN_REQUIRE_GUI", &why);
     false
 }
 

@@ -821,12 +821,21 @@ pub(crate) fn groups(
     out
 }
 
+/// The integration tests' shared skip policy, for the test below that
+/// needs the IPC tasks and Fast Downward (its items are `pub` for the
+/// test crates that include it).
+#[cfg(test)]
+#[path = "../../tests/skip/mod.rs"]
+#[allow(unreachable_pub)]
+mod skip_policy;
+
 #[cfg(test)]
 mod tests {
     use std::collections::BTreeSet;
     use std::path::Path;
     use std::process::Stdio;
 
+    use super::skip_policy as skip;
     use super::*;
     use crate::ground::universe::Universe;
     use crate::ground::{explore, normalize};
@@ -1243,23 +1252,14 @@ mod tests {
     /// multiplicity) equal the translator's.
     #[test]
     fn groups_equal_the_translators_on_the_ipc_targets() {
-        let Ok(ipc) = std::env::var("ARMPLAN_IPC_DIR") else {
-            eprintln!("SKIPPED: ARMPLAN_IPC_DIR is not set");
+        let test = "groups_equal_the_translators_on_the_ipc_targets";
+        let Some(ipc) = skip::ipc_dir(test) else {
             return;
         };
-        let fd = match crate::fast_downward::locate(
-            None,
-            &[std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(".venv")],
-        ) {
-            Ok(fd) => fd,
-            Err(e) => {
-                if std::env::var("ARMPLAN_REQUIRE_FD").is_ok_and(|v| v == "1") {
-                    panic!("ARMPLAN_REQUIRE_FD=1 but fast downward is unavailable: {e}");
-                }
-                eprintln!("SKIPPED: fast downward is not installed ({e})");
-                return;
-            }
+        let Some(fd) = skip::fast_downward(test) else {
+            return;
         };
+        let fd = fd.installation();
         let targets: [(&str, &[u32]); 11] = [
             ("blocksworld", &[5, 10, 15]),
             ("gripper", &[1, 2, 3]),
@@ -1284,7 +1284,7 @@ mod tests {
                 let problem_path = dir.join("instances").join(format!("instance-{i}.pddl"));
                 let problem = std::fs::read_to_string(&problem_path).expect("problem file");
                 let ours = analyse(&domain, &problem);
-                let listed = fd_groups(&fd, &domain_path, &problem_path);
+                let listed = fd_groups(fd, &domain_path, &problem_path);
                 let count = listed.len();
                 let theirs: BTreeSet<BTreeSet<String>> = listed.into_iter().collect();
                 if ours.groups == theirs && ours.num_groups == count {

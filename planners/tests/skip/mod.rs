@@ -1,10 +1,12 @@
-//! Visible skips, shared by the integration tests that need the IPC tasks
-//! (`ARMPLAN_IPC_DIR`) or an installed Fast Downward: each prints a
-//! `SKIPPED:` line naming the test; a missing Fast Downward fails the
-//! test when `ARMPLAN_REQUIRE_FD=1`, missing IPC tasks when
-//! `ARMPLAN_REQUIRE_IPC=1`, so CI cannot skip them. The planner's
-//! tests and the application's (`tests/`, through `#[path]`) use this one
-//! module.
+//! Visible skips, shared by every test that needs what a machine may lack:
+//! the IPC tasks (`ARMPLAN_IPC_DIR`), an installed Fast Downward, a tool on
+//! `PATH`, or anything else a test checks for itself. [`skip`] is the one
+//! policy: it prints a `SKIPPED:` line naming the test, or fails the test
+//! when the requirement's environment variable is `1` (`ARMPLAN_REQUIRE_FD`,
+//! `ARMPLAN_REQUIRE_IPC`, ...; CI sets them), so CI cannot skip. The
+//! planner's tests (its integration tests, and its unit tests through
+//! `#[path]`) and the application's (`tests/`, through `#[path]`) use this
+//! one module.
 
 #![allow(dead_code)]
 
@@ -18,10 +20,7 @@ pub fn ipc_dir(test: &str) -> Option<PathBuf> {
     match std::env::var_os("ARMPLAN_IPC_DIR").filter(|d| !d.is_empty()) {
         Some(d) => Some(PathBuf::from(d)),
         None => {
-            if std::env::var("ARMPLAN_REQUIRE_IPC").is_ok_and(|v| v == "1") {
-                panic!("ARMPLAN_REQUIRE_IPC=1 but ARMPLAN_IPC_DIR is not set ({test})");
-            }
-            eprintln!("SKIPPED: {test}: ARMPLAN_IPC_DIR is not set");
+            skip(test, "ARMPLAN_REQUIRE_IPC", "ARMPLAN_IPC_DIR is not set");
             None
         }
     }
@@ -37,10 +36,8 @@ pub fn fast_downward(test: &str) -> Option<FastDownward> {
     match FastDownward::locate(None, &venvs) {
         Ok(fd) => Some(fd),
         Err(e) => {
-            if std::env::var("ARMPLAN_REQUIRE_FD").is_ok_and(|v| v == "1") {
-                panic!("ARMPLAN_REQUIRE_FD=1 but fast downward is unavailable: {e}");
-            }
-            eprintln!("SKIPPED: {test}: fast downward is not installed ({e})");
+            let why = format!("fast downward is not installed ({e})");
+            skip(test, "ARMPLAN_REQUIRE_FD", &why);
             None
         }
     }
@@ -56,9 +53,17 @@ pub fn tool(test: &str, tool: &str, package: &str, require: &str) -> bool {
     if found {
         return true;
     }
-    if std::env::var(require).is_ok_and(|v| v == "1") {
-        panic!("{require}=1 but {tool} is not installed (apt-get install {package})");
-    }
-    eprintln!("SKIPPED: {test}: {tool} is not installed (apt-get install {package})");
+    let why = format!("{tool} is not installed (apt-get install {package})");
+    skip(test, require, &why);
     false
+}
+
+/// Skips `test` because of `why`: prints `SKIPPED: {test}: {why}`, or
+/// panics when the environment variable `require` is `1` (CI sets it, so
+/// that there the test runs instead of skipping).
+pub fn skip(test: &str, require: &str, why: &str) {
+    if std::env::var(require).is_ok_and(|v| v == "1") {
+        panic!("{require}=1 but {test} cannot run: {why}");
+    }
+    eprintln!("SKIPPED: {test}: {why}");
 }
