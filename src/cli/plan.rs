@@ -52,18 +52,32 @@ use anyhow::Context;
 use planners::config::{ConfigError, SearchConfig};
 use planners::{Limit, Limits, Outcome, PlanError, Progress, Stats, Unsolvability};
 
-/// Exit codes (see the module documentation).
+/// Exit codes (see the module documentation): Fast Downward's, taken by
+/// name from the planner library's one table of them, and the shell's for
+/// an interrupt.
 pub mod exit {
-    pub const PLAN_FOUND: u8 = 0;
-    pub const UNSOLVABLE: u8 = 11;
-    pub const NO_PLAN_FOUND: u8 = 12;
-    pub const OUT_OF_MEMORY: u8 = 22;
-    pub const OUT_OF_TIME: u8 = 23;
-    pub const PDDL_INPUT_ERROR: u8 = 31;
-    pub const CRITICAL_ERROR: u8 = 32;
-    pub const SEARCH_INPUT_ERROR: u8 = 33;
-    pub const UNSUPPORTED: u8 = 34;
-    pub const DRIVER_INPUT_ERROR: u8 = 36;
+    use planners::fast_downward::FdExitCode;
+
+    /// Fast Downward's code named `name`; a name not in its table stops
+    /// the build.
+    const fn fd(name: &str) -> u8 {
+        match FdExitCode::code_of(name) {
+            Some(code) => code as u8,
+            None => panic!("not a Fast Downward exit code name"),
+        }
+    }
+
+    pub const PLAN_FOUND: u8 = fd("SUCCESS");
+    pub const UNSOLVABLE: u8 = fd("SEARCH_UNSOLVABLE");
+    pub const NO_PLAN_FOUND: u8 = fd("SEARCH_UNSOLVED_INCOMPLETE");
+    pub const OUT_OF_MEMORY: u8 = fd("SEARCH_OUT_OF_MEMORY");
+    pub const OUT_OF_TIME: u8 = fd("SEARCH_OUT_OF_TIME");
+    pub const PDDL_INPUT_ERROR: u8 = fd("TRANSLATE_INPUT_ERROR");
+    pub const CRITICAL_ERROR: u8 = fd("SEARCH_CRITICAL_ERROR");
+    pub const SEARCH_INPUT_ERROR: u8 = fd("SEARCH_INPUT_ERROR");
+    pub const UNSUPPORTED: u8 = fd("SEARCH_UNSUPPORTED");
+    pub const DRIVER_INPUT_ERROR: u8 = fd("DRIVER_INPUT_ERROR");
+    /// 128 + SIGINT, as a shell reports a process that Ctrl-C ended.
     pub const INTERRUPTED: u8 = 130;
 }
 

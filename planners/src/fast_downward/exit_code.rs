@@ -88,6 +88,37 @@ impl FdExitCode {
     }
 }
 
+impl FdExitCode {
+    /// The code named `name` in [`TABLE`] (`"SEARCH_UNSOLVABLE"` is 11),
+    /// for drop-in replacements that return Fast Downward's codes;
+    /// usable in constants.
+    pub const fn code_of(name: &str) -> Option<i32> {
+        let mut i = 0;
+        while i < TABLE.len() {
+            if same_bytes(TABLE[i].1.as_bytes(), name.as_bytes()) {
+                return Some(TABLE[i].0);
+            }
+            i += 1;
+        }
+        None
+    }
+}
+
+/// `a == b`, in a `const fn`.
+const fn same_bytes(a: &[u8], b: &[u8]) -> bool {
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
+}
+
 impl fmt::Display for FdExitCode {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "exit code {} ({})", self.code, self.name)
@@ -97,6 +128,16 @@ impl fmt::Display for FdExitCode {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn codes_are_found_by_name() {
+        assert_eq!(FdExitCode::code_of("SEARCH_UNSOLVABLE"), Some(11));
+        assert_eq!(FdExitCode::code_of("DRIVER_INPUT_ERROR"), Some(36));
+        assert_eq!(FdExitCode::code_of("SEARCH_UNSOLVABL"), None);
+        for (code, name, ..) in TABLE {
+            assert_eq!(FdExitCode::code_of(name), Some(code), "{name}");
+        }
+    }
 
     #[test]
     fn solved_block() {
