@@ -36,8 +36,9 @@
 ; put-downs on a spare table, and with a zone or reach restriction that
 ; forbids the spare table, it makes possible what one gripper cannot do.
 ;
-; Slots and two grippers are not combined (a workspace with both is
-; refused); domains/slots.pddl has the slotted zones.
+; With slotted zones too, problems are written for
+; domains/grippers-slots.pddl, which is this file with the slots of
+; domains/slots.pddl.
 ;
 ; Fast Downward fragment: STRIPS with typing, action costs, and negative
 ; preconditions on the static predicates fragile and small only.

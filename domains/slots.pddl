@@ -5,8 +5,10 @@
 ; Everything else is domain.pddl (robot-arm-workshop), predicate for
 ; predicate and action for action; read that file for reach, forbidden
 ; zones, sizes, fragility, costs and why a held block is not clear. armplan
-; writes problems of this domain only when a scenario has a slotted zone, so
-; the problems of every other scenario, and their plans, stay those of
+; writes problems of this domain only when a scenario has a slotted zone
+; (and no two-gripper or travelling arm: those go to
+; domains/grippers-slots.pddl and domains/travel-slots.pddl), so the
+; problems of every other scenario, and their plans, stay those of
 ; domain.pddl.
 ;
 ; Slots. A zone is either unlimited, (unlimited ?l), or has a number of free

@@ -46,8 +46,9 @@
 ; move-on-rail for arms on a shared rail, whose extra argument is the
 ; rail the arm hangs on.
 ;
-; Slots and travel are not combined (a workspace with both is refused);
-; domains/slots.pddl has the slotted zones.
+; With slotted zones too, problems are written for
+; domains/travel-slots.pddl, which is this file with the slots of
+; domains/slots.pddl.
 ;
 ; Fast Downward fragment: STRIPS with typing, action costs, and negative
 ; preconditions on the static predicates fragile and small only.

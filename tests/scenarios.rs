@@ -72,6 +72,12 @@ const OPTIMAL: &[(&str, u64)] = &[
     ("travel-nearer-arm", 8),
     // A hand-over at table2 with arm2 moving out of the way and back.
     ("travel-rail", 10),
+    // See the files: the small disks held together, 5 moves instead of 7.
+    ("hanoi-two-grippers", 10),
+    // The two-disk puzzle (6 actions) and its 6 hops.
+    ("travel-slots", 12),
+    // Both disks carried in one trip: 4 actions, 2 hops.
+    ("travel-grippers-slots", 6),
 ];
 
 /// Scenarios with two or more arms that share the work, where the

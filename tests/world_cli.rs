@@ -285,6 +285,76 @@ fn generate_writes_reproducible_solvable_scenarios() {
     assert!(stderr(&o).contains("--zones must be between 1 and 8, not 9"));
 }
 
+/// `armplan generate` with the model's features: each option (and all of
+/// them together) writes a scenario that loads with the feature, records
+/// the options in its header, and `armplan run` plans it to its goal.
+#[test]
+fn generate_takes_the_model_features() {
+    let dir = scratch("generate-features");
+    let cases: [(&str, &[&str]); 5] = [
+        (
+            "grippers",
+            &["--two-grippers", "1", "--small-fraction", "0.5"],
+        ),
+        ("slots", &["--slots", "1"]),
+        ("travel", &["--travel"]),
+        ("rail", &["--rail", "main"]),
+        (
+            "all",
+            &[
+                "--two-grippers",
+                "2",
+                "--slots",
+                "2",
+                "--travel",
+                "--rail",
+                "main",
+            ],
+        ),
+    ];
+    for (name, options) in cases {
+        let file = dir.join(format!("{name}.toml"));
+        let mut args = vec![
+            "generate", "--blocks", "3", "--arms", "2", "--zones", "3", "--seed", "5",
+        ];
+        args.extend_from_slice(options);
+        args.extend_from_slice(&["-o", path(&file)]);
+        let o = armplan(&args);
+        assert_eq!(o.status.code(), Some(0), "{name}: {}", stderr(&o));
+        let text = std::fs::read_to_string(&file).unwrap();
+        assert!(
+            text.lines().next().unwrap().contains(&options.join(" ")),
+            "{text}"
+        );
+        let s = Scenario::load(&file).unwrap();
+        let ws = s.workspace();
+        assert_eq!(
+            ws.has_two_grippers(),
+            options.contains(&"--two-grippers"),
+            "{name}"
+        );
+        assert_eq!(ws.has_slots(), options.contains(&"--slots"), "{name}");
+        assert_eq!(ws.has_travel(), options.contains(&"--travel"), "{name}");
+        assert_eq!(
+            ws.rails().len(),
+            usize::from(options.contains(&"--rail")),
+            "{name}"
+        );
+        let o = armplan(&["run", "-s", path(&file), "--search", "astar(lmcut())"]);
+        assert_eq!(o.status.code(), Some(0), "{name}: {}", stdout(&o));
+    }
+    let o = armplan(&["generate", "--arms", "4", "--zones", "3", "--rail", "main"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("--rail puts 4 arms on one rail over 3 zones"),
+        "{}",
+        stderr(&o)
+    );
+    let o = armplan(&["generate", "--two-grippers", "3", "--arms", "2"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--two-grippers 3 asks for more two-gripper arms than the 2 arms"));
+}
+
 /// No line of an error message appears twice: an error that includes its
 /// cause's message in its own does not also report the cause as its
 /// source (the CLI prints the whole chain).

@@ -69,8 +69,8 @@ pub enum StepError {
         zone: String,
         /// Whether that zone has slots.
         slotted: bool,
-        /// The action name to use instead.
-        expected: &'static str,
+        /// The action name to use instead (with the step's gripper suffix).
+        expected: String,
     },
     /// A step whose form does not fit its arm: a gripper suffix on a
     /// one-gripper arm's action, or none on a two-gripper arm's.
@@ -123,7 +123,9 @@ pub enum StepError {
 
 /// The action names of `domains/slots.pddl` for table actions on a zone
 /// with slots; their arguments are those of `pick-up`/`put-down` followed
-/// by the zone's free-slot counts before and after.
+/// by the zone's free-slot counts before and after. A two-gripper arm's
+/// forms (`domains/grippers-slots.pddl`, `domains/travel-slots.pddl`) add
+/// the gripper suffix: `pick-up-slotted-left`.
 pub const PICK_UP_SLOTTED: &str = "pick-up-slotted";
 /// See [`PICK_UP_SLOTTED`].
 pub const PUT_DOWN_SLOTTED: &str = "put-down-slotted";
@@ -137,9 +139,11 @@ fn action_kind(name: &str) -> Option<(ActionKind, bool)> {
     }
 }
 
-/// A two-gripper action name split into the action of `domain.pddl` and
-/// the hand its suffix names: `stack-right` is `stack` with the right
-/// gripper. Other names come back unchanged, with no hand.
+/// A two-gripper action name split into the action of `domain.pddl` (or
+/// its slotted form) and the hand its suffix names: `stack-right` is
+/// `stack` with the right gripper, `put-down-slotted-both` is
+/// `put-down-slotted` with both. Other names come back unchanged, with no
+/// hand.
 fn split_hand(name: &str) -> (&str, Option<Hand>) {
     let hands = [
         Hand::One(Gripper::Left),
@@ -148,7 +152,7 @@ fn split_hand(name: &str) -> (&str, Option<Hand>) {
     ];
     for hand in hands {
         if let Some(base) = name.strip_suffix(hand.suffix()) {
-            if ActionKind::from_pddl_name(base).is_some() {
+            if action_kind(base).is_some() {
                 return (base, Some(hand));
             }
         }
@@ -208,8 +212,21 @@ fn operation(
         return move_operation(ws, step);
     }
     let (base, hand) = split_hand(&step.action);
-    let op = operation_of(ws, step, base, world)?;
-    check_hand(ws, world, &op, hand)?;
+    let op = operation_of(ws, step, base, world).map_err(|e| match e {
+        // The table form to use keeps the step's gripper.
+        StepError::SlotForm {
+            zone,
+            slotted,
+            expected,
+        } => StepError::SlotForm {
+            zone,
+            slotted,
+            expected: format!("{expected}{}", hand.map_or("", Hand::suffix)),
+        },
+        e => e,
+    })?;
+    let slotted = action_kind(base).is_some_and(|(_, s)| s);
+    check_hand(ws, world, &op, hand, slotted)?;
     Ok(op)
 }
 
@@ -257,11 +274,14 @@ fn move_operation(ws: &Workspace, step: &PlanStep) -> Result<Operation, StepErro
 
 /// Checks the gripper a step names against its arm and, given the state,
 /// against the gripper the simulation uses ([`World::hand_for`]).
+/// `slotted`: the step is a slotted table action, whose expected name
+/// keeps `-slotted`.
 fn check_hand(
     ws: &Workspace,
     world: Option<&World>,
     op: &Operation,
     named: Option<Hand>,
+    slotted: bool,
 ) -> Result<(), StepError> {
     let arm = ws.arm_name(op.arm());
     let two = ws.two_grippers(op.arm());
@@ -278,7 +298,8 @@ fn check_hand(
             _ => Hand::One(Gripper::Left),
         },
     };
-    let name = |h: Hand| format!("{}{}", op.kind().pddl_name(), h.suffix());
+    let slot = if slotted { "-slotted" } else { "" };
+    let name = |h: Hand| format!("{}{slot}{}", op.kind().pddl_name(), h.suffix());
     match named {
         None if two => Err(StepError::GripperForm {
             arm,
@@ -359,7 +380,7 @@ fn operation_of(
             Some(_) => Err(StepError::SlotForm {
                 zone: ws.zone_name(zone),
                 slotted: true,
-                expected,
+                expected: expected.to_string(),
             }),
         }
     };
@@ -449,7 +470,7 @@ fn slotted_operation(
         return Err(StepError::SlotForm {
             zone: ws.zone_name(zone),
             slotted: false,
-            expected: kind.pddl_name(),
+            expected: kind.pddl_name().to_string(),
         });
     }
     if let Some(free) = world.and_then(|w| w.free_slots(zone)) {
@@ -537,13 +558,20 @@ pub fn precondition_in(world: &World, op: &Operation, error: &ActionError) -> Op
 }
 
 /// The plan step of `op` applied in `world`: [`to_plan_step`]'s, except
-/// that a pick-up or put-down on a zone with slots is `pick-up-slotted` or
-/// `put-down-slotted` with the zone's free-slot counts before and after.
+/// that a two-gripper arm's step names the gripper the state gives, and a
+/// pick-up or put-down on a zone with slots is `pick-up-slotted` or
+/// `put-down-slotted` (with the gripper suffix for a two-gripper arm) with
+/// the zone's free-slot counts before and after.
 pub fn to_plan_step_in(world: &World, op: &Operation) -> PlanStep {
     let ws = world.workspace();
     let mut step = to_plan_step(ws, op);
-    if ws.two_grippers(op.arm()) && !op.is_move() {
-        step.action = format!("{}{}", op.kind().pddl_name(), world.hand_for(op).suffix());
+    let suffix = if ws.two_grippers(op.arm()) && !op.is_move() {
+        world.hand_for(op).suffix()
+    } else {
+        ""
+    };
+    if !suffix.is_empty() {
+        step.action = format!("{}{suffix}", op.kind().pddl_name());
     }
     let table = matches!(op, Operation::PickUp { .. } | Operation::PutDown { .. });
     if let Some(free) = world.free_slots(op.zone()).filter(|_| table) {
@@ -560,7 +588,7 @@ pub fn to_plan_step_in(world: &World, op: &Operation) -> PlanStep {
             }
             _ => (PUT_DOWN_SLOTTED, free.max(1), free.max(1) - 1),
         };
-        step.action = action.to_string();
+        step.action = format!("{action}{suffix}");
         step.args.push(crate::pddl::export::count_name(before));
         step.args.push(crate::pddl::export::count_name(after));
     }

@@ -68,6 +68,21 @@ pub const TRAVEL_DOMAIN_PDDL: &str = include_str!("../../../domains/travel.pddl"
 /// The name in `(define (domain ...))` of `domains/travel.pddl`.
 pub const TRAVEL_DOMAIN_NAME: &str = "robot-arm-workshop-travel";
 
+/// The text of `domains/grippers-slots.pddl`, the domain of workshops with
+/// a two-gripper arm and a slotted zone (and no travel), compiled in.
+pub const GRIPPERS_SLOTS_DOMAIN_PDDL: &str = include_str!("../../../domains/grippers-slots.pddl");
+
+/// The name in `(define (domain ...))` of `domains/grippers-slots.pddl`.
+pub const GRIPPERS_SLOTS_DOMAIN_NAME: &str = "robot-arm-workshop-grippers-slots";
+
+/// The text of `domains/travel-slots.pddl`, the domain of workshops with a
+/// travelling arm (with one or two grippers) and a slotted zone, compiled
+/// in.
+pub const TRAVEL_SLOTS_DOMAIN_PDDL: &str = include_str!("../../../domains/travel-slots.pddl");
+
+/// The name in `(define (domain ...))` of `domains/travel-slots.pddl`.
+pub const TRAVEL_SLOTS_DOMAIN_NAME: &str = "robot-arm-workshop-travel-slots";
+
 /// The domain, parsed once.
 pub fn domain() -> &'static Domain {
     static DOMAIN: OnceLock<Domain> = OnceLock::new();
@@ -109,48 +124,90 @@ pub fn travel_domain() -> &'static Domain {
     })
 }
 
-/// The domain the problems of `ws` are written for: `domains/travel.pddl`
-/// when some arm travels (with one or two grippers), else
-/// `domains/slots.pddl` when some zone has slots, `domains/grippers.pddl`
-/// when some arm has two grippers (slots combine with neither), otherwise
-/// `domain.pddl`.
-pub fn domain_for(ws: &Workspace) -> &'static Domain {
-    if ws.has_travel() {
-        travel_domain()
-    } else if ws.has_two_grippers() {
-        grippers_domain()
-    } else if ws.has_slots() {
-        slots_domain()
-    } else {
-        domain()
-    }
+/// `domains/grippers-slots.pddl`, parsed once.
+pub fn grippers_slots_domain() -> &'static Domain {
+    static DOMAIN: OnceLock<Domain> = OnceLock::new();
+    DOMAIN.get_or_init(|| {
+        // As for domain(): a compile-time file the tests parse.
+        planners::pddl::parse_domain(GRIPPERS_SLOTS_DOMAIN_PDDL, "domains/grippers-slots.pddl")
+            .unwrap_or_else(|d| panic!("domains/grippers-slots.pddl does not parse: {d}"))
+    })
 }
 
-/// The repository path of [`domain_for`]'s file: `domain.pddl`,
-/// `domains/slots.pddl`, `domains/grippers.pddl` or `domains/travel.pddl`.
-pub fn domain_file_for(ws: &Workspace) -> &'static str {
-    if ws.has_travel() {
-        "domains/travel.pddl"
+/// `domains/travel-slots.pddl`, parsed once.
+pub fn travel_slots_domain() -> &'static Domain {
+    static DOMAIN: OnceLock<Domain> = OnceLock::new();
+    DOMAIN.get_or_init(|| {
+        // As for domain(): a compile-time file the tests parse.
+        planners::pddl::parse_domain(TRAVEL_SLOTS_DOMAIN_PDDL, "domains/travel-slots.pddl")
+            .unwrap_or_else(|d| panic!("domains/travel-slots.pddl does not parse: {d}"))
+    })
+}
+
+/// The repository's domain files: path, domain name and the parsed domain,
+/// one per combination of the features travel (which includes two-gripper
+/// arms), two grippers and slots, indexed as [`domain_index`] says.
+fn domain_table() -> [(&'static str, &'static str, fn() -> &'static Domain); 6] {
+    [
+        ("domain.pddl", DOMAIN_NAME, domain),
+        ("domains/slots.pddl", SLOTS_DOMAIN_NAME, slots_domain),
+        (
+            "domains/grippers.pddl",
+            GRIPPERS_DOMAIN_NAME,
+            grippers_domain,
+        ),
+        (
+            "domains/grippers-slots.pddl",
+            GRIPPERS_SLOTS_DOMAIN_NAME,
+            grippers_slots_domain,
+        ),
+        ("domains/travel.pddl", TRAVEL_DOMAIN_NAME, travel_domain),
+        (
+            "domains/travel-slots.pddl",
+            TRAVEL_SLOTS_DOMAIN_NAME,
+            travel_slots_domain,
+        ),
+    ]
+}
+
+/// The row of [`domain_table`] for `ws`'s features: travel (with one or two
+/// grippers) picks a travel domain, else two grippers a gripper domain,
+/// else the plain one; slots pick the `-slots` or `slots` variant of it.
+fn domain_index(ws: &Workspace) -> usize {
+    let family = if ws.has_travel() {
+        4
     } else if ws.has_two_grippers() {
-        "domains/grippers.pddl"
-    } else if ws.has_slots() {
-        "domains/slots.pddl"
+        2
     } else {
-        "domain.pddl"
-    }
+        0
+    };
+    family + usize::from(ws.has_slots())
+}
+
+/// The domain the problems of `ws` are written for, one per combination of
+/// features: `domain.pddl` without any, `domains/slots.pddl`,
+/// `domains/grippers.pddl` and `domains/grippers-slots.pddl` without travel,
+/// `domains/travel.pddl` and `domains/travel-slots.pddl` when some arm
+/// travels (with one or two grippers).
+pub fn domain_for(ws: &Workspace) -> &'static Domain {
+    (domain_table()[domain_index(ws)].2)()
+}
+
+/// The repository path of [`domain_for`]'s file, such as `domain.pddl` or
+/// `domains/travel-slots.pddl`.
+pub fn domain_file_for(ws: &Workspace) -> &'static str {
+    domain_table()[domain_index(ws)].0
 }
 
 /// The robot-arm domain called `name` (`robot-arm-workshop`,
-/// `robot-arm-workshop-slots`, `robot-arm-workshop-grippers` or
-/// `robot-arm-workshop-travel`).
+/// `robot-arm-workshop-slots`, `robot-arm-workshop-grippers`,
+/// `robot-arm-workshop-grippers-slots`, `robot-arm-workshop-travel` or
+/// `robot-arm-workshop-travel-slots`).
 pub fn domain_named(name: &str) -> Option<&'static Domain> {
-    match name {
-        TRAVEL_DOMAIN_NAME => Some(travel_domain()),
-        DOMAIN_NAME => Some(domain()),
-        SLOTS_DOMAIN_NAME => Some(slots_domain()),
-        GRIPPERS_DOMAIN_NAME => Some(grippers_domain()),
-        _ => None,
-    }
+    domain_table()
+        .into_iter()
+        .find(|(_, n, _)| *n == name)
+        .map(|(_, _, d)| d())
 }
 
 /// The name of the count object for `n` free slots: `count0`, `count1`...

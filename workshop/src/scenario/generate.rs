@@ -24,6 +24,12 @@
 //! is legal by 3. The goal is a subset of the relations of that final
 //! arrangement, so the same plan reaches it. The tests check this claim by
 //! planning and executing generated scenarios.
+//!
+//! With the model's features (two grippers, slots, travel, a shared rail:
+//! [`Features`]) that plan may not exist (a slotted zone has no room to
+//! dismantle towers in place), so [`generate_with`] builds the other way
+//! round: the goal is a legal arrangement and the initial state the end of
+//! a random walk of legal operations from it, which can be walked back.
 
 use std::sync::Arc;
 
@@ -69,7 +75,7 @@ pub const MAX_BLOCKS: usize = 200;
 pub const MAX_ARMS: usize = 8;
 
 /// Parameters outside the supported ranges.
-#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum GenError {
     /// No blocks, or more than [`MAX_BLOCKS`]: the number asked for.
     #[error("--blocks must be between 1 and {MAX_BLOCKS}, not {0}")]
@@ -80,6 +86,31 @@ pub enum GenError {
     /// No zones, or more than [`MAX_ZONES`]: the number asked for.
     #[error("--zones must be between 1 and {MAX_ZONES}, not {0}")]
     Zones(usize),
+    /// A share of small blocks outside 0 to 1: the share asked for.
+    #[error("--small-fraction must be between 0 and 1, not {0}")]
+    SmallFraction(f64),
+    /// Zero slots per zone.
+    #[error("--slots must be at least 1")]
+    ZeroSlots,
+    /// More two-gripper arms than arms.
+    #[error("--two-grippers {two} asks for more two-gripper arms than the {arms} arms")]
+    TwoGripperArms {
+        /// The number of two-gripper arms asked for.
+        two: usize,
+        /// The number of arms.
+        arms: usize,
+    },
+    /// One rail for more arms than zones.
+    #[error("--rail puts {arms} arms on one rail over {zones} zones; arms on one rail are never over one zone at once, so use at most as many arms as zones")]
+    RailArms {
+        /// The number of arms.
+        arms: usize,
+        /// The number of zones.
+        zones: usize,
+    },
+    /// The workshop with the features is refused (the model's reason).
+    #[error("the generated workshop with these features is refused: {0}")]
+    Features(String),
 }
 
 /// `a`, `b`, ..., `z`, `aa`, `ab`, ...
@@ -278,6 +309,171 @@ pub fn generate(p: &GenParams) -> Result<Scenario, GenError> {
         world,
         goal: Goal::new(relations),
     })
+}
+
+/// The model's optional features for [`generate_with`]; the default is
+/// none of them (one gripper, unlimited zones, no travel, own tracks).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Features {
+    /// How many arms, the first ones, have two grippers.
+    pub two_gripper_arms: usize,
+    /// The share of blocks, 0 to 1, that are small (fit in one gripper of a
+    /// two-gripper arm): the first `round(share * blocks)` blocks.
+    pub small_fraction: f64,
+    /// Slots per zone (`None`: room for any number of towers). A zone
+    /// whose generated goal arrangement has more towers gets that many.
+    pub slots: Option<u32>,
+    /// Whether every arm travels (hop cost 1).
+    pub travel: bool,
+    /// The name of one shared rail carrying every arm, left to right in
+    /// arm order, each reaching the zones it can ever be over.
+    pub rail: Option<String>,
+}
+
+impl Features {
+    /// Whether no feature is asked for.
+    pub fn is_none(&self) -> bool {
+        self.two_gripper_arms == 0 && self.slots.is_none() && !self.travel && self.rail.is_none()
+    }
+}
+
+/// Generates a scenario with `features`: [`generate`] itself when there are
+/// none. Otherwise the workshop of [`generate`] gets the features, the
+/// arrangement [`generate`] starts from becomes the goal (every block's
+/// place), and the initial state is where a random walk of legal
+/// operations (moves included) from that arrangement ends, blocks in hand
+/// and arms' positions included.
+///
+/// **Why it is solvable.** Every operation can be undone right after it:
+/// a pick-up by the put-down of the same block in the same zone by the
+/// same arm (the slot it freed is free, the block was allowed there, the
+/// arm reaches the zone and is over it), a put-down by the pick-up, a stack
+/// by the unstack and the other way round, a move by the move back (the
+/// zone it left is vacant). A two-gripper arm's undo uses the same gripper:
+/// after a small block leaves the left gripper, the left one is free, so
+/// it takes the block back; after it leaves the right one, the left one is
+/// still busy. So the walk's undos, last first, are a plan from the
+/// initial state to the goal.
+pub fn generate_with(p: &GenParams, features: &Features) -> Result<Scenario, GenError> {
+    let base = generate(p)?;
+    if features.is_none() {
+        return Ok(base);
+    }
+    if !(0.0..=1.0).contains(&features.small_fraction) {
+        return Err(GenError::SmallFraction(features.small_fraction));
+    }
+    if features.slots == Some(0) {
+        return Err(GenError::ZeroSlots);
+    }
+    if features.two_gripper_arms > p.arms {
+        return Err(GenError::TwoGripperArms {
+            two: features.two_gripper_arms,
+            arms: p.arms,
+        });
+    }
+    if features.rail.is_some() && p.arms > p.zones {
+        return Err(GenError::RailArms {
+            arms: p.arms,
+            zones: p.zones,
+        });
+    }
+    let anchor = base.world.all_stacks().to_vec();
+    let ws = featured_workspace(base.workspace(), &anchor, features, None)?;
+    let held = vec![None; ws.arms().len()];
+    let goal_world = World::new(Arc::new(ws), anchor.clone(), held)
+        .map_err(|e| GenError::Features(e.to_string()))?;
+    let mut rng = StdRng::seed_from_u64(p.seed ^ 0x5eed_f00d);
+    let mut w = goal_world.clone();
+    for _ in 0..4 * p.blocks + 2 * p.arms {
+        let choices = w.applicable();
+        let Some(op) = choices.choose(&mut rng) else {
+            break;
+        };
+        w.apply(op).map_err(|e| GenError::Features(e.to_string()))?;
+    }
+    // The initial state is the walk's end: the workspace's start positions
+    // are where the travelling arms stopped.
+    let positions: Vec<Option<ZoneId>> =
+        w.workspace().arms().iter().map(|a| w.over(a.id)).collect();
+    let ws = featured_workspace(base.workspace(), &anchor, features, Some(&positions))?;
+    let arms = ws.arms().len() as u32;
+    let held: Vec<Option<BlockId>> = (0..arms).map(|a| w.held(ArmId(a))).collect();
+    let right: Vec<Option<BlockId>> = (0..arms).map(|a| w.held_right(ArmId(a))).collect();
+    let world = World::with_right_grippers(Arc::new(ws), w.all_stacks().to_vec(), held, right)
+        .map_err(|e| GenError::Features(e.to_string()))?;
+    let mut relations = Vec::new();
+    for (z, towers) in anchor.iter().enumerate() {
+        for tower in towers {
+            relations.extend(Goal::tower(Some(ZoneId(z as u32)), tower));
+        }
+    }
+    Ok(Scenario {
+        name: base.name,
+        description: format!(
+            "random solvable scenario with features: {}",
+            base.description
+                .trim_start_matches("random solvable scenario: ")
+        ),
+        world,
+        goal: Goal::new(relations),
+    })
+}
+
+/// `ws` with `features`: the arms' grippers, travel (starting over
+/// `positions` when given) and rail, the small blocks, and the zones'
+/// slots (at least the towers of `anchor`).
+fn featured_workspace(
+    ws: &Workspace,
+    anchor: &[Vec<Vec<BlockId>>],
+    features: &Features,
+    positions: Option<&[Option<ZoneId>]>,
+) -> Result<Workspace, GenError> {
+    let zone_count = ws.zones().len();
+    let arm_count = ws.arms().len();
+    let mut zones = ws.zones().to_vec();
+    if let Some(n) = features.slots {
+        for (z, zone) in zones.iter_mut().enumerate() {
+            zone.slots = Some(n.max(anchor[z].len() as u32));
+        }
+    }
+    let mut arms = ws.arms().to_vec();
+    for (k, arm) in arms.iter_mut().enumerate() {
+        if k < features.two_gripper_arms {
+            arm.grippers = 2;
+        }
+        if features.rail.is_some() {
+            // The zones the k-th of m arms on one rail can ever be over.
+            arm.reach = (k..=zone_count - arm_count + k)
+                .map(|z| ZoneId(z as u32))
+                .collect();
+        }
+        if features.travel {
+            let start = positions
+                .and_then(|p| p[k])
+                .or_else(|| arm.reach.first().copied())
+                .unwrap_or(ZoneId(0));
+            arm.travel = Some(crate::world::Travel { start, hop_cost: 1 });
+        }
+    }
+    let small = (features.small_fraction * ws.blocks().len() as f64).round() as usize;
+    let mut blocks = ws.blocks().to_vec();
+    for b in blocks.iter_mut().take(small) {
+        b.small = true;
+    }
+    let out = Workspace::new(zones, arms, blocks).map_err(|e| GenError::Features(e.to_string()))?;
+    match &features.rail {
+        None => Ok(out),
+        Some(name) => {
+            let spec = (0..arm_count)
+                .map(|k| {
+                    let arm = ArmId(k as u32);
+                    (arm, positions.and_then(|p| p[k]))
+                })
+                .collect();
+            out.with_rails(vec![(name.clone(), spec)])
+                .map_err(|e| GenError::Features(e.to_string()))
+        }
+    }
 }
 
 #[cfg(test)]

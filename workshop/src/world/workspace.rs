@@ -20,14 +20,12 @@
 //! - a zone's [`Zone::slots`] is at least 1, and when some zone has slots,
 //!   no object is called `count` followed by digits (those are the
 //!   free-slot numbers of the PDDL problem, see `domains/slots.pddl`);
-//! - every arm has 1 or 2 grippers, and a workspace with a two-gripper arm
-//!   has no slotted zone: the two features have separate domains
-//!   (`domains/grippers.pddl`, `domains/slots.pddl`) and no combined one
-//!   yet, so the combination is refused rather than planned wrongly;
+//! - every arm has 1 or 2 grippers (slots, two grippers and travel combine
+//!   freely: each combination has its domain file, see
+//!   [`crate::pddl::export::domain_for`]);
 //! - a travelling arm ([`crate::world::Travel`]) has a reach that is a run
 //!   of adjacent zones (it moves zone by zone inside it), starts over a
-//!   zone of its reach, and has a hop cost of at least 1; travel and slots
-//!   are not combined (`domains/travel.pddl` has no slots), and the arms of
+//!   zone of its reach, and has a hop cost of at least 1, and the arms of
 //!   one rail either all travel or none does.
 
 use crate::world::{ArmId, RobotArm};
@@ -82,24 +80,6 @@ pub enum WorkspaceError {
         arm: String,
         /// The number of grippers given.
         count: u32,
-    },
-    /// A two-gripper arm in a workspace with slotted zones, which no
-    /// domain covers.
-    #[error("arm {arm} has two grippers and zone {zone} has slots; two-gripper arms and table slots cannot be combined yet (domains/grippers.pddl has no slots)")]
-    GrippersWithSlots {
-        /// The two-gripper arm.
-        arm: String,
-        /// A zone with slots.
-        zone: String,
-    },
-    /// A travelling arm in a workspace with slotted zones, which no domain
-    /// covers.
-    #[error("arm {arm} travels and zone {zone} has slots; travel and table slots cannot be combined yet (domains/travel.pddl has no slots)")]
-    TravelWithSlots {
-        /// The travelling arm.
-        arm: String,
-        /// A zone with slots.
-        zone: String,
     },
     /// A travelling arm whose hop would be free.
     #[error("arm {arm} has `travel_cost = 0`; a hop costs at least 1")]
@@ -204,8 +184,8 @@ fn check_names(zones: &[Zone], arms: &[RobotArm], blocks: &[Block]) -> Result<()
     Ok(())
 }
 
-/// Slots and grippers: no zone with no slot, one or two grippers per arm,
-/// and no two-gripper arm in a workshop with slots.
+/// Slots and grippers: no zone with no slot, and one or two grippers per
+/// arm.
 fn check_features(zones: &[Zone], arms: &[RobotArm]) -> Result<(), WorkspaceError> {
     if let Some(z) = zones.iter().find(|z| z.slots == Some(0)) {
         return Err(WorkspaceError::ZeroSlots(z.name.clone()));
@@ -214,20 +194,6 @@ fn check_features(zones: &[Zone], arms: &[RobotArm]) -> Result<(), WorkspaceErro
         return Err(WorkspaceError::GripperCount {
             arm: a.name.clone(),
             count: u32::from(a.grippers),
-        });
-    }
-    let two = arms.iter().find(|a| a.has_two_grippers());
-    if let (Some(a), Some(z)) = (two, zones.iter().find(|z| z.slots.is_some())) {
-        return Err(WorkspaceError::GrippersWithSlots {
-            arm: a.name.clone(),
-            zone: z.name.clone(),
-        });
-    }
-    let travelling = arms.iter().find(|a| a.travels());
-    if let (Some(a), Some(z)) = (travelling, zones.iter().find(|z| z.slots.is_some())) {
-        return Err(WorkspaceError::TravelWithSlots {
-            arm: a.name.clone(),
-            zone: z.name.clone(),
         });
     }
     Ok(())
@@ -544,19 +510,21 @@ impl Workspace {
     }
 
     /// Whether some zone has a limited number of slots; the problem is then
-    /// one of `domains/slots.pddl`.
+    /// one of `domains/slots.pddl` (or of a `-slots` domain with the other
+    /// features).
     pub fn has_slots(&self) -> bool {
         self.zones.iter().any(|z| z.slots.is_some())
     }
 
     /// Whether some arm has two grippers; the problem is then one of
-    /// `domains/grippers.pddl`.
+    /// `domains/grippers.pddl` (with slots `domains/grippers-slots.pddl`,
+    /// with travel a travel domain).
     pub fn has_two_grippers(&self) -> bool {
         self.arms.iter().any(|a| a.has_two_grippers())
     }
 
     /// Whether some arm travels; the problem is then one of
-    /// `domains/travel.pddl`.
+    /// `domains/travel.pddl` (with slots `domains/travel-slots.pddl`).
     pub fn has_travel(&self) -> bool {
         self.arms.iter().any(|a| a.travels())
     }
