@@ -32,8 +32,8 @@ fn load(name: &str) -> Scenario {
 }
 
 /// t1: [a] [b], t2: empty; arm1 reaches both (and with `travel` starts
-/// over t1); a is small, b is not. With `slots`, t1 has 2 slots and t2 one,
-/// so a and b end as one tower on t2. The goal puts both on t2.
+/// over t1); a is small, b is not. With `slots`, t1 has 2 slots and t2
+/// one. The goal is the tower a, b on t2.
 fn combination(travel: bool, two: bool, slots: bool) -> Scenario {
     let line = |on: bool, text: &str| {
         if on {
@@ -46,7 +46,7 @@ fn combination(travel: bool, two: bool, slots: bool) -> Scenario {
         "name = \"combination\"\n{}[[zones]]\nname = \"t1\"\n{}stacks = [[\"a\"], [\"b\"]]\n\
          [[zones]]\nname = \"t2\"\n{}[[arms]]\nname = \"arm1\"\n{}\
          [[blocks]]\nname = \"a\"\nsmall = true\n[[blocks]]\nname = \"b\"\n\
-         [goal]\nrelations = [\"a on t2\", \"b on t2\"]\n",
+         [goal]\nrelations = [\"a on t2\", \"b on a\"]\n",
         line(travel, "travel = true"),
         line(slots, "slots = 2"),
         line(slots, "slots = 1"),

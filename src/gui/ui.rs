@@ -705,7 +705,8 @@ fn panel_layout(app: &App, area: Rect, f: f32) -> PanelLayout {
     let block_cols = if n_blocks > 6 { 2 } else { 1 };
     let block_rows = n_blocks.div_ceil(block_cols);
     let blh = small * 0.95 * 1.32;
-    let arms_h = hh + ws.arms().len() as f32 * lh;
+    // A row per arm and one per shared rail.
+    let arms_h = hh + (ws.arms().len() + ws.rails().len()) as f32 * lh;
     let blocks_h = hh + block_rows as f32 * blh;
     let last_h = hh + (LAST_LINES + usize::from(app.last_extract.is_some())) as f32 * lh;
     let (plan_h, list_min) = match &app.plan {

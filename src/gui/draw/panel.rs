@@ -24,6 +24,26 @@ pub fn arm_state(world: &World, arm: ArmId) -> String {
     }
 }
 
+/// The panel's line for the shared rail `r` of `ws`: its name and its arms
+/// in their order along it, which they keep, and whether they travel:
+/// `rail main, left to right: arm1, arm2`.
+pub fn rail_line(ws: &workshop::world::Workspace, r: usize) -> String {
+    let Some(rail) = ws.rails().get(r) else {
+        return String::new();
+    };
+    let arms: Vec<String> = rail.arms.iter().map(|&a| ws.arm_name(a)).collect();
+    format!(
+        "rail {}, left to right: {}{}",
+        rail.name,
+        arms.join(", "),
+        if ws.rail_travels(r) {
+            " (they travel, never passing)"
+        } else {
+            " (never passing)"
+        }
+    )
+}
+
 /// A block's line in the panel: `block_b on block_a · clear · fragile`.
 pub fn block_line(world: &World, b: BlockId) -> String {
     let ws = world.workspace();
@@ -213,6 +233,12 @@ fn draw_arms(fonts: &Fonts, app: &App, ui: &Ui, shown: &World) {
         fonts.text(&t, x + small * 1.1, y + small, small, INK, false);
         y += p.line_h;
     }
+    // One line per shared rail: its name and the order of its arms.
+    for r in 0..ws.rails().len() {
+        let t = fonts.fit(&rail_line(ws, r), small, p.arms.w - small * 1.2, false);
+        fonts.text(&t, x + small * 1.1, y + small, small, INK, false);
+        y += p.line_h;
+    }
 }
 
 /// Every block's position, in one or two columns.
@@ -356,5 +382,36 @@ fn draw_plan(fonts: &Fonts, app: &App, ui: &Ui) {
         );
         fonts.text(&t, x, y + small, small, col, is_cur);
         y += lh;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::rail_line;
+    use workshop::scenario::Scenario;
+
+    fn load(name: &str) -> Scenario {
+        Scenario::load(format!(
+            "{}/scenarios/{name}.toml",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap()
+    }
+
+    #[test]
+    fn the_panel_names_each_rail_and_the_order_of_its_arms() {
+        let s = load("rail-shuttle");
+        assert_eq!(
+            rail_line(s.workspace(), 0),
+            "rail main, left to right: arm1, arm2 (never passing)"
+        );
+        let s = load("travel-rail");
+        assert_eq!(s.workspace().rails().len(), 1);
+        assert!(
+            rail_line(s.workspace(), 0).ends_with("(they travel, never passing)"),
+            "{}",
+            rail_line(s.workspace(), 0)
+        );
+        assert_eq!(rail_line(load("two-grippers").workspace(), 0), "");
     }
 }
