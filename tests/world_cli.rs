@@ -304,6 +304,8 @@ fn generate_takes_the_model_features() {
             &[
                 "--two-grippers",
                 "2",
+                "--small-fraction",
+                "0.5",
                 "--slots",
                 "2",
                 "--travel",
