@@ -144,10 +144,14 @@ pub fn travel_slots_domain() -> &'static Domain {
     })
 }
 
+/// A row of [`domain_table`]: the file's repository path, its domain name
+/// and the function that parses it once.
+type DomainRow = (&'static str, &'static str, fn() -> &'static Domain);
+
 /// The repository's domain files: path, domain name and the parsed domain,
 /// one per combination of the features travel (which includes two-gripper
 /// arms), two grippers and slots, indexed as [`domain_index`] says.
-fn domain_table() -> [(&'static str, &'static str, fn() -> &'static Domain); 6] {
+fn domain_table() -> [DomainRow; 6] {
     [
         ("domain.pddl", DOMAIN_NAME, domain),
         ("domains/slots.pddl", SLOTS_DOMAIN_NAME, slots_domain),
