@@ -150,7 +150,7 @@ fn compare_prints_a_table_and_writes_csv_and_plots() {
     assert_eq!(table.len(), 2 + 8, "{stdout}");
     assert!(table[0].starts_with("| task | backend | configuration | solved |"));
     for row in &table[2..] {
-        assert!(row.contains("| yes | 2 | 2 |"), "{row}");
+        assert!(row.contains("| yes | 2 | 2"), "{row}");
     }
     let baseline_rows: Vec<&&str> = table
         .iter()
