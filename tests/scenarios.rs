@@ -72,6 +72,8 @@ const OPTIMAL: &[(&str, u64)] = &[
     ("travel-nearer-arm", 8),
     // A hand-over at table2 with arm2 moving out of the way and back.
     ("travel-rail", 10),
+    // Two blocks, each moved once; durations change the time, not the cost.
+    ("heavy-blocks", 4),
 ];
 
 /// Scenarios with two or more arms that share the work, where the
@@ -254,6 +256,37 @@ fn arms_work_in_parallel() {
 }
 
 #[test]
+fn the_heavy_block_scenario_takes_its_hand_derived_makespan() {
+    // See scenarios/heavy-blocks.toml: cost 4, makespan 8 proved optimal for
+    // the plan, the chain bound alone gives 7.
+    let s = load("heavy-blocks");
+    let ws = s.workspace();
+    assert_eq!(
+        ws.block(ws.block_id("block_h").unwrap()).unwrap().duration,
+        3
+    );
+    assert!(!ws.unit_durations());
+    let planned = solve(&s, &SearchConfig::astar(HeuristicKind::LmCut));
+    let sol = planned.solution.unwrap();
+    assert_eq!(sol.plan.cost, 4);
+    assert_eq!(sol.schedule.makespan(), 8);
+    assert!(sol.makespan_optimal);
+    assert_eq!(sol.makespan_lower_bound, 8);
+    assert_eq!(
+        workshop::execution::exact::lower_bound(ws, &sol.operations),
+        7
+    );
+    sol.schedule.check(ws, &sol.operations).unwrap();
+    // arm1 carries the heavy block: two actions of 3 time units.
+    for (i, op) in sol.operations.iter().enumerate() {
+        if op.block() == ws.block_id("block_h") {
+            assert_eq!(ws.arm_name(op.arm()), "arm1");
+            assert_eq!(sol.schedule.durations[i], 3);
+        }
+    }
+}
+
+#[test]
 fn scenarios_survive_pddl_and_toml_round_trips() {
     for path in scenario_files() {
         let s = Scenario::load(&path).unwrap();
@@ -271,7 +304,22 @@ fn scenarios_survive_pddl_and_toml_round_trips() {
         );
         let (a, b) = (s.workspace(), back.workspace());
         assert_eq!(a.zones(), b.zones());
-        assert_eq!(a.arms(), b.arms());
+        // Durations are not part of PDDL (they change no cost): an imported
+        // arm has the default ones.
+        let timeless = |ws: &workshop::world::Workspace| -> Vec<workshop::world::RobotArm> {
+            ws.arms()
+                .iter()
+                .map(|arm| {
+                    let mut arm = arm.clone();
+                    arm.duration = 1;
+                    if let Some(t) = &mut arm.travel {
+                        t.hop_time = 1;
+                    }
+                    arm
+                })
+                .collect()
+        };
+        assert_eq!(timeless(a), timeless(b));
         for (x, y) in a.blocks().iter().zip(b.blocks()) {
             assert_eq!(
                 (&x.name, x.fragile, x.move_cost, &x.forbidden),

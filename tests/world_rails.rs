@@ -136,6 +136,7 @@ fn a_schedule_with_crossed_arms_is_refused() {
     let crossed = Schedule {
         time_steps: vec![vec![0, 1], vec![2, 3]],
         time_of: vec![0, 0, 1, 1],
+        durations: vec![1; 4],
     };
     let err = rail_positions(ws, &ops, &crossed).unwrap_err();
     assert_eq!(

@@ -403,6 +403,7 @@ fn a_move_takes_its_arm_for_a_time_step_and_a_rail_schedule_that_crosses_is_refu
     let crossed = Schedule {
         time_steps: vec![vec![1], vec![0]],
         time_of: vec![1, 0],
+        durations: vec![1; 2],
     };
     let e = rail_positions(ws, &ops, &crossed).unwrap_err();
     assert_eq!(e.time_step, 1);

@@ -113,7 +113,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         return crate::cli::plan_file::run(&s, plan);
     }
     if args.objective == Objective::Makespan {
-        if let Some(code) = run_for_makespan(&s, time, &limits)? {
+        if !s.world.workspace().unit_durations() {
+            println!("{DURATIONS_NOTE}");
+        } else if let Some(code) = run_for_makespan(&s, time, &limits)? {
             return Ok(code);
         }
     }
@@ -217,6 +219,10 @@ fn print_header(s: &Scenario) {
     let goal: Vec<String> = s.goal.relations.iter().map(|r| r.describe(ws)).collect();
     println!("goal: {}", goal.join(", "));
 }
+
+/// What `--objective makespan` does on a scenario with durations other
+/// than 1, whose time the makespan search (unit time steps) cannot count.
+pub const DURATIONS_NOTE: &str = "the scenario has durations other than 1 and the makespan search counts unit time steps: planning for cost and scheduling that plan exactly (its makespan is the shortest for this plan, not proved over all plans)";
 
 /// `--objective makespan`: the makespan search for half the time limit.
 /// The exit code when it decided the run (a plan, or a refused goal);

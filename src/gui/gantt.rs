@@ -1,13 +1,14 @@
 //! The Gantt chart's geometry, pure: one lane per arm, a bar per plan step
 //! in its time slot, the time axis, and the timeline slider under it.
 //!
-//! Time runs left to right from the lanes' label column: time step `t`
-//! (0-based) occupies `[x_of(t), x_of(t + 1))`, and the boundary after `t`
-//! time steps is at `x_of(t)`, which is where the cursor stands when the
-//! world is at that boundary. The timeline under the lanes uses the same
-//! axis, so a click at `x` jumps to the boundary nearest to `x`
-//! ([`GanttView::time_at`]). Every action lasts one time step. Drawing
-//! (`draw/schedule.rs`) and hit testing both read this one value.
+//! Time runs left to right from the lanes' label column, one column per
+//! time unit: time unit `t` (0-based) occupies `[x_of(t), x_of(t + 1))`,
+//! and the boundary after `t` time units is at `x_of(t)`, which is where the
+//! cursor stands when the world is at that boundary. An action's bar spans
+//! its duration, from its start to its end (one column with unit
+//! durations). The timeline under the lanes uses the same axis, so a click
+//! at `x` jumps to the boundary nearest to `x` ([`GanttView::time_at`]).
+//! Drawing (`draw/schedule.rs`) and hit testing both read this one value.
 
 use super::app::PlanInfo;
 use super::geom::Rect;
@@ -19,8 +20,10 @@ pub struct Bar {
     pub step: usize,
     /// The lane (the arm's index).
     pub lane: usize,
-    /// The time step it acts in (0-based).
+    /// The time unit it starts in (0-based).
     pub time: usize,
+    /// How many time units it lasts.
+    pub duration: usize,
     pub rect: Rect,
 }
 
@@ -69,6 +72,7 @@ impl GanttView {
             .filter_map(|(i, op)| {
                 let lane = op.arm().index();
                 let t = *plan.schedule.time_of.get(i)?;
+                let d = plan.schedule.durations.get(i).copied().unwrap_or(1);
                 let l = lanes.get(lane)?;
                 let pad = (lane_h * 0.12).clamp(1.0, 4.0);
                 let gap = if col_w > 6.0 { 1.0 } else { 0.0 };
@@ -76,10 +80,11 @@ impl GanttView {
                     step: i,
                     lane,
                     time: t,
+                    duration: d,
                     rect: Rect::new(
                         axis_x + t as f32 * col_w + gap,
                         l.y + pad,
-                        (col_w - 2.0 * gap).max(1.0),
+                        (col_w * d as f32 - 2.0 * gap).max(1.0),
                         (lane_h - 2.0 * pad).max(1.0),
                     ),
                 })
@@ -161,7 +166,8 @@ mod tests {
             assert_eq!(b.time, plan.schedule.time_of[b.step]);
             assert!(g.lanes[b.lane].contains(b.rect.centre()));
             assert!(b.rect.x >= g.x_of(b.time as f32));
-            assert!(b.rect.right() <= g.x_of(b.time as f32 + 1.0) + 0.01);
+            assert_eq!(b.duration, plan.schedule.durations[b.step]);
+            assert!(b.rect.right() <= g.x_of((b.time + b.duration) as f32) + 0.01);
             for o in &g.bars {
                 let apart = o.step == b.step
                     || o.rect.right() <= b.rect.x

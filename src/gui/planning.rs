@@ -325,7 +325,9 @@ fn run_request(
     on_bound: &(dyn Fn(&LowerBound) + Sync),
 ) -> PlanResult {
     let mut makespan = None;
-    if request.objective == Objective::Makespan {
+    // The makespan search counts unit time steps; with other durations the
+    // cost plan is scheduled exactly instead (optimal for that plan only).
+    if request.objective == Objective::Makespan && request.world.workspace().unit_durations() {
         let share = Limits {
             time: request.time_limit.map(|t| t / MAKESPAN_SHARE),
             ..limits.clone()

@@ -76,6 +76,12 @@ pub enum PlanningError {
         /// The goal relations that do not hold at the end.
         missing: String,
     },
+    /// [`plan_for_makespan`] was asked to plan a workspace whose actions do
+    /// not all take one time unit; its search counts unit time steps, so it
+    /// would not prove anything there (plan for cost and schedule exactly
+    /// instead).
+    #[error("the makespan search plans in unit time steps, and this workspace has durations other than 1; plan for cost and schedule that plan instead")]
+    MakespanWithDurations,
 }
 
 /// How long the exact scheduler may search for the shortest schedule of a
@@ -411,7 +417,9 @@ fn recording(
 /// the plan as [`plan`] does. The search's own statistics fill
 /// [`Stats::expanded`]; when it stops at its limit, the outcome is
 /// [`Outcome::LimitReached`] and [`MakespanSearch::lower_bound`] says what it
-/// proved.
+/// proved. A workspace with durations other than 1
+/// ([`crate::world::Workspace::unit_durations`]) is
+/// [`PlanningError::MakespanWithDurations`].
 pub fn plan_for_makespan(
     world: &World,
     goal: &Goal,
@@ -419,6 +427,9 @@ pub fn plan_for_makespan(
     limits: &Limits,
 ) -> Result<(Planned, MakespanSearch), PlanningError> {
     goal.validate(world)?;
+    if !world.workspace().unit_durations() {
+        return Err(PlanningError::MakespanWithDurations);
+    }
     let problem = crate::pddl::export::problem(world, goal, name);
     let started = Instant::now();
     let deadline = limits.time.map(|t| started + t);
@@ -672,14 +683,11 @@ fn scheduled(
     if crate::execution::schedule::rail_positions(world.workspace(), &operations, &schedule)
         .is_err()
     {
-        // Both schedulers keep the rails by construction; one step per time
-        // step always keeps them (`Workspace::with_rails` checks every
+        // Both schedulers keep the rails by construction; one step at a
+        // time always keeps them (`Workspace::with_rails` checks every
         // arm's reach against its rail).
         debug_assert!(false, "a schedule broke the rail order");
-        schedule = Schedule {
-            time_steps: (0..operations.len()).map(|i| vec![i]).collect(),
-            time_of: (0..operations.len()).collect(),
-        };
+        schedule = Schedule::sequential(world.workspace(), &operations);
     }
     let order = PartialOrder::in_workspace(world.workspace(), &operations);
     let executed = Plan {

@@ -14,16 +14,18 @@
 //! the arm's gripper unchanged; a move's order comes from the travel facts
 //! of the block order, and a two-gripper arm's steps keep their plan order.
 //!
-//! **The rules of a schedule**, with every action lasting one time step:
-//! - the *block order*: step `j` acts after step `i` when `i` comes first in
-//!   the plan and the two interfere on a fact about blocks (the
+//! **The rules of a schedule** (the time model of [`super::schedule`]:
+//! each step lasts its duration, which for a block action depends on the
+//! arm that does it):
+//! - the *block order*: step `j` starts after step `i` has ended when `i`
+//!   comes first in the plan and the two interfere on a fact about blocks (the
 //!   interference of [`super::schedule::interference`] over every fact but
-//!   `arm-empty` and `holding`); a move's placing action acts after its
-//!   grasp;
-//! - an arm does one action per time step and holds one block at a time: it
+//!   `arm-empty` and `holding`); a move's placing action starts after its
+//!   grasp has ended;
+//! - an arm does one action at a time and holds one block at a time: it
 //!   grasps only when its gripper is empty, and the next action after a
 //!   grasp is the move's placing action (possibly after waiting);
-//! - at most one arm works in a zone in a time step;
+//! - at most one arm works in a zone at a time;
 //! - the arms on one rail keep their order and leave room for each other
 //!   ([`crate::world::rail`]).
 //!
@@ -34,23 +36,31 @@
 //! require. The greedy scheduler of [`super::schedule`] keeps them too, so
 //! it gives the first upper bound.
 //!
-//! **The lower bound** ([`lower_bound`]) is the largest of: the longest
-//! chain of the block order (critical path), the busiest zone's number of
-//! steps, and the steps each group of arms must do divided by the group's
-//! size (for every set of arms that is the only one able to do some moves,
-//! those moves' steps over the set's size, rounded up; the set of all arms
-//! gives the plan length over the number of arms).
+//! **The lower bound** ([`lower_bound`]) counts each step at its shortest
+//! duration over the arms that may do it, and is the largest of: the
+//! longest chain of the block order (critical path, in time units), the
+//! busiest zone's total time, and the time each group of arms must work
+//! divided by the group's size (for every set of arms that is the only one
+//! able to do some moves, those moves' time over the set's size, rounded
+//! up; the set of all arms gives the plan's total time over the number of
+//! arms). With unit durations these are step counts.
 //!
 //! **The search** tries makespans from the lower bound up: for a makespan
-//! `T`, a depth-first search fills time steps one after the other, choosing
-//! a non-empty set of ready steps (and an arm for each grasp) that keeps the
-//! rules. A state (steps done, what each arm holds, the time) that failed
-//! for `T` is remembered and not searched again; a partial schedule is cut
-//! when some step's earliest time plus the chain after it, a zone's
-//! remaining steps or the arms' remaining work exceeds `T`. Arms with the
-//! same reach, an empty gripper and no grasp pinned to them are
-//! interchangeable, so only the first of them is tried for a grasp. The first makespan that succeeds is
-//! optimal. At the deadline the search stops with the best schedule found
+//! `T`, a depth-first search walks over *decision epochs*: time 0 and each
+//! time a running step ends (some shortest schedule starts every step at
+//! such a time: shifting a step earlier until it meets an end never breaks
+//! a rule). At an epoch it chooses a set of ready steps (their predecessors
+//! have ended) to start, with an arm for each grasp, that keeps the rules
+//! together with the steps still running, then moves to the next end. The
+//! set may be empty only while some step runs. A state (steps started,
+//! what each arm holds, the time, the running steps and their ends) that
+//! failed for `T` is remembered and not searched again; a partial schedule
+//! is cut when some step's earliest start plus the chain after it, a
+//! zone's remaining time or the arms' remaining work exceeds `T`. Arms with
+//! the same reach and time factor, an empty gripper and no grasp pinned to
+//! them are interchangeable, so only the first of them is tried for a
+//! grasp. With unit durations every epoch is the next time step and
+//! nothing runs across one. The first makespan that succeeds is optimal. At the deadline the search stops with the best schedule found
 //! and the bound proved so far.
 //!
 //! Plans of more than 128 steps are not searched: they get the greedy
@@ -90,8 +100,13 @@ struct Problem {
     ops: Vec<Operation>,
     /// Per step: the steps that must act before it, as a mask.
     preds: Vec<u128>,
-    /// Per step: the longest chain of the block order that starts with it.
+    /// Per step: the longest chain of the block order that starts with it,
+    /// in time units at the shortest durations.
     tail: Vec<usize>,
+    /// `dur[i][a]`: how long step `i` takes when arm `a` does it.
+    dur: Vec<Vec<usize>>,
+    /// Per step: its shortest duration over the arms that may do it.
+    min_dur: Vec<usize>,
     /// Per step: its move.
     move_of: Vec<usize>,
     /// Per move: the arms that can do it.
@@ -102,6 +117,8 @@ struct Problem {
     held_at_start: Vec<Option<usize>>,
     /// Per arm: its reach, for the interchangeability of arms.
     reach: Vec<Vec<ZoneId>>,
+    /// Per arm: its time factor, for the interchangeability of arms.
+    factor: Vec<u64>,
     /// Per step: whether it is a solo step (see the module documentation).
     solo: Vec<bool>,
     /// Per arm: whether a grasp is pinned to it (a block it still holds at
@@ -173,14 +190,24 @@ impl Problem {
                 last_of_arm[a] = Some(j);
             }
         }
-        let mut tail = vec![1; n];
+        let min_dur = min_durations(ws, ops);
+        let mut tail = min_dur.clone();
         for i in (0..n).rev() {
             for j in i + 1..n {
                 if preds[j] >> i & 1 == 1 {
-                    tail[i] = tail[i].max(tail[j] + 1);
+                    tail[i] = tail[i].max(tail[j] + min_dur[i]);
                 }
             }
         }
+        let dur = ops
+            .iter()
+            .map(|op| {
+                ws.arms()
+                    .iter()
+                    .map(|a| time_units(ws.duration(&with_arm(op, a.id))))
+                    .collect()
+            })
+            .collect();
         let solo = ops
             .iter()
             .map(|op| op.is_move() || ws.two_grippers(op.arm()))
@@ -191,11 +218,14 @@ impl Problem {
             solo,
             preds,
             tail,
+            dur,
+            min_dur,
             move_of,
             capable,
             is_grasp,
             held_at_start,
             reach: ws.arms().iter().map(|a| a.reach.clone()).collect(),
+            factor: ws.arms().iter().map(|a| a.duration).collect(),
             pinned,
             zones: ws.zones().len(),
             ws: ws.clone(),
@@ -226,6 +256,30 @@ fn capable_arms(ws: &Workspace, grasp: &Operation, place: &Operation, arm: ArmId
         .collect()
 }
 
+/// A duration in time units as a `usize`.
+fn time_units(d: u64) -> usize {
+    usize::try_from(d).unwrap_or(usize::MAX)
+}
+
+/// Per step of `ops`: its shortest duration over the arms that may do it
+/// (every capable arm of its move; its own arm for a step that keeps it).
+fn min_durations(ws: &Workspace, ops: &[Operation]) -> Vec<usize> {
+    let mut out: Vec<usize> = ops.iter().map(|op| time_units(ws.duration(op))).collect();
+    for mv in super::schedule::moves(ops) {
+        let (Some(g), Some(p)) = (mv.grasp, mv.place) else {
+            continue;
+        };
+        for s in [g, p] {
+            out[s] = capable_arms(ws, &ops[g], &ops[p], mv.arm)
+                .iter()
+                .map(|&a| time_units(ws.duration(&with_arm(&ops[s], a))))
+                .min()
+                .unwrap_or(out[s]);
+        }
+    }
+    out
+}
+
 /// A proved lower bound on the makespan of any schedule of `ops` (see the
 /// module documentation).
 pub fn lower_bound(ws: &Workspace, ops: &[Operation]) -> usize {
@@ -247,16 +301,21 @@ impl Problem {
 
 /// The zone and arm-group load bounds.
 fn load_bound(ws: &Workspace, ops: &[Operation]) -> usize {
+    let min_dur = min_durations(ws, ops);
     let mut per_zone = vec![0usize; ws.zones().len()];
-    for op in ops {
-        per_zone[op.zone().index()] += 1;
+    for (op, d) in ops.iter().zip(&min_dur) {
+        per_zone[op.zone().index()] += d;
     }
     let zone = per_zone.into_iter().max().unwrap_or(0);
     // Steps per set of capable arms; a set's steps go to its arms only.
     let moves = super::schedule::moves(ops);
     let mut groups: Vec<(Vec<ArmId>, usize)> = Vec::new();
     for mv in &moves {
-        let steps = usize::from(mv.grasp.is_some()) + usize::from(mv.place.is_some());
+        let steps: usize = [mv.grasp, mv.place]
+            .iter()
+            .flatten()
+            .map(|&s| min_dur[s])
+            .sum();
         let arms: Vec<ArmId> = match (mv.grasp, mv.place) {
             (Some(g), Some(p)) => capable_arms(ws, &ops[g], &ops[p], mv.arm),
             _ => vec![mv.arm],
@@ -276,47 +335,72 @@ fn load_bound(ws: &Workspace, ops: &[Operation]) -> usize {
             .sum();
         arm_bound = arm_bound.max(steps.div_ceil(arms.len().max(1)));
     }
-    let all_arms = ops.len().div_ceil(ws.arms().len().max(1));
+    let total: usize = min_dur.iter().sum();
+    let all_arms = total.div_ceil(ws.arms().len().max(1));
     zone.max(arm_bound).max(all_arms)
 }
+
+/// The key of a search state: steps started, the time, what each arm
+/// holds, and the running steps with their ends and arms.
+type StateKey = (u128, usize, Vec<Option<usize>>, Vec<(usize, usize, ArmId)>);
 
 /// The search for one makespan.
 struct Search<'a> {
     p: &'a Problem,
     makespan: usize,
-    failed: HashSet<(u128, usize, Vec<Option<usize>>)>,
+    failed: HashSet<StateKey>,
     deadline: Option<Instant>,
     nodes: u64,
     out_of_time: bool,
-    /// The chosen (step, arm) sets, one per time step, on the current path.
-    path: Vec<Vec<(usize, ArmId)>>,
+    /// The chosen (step, arm) sets on the current path, each with the
+    /// epoch at which its steps start.
+    path: Vec<(usize, Vec<(usize, ArmId)>)>,
     /// Per arm: the move whose block it holds now.
     holding: Vec<Option<usize>>,
-    /// The (step, arm) pairs chosen so far for the time step being filled.
+    /// Per step: its end, once started.
+    end: Vec<usize>,
+    /// Per step: the arm that does it, once started.
+    arm_of: Vec<ArmId>,
+    /// The (step, arm) pairs chosen so far for the epoch being filled.
     chosen: Vec<(usize, ArmId)>,
 }
 
 impl Search<'_> {
+    /// The steps of `done` still running at time `t`.
+    fn running(&self, done: u128, t: usize) -> Vec<usize> {
+        (0..self.p.n)
+            .filter(|&i| done >> i & 1 == 1 && self.end[i] > t)
+            .collect()
+    }
+
     /// Whether the steps not in `done` can still finish by the makespan
-    /// when the next time step is `t`.
-    fn can_finish(&self, done: u128, t: usize) -> bool {
+    /// when the next epoch is `t`.
+    fn can_finish(&self, done: u128, t: usize, running: &[usize]) -> bool {
         let p = self.p;
         let left = self.makespan.saturating_sub(t);
         let mut est = vec![0usize; p.n];
         let mut zone_load = vec![0usize; p.zones];
         let mut remaining = 0;
+        for &k in running {
+            zone_load[p.ops[k].zone().index()] += self.end[k] - t;
+            remaining += self.end[k] - t;
+        }
         for i in 0..p.n {
             if done >> i & 1 == 1 {
                 continue;
             }
-            remaining += 1;
-            zone_load[p.ops[i].zone().index()] += 1;
+            remaining += p.min_dur[i];
+            zone_load[p.ops[i].zone().index()] += p.min_dur[i];
             let mut e = t;
-            let mut preds = p.preds[i] & !done;
+            let mut preds = p.preds[i];
             while preds != 0 {
                 let k = preds.trailing_zeros() as usize;
                 preds &= preds - 1;
-                e = e.max(est[k] + 1);
+                e = e.max(if done >> k & 1 == 1 {
+                    self.end[k]
+                } else {
+                    est[k] + p.min_dur[k]
+                });
             }
             est[i] = e;
             if e + p.tail[i] > self.makespan {
@@ -326,12 +410,13 @@ impl Search<'_> {
         zone_load.iter().all(|&z| z <= left) && remaining <= left * p.reach.len()
     }
 
-    /// Fills time step `t` onwards.
+    /// Fills the epoch `t` onwards.
     fn fill(&mut self, done: u128, t: usize) -> bool {
         if done == self.p.all() {
             return true;
         }
-        if t >= self.makespan || !self.can_finish(done, t) {
+        let running = self.running(done, t);
+        if t >= self.makespan || !self.can_finish(done, t, &running) {
             return false;
         }
         self.nodes += 1;
@@ -341,19 +426,46 @@ impl Search<'_> {
         if self.out_of_time {
             return false;
         }
-        let key = (done, t, self.holding.clone());
+        let ends: Vec<(usize, usize, ArmId)> = running
+            .iter()
+            .map(|&k| (k, self.end[k], self.arm_of[k]))
+            .collect();
+        let key = (done, t, self.holding.clone(), ends);
         if self.failed.contains(&key) {
             return false;
         }
         let p = self.p;
         let mut ready: Vec<usize> = (0..p.n)
-            .filter(|&i| done >> i & 1 == 0 && p.preds[i] & !done == 0)
+            .filter(|&i| {
+                let mut preds = p.preds[i];
+                if done >> i & 1 == 1 || preds & !done != 0 {
+                    return false;
+                }
+                while preds != 0 {
+                    let k = preds.trailing_zeros() as usize;
+                    preds &= preds - 1;
+                    if self.end[k] > t {
+                        return false;
+                    }
+                }
+                true
+            })
             .collect();
         // Steps with the longest chain after them first: they are the ones
         // a short schedule cannot delay.
         ready.sort_by_key(|&i| std::cmp::Reverse(p.tail[i]));
-        let chosen = std::mem::take(&mut self.chosen);
-        let found = self.choose(&ready, 0, done, t, (0, 0));
+        // The running steps keep their arms and zones busy.
+        let used = running.iter().fold((0u64, 0u64), |(a, z), &k| {
+            (
+                a | 1 << self.arm_of[k].index(),
+                z | 1 << p.ops[k].zone().index(),
+            )
+        });
+        let chosen = std::mem::replace(
+            &mut self.chosen,
+            running.iter().map(|&k| (k, self.arm_of[k])).collect(),
+        );
+        let found = self.choose(&ready, 0, done, t, used, running.len());
         self.chosen = chosen;
         if found {
             return true;
@@ -364,9 +476,10 @@ impl Search<'_> {
         false
     }
 
-    /// Chooses, from `ready[k..]`, more steps for time step `t` (the arms
-    /// and zones already used this step are the masks of `used`), then goes
-    /// on to `t + 1`.
+    /// Chooses, from `ready[k..]`, more steps to start at epoch `t` (the
+    /// arms and zones busy at `t` are the masks of `used`; the first
+    /// `running` entries of `chosen` are the steps still running), then goes
+    /// on to the next epoch.
     fn choose(
         &mut self,
         ready: &[usize],
@@ -374,33 +487,12 @@ impl Search<'_> {
         done: u128,
         t: usize,
         used: (u64, u64),
+        running: usize,
     ) -> bool {
         let p = self.p;
         let (arms_used, zones_used) = used;
         if k == ready.len() {
-            if self.chosen.is_empty() {
-                return false;
-            }
-            let now = self.chosen.iter().fold(done, |d, &(i, _)| d | 1 << i);
-            // Grasps take their arm, placing actions free it.
-            let before = self.holding.clone();
-            for &(i, arm) in self.chosen.iter().filter(|&&(i, _)| !p.solo[i]) {
-                self.holding[arm.index()] = if p.is_grasp[i] {
-                    Some(p.move_of[i])
-                } else {
-                    None
-                };
-            }
-            let step = std::mem::take(&mut self.chosen);
-            self.path.push(step.clone());
-            let found = self.fill(now, t + 1);
-            self.chosen = step;
-            if found {
-                return true;
-            }
-            self.path.pop();
-            self.holding = before;
-            return false;
+            return self.start_chosen(done, t, running);
         }
         let i = ready[k];
         let zone = p.ops[i].zone().index();
@@ -423,12 +515,12 @@ impl Search<'_> {
                     .collect()
             };
             for arm in candidates {
-                if !self.rails_allow(i, arm) {
+                if t + p.dur[i][arm.index()] > self.makespan || !self.rails_allow(i, arm) {
                     continue;
                 }
                 self.chosen.push((i, arm));
                 let used = (arms_used | 1 << arm.index(), zones_used | 1 << zone);
-                let ok = self.choose(ready, k + 1, done, t, used);
+                let ok = self.choose(ready, k + 1, done, t, used, running);
                 self.chosen.pop();
                 if ok {
                     return true;
@@ -438,11 +530,56 @@ impl Search<'_> {
                 }
             }
         }
-        self.choose(ready, k + 1, done, t, used)
+        self.choose(ready, k + 1, done, t, used, running)
     }
 
-    /// Whether step `i` done by `arm` may join the steps chosen for this
-    /// time step as far as the rails are concerned.
+    /// Starts the steps chosen after the first `running` entries of
+    /// `chosen` at epoch `t` and goes on to the next epoch: the first end
+    /// after `t`.
+    fn start_chosen(&mut self, done: u128, t: usize, running: usize) -> bool {
+        let p = self.p;
+        let new: Vec<(usize, ArmId)> = self.chosen[running..].to_vec();
+        if new.is_empty() && running == 0 {
+            return false;
+        }
+        let now = new.iter().fold(done, |d, &(i, _)| d | 1 << i);
+        // Grasps take their arm, placing actions free it.
+        let before = self.holding.clone();
+        for &(i, arm) in &new {
+            self.end[i] = t + p.dur[i][arm.index()];
+            self.arm_of[i] = arm;
+            if !p.solo[i] {
+                self.holding[arm.index()] = if p.is_grasp[i] {
+                    Some(p.move_of[i])
+                } else {
+                    None
+                };
+            }
+        }
+        let next = self
+            .chosen
+            .iter()
+            .map(|&(i, _)| self.end[i])
+            .min()
+            .unwrap_or(t + 1);
+        let chosen = std::mem::take(&mut self.chosen);
+        if !new.is_empty() {
+            self.path.push((t, new.clone()));
+        }
+        let found = self.fill(now, next);
+        self.chosen = chosen;
+        if found {
+            return true;
+        }
+        if !new.is_empty() {
+            self.path.pop();
+        }
+        self.holding = before;
+        false
+    }
+
+    /// Whether step `i` done by `arm` may join the steps running or chosen
+    /// at this epoch as far as the rails are concerned.
     fn rails_allow(&self, i: usize, arm: ArmId) -> bool {
         let p = self.p;
         if p.ws.rails().is_empty() {
@@ -458,7 +595,8 @@ impl Search<'_> {
     }
 
     /// The arms that can grasp for move `m` now, one per class of
-    /// interchangeable arms (same reach, empty gripper, unused this step).
+    /// interchangeable arms (same reach and time factor, empty gripper,
+    /// not busy).
     fn free_arms(&self, m: usize, arms_used: u64) -> Vec<ArmId> {
         let p = self.p;
         let mut out: Vec<ArmId> = Vec::new();
@@ -469,6 +607,7 @@ impl Search<'_> {
             }
             let same = |o: &ArmId| {
                 p.reach[o.index()] == p.reach[a]
+                    && p.factor[o.index()] == p.factor[a]
                     && !p.pinned[o.index()]
                     && !p.pinned[a]
                     && p.ws.rail_of(*o).is_none()
@@ -522,6 +661,8 @@ pub fn schedule_exact(
             out_of_time: false,
             path: Vec::new(),
             holding: p.held_at_start.clone(),
+            end: vec![0; p.n],
+            arm_of: p.ops.iter().map(|op| op.arm()).collect(),
             chosen: Vec::new(),
         };
         if search.fill(0, 0) {
@@ -543,52 +684,36 @@ pub fn schedule_exact(
 }
 
 /// The steps of a search path in time order, with their arms.
-fn from_path(p: &Problem, path: &[Vec<(usize, ArmId)>]) -> (Vec<Operation>, Schedule) {
+fn from_path(p: &Problem, path: &[(usize, Vec<(usize, ArmId)>)]) -> (Vec<Operation>, Schedule) {
     let mut ops = Vec::with_capacity(p.n);
-    let mut time_steps = Vec::with_capacity(path.len());
     let mut time_of = Vec::with_capacity(p.n);
-    for (t, set) in path.iter().enumerate() {
+    let mut durations = Vec::with_capacity(p.n);
+    for (t, set) in path {
         let mut set = set.clone();
         set.sort_unstable();
-        let mut step = Vec::new();
         for (i, arm) in set {
-            step.push(ops.len());
-            time_of.push(t);
+            time_of.push(*t);
+            durations.push(p.dur[i][arm.index()]);
             ops.push(with_arm(&p.ops[i], arm));
         }
-        time_steps.push(step);
     }
-    (
-        ops,
-        Schedule {
-            time_steps,
-            time_of,
-        },
-    )
+    (ops, Schedule::from_starts(time_of, durations))
 }
 
-/// A schedule's plan rewritten in time order (plan order within a time
-/// step), with the schedule renumbered to match.
+/// A schedule's plan rewritten in time order (plan order among steps that
+/// start together), with the schedule renumbered to match.
 fn in_time_order(ops: &[Operation], schedule: &Schedule) -> (Vec<Operation>, Schedule) {
     let mut out = Vec::with_capacity(ops.len());
-    let mut time_steps = Vec::with_capacity(schedule.time_steps.len());
     let mut time_of = Vec::with_capacity(ops.len());
+    let mut durations = Vec::with_capacity(ops.len());
     for (t, step) in schedule.time_steps.iter().enumerate() {
-        let mut renumbered = Vec::with_capacity(step.len());
         for &i in step {
-            renumbered.push(out.len());
             time_of.push(t);
+            durations.push(schedule.durations[i]);
             out.push(ops[i]);
         }
-        time_steps.push(renumbered);
     }
-    (
-        out,
-        Schedule {
-            time_steps,
-            time_of,
-        },
-    )
+    (out, Schedule::from_starts(time_of, durations))
 }
 
 #[cfg(test)]

@@ -24,13 +24,27 @@
 //! The graph keeps only the transitive reduction (an edge `i → j` is dropped
 //! when a path `i → k → j` exists), which is what the GUI draws.
 //!
-//! **Schedule.** Steps are placed greedily in plan order into the earliest
-//! time step after all their predecessors in which (1) their arm does
-//! nothing else (an arm does one action per time step) and (2) no other arm
-//! works in their zone (the collision rule). Two steps in one time step are
-//! therefore never ordered, so any order within a time step is valid; the
-//! makespan is the number of time steps. Greedy list scheduling is not
-//! optimal in general, but it never exceeds the plan length.
+//! **Time.** Every step has a duration in time units
+//! ([`Workspace::duration`]: the block's duration times the arm's, or a
+//! travelling arm's hop time; 1 by default). A step starting at `t` runs
+//! during the time units `t .. t + duration`, its effects hold from its end,
+//! and the makespan is the end of the last step. The rules for steps
+//! running at once ([`Schedule::check`]):
+//! - a step starts only after every step it must follow has ended;
+//! - an arm does one thing at a time (its steps do not overlap);
+//! - at most one arm works in a zone at a time (the collision rule);
+//! - the arms on one rail keep their order in every time unit
+//!   ([`rail_positions`]).
+//!
+//! **Schedule.** Steps are placed greedily in plan order at the earliest
+//! start after all their predecessors have ended at which, over the step's
+//! whole duration, their arm does nothing else, no other arm works in their
+//! zone and the rails leave room. Two steps that run at once are therefore
+//! never ordered, so any order among steps starting together is valid, and
+//! the plan read in order of start times is valid. Greedy list scheduling is
+//! not optimal in general, but it never exceeds the sequential time (the
+//! sum of the durations). With every duration 1 the time units are the
+//! unit time steps: a step per arm and zone per time step.
 //!
 //! **Arm reassignment.** The planner chooses arms without caring about
 //! parallelism (plan cost does not depend on the arm), so a plan may give
@@ -277,57 +291,109 @@ impl PartialOrder {
     }
 }
 
-/// Plan steps grouped into time steps.
+/// Plan steps with their start times and durations.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Schedule {
-    /// `time_steps[t]`: the 0-based plan steps acting at time `t`, in plan
-    /// order. Any order within a time step is valid.
+    /// `time_steps[t]`: the 0-based plan steps that start at time `t`, in
+    /// plan order; one entry per time unit up to the makespan (empty where
+    /// nothing starts). Any order among the steps of one entry is valid.
     pub time_steps: Vec<Vec<usize>>,
-    /// `time_of[i]`: the time step of plan step `i`.
+    /// `time_of[i]`: the start time of plan step `i`.
     pub time_of: Vec<usize>,
+    /// `durations[i]`: how many time units plan step `i` takes, at least 1
+    /// ([`Workspace::duration`]).
+    pub durations: Vec<usize>,
+}
+
+/// Every step's duration in `ws` (1 each without a workspace).
+fn durations_of(ws: Option<&Workspace>, ops: &[Operation]) -> Vec<usize> {
+    ops.iter()
+        .map(|op| {
+            ws.map_or(1, |ws| {
+                usize::try_from(ws.duration(op)).unwrap_or(usize::MAX)
+            })
+        })
+        .collect()
 }
 
 impl Schedule {
     /// Schedules `ops` (a valid sequential plan) as described in the module
-    /// documentation.
+    /// documentation, every step lasting one time unit.
     pub fn new(ops: &[Operation], order: &PartialOrder) -> Schedule {
         Schedule::build(None, ops, order)
     }
 
-    /// [`Schedule::new`] in `ws`: a step also waits for a time step in which
-    /// the arms of its rail leave room for it ([`crate::world::rail`]).
+    /// [`Schedule::new`] in `ws`: each step takes its duration in `ws`, and
+    /// a step also waits until the arms of its rail leave room for it
+    /// ([`crate::world::rail`]).
     pub fn new_in(ws: &Workspace, ops: &[Operation], order: &PartialOrder) -> Schedule {
         Schedule::build(Some(ws), ops, order)
     }
 
-    fn build(ws: Option<&Workspace>, ops: &[Operation], order: &PartialOrder) -> Schedule {
-        let mut time_steps: Vec<Vec<usize>> = Vec::new();
+    /// One step after the other in plan order, each taking its duration in
+    /// `ws`: always a valid schedule of a valid plan.
+    pub fn sequential(ws: &Workspace, ops: &[Operation]) -> Schedule {
+        let durations = durations_of(Some(ws), ops);
         let mut time_of = Vec::with_capacity(ops.len());
-        for (i, op) in ops.iter().enumerate() {
-            let mut t = order
-                .predecessors(i)
-                .iter()
-                .map(|&p| time_of[p] + 1)
-                .max()
-                .unwrap_or(0);
-            while t < time_steps.len()
-                && (time_steps[t]
-                    .iter()
-                    .any(|&k| ops[k].arm() == op.arm() || ops[k].zone() == op.zone())
-                    || ws.is_some_and(|ws| !rails_allow(ws, ops, &time_steps[t], op)))
-            {
-                t += 1;
-            }
-            if t == time_steps.len() {
-                time_steps.push(Vec::new());
-            }
+        let mut now = 0;
+        for d in &durations {
+            time_of.push(now);
+            now += d;
+        }
+        Schedule::from_starts(time_of, durations)
+    }
+
+    /// The schedule of steps starting at `time_of` and lasting `durations`.
+    pub fn from_starts(time_of: Vec<usize>, durations: Vec<usize>) -> Schedule {
+        let end = time_of
+            .iter()
+            .zip(&durations)
+            .map(|(t, d)| t + d)
+            .max()
+            .unwrap_or(0);
+        let mut time_steps = vec![Vec::new(); end];
+        for (i, &t) in time_of.iter().enumerate() {
             time_steps[t].push(i);
-            time_of.push(t);
         }
         Schedule {
             time_steps,
             time_of,
+            durations,
         }
+    }
+
+    fn build(ws: Option<&Workspace>, ops: &[Operation], order: &PartialOrder) -> Schedule {
+        let durations = durations_of(ws, ops);
+        // running[u]: the steps running in time unit u.
+        let mut running: Vec<Vec<usize>> = Vec::new();
+        let mut time_of: Vec<usize> = Vec::with_capacity(ops.len());
+        for (i, op) in ops.iter().enumerate() {
+            let d = durations[i];
+            let mut t = order
+                .predecessors(i)
+                .iter()
+                .map(|&p| time_of[p] + durations[p])
+                .max()
+                .unwrap_or(0);
+            let clashes = |u: usize| {
+                running.get(u).is_some_and(|now: &Vec<usize>| {
+                    now.iter()
+                        .any(|&k| ops[k].arm() == op.arm() || ops[k].zone() == op.zone())
+                        || ws.is_some_and(|ws| !rails_allow(ws, ops, now, op))
+                })
+            };
+            while (t..t + d).any(clashes) {
+                t += 1;
+            }
+            if running.len() < t + d {
+                running.resize(t + d, Vec::new());
+            }
+            for now in &mut running[t..t + d] {
+                now.push(i);
+            }
+            time_of.push(t);
+        }
+        Schedule::from_starts(time_of, durations)
     }
 
     /// Builds the partial order and the schedule of `ops` in a workspace
@@ -359,16 +425,168 @@ impl Schedule {
         (ops.to_vec(), order, schedule)
     }
 
-    /// The number of time steps.
+    /// The end time of the last step (the number of time units).
     pub fn makespan(&self) -> usize {
         self.time_steps.len()
     }
+
+    /// The time plan step `i` ends: its start plus its duration.
+    pub fn end_of(&self, i: usize) -> usize {
+        self.time_of[i] + self.durations[i]
+    }
+
+    /// `running()[u]`: the plan steps running in time unit `u` (started at
+    /// `u` or before and not yet ended), in plan order; one entry per time
+    /// unit up to the makespan. With unit durations it equals
+    /// [`Schedule::time_steps`].
+    pub fn running(&self) -> Vec<Vec<usize>> {
+        let mut out = vec![Vec::new(); self.makespan()];
+        for i in 0..self.time_of.len() {
+            for now in out.iter_mut().take(self.end_of(i)).skip(self.time_of[i]) {
+                now.push(i);
+            }
+        }
+        out
+    }
+
+    /// The plan steps that have ended by time `t` (`end <= t`), in order of
+    /// their start times: a prefix of the plan's partial order, so applying
+    /// them in this order to the initial world gives the world at time `t`.
+    pub fn ended_by(&self, t: usize) -> Vec<usize> {
+        let mut done: Vec<usize> = (0..self.time_of.len())
+            .filter(|&i| self.end_of(i) <= t)
+            .collect();
+        done.sort_by_key(|&i| (self.time_of[i], i));
+        done
+    }
+
+    /// Checks the rules of the module documentation for `ops` (a valid
+    /// sequential plan in `ws`) and this schedule: sizes and durations,
+    /// the partial order of `ops`, one thing at a time per arm, one arm at a
+    /// time per zone, and the rails.
+    pub fn check(&self, ws: &Workspace, ops: &[Operation]) -> Result<(), ScheduleViolation> {
+        let n = ops.len();
+        if self.time_of.len() != n || self.durations.len() != n {
+            return Err(ScheduleViolation::Size {
+                steps: n,
+                scheduled: self.time_of.len().min(self.durations.len()),
+            });
+        }
+        for (i, op) in ops.iter().enumerate() {
+            let wanted = durations_of(Some(ws), std::slice::from_ref(op))[0];
+            if self.durations[i] != wanted || self.end_of(i) > self.makespan() {
+                return Err(ScheduleViolation::Duration {
+                    step: i + 1,
+                    duration: self.durations[i],
+                    wanted,
+                });
+            }
+            if !self.time_steps[self.time_of[i]].contains(&i) {
+                return Err(ScheduleViolation::Size {
+                    steps: n,
+                    scheduled: self.time_steps.iter().map(Vec::len).sum(),
+                });
+            }
+        }
+        let order = PartialOrder::in_workspace(ws, ops);
+        for e in order.graph().edge_indices() {
+            let Some((a, b)) = order.graph().edge_endpoints(e) else {
+                continue;
+            };
+            let (i, j) = (a.index(), b.index());
+            if self.time_of[j] < self.end_of(i) {
+                return Err(ScheduleViolation::Order {
+                    earlier: i + 1,
+                    later: j + 1,
+                });
+            }
+        }
+        for (u, now) in self.running().iter().enumerate() {
+            for (x, &i) in now.iter().enumerate() {
+                for &j in &now[x + 1..] {
+                    if ops[i].arm() == ops[j].arm() {
+                        return Err(ScheduleViolation::ArmBusy {
+                            time: u + 1,
+                            arm: ws.arm_name(ops[i].arm()),
+                            steps: (i + 1, j + 1),
+                        });
+                    }
+                    if ops[i].zone() == ops[j].zone() {
+                        return Err(ScheduleViolation::ZoneBusy {
+                            time: u + 1,
+                            zone: ws.zone_name(ops[i].zone()),
+                            steps: (i + 1, j + 1),
+                        });
+                    }
+                }
+            }
+        }
+        rail_positions(ws, ops, self)?;
+        Ok(())
+    }
+}
+
+/// A rule of the time model that a schedule breaks ([`Schedule::check`]).
+/// Steps are 1-based plan steps, times 1-based time units.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum ScheduleViolation {
+    /// The schedule does not place every plan step exactly once.
+    #[error("the schedule places {scheduled} steps of a plan of {steps}")]
+    Size {
+        /// The plan's length.
+        steps: usize,
+        /// How many steps the schedule places.
+        scheduled: usize,
+    },
+    /// A step lasts another time than its block and arm give it, or runs
+    /// past the makespan.
+    #[error("step {step} lasts {duration} time units; its block and arm give {wanted}")]
+    Duration {
+        /// The step.
+        step: usize,
+        /// Its duration in the schedule.
+        duration: usize,
+        /// Its duration in the workspace.
+        wanted: usize,
+    },
+    /// A step starts before a step it must follow has ended.
+    #[error("step {later} starts before step {earlier} ends, and it must follow it")]
+    Order {
+        /// The step that must end first.
+        earlier: usize,
+        /// The step that starts too early.
+        later: usize,
+    },
+    /// An arm does two things at once.
+    #[error("time {time}: {arm} does steps {} and {} at once", steps.0, steps.1)]
+    ArmBusy {
+        /// The time unit.
+        time: usize,
+        /// The arm.
+        arm: String,
+        /// The two steps.
+        steps: (usize, usize),
+    },
+    /// Two arms work in one zone at once.
+    #[error("time {time}: steps {} and {} both work in {zone}", steps.0, steps.1)]
+    ZoneBusy {
+        /// The time unit.
+        time: usize,
+        /// The zone.
+        zone: String,
+        /// The two steps.
+        steps: (usize, usize),
+    },
+    /// The arms of a rail would pass each other.
+    #[error(transparent)]
+    Rail(#[from] RailViolation),
 }
 
 /// The schedule as a text Gantt chart: a row per arm, a column per time
-/// step, each cell the action's letter (`P`ick-up, `D` put-down, `S`tack,
-/// `U`nstack) and the moved block's short name (the part after its last
-/// `_`), `.` where the arm waits.
+/// unit, an action's first cell its letter (`P`ick-up, `D` put-down,
+/// `S`tack, `U`nstack, `M`ove) and the moved block's short name (the part
+/// after its last `_`), followed by `=` for each further time unit it
+/// lasts, `.` where the arm waits.
 ///
 /// ```text
 ///         t1  t2  t3
@@ -406,7 +624,11 @@ pub fn gantt(ws: &Workspace, ops: &[Operation], schedule: &Schedule) -> String {
     let mut cells = vec![vec![".".to_string(); schedule.makespan()]; arms.len()];
     for (t, step) in schedule.time_steps.iter().enumerate() {
         for &i in step {
-            cells[ops[i].arm().index()][t] = short(&ops[i]);
+            let row = &mut cells[ops[i].arm().index()];
+            row[t] = short(&ops[i]);
+            for cell in row.iter_mut().take(schedule.end_of(i)).skip(t + 1) {
+                *cell = "=".to_string();
+            }
         }
     }
     let header: Vec<String> = (1..=schedule.makespan()).map(|t| format!("t{t}")).collect();
@@ -442,7 +664,7 @@ fn rails_allow(ws: &Workspace, ops: &[Operation], step: &[usize], op: &Operation
     crate::world::rail::step_allowed(ws, step.iter().map(|&k| &ops[k]).chain([op]))
 }
 
-/// A time step in which the arms of a rail cannot all stand in order.
+/// A time unit in which the arms of a rail cannot all stand in order.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 #[error("time step {time_step}: the arms on rail {rail} cannot keep their order: {detail}")]
 pub struct RailViolation {
@@ -455,8 +677,9 @@ pub struct RailViolation {
 }
 
 /// Where every arm on a rail stands: `positions[t][a]` is arm `a`'s zone
-/// at the start (`t = 0`) and during time step `t` (1-based), `None` for an
-/// arm on no rail. An arm that acts is over the zone it works in; an idle
+/// at the start (`t = 0`) and during time unit `t` (1-based), `None` for an
+/// arm on no rail. An arm that acts is over the zone it works in for the
+/// whole of the action (a move: the zone it arrives over); an idle
 /// arm stays where it was unless the order makes it move aside
 /// ([`crate::world::rail::place`]); an arm of a travelling rail moves only
 /// by its own moves, so idle it stays where it is. Refuses a schedule in
@@ -475,7 +698,7 @@ pub fn rail_positions(
         }
     }
     let mut out = vec![now.clone()];
-    for (t, step) in schedule.time_steps.iter().enumerate() {
+    for (t, step) in schedule.running().iter().enumerate() {
         for (r, rail) in ws.rails().iter().enumerate() {
             let previous: Vec<usize> = rail
                 .arms
@@ -602,27 +825,32 @@ pub(crate) fn with_arm(op: &Operation, arm: ArmId) -> Operation {
     }
 }
 
-/// The earliest time step for `op` (plan step `i`) after every earlier
-/// interfering step, in which neither its arm nor its zone is busy.
+/// The earliest start for `op` (plan step `i`, lasting `d`) after every
+/// earlier interfering step has ended, at which neither its arm nor its
+/// zone is busy and the rails leave room over its whole duration
+/// (`running[u]`: the steps running in time unit `u`).
 fn earliest(
     ws: &Workspace,
     ops: &[Operation],
-    time_of: &[usize],
-    steps: &[Vec<usize>],
+    ends: &[usize],
+    running: &[Vec<usize>],
     i: usize,
     op: &Operation,
 ) -> usize {
+    let d = durations_of(Some(ws), std::slice::from_ref(op))[0];
     let mut t = (0..i)
         .filter(|&k| interference_in(ws, &ops[k], op).is_some())
-        .map(|k| time_of[k] + 1)
+        .map(|k| ends[k])
         .max()
         .unwrap_or(0);
-    while t < steps.len()
-        && (steps[t]
-            .iter()
-            .any(|&k| ops[k].arm() == op.arm() || ops[k].zone() == op.zone())
-            || !rails_allow(ws, ops, &steps[t], op))
-    {
+    let clashes = |u: usize| {
+        running.get(u).is_some_and(|now: &Vec<usize>| {
+            now.iter()
+                .any(|&k| ops[k].arm() == op.arm() || ops[k].zone() == op.zone())
+                || !rails_allow(ws, ops, now, op)
+        })
+    };
+    while (t..t + d).any(clashes) {
         t += 1;
     }
     t
@@ -640,8 +868,13 @@ pub fn reassign_arms(ws: &Workspace, ops: &[Operation]) -> Vec<Operation> {
             move_of_grasp[g] = Some(m);
         }
     }
-    let mut time_of = vec![0; n];
-    let mut steps: Vec<Vec<usize>> = Vec::new();
+    let mut ends = vec![0; n];
+    let mut running: Vec<Vec<usize>> = Vec::new();
+    // When `op` would end if scheduled now.
+    let end = |ops: &[Operation], ends: &[usize], running: &[Vec<usize>], i, op: &Operation| {
+        earliest(ws, ops, ends, running, i, op)
+            + durations_of(Some(ws), std::slice::from_ref(op))[0]
+    };
     for i in 0..n {
         // A two-gripper arm's grasps and places do not pair up one after
         // the other (it may take two blocks before it places one), and a
@@ -658,7 +891,7 @@ pub fn reassign_arms(ws: &Workspace, ops: &[Operation]) -> Vec<Operation> {
                 })
             };
             let original = moves[m].arm;
-            let mut best = (earliest(ws, &ops, &time_of, &steps, i, &ops[i]), original);
+            let mut best = (end(&ops, &ends, &running, i, &ops[i]), original);
             for arm in ws.arms() {
                 if arm.id == original
                     || arm.has_two_grippers()
@@ -669,7 +902,7 @@ pub fn reassign_arms(ws: &Workspace, ops: &[Operation]) -> Vec<Operation> {
                 {
                     continue;
                 }
-                let t = earliest(ws, &ops, &time_of, &steps, i, &with_arm(&ops[i], arm.id));
+                let t = end(&ops, &ends, &running, i, &with_arm(&ops[i], arm.id));
                 if t < best.0 {
                     best = (t, arm.id);
                 }
@@ -680,12 +913,14 @@ pub fn reassign_arms(ws: &Workspace, ops: &[Operation]) -> Vec<Operation> {
                 ops[p] = with_arm(&ops[p], best.1);
             }
         }
-        let t = earliest(ws, &ops, &time_of, &steps, i, &ops[i]);
-        if t == steps.len() {
-            steps.push(Vec::new());
+        let t = earliest(ws, &ops, &ends, &running, i, &ops[i]);
+        ends[i] = end(&ops, &ends, &running, i, &ops[i]);
+        if running.len() < ends[i] {
+            running.resize(ends[i], Vec::new());
         }
-        steps[t].push(i);
-        time_of[i] = t;
+        for now in &mut running[t..ends[i]] {
+            now.push(i);
+        }
     }
     ops
 }
@@ -836,6 +1071,7 @@ mod tests {
             reach,
             grippers: 1,
             travel: None,
+            duration: 1,
         };
         // arm1 reaches everything, arm2 only t3 and t4.
         let ws = Workspace::new(

@@ -520,6 +520,7 @@ mod tests {
                 reach: vec![ZoneId(0), ZoneId(1)],
                 grippers: 1,
                 travel: None,
+                duration: 1,
             },
             RobotArm {
                 id: ArmId(1),
@@ -527,6 +528,7 @@ mod tests {
                 reach: vec![ZoneId(1), ZoneId(2)],
                 grippers: 1,
                 travel: None,
+                duration: 1,
             },
         ];
         let mut blocks: Vec<Block> = ["a", "b", "c", "d", "e"]

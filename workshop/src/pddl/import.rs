@@ -930,6 +930,9 @@ fn workspace(
             reach: init.reach[i].clone(),
             grippers: if init.two_grippers(i) { 2 } else { 1 },
             travel: init.travel_of(o, i)?,
+            // Durations are not part of the PDDL problem (they do not change
+            // cost): an imported arm takes the default.
+            duration: 1,
         });
     }
     init.check_adjacent(o, arms.iter().any(|a| a.travel.is_some()))?;
@@ -1000,7 +1003,11 @@ impl InitFacts {
                 "(= (hop-cost {name}) N) is missing; every travelling arm needs a hop cost"
             ))
         })?;
-        Ok(Some(crate::world::Travel { start, hop_cost }))
+        Ok(Some(crate::world::Travel {
+            start,
+            hop_cost,
+            hop_time: 1,
+        }))
     }
 
     /// With travel, `adjacent` links exactly the neighbouring zones in

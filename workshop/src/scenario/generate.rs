@@ -166,6 +166,7 @@ fn random_workspace(p: &GenParams, rng: &mut StdRng) -> Arc<Workspace> {
             reach,
             grippers: 1,
             travel: None,
+            duration: 1,
         })
         .collect();
     let blocks: Vec<Block> = (0..p.blocks)

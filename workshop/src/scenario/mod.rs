@@ -20,13 +20,15 @@
 //! # position = "table1"       # where an arm on a rail, or one that travels, starts
 //! # travel = true             # this arm travels (zone by zone, in file order)
 //! # travel_cost = 2           # what one hop of a travelling arm costs; omitted: 1
+//! # travel_time = 2           # how long one hop takes; omitted: 1
+//! # duration = 2              # time factor: its actions take block duration × this
 //! # grippers = 2              # two grippers on one wrist; omitted: 1
 //! # holding_right = "block_e" # a two-gripper arm's right gripper (small)
 //!
 //! [[blocks]]
 //! name = "block_a"            # shape, size, colour, fragile, move_cost,
-//!                             # small, forbidden / allowed zones are
-//!                             # optional
+//!                             # duration, small, forbidden / allowed
+//!                             # zones are optional
 //!
 //! [goal]
 //! towers = [{ zone = "table1", blocks = ["block_a", "block_b", "block_c"] }]
@@ -207,6 +209,10 @@ struct ArmFile {
     travel: Option<bool>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     travel_cost: Option<u64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    travel_time: Option<u64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    duration: Option<u64>,
     holding_right: Option<String>,
 }
 
@@ -224,6 +230,8 @@ struct BlockFile {
     fragile: Option<bool>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     move_cost: Option<u64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    duration: Option<u64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     small: Option<bool>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -336,6 +344,7 @@ impl ScenarioFile {
                 reach,
                 grippers: grippers as u8,
                 travel,
+                duration: a.duration.unwrap_or(1),
             });
         }
         Ok(arms)
@@ -343,8 +352,8 @@ impl ScenarioFile {
 
     /// The travel of arm `a`: its own `travel`, else the file's; its start
     /// is its `position`, else the first zone of its reach (on a rail,
-    /// [`Workspace::with_rails`] derives it); `travel_cost` only with
-    /// travel.
+    /// [`Workspace::with_rails`] derives it); `travel_cost` and
+    /// `travel_time` only with travel.
     fn resolve_travel(
         &self,
         a: &ArmFile,
@@ -352,13 +361,15 @@ impl ScenarioFile {
     ) -> Result<Option<crate::world::Travel>, ScenarioError> {
         let travels = a.travel.or(self.travel).unwrap_or(false);
         if !travels {
-            if a.travel_cost.is_some() {
-                return Err(invalid(format!(
-                    "arm {} has `travel_cost` but does not travel; give `travel = true` (for the arm or the whole file)",
-                    a.name
-                )));
-            }
-            return Ok(None);
+            let field = match (a.travel_cost, a.travel_time) {
+                (Some(_), _) => "travel_cost",
+                (None, Some(_)) => "travel_time",
+                (None, None) => return Ok(None),
+            };
+            return Err(invalid(format!(
+                "arm {} has `{field}` but does not travel; give `travel = true` (for the arm or the whole file)",
+                a.name
+            )));
         }
         let start = match &a.position {
             Some(n) => self.zone_id(n, &format!("the position of arm {}", a.name))?,
@@ -367,6 +378,7 @@ impl ScenarioFile {
         Ok(Some(crate::world::Travel {
             start,
             hop_cost: a.travel_cost.unwrap_or(1),
+            hop_time: a.travel_time.unwrap_or(1),
         }))
     }
 
@@ -438,6 +450,7 @@ impl ScenarioFile {
         if let Some(cost) = b.move_cost {
             block.move_cost = cost;
         }
+        block.duration = b.duration.unwrap_or(1);
         let what = format!("block {}", b.name);
         block.forbidden = match (&b.forbidden, &b.allowed) {
             (Some(_), Some(_)) => {
@@ -609,6 +622,8 @@ impl ScenarioFile {
                 },
                 travel: (a.travels() && !every_arm_travels).then_some(true),
                 travel_cost: a.travel.map(|t| t.hop_cost).filter(|&c| c != 1),
+                travel_time: a.travel.map(|t| t.hop_time).filter(|&c| c != 1),
+                duration: (a.duration != 1).then_some(a.duration),
                 holding_right: s.world.held_right(a.id).map(|b| ws.block_name(b)),
             })
             .collect();
@@ -622,6 +637,7 @@ impl ScenarioFile {
                 colour: Some(b.colour.to_string()),
                 fragile: b.fragile.then_some(true),
                 move_cost: (b.move_cost != 1).then_some(b.move_cost),
+                duration: (b.duration != 1).then_some(b.duration),
                 small: b.small.then_some(true),
                 forbidden: (!b.forbidden.is_empty())
                     .then(|| b.forbidden.iter().map(|&z| ws.zone_name(z)).collect()),

@@ -51,6 +51,10 @@ pub struct RobotArm {
     /// moves zone by zone (`domains/travel.pddl`); `None`: it works in
     /// every zone of its reach without moving, and motion is free.
     pub travel: Option<Travel>,
+    /// The arm's time factor (at least 1; scenario field `duration`,
+    /// default 1): a pick-up, put-down, stack or unstack by this arm takes
+    /// the block's [`crate::world::Block::duration`] times this.
+    pub duration: u64,
 }
 
 /// How a travelling arm moves: where it starts and what one hop costs.
@@ -58,7 +62,7 @@ pub struct RobotArm {
 /// The zones lie along the arm's track in file order, adjacent zones one
 /// hop apart; a move goes one hop, stays inside the arm's reach (which
 /// [`crate::world::Workspace::new`] requires to be a run of adjacent
-/// zones), costs `hop_cost` and takes one time step.
+/// zones), costs `hop_cost` and takes `hop_time` time units.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Travel {
     /// The zone the arm is over at the start (the scenario's `position`;
@@ -67,6 +71,9 @@ pub struct Travel {
     pub start: ZoneId,
     /// The cost of one hop (`travel_cost`, at least 1; default 1).
     pub hop_cost: u64,
+    /// How long one hop takes, in time units (`travel_time`, at least 1;
+    /// default 1).
+    pub hop_time: u64,
 }
 
 impl RobotArm {
@@ -78,6 +85,7 @@ impl RobotArm {
             reach,
             grippers: 1,
             travel: None,
+            duration: 1,
         }
     }
 

@@ -141,6 +141,10 @@ pub struct Block {
     pub fragile: bool,
     /// What every action handling this block costs (PDDL `move-cost`).
     pub move_cost: Cost,
+    /// How long every action handling this block takes, in time units (at
+    /// least 1; scenario field `duration`, default 1). An arm's own
+    /// [`crate::world::RobotArm::duration`] multiplies it.
+    pub duration: u64,
     /// Zones this block may not be in, sorted, without duplicates.
     pub forbidden: Vec<ZoneId>,
     /// A small block fits in one gripper of a two-gripper arm; a block that
@@ -150,7 +154,7 @@ pub struct Block {
 }
 
 impl Block {
-    /// A unit-cost, size-1 cube with the default colour of its index and no
+    /// A unit-cost, unit-duration, size-1 cube with the default colour of its index and no
     /// forbidden zone.
     pub fn new(id: BlockId, name: impl Into<String>) -> Block {
         Block {
@@ -161,6 +165,7 @@ impl Block {
             colour: Colour::for_index(id.index()),
             fragile: false,
             move_cost: 1,
+            duration: 1,
             forbidden: Vec::new(),
             small: false,
         }

@@ -1724,6 +1724,7 @@ mod tests {
                 reach: vec![ZoneId(0), ZoneId(1)],
                 grippers: 1,
                 travel: None,
+                duration: 1,
             },
             RobotArm {
                 id: ArmId(1),
@@ -1731,6 +1732,7 @@ mod tests {
                 reach: vec![ZoneId(1), ZoneId(2)],
                 grippers: 1,
                 travel: None,
+                duration: 1,
             },
         ];
         let mut blocks: Vec<Block> = ["a", "b", "c", "d"]
@@ -2008,6 +2010,7 @@ mod tests {
             reach: vec![ZoneId(0)],
             grippers: 1,
             travel: None,
+            duration: 1,
         }];
         let mut big = Block::new(BlockId(0), "big");
         big.size = 5;

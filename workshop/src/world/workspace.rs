@@ -107,6 +107,24 @@ pub enum WorkspaceError {
         /// The arm's name.
         arm: String,
     },
+    /// A travelling arm whose hop would take no time.
+    #[error("arm {arm} has `travel_time = 0`; a hop takes at least 1 time unit")]
+    ZeroTravelTime {
+        /// The arm's name.
+        arm: String,
+    },
+    /// An arm whose time factor is 0: its actions would take no time.
+    #[error("arm {arm} has `duration = 0`; an arm's actions take at least 1 time unit")]
+    ZeroArmDuration {
+        /// The arm's name.
+        arm: String,
+    },
+    /// A block whose handling would take no time.
+    #[error("block {block} has `duration = 0`; an action on a block takes at least 1 time unit")]
+    ZeroBlockDuration {
+        /// The block's name.
+        block: String,
+    },
     /// A travelling arm that starts over a zone it cannot reach.
     #[error("arm {arm} travels and starts at {zone}, which is outside its reach ({reach})")]
     StartOutOfReach {
@@ -244,6 +262,11 @@ fn check_travel(zones: &[Zone], arm: &RobotArm) -> Result<(), WorkspaceError> {
             arm: arm.name.clone(),
         });
     }
+    if t.hop_time == 0 {
+        return Err(WorkspaceError::ZeroTravelTime {
+            arm: arm.name.clone(),
+        });
+    }
     if let Some(w) = arm
         .reach
         .windows(2)
@@ -314,6 +337,11 @@ impl Workspace {
                     a.name
                 )));
             }
+            if a.duration == 0 {
+                return Err(WorkspaceError::ZeroArmDuration {
+                    arm: a.name.clone(),
+                });
+            }
             check_travel(&zones, a)?;
         }
         for (i, b) in blocks.iter_mut().enumerate() {
@@ -328,6 +356,11 @@ impl Workspace {
             }
             if b.size == 0 {
                 return Err(WorkspaceError::ZeroSize(b.name.clone()));
+            }
+            if b.duration == 0 {
+                return Err(WorkspaceError::ZeroBlockDuration {
+                    block: b.name.clone(),
+                });
             }
         }
         Ok(Workspace {
@@ -573,6 +606,31 @@ impl Workspace {
             .map_or(0, |t| t.hop_cost)
     }
 
+    /// How long `op` takes, in time units (the time model, see
+    /// `scenarios/README.md`): a hop of a travelling arm takes the arm's
+    /// `hop_time`; every other action takes its block's duration times its
+    /// arm's. Unknown ids count as 1.
+    pub fn duration(&self, op: &crate::world::Operation) -> u64 {
+        let arm = self.arm(op.arm());
+        match op.block() {
+            None => arm.and_then(|a| a.travel).map_or(1, |t| t.hop_time),
+            Some(b) => {
+                let block = self.block(b).map_or(1, |b| b.duration);
+                block.saturating_mul(arm.map_or(1, |a| a.duration))
+            }
+        }
+    }
+
+    /// Whether every action takes one time unit (no block or arm duration
+    /// and no hop time other than 1): schedules are then in unit time steps.
+    pub fn unit_durations(&self) -> bool {
+        self.blocks.iter().all(|b| b.duration == 1)
+            && self
+                .arms
+                .iter()
+                .all(|a| a.duration == 1 && a.travel.is_none_or(|t| t.hop_time == 1))
+    }
+
     /// Whether the arms of rail `r` travel (then the planner keeps their
     /// order, and their positions are state).
     pub fn rail_travels(&self, r: usize) -> bool {
@@ -693,6 +751,7 @@ mod tests {
             reach: reach.iter().map(|&z| ZoneId(z)).collect(),
             grippers: 1,
             travel: None,
+            duration: 1,
         }
     }
 
