@@ -773,7 +773,9 @@ mod tests {
             if plan.iter().all(|op| w.apply(op).is_ok()) {
                 let order = PartialOrder::in_workspace(world.workspace(), &plan);
                 let mut times = vec![0; plan.len()];
-                best = best.min(shortest(&plan, &order, &mut times, 0, best));
+                let durations: Vec<usize> =
+                    plan.iter().map(|op| ws.duration(op) as usize).collect();
+                best = best.min(shortest(&plan, &durations, &order, &mut times, 0, best));
             }
             // Next assignment, as an odometer.
             let mut m = 0;
@@ -791,27 +793,36 @@ mod tests {
         }
     }
 
+    /// The shortest makespan below `limit` over every choice of integer
+    /// start times for `plan[i..]` that keeps the partial order (a step
+    /// starts after its predecessors end) and never runs two steps of one
+    /// arm or one zone at once; `limit` if there is none.
     fn shortest(
         plan: &[Operation],
+        dur: &[usize],
         order: &PartialOrder,
         times: &mut Vec<usize>,
         i: usize,
         limit: usize,
     ) -> usize {
         if i == plan.len() {
-            return times.iter().map(|t| t + 1).max().unwrap_or(0);
+            return (0..plan.len())
+                .map(|k| times[k] + dur[k])
+                .max()
+                .unwrap_or(0);
         }
         let mut best = limit;
         let earliest = order
             .predecessors(i)
             .iter()
-            .map(|&p| times[p] + 1)
+            .map(|&p| times[p] + dur[p])
             .max()
             .unwrap_or(0);
         let mut t = earliest;
-        while t < best {
+        while t + dur[i] <= best {
             let clash = (0..i).any(|k| {
-                times[k] == t
+                times[k] < t + dur[i]
+                    && t < times[k] + dur[k]
                     && (plan[k].arm() == plan[i].arm() || plan[k].zone() == plan[i].zone())
             });
             if clash {
@@ -819,10 +830,119 @@ mod tests {
                 continue;
             }
             times[i] = t;
-            best = best.min(shortest(plan, order, times, i + 1, best));
+            best = best.min(shortest(plan, dur, order, times, i + 1, best));
             t += 1;
         }
         best
+    }
+
+    /// `s` with random block durations 1 to 3 and arm time factors 1 to 2.
+    fn with_random_durations(s: &crate::scenario::Scenario, rng: &mut StdRng) -> World {
+        use rand::Rng;
+        let mut file: toml::Value = toml::from_str(&s.to_toml()).unwrap();
+        for (key, most) in [("blocks", 3), ("arms", 2)] {
+            if let Some(list) = file.get_mut(key).and_then(|v| v.as_array_mut()) {
+                for item in list {
+                    if let Some(t) = item.as_table_mut() {
+                        t.insert(
+                            "duration".into(),
+                            toml::Value::Integer(rng.gen_range(1..=most)),
+                        );
+                    }
+                }
+            }
+        }
+        crate::scenario::Scenario::from_toml(&toml::to_string(&file).unwrap())
+            .unwrap()
+            .world
+    }
+
+    #[test]
+    fn exact_makespans_with_durations_equal_brute_force_on_tiny_plans() {
+        let mut improved = 0;
+        for seed in 0..40u64 {
+            let s = generate(&GenParams {
+                blocks: 3,
+                arms: 2,
+                zones: 3,
+                seed,
+            })
+            .unwrap();
+            let mut rng = StdRng::seed_from_u64(seed);
+            let world = with_random_durations(&s, &mut rng);
+            let ws = world.workspace();
+            let ops = walk(&world, 6, &mut rng);
+            let greedy = Schedule::best_of(ws, &ops).2.makespan();
+            let exact = schedule_exact(ws, &ops, None);
+            assert!(exact.optimal, "seed {seed}");
+            assert_eq!(exact.schedule.check(ws, &exact.ops), Ok(()), "seed {seed}");
+            let brute = brute_force(&world, &ops, greedy);
+            assert!(
+                exact.schedule.makespan() <= brute,
+                "seed {seed}: exact {} brute {brute}",
+                exact.schedule.makespan()
+            );
+            assert!(lower_bound(ws, &ops) <= exact.schedule.makespan());
+            if exact.schedule.makespan() < greedy {
+                improved += 1;
+            }
+            let mut end = world.clone();
+            for op in &exact.ops {
+                end.apply(op).unwrap();
+            }
+            let mut sequential = world.clone();
+            for op in &ops {
+                sequential.apply(op).unwrap();
+            }
+            assert!(end.same_arrangement(&sequential), "seed {seed}");
+        }
+        assert!(improved > 0, "the exact schedule never beat the greedy one");
+    }
+
+    #[test]
+    fn a_heavy_block_and_a_slow_arm_take_eight_time_units() {
+        // scenarios/heavy-blocks.toml, planned with every move by the slow
+        // arm: the scheduler gives block_h to arm1 (see the file for the
+        // hand derivation of 8 and of the chain bound 7).
+        let s = crate::scenario::Scenario::load(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../scenarios/heavy-blocks.toml"
+        ))
+        .unwrap();
+        let ws = s.world.workspace();
+        let id = |n: &str| ws.block_id(n).unwrap();
+        let (arm2, t1, t2, t3) = (ArmId(1), ZoneId(0), ZoneId(1), ZoneId(2));
+        let ops = [
+            Operation::PickUp {
+                arm: arm2,
+                block: id("block_h"),
+                zone: t1,
+            },
+            Operation::PutDown {
+                arm: arm2,
+                block: id("block_h"),
+                zone: t2,
+            },
+            Operation::PickUp {
+                arm: arm2,
+                block: id("block_a"),
+                zone: t3,
+            },
+            Operation::Stack {
+                arm: arm2,
+                top: id("block_a"),
+                bottom: id("block_h"),
+                zone: t2,
+            },
+        ];
+        assert_eq!(lower_bound(ws, &ops), 7);
+        let exact = schedule_exact(ws, &ops, None);
+        assert_eq!(exact.schedule.makespan(), 8);
+        assert!(exact.optimal);
+        assert_eq!(exact.lower_bound, 8);
+        assert_eq!(exact.schedule.check(ws, &exact.ops), Ok(()));
+        let ends: Vec<usize> = (0..4).map(|i| exact.schedule.end_of(i)).collect();
+        assert_eq!(*ends.iter().max().unwrap(), 8);
     }
 
     #[test]

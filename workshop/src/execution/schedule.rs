@@ -1121,6 +1121,109 @@ mod tests {
         assert_eq!(reassign_arms(&ws, &ops)[0].arm(), A1);
     }
 
+    /// Two arms over four tables, block 0 heavy (`duration = 3`), arm2
+    /// slow (`duration = 2`).
+    fn timed() -> Workspace {
+        use crate::world::{Block, RobotArm, Zone};
+        let zones = (1..=4)
+            .map(|i| Zone::new(ZoneId(0), format!("t{i}")))
+            .collect();
+        let mut arms = vec![
+            RobotArm::new(A1, "arm1", vec![T1, T2, T3, T4]),
+            RobotArm::new(A2, "arm2", vec![T1, T2, T3, T4]),
+        ];
+        arms[1].duration = 2;
+        let mut blocks: Vec<Block> = (0..2)
+            .map(|i| Block::new(BlockId(i), format!("b{i}")))
+            .collect();
+        blocks[0].duration = 3;
+        Workspace::new(zones, arms, blocks).unwrap()
+    }
+
+    #[test]
+    fn steps_last_their_block_s_duration_times_their_arm_s() {
+        let ws = timed();
+        assert_eq!(ws.duration(&pick(A1, 0, T1)), 3);
+        assert_eq!(ws.duration(&pick(A2, 0, T1)), 6);
+        assert_eq!(ws.duration(&pick(A2, 1, T1)), 2);
+        assert_eq!(ws.duration(&pick(A1, 1, T1)), 1);
+        assert!(!ws.unit_durations());
+        // arm1 carries the heavy block t1 -> t2 (0-3, 3-6) while arm2
+        // carries block 1 t3 -> t4 (0-2, 2-4).
+        let ops = [
+            pick(A1, 0, T1),
+            put(A1, 0, T2),
+            pick(A2, 1, T3),
+            put(A2, 1, T4),
+        ];
+        let (_, s) = Schedule::of_in(&ws, &ops);
+        assert_eq!(s.time_of, vec![0, 3, 0, 2]);
+        assert_eq!(s.durations, vec![3, 3, 2, 2]);
+        assert_eq!(s.makespan(), 6);
+        assert_eq!(s.time_steps.len(), 6);
+        assert_eq!(s.time_steps[1], Vec::<usize>::new());
+        assert_eq!(s.running()[2], vec![0, 3]);
+        assert_eq!(s.ended_by(4), vec![0, 2, 3]);
+        assert_eq!(s.check(&ws, &ops), Ok(()));
+        assert_eq!(
+            gantt(&ws, &ops, &s),
+            "        t1   t2  t3   t4   t5  t6\n  arm1  Pb0  =   =    Db0  =   =\n  arm2  Pb1  =   Db1  =    .   .\n"
+        );
+        assert_eq!(Schedule::sequential(&ws, &ops).makespan(), 10);
+        // Both blocks from t1: the zone is busy for the heavy pick-up, so
+        // arm2's pick-up waits until 3.
+        let ops = [
+            pick(A1, 0, T1),
+            put(A1, 0, T2),
+            pick(A2, 1, T1),
+            put(A2, 1, T4),
+        ];
+        let (_, s) = Schedule::of_in(&ws, &ops);
+        assert_eq!(s.time_of, vec![0, 3, 3, 5]);
+        assert_eq!(s.makespan(), 7);
+        assert_eq!(s.check(&ws, &ops), Ok(()));
+    }
+
+    #[test]
+    fn the_schedule_check_names_the_rule_a_schedule_breaks() {
+        let ws = timed();
+        let ops = [
+            pick(A1, 0, T1),
+            put(A1, 0, T2),
+            pick(A2, 1, T1),
+            put(A2, 1, T4),
+        ];
+        let bad = Schedule::from_starts(vec![0, 3, 1, 3], vec![3, 3, 2, 2]);
+        assert_eq!(
+            bad.check(&ws, &ops).map_err(|e| e.to_string()),
+            Err("time 2: steps 1 and 3 both work in t1".to_string())
+        );
+        let early = Schedule::from_starts(vec![0, 2, 3, 5], vec![3, 3, 2, 2]);
+        assert_eq!(
+            early.check(&ws, &ops),
+            Err(ScheduleViolation::Order {
+                earlier: 1,
+                later: 2
+            })
+        );
+        let short = Schedule::from_starts(vec![0, 3, 6, 8], vec![3, 3, 1, 2]);
+        assert!(matches!(
+            short.check(&ws, &ops),
+            Err(ScheduleViolation::Duration { step: 3, .. })
+        ));
+        // One arm's next grasp while it still places a block: its gripper
+        // is not free before the put-down ends.
+        let ops = [pick(A1, 0, T1), put(A1, 0, T2), pick(A1, 1, T3)];
+        let both = Schedule::from_starts(vec![0, 3, 4], vec![3, 3, 1]);
+        assert_eq!(
+            both.check(&ws, &ops),
+            Err(ScheduleViolation::Order {
+                earlier: 2,
+                later: 3
+            })
+        );
+    }
+
     #[test]
     fn interference_covers_deletes_and_conflicts() {
         let unstack = Operation::Unstack {
