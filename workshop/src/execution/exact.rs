@@ -190,24 +190,7 @@ impl Problem {
                 last_of_arm[a] = Some(j);
             }
         }
-        let min_dur = min_durations(ws, ops);
-        let mut tail = min_dur.clone();
-        for i in (0..n).rev() {
-            for j in i + 1..n {
-                if preds[j] >> i & 1 == 1 {
-                    tail[i] = tail[i].max(tail[j] + min_dur[i]);
-                }
-            }
-        }
-        let dur = ops
-            .iter()
-            .map(|op| {
-                ws.arms()
-                    .iter()
-                    .map(|a| time_units(ws.duration(&with_arm(op, a.id))))
-                    .collect()
-            })
-            .collect();
+        let (dur, min_dur, tail) = timing(ws, ops, &preds);
         let solo = ops
             .iter()
             .map(|op| op.is_move() || ws.two_grippers(op.arm()))
@@ -255,6 +238,35 @@ fn capable_arms(ws: &Workspace, grasp: &Operation, place: &Operation, arm: ArmId
         .map(|a| a.id)
         .collect()
 }
+
+/// Per step of `ops` with predecessor masks `preds`: its duration by each
+/// arm, its shortest duration, and the chain after it at shortest
+/// durations.
+fn timing(ws: &Workspace, ops: &[Operation], preds: &[u128]) -> TimingOf {
+    let n = ops.len();
+    let min_dur = min_durations(ws, ops);
+    let mut tail = min_dur.clone();
+    for i in (0..n).rev() {
+        for j in i + 1..n {
+            if preds[j] >> i & 1 == 1 {
+                tail[i] = tail[i].max(tail[j] + min_dur[i]);
+            }
+        }
+    }
+    let dur = ops
+        .iter()
+        .map(|op| {
+            ws.arms()
+                .iter()
+                .map(|a| time_units(ws.duration(&with_arm(op, a.id))))
+                .collect()
+        })
+        .collect();
+    (dur, min_dur, tail)
+}
+
+/// What [`timing`] returns: durations by arm, shortest durations, tails.
+type TimingOf = (Vec<Vec<usize>>, Vec<usize>, Vec<usize>);
 
 /// A duration in time units as a `usize`.
 fn time_units(d: u64) -> usize {
