@@ -69,6 +69,27 @@ fn random_walk(w: &World, len: usize, rng: &mut StdRng) -> Vec<Operation> {
     ops
 }
 
+/// The world of `s` with random block durations 1 to 3 and arm time
+/// factors 1 to 2.
+fn with_random_durations(s: &Scenario, rng: &mut StdRng) -> World {
+    let mut file: toml::Value = toml::from_str(&s.to_toml()).unwrap();
+    for (key, most) in [("blocks", 3), ("arms", 2)] {
+        if let Some(list) = file.get_mut(key).and_then(|v| v.as_array_mut()) {
+            for item in list {
+                if let Some(t) = item.as_table_mut() {
+                    t.insert(
+                        "duration".into(),
+                        toml::Value::Integer(rng.gen_range(1..=most)),
+                    );
+                }
+            }
+        }
+    }
+    Scenario::from_toml(&toml::to_string(&file).unwrap())
+        .unwrap()
+        .world
+}
+
 fn replay(start: &World, ops: &[Operation], order: &[usize]) -> Result<World, String> {
     let mut w = start.clone();
     for &i in order {
@@ -289,6 +310,41 @@ proptest! {
                 l.extend(st);
             }
             let end = replay(&s.world, &best, &l);
+            prop_assert!(end.is_ok(), "{:?}", end);
+            prop_assert!(end.unwrap().same_arrangement(&sequential));
+        }
+    }
+
+    #[test]
+    fn timed_schedules_keep_the_rules_and_beat_or_equal_the_greedy_one(
+        p in params(),
+        walk_seed in any::<u64>(),
+        len in 0usize..12,
+    ) {
+        let s = generate(&p).unwrap();
+        let mut rng = StdRng::seed_from_u64(walk_seed);
+        let world = with_random_durations(&s, &mut rng);
+        let ws = world.workspace();
+        let ops = random_walk(&world, len, &mut rng);
+        let all: Vec<usize> = (0..ops.len()).collect();
+        let sequential = replay(&world, &ops, &all).unwrap();
+        let deadline = std::time::Instant::now() + std::time::Duration::from_millis(200);
+        let exact = workshop::execution::exact::schedule_exact(ws, &ops, Some(deadline));
+        let (greedy_ops, _, greedy) = Schedule::best_of(ws, &ops);
+        prop_assert_eq!(greedy.check(ws, &greedy_ops), Ok(()));
+        prop_assert_eq!(exact.schedule.check(ws, &exact.ops), Ok(()));
+        prop_assert!(exact.schedule.makespan() <= greedy.makespan());
+        prop_assert!(exact.lower_bound <= exact.schedule.makespan());
+        // In order of start times, any order among steps starting together,
+        // the schedule executes and ends where the plan ends.
+        for _ in 0..5 {
+            let mut l = Vec::new();
+            for step in &exact.schedule.time_steps {
+                let mut st = step.clone();
+                st.shuffle(&mut rng);
+                l.extend(st);
+            }
+            let end = replay(&world, &exact.ops, &l);
             prop_assert!(end.is_ok(), "{:?}", end);
             prop_assert!(end.unwrap().same_arrangement(&sequential));
         }
