@@ -704,6 +704,48 @@ mod tests {
     use super::*;
     use crate::world::Position;
 
+    #[test]
+    fn durations_and_travel_times_load_last_and_round_trip() {
+        let text = r#"
+name = "timed"
+[[zones]]
+name = "table1"
+stacks = [["block_a"]]
+[[zones]]
+name = "table2"
+[[arms]]
+name = "arm1"
+travel = true
+travel_time = 4
+duration = 2
+[[blocks]]
+name = "block_a"
+duration = 3
+"#;
+        let s = Scenario::from_toml(text).unwrap();
+        let ws = s.workspace();
+        let (arm, block) = (ArmId(0), BlockId(0));
+        let hop = crate::world::Operation::Move {
+            arm,
+            from: ZoneId(0),
+            to: ZoneId(1),
+        };
+        let pick = crate::world::Operation::PickUp {
+            arm,
+            block,
+            zone: ZoneId(0),
+        };
+        // A hop takes the travel time (the arm's factor is for block
+        // actions); a pick-up takes block duration x arm factor.
+        assert_eq!(ws.duration(&hop), 4);
+        assert_eq!(ws.duration(&pick), 6);
+        assert!(!ws.unit_durations());
+        let back = Scenario::from_toml(&s.to_toml()).unwrap();
+        assert_eq!(back.world, s.world);
+        assert_eq!(back.workspace().duration(&hop), 4);
+        assert!(Scenario::default_scenario().workspace().unit_durations());
+    }
+
     const SMALL: &str = r##"
 name = "small"
 description = "two zones, one arm"
