@@ -125,6 +125,17 @@ pub enum WorkspaceError {
         /// The block's name.
         block: String,
     },
+    /// A duration or hop time above [`MAX_DURATION`] (schedules hold one
+    /// entry per time unit).
+    #[error("{what} has `{field} = {value}`; durations are at most {MAX_DURATION} time units")]
+    DurationTooLong {
+        /// The block or arm, as `block NAME` or `arm NAME`.
+        what: String,
+        /// The scenario field: `duration` or `travel_time`.
+        field: &'static str,
+        /// The value given.
+        value: u64,
+    },
     /// A travelling arm that starts over a zone it cannot reach.
     #[error("arm {arm} travels and starts at {zone}, which is outside its reach ({reach})")]
     StartOutOfReach {
@@ -300,6 +311,10 @@ fn check_travel(zones: &[Zone], arm: &RobotArm) -> Result<(), WorkspaceError> {
     Ok(())
 }
 
+/// The longest block duration, arm time factor or hop time a workspace
+/// accepts: a schedule holds an entry per time unit, so time stays small.
+pub const MAX_DURATION: u64 = 100;
+
 impl Workspace {
     /// Checks the invariants of the module documentation. Ids are
     /// reassigned from positions, so callers may leave them at any value;
@@ -342,6 +357,16 @@ impl Workspace {
                     arm: a.name.clone(),
                 });
             }
+            let hop_time = a.travel.map_or(1, |t| t.hop_time);
+            for (field, value) in [("duration", a.duration), ("travel_time", hop_time)] {
+                if value > MAX_DURATION {
+                    return Err(WorkspaceError::DurationTooLong {
+                        what: format!("arm {}", a.name),
+                        field,
+                        value,
+                    });
+                }
+            }
             check_travel(&zones, a)?;
         }
         for (i, b) in blocks.iter_mut().enumerate() {
@@ -360,6 +385,13 @@ impl Workspace {
             if b.duration == 0 {
                 return Err(WorkspaceError::ZeroBlockDuration {
                     block: b.name.clone(),
+                });
+            }
+            if b.duration > MAX_DURATION {
+                return Err(WorkspaceError::DurationTooLong {
+                    what: format!("block {}", b.name),
+                    field: "duration",
+                    value: b.duration,
                 });
             }
         }
