@@ -197,6 +197,7 @@ fn random_workspace(p: &GenParams, rng: &mut StdRng) -> Arc<Workspace> {
             reach,
             grippers: 1,
             travel: None,
+            duration: 1,
         })
         .collect();
     let blocks: Vec<Block> = (0..p.blocks)
@@ -452,7 +453,11 @@ fn featured_workspace(
                 .and_then(|p| p[k])
                 .or_else(|| arm.reach.first().copied())
                 .unwrap_or(ZoneId(0));
-            arm.travel = Some(crate::world::Travel { start, hop_cost: 1 });
+            arm.travel = Some(crate::world::Travel {
+                start,
+                hop_cost: 1,
+                hop_time: 1,
+            });
         }
     }
     let small = (features.small_fraction * ws.blocks().len() as f64).round() as usize;

@@ -87,6 +87,35 @@ pub enum WorkspaceError {
         /// The arm's name.
         arm: String,
     },
+    /// A travelling arm whose hop would take no time.
+    #[error("arm {arm} has `travel_time = 0`; a hop takes at least 1 time unit")]
+    ZeroTravelTime {
+        /// The arm's name.
+        arm: String,
+    },
+    /// An arm whose time factor is 0: its actions would take no time.
+    #[error("arm {arm} has `duration = 0`; an arm's actions take at least 1 time unit")]
+    ZeroArmDuration {
+        /// The arm's name.
+        arm: String,
+    },
+    /// A block whose handling would take no time.
+    #[error("block {block} has `duration = 0`; an action on a block takes at least 1 time unit")]
+    ZeroBlockDuration {
+        /// The block's name.
+        block: String,
+    },
+    /// A duration or hop time above [`MAX_DURATION`] (schedules hold one
+    /// entry per time unit).
+    #[error("{what} has `{field} = {value}`; durations are at most {MAX_DURATION} time units")]
+    DurationTooLong {
+        /// The block or arm, as `block NAME` or `arm NAME`.
+        what: String,
+        /// The scenario field: `duration` or `travel_time`.
+        field: &'static str,
+        /// The value given.
+        value: u64,
+    },
     /// A travelling arm that starts over a zone it cannot reach.
     #[error("arm {arm} travels and starts at {zone}, which is outside its reach ({reach})")]
     StartOutOfReach {
@@ -210,6 +239,11 @@ fn check_travel(zones: &[Zone], arm: &RobotArm) -> Result<(), WorkspaceError> {
             arm: arm.name.clone(),
         });
     }
+    if t.hop_time == 0 {
+        return Err(WorkspaceError::ZeroTravelTime {
+            arm: arm.name.clone(),
+        });
+    }
     if let Some(w) = arm
         .reach
         .windows(2)
@@ -242,6 +276,10 @@ fn check_travel(zones: &[Zone], arm: &RobotArm) -> Result<(), WorkspaceError> {
     }
     Ok(())
 }
+
+/// The longest block duration, arm time factor or hop time a workspace
+/// accepts: a schedule holds an entry per time unit, so time stays small.
+pub const MAX_DURATION: u64 = 100;
 
 impl Workspace {
     /// Checks the invariants of the module documentation. Ids are
@@ -280,6 +318,21 @@ impl Workspace {
                     a.name
                 )));
             }
+            if a.duration == 0 {
+                return Err(WorkspaceError::ZeroArmDuration {
+                    arm: a.name.clone(),
+                });
+            }
+            let hop_time = a.travel.map_or(1, |t| t.hop_time);
+            for (field, value) in [("duration", a.duration), ("travel_time", hop_time)] {
+                if value > MAX_DURATION {
+                    return Err(WorkspaceError::DurationTooLong {
+                        what: format!("arm {}", a.name),
+                        field,
+                        value,
+                    });
+                }
+            }
             check_travel(&zones, a)?;
         }
         for (i, b) in blocks.iter_mut().enumerate() {
@@ -294,6 +347,18 @@ impl Workspace {
             }
             if b.size == 0 {
                 return Err(WorkspaceError::ZeroSize(b.name.clone()));
+            }
+            if b.duration == 0 {
+                return Err(WorkspaceError::ZeroBlockDuration {
+                    block: b.name.clone(),
+                });
+            }
+            if b.duration > MAX_DURATION {
+                return Err(WorkspaceError::DurationTooLong {
+                    what: format!("block {}", b.name),
+                    field: "duration",
+                    value: b.duration,
+                });
             }
         }
         Ok(Workspace {
@@ -541,6 +606,31 @@ impl Workspace {
             .map_or(0, |t| t.hop_cost)
     }
 
+    /// How long `op` takes, in time units (the time model, see
+    /// `scenarios/README.md`): a hop of a travelling arm takes the arm's
+    /// `hop_time`; every other action takes its block's duration times its
+    /// arm's. Unknown ids count as 1.
+    pub fn duration(&self, op: &crate::world::Operation) -> u64 {
+        let arm = self.arm(op.arm());
+        match op.block() {
+            None => arm.and_then(|a| a.travel).map_or(1, |t| t.hop_time),
+            Some(b) => {
+                let block = self.block(b).map_or(1, |b| b.duration);
+                block.saturating_mul(arm.map_or(1, |a| a.duration))
+            }
+        }
+    }
+
+    /// Whether every action takes one time unit (no block or arm duration
+    /// and no hop time other than 1): schedules are then in unit time steps.
+    pub fn unit_durations(&self) -> bool {
+        self.blocks.iter().all(|b| b.duration == 1)
+            && self
+                .arms
+                .iter()
+                .all(|a| a.duration == 1 && a.travel.is_none_or(|t| t.hop_time == 1))
+    }
+
     /// Whether the arms of rail `r` travel (then the planner keeps their
     /// order, and their positions are state).
     pub fn rail_travels(&self, r: usize) -> bool {
@@ -661,6 +751,7 @@ mod tests {
             reach: reach.iter().map(|&z| ZoneId(z)).collect(),
             grippers: 1,
             travel: None,
+            duration: 1,
         }
     }
 
