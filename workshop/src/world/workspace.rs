@@ -281,6 +281,70 @@ fn check_travel(zones: &[Zone], arm: &RobotArm) -> Result<(), WorkspaceError> {
 /// accepts: a schedule holds an entry per time unit, so time stays small.
 pub const MAX_DURATION: u64 = 100;
 
+/// Sorts and deduplicates an arm's reach and checks that its zones exist
+/// and its times are in range.
+fn check_arm(a: &mut RobotArm, zone_count: usize) -> Result<(), WorkspaceError> {
+    a.reach.sort();
+    a.reach.dedup();
+    if a.reach.iter().any(|z| z.index() >= zone_count) {
+        return Err(WorkspaceError::UnknownZone(format!(
+            "the reach of {}",
+            a.name
+        )));
+    }
+    if a.travel.is_some_and(|t| t.start.index() >= zone_count) {
+        return Err(WorkspaceError::UnknownZone(format!(
+            "the position of {}",
+            a.name
+        )));
+    }
+    if a.duration == 0 {
+        return Err(WorkspaceError::ZeroArmDuration {
+            arm: a.name.clone(),
+        });
+    }
+    let hop_time = a.travel.map_or(1, |t| t.hop_time);
+    for (field, value) in [("duration", a.duration), ("travel_time", hop_time)] {
+        if value > MAX_DURATION {
+            return Err(WorkspaceError::DurationTooLong {
+                what: format!("arm {}", a.name),
+                field,
+                value,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Sorts and deduplicates a block's forbidden zones and checks that they
+/// exist and that its size and duration are in range.
+fn check_block(b: &mut Block, zone_count: usize) -> Result<(), WorkspaceError> {
+    b.forbidden.sort();
+    b.forbidden.dedup();
+    if b.forbidden.iter().any(|z| z.index() >= zone_count) {
+        return Err(WorkspaceError::UnknownZone(format!(
+            "the forbidden zones of {}",
+            b.name
+        )));
+    }
+    if b.size == 0 {
+        return Err(WorkspaceError::ZeroSize(b.name.clone()));
+    }
+    if b.duration == 0 {
+        return Err(WorkspaceError::ZeroBlockDuration {
+            block: b.name.clone(),
+        });
+    }
+    if b.duration > MAX_DURATION {
+        return Err(WorkspaceError::DurationTooLong {
+            what: format!("block {}", b.name),
+            field: "duration",
+            value: b.duration,
+        });
+    }
+    Ok(())
+}
+
 impl Workspace {
     /// Checks the invariants of the module documentation. Ids are
     /// reassigned from positions, so callers may leave them at any value;
@@ -304,62 +368,12 @@ impl Workspace {
         }
         for (i, a) in arms.iter_mut().enumerate() {
             a.id = ArmId(i as u32);
-            a.reach.sort();
-            a.reach.dedup();
-            if a.reach.iter().any(|z| z.index() >= zone_count) {
-                return Err(WorkspaceError::UnknownZone(format!(
-                    "the reach of {}",
-                    a.name
-                )));
-            }
-            if a.travel.is_some_and(|t| t.start.index() >= zone_count) {
-                return Err(WorkspaceError::UnknownZone(format!(
-                    "the position of {}",
-                    a.name
-                )));
-            }
-            if a.duration == 0 {
-                return Err(WorkspaceError::ZeroArmDuration {
-                    arm: a.name.clone(),
-                });
-            }
-            let hop_time = a.travel.map_or(1, |t| t.hop_time);
-            for (field, value) in [("duration", a.duration), ("travel_time", hop_time)] {
-                if value > MAX_DURATION {
-                    return Err(WorkspaceError::DurationTooLong {
-                        what: format!("arm {}", a.name),
-                        field,
-                        value,
-                    });
-                }
-            }
+            check_arm(a, zone_count)?;
             check_travel(&zones, a)?;
         }
         for (i, b) in blocks.iter_mut().enumerate() {
             b.id = BlockId(i as u32);
-            b.forbidden.sort();
-            b.forbidden.dedup();
-            if b.forbidden.iter().any(|z| z.index() >= zone_count) {
-                return Err(WorkspaceError::UnknownZone(format!(
-                    "the forbidden zones of {}",
-                    b.name
-                )));
-            }
-            if b.size == 0 {
-                return Err(WorkspaceError::ZeroSize(b.name.clone()));
-            }
-            if b.duration == 0 {
-                return Err(WorkspaceError::ZeroBlockDuration {
-                    block: b.name.clone(),
-                });
-            }
-            if b.duration > MAX_DURATION {
-                return Err(WorkspaceError::DurationTooLong {
-                    what: format!("block {}", b.name),
-                    field: "duration",
-                    value: b.duration,
-                });
-            }
+            check_block(b, zone_count)?;
         }
         Ok(Workspace {
             zones,
