@@ -133,3 +133,41 @@ fn plan_and_run_without_fast_downward_plan_natively_and_say_so() {
         text(&o.stdout)
     );
 }
+
+#[test]
+fn compare_limits_take_the_suffixes_plan_takes() {
+    let dir = scratch("limits");
+    let run = |time: &str, memory: &str| {
+        without_fast_downward(
+            &dir,
+            &[
+                "compare",
+                "--backends",
+                "native",
+                "--time-limit",
+                time,
+                "--memory-limit",
+                memory,
+                "domain.pddl",
+                "one.pddl",
+            ],
+        )
+    };
+    let o = run("1m", "2G");
+    assert_eq!(o.status.code(), Some(0), "stderr:\n{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("| yes |"), "{}", text(&o.stdout));
+    let o = run("0", "512M");
+    assert_ne!(o.status.code(), Some(0));
+    assert!(
+        text(&o.stderr).contains("--time-limit must be a positive number of seconds"),
+        "{}",
+        text(&o.stderr)
+    );
+    let o = run("30", "8X");
+    assert_ne!(o.status.code(), Some(0));
+    assert!(
+        text(&o.stderr).contains("is not a whole number of megabytes"),
+        "{}",
+        text(&o.stderr)
+    );
+}

@@ -52,11 +52,13 @@ pub struct Args {
     /// FILE-STEM-expanded-A-vs-B
     #[arg(long, value_name = "FILE-STEM")]
     pub plot: Option<PathBuf>,
-    /// Wall-clock limit per run, in seconds
-    #[arg(long, value_name = "SECONDS", default_value_t = 60.0)]
-    pub time_limit: f64,
-    /// Memory limit per run, in MiB
-    #[arg(long, value_name = "MB")]
+    /// Wall-clock limit per run, in seconds (suffixes s, m, h accepted, as
+    /// in `armplan plan`)
+    #[arg(long, value_name = "SECONDS", default_value = "60", value_parser = super::plan::parse_seconds)]
+    pub time_limit: Duration,
+    /// Memory limit per run, in MiB (suffixes K, M, G accepted, as in
+    /// `armplan plan`)
+    #[arg(long, value_name = "MB", value_parser = super::plan::parse_megabytes)]
     pub memory_limit: Option<u64>,
     /// Runs at a time; above 1, timings share the CPU and are not comparable
     #[arg(long, value_name = "N", default_value_t = 1)]
@@ -75,7 +77,7 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
-    if !(args.time_limit.is_finite() && args.time_limit > 0.0) {
+    if args.time_limit.is_zero() {
         bail!("--time-limit must be a positive number of seconds");
     }
     let configs = args
@@ -88,7 +90,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let tasks = compare::tasks::load(&args.tasks)?;
 
     let limits = Limits {
-        time: Some(Duration::from_secs_f64(args.time_limit)),
+        time: Some(args.time_limit),
         memory_mb: args.memory_limit,
         ..Limits::default()
     };

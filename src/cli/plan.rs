@@ -118,7 +118,7 @@ pub struct Args {
 }
 
 /// `30`, `30s`, `2.5m`, `1h`.
-fn parse_seconds(s: &str) -> Result<Duration, String> {
+pub(super) fn parse_seconds(s: &str) -> Result<Duration, String> {
     let t = s.trim();
     let (num, factor) = match t.char_indices().last() {
         Some((i, 's')) => (&t[..i], 1.0),
@@ -136,7 +136,7 @@ fn parse_seconds(s: &str) -> Result<Duration, String> {
 }
 
 /// `512`, `512M`, `2G`, `100000K` (MiB).
-fn parse_megabytes(s: &str) -> Result<u64, String> {
+pub(super) fn parse_megabytes(s: &str) -> Result<u64, String> {
     let t = s.trim();
     let (num, kib) = match t.char_indices().last() {
         Some((i, 'k' | 'K')) => (&t[..i], 1u64),
