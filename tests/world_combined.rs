@@ -20,10 +20,11 @@ use workshop::pddl::import::import_text;
 use workshop::planning::plan;
 use workshop::scenario::generate::{generate, generate_with, Features, GenParams};
 use workshop::scenario::Scenario;
-use workshop::world::{ArmId, BlockId, Operation, World, ZoneId};
+use workshop::world::{Operation, World, ZoneId};
 
 #[path = "../planners/tests/skip/mod.rs"]
 mod skip;
+mod world_support;
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
@@ -460,36 +461,20 @@ proptest! {
 }
 
 /// A random operation of `w`'s workspace with ids in range: a table or
-/// tower action, or, for a travelling arm, one time in four a move.
+/// tower action ([`world_support::random_op`]), or, for a travelling arm,
+/// one time in five a move to that action's zone.
 fn random_op(w: &World, rng: &mut StdRng) -> Operation {
     use rand::Rng;
-    let ws = w.workspace();
-    let arm = ArmId(rng.gen_range(0..ws.arms().len()) as u32);
-    let block = BlockId(rng.gen_range(0..ws.blocks().len()) as u32);
-    let other = BlockId(rng.gen_range(0..ws.blocks().len()) as u32);
-    let zone = ZoneId(rng.gen_range(0..ws.zones().len()) as u32);
-    let choice = rng.gen_range(0..if ws.travels(arm) { 5 } else { 4 });
-    match choice {
-        0 => Operation::PickUp { arm, block, zone },
-        1 => Operation::PutDown { arm, block, zone },
-        2 => Operation::Stack {
-            arm,
-            top: block,
-            bottom: other,
-            zone,
-        },
-        3 => Operation::Unstack {
-            arm,
-            top: block,
-            bottom: other,
-            zone,
-        },
-        _ => Operation::Move {
+    let op = world_support::random_op(w, rng);
+    let (arm, zone) = (op.arm(), op.zone());
+    if w.workspace().travels(arm) && rng.gen_range(0..5) == 0 {
+        return Operation::Move {
             arm,
             from: w.over(arm).unwrap_or(zone),
             to: zone,
-        },
+        };
     }
+    op
 }
 
 /// Generated scenarios with every combination of the features load back

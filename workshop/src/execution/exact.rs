@@ -752,6 +752,15 @@ mod tests {
         ops
     }
 
+    /// `world` after `ops` applied in order; panics on a refused one.
+    fn replayed(world: &World, ops: &[Operation]) -> World {
+        let mut w = world.clone();
+        for op in ops {
+            w.apply(op).unwrap();
+        }
+        w
+    }
+
     /// The shortest schedule by brute force: every arm for every free move,
     /// and for each such plan every map of steps to time steps below
     /// `limit` that keeps its partial order (arms and zones once per time
@@ -898,14 +907,7 @@ mod tests {
             if exact.schedule.makespan() < greedy {
                 improved += 1;
             }
-            let mut end = world.clone();
-            for op in &exact.ops {
-                end.apply(op).unwrap();
-            }
-            let mut sequential = world.clone();
-            for op in &ops {
-                sequential.apply(op).unwrap();
-            }
+            let (end, sequential) = (replayed(&world, &exact.ops), replayed(&world, &ops));
             assert!(end.same_arrangement(&sequential), "seed {seed}");
         }
         assert!(improved > 0, "the exact schedule never beat the greedy one");
@@ -992,14 +994,7 @@ mod tests {
             }
             // Read in time order, the schedule is a valid plan reaching the
             // same arrangement.
-            let mut end = s.world.clone();
-            for op in &exact.ops {
-                end.apply(op).unwrap();
-            }
-            let mut sequential = s.world.clone();
-            for op in &ops {
-                sequential.apply(op).unwrap();
-            }
+            let (end, sequential) = (replayed(&s.world, &exact.ops), replayed(&s.world, &ops));
             assert!(end.same_arrangement(&sequential), "seed {seed}");
         }
         assert!(improved > 0, "the exact schedule never beat the greedy one");
@@ -1039,9 +1034,6 @@ mod tests {
         let exact = schedule_exact(ws, &ops, Some(Instant::now()));
         assert!(exact.lower_bound <= exact.schedule.makespan());
         assert_eq!(exact.ops.len(), ops.len());
-        let mut end = s.world.clone();
-        for op in &exact.ops {
-            end.apply(op).unwrap();
-        }
+        replayed(&s.world, &exact.ops);
     }
 }
